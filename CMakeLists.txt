@@ -1,0 +1,40 @@
+# mocast: human motion prediction viewer and toolkit. One CMake target per source folder; the
+# boundaries (no LibTorch in motion/render/app-core, no GL in motion/model) are enforced here by
+# what each target links. Dependencies are Debian packages only (scripts/packages.txt).
+cmake_minimum_required(VERSION 3.18)
+project(mocast VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOCAST_TESTS "Build the test suite" ON)
+option(MOCAST_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(MOCAST_SANITIZE "Build with ASan+UBSan" OFF)
+option(MOCAST_WITH_TORCH "Build the LibTorch model library" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(MOCAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(MOCAST_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real motion data (read in place)")
+
+add_subdirectory(src/motion)
+if(MOCAST_WITH_TORCH)
+  #add_subdirectory(src/model)
+endif()
+add_subdirectory(src/app)
+
+if(MOCAST_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MOCAST_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,17 @@
+# mocast_app_core: the CLI commands that need no LibTorch; the `mocast` executable. Model commands
+# reach LibTorch through the mocast_model plugin, loaded at run time only when a command needs it.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(mocast_app_core STATIC
+  cli.cpp
+  clip_options.cpp
+  cmd_info.cpp
+  cmd_positions.cpp
+  frame_range.cpp
+)
+target_include_directories(mocast_app_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(mocast_app_core PUBLIC mocast_motion nlohmann_json::nlohmann_json)
+
+add_executable(mocast main.cpp)
+target_link_libraries(mocast PRIVATE mocast_app_core)
+set_target_properties(mocast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,40 @@
+// Shared clip options (see clip_options.h).
+#include "app/clip_options.h"
+
+#include "app/cli.h"
+
+namespace mocast::app {
+
+void ClipOptions::addTo(CLI::App* cmd) {
+  cmd->add_option("--units", units, "override the detected units: mm, cm, m, in, ft or cmu");
+  cmd->add_option("--up", up, "override the detected up axis: y or z");
+  cmd->add_option("--source-fps", sourceFps, "override the clip's stated frame rate");
+  cmd->add_option("--non-root-positions", nonRootPositions,
+                  "BVH position channels on non-root joints: replace (default) or add to OFFSET");
+  cmd->add_option("--skip-frames", skipFrames, "drop this many frames at the start (e.g. a T-pose)");
+}
+
+Result<motion::LoadOptions> ClipOptions::toLoadOptions() const {
+  motion::LoadOptions o;
+  if (!units.empty()) {
+    auto u = motion::parseUnits(units);
+    if (!u) return usageError("unknown unit '" + units + "'", "use one of mm, cm, m, in, ft, cmu");
+    o.units = *u;
+  }
+  if (!up.empty()) {
+    auto a = motion::parseUpAxis(up);
+    if (!a) return usageError("unknown up axis '" + up + "'", "use y or z");
+    o.up = *a;
+  }
+  if (sourceFps < 0 || sourceFps > 10000)
+    return usageError("--source-fps must be between 0 and 10000", "e.g. --source-fps 120");
+  o.fps = sourceFps;
+  if (nonRootPositions == "replace") o.nonRootPositions = motion::NonRootPositions::Replace;
+  else if (nonRootPositions == "add") o.nonRootPositions = motion::NonRootPositions::Add;
+  else return usageError("--non-root-positions must be replace or add", "e.g. --non-root-positions add");
+  if (skipFrames < 0) return usageError("--skip-frames must be 0 or more", "e.g. --skip-frames 1");
+  o.skipFrames = skipFrames;
+  return o;
+}
+
+}  // namespace mocast::app

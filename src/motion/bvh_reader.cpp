@@ -1,0 +1,450 @@
+// BVH reader (see bvh_reader.h). The HIERARCHY is read keyword by keyword with an explicit stack,
+// so deep nesting cannot overflow the call stack; the MOTION rows go through a tight from_chars
+// loop that checks each row's value count against the declared channels.
+#include "motion/bvh_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+
+#include "motion/clip_finish.h"
+#include "motion/file_io.h"
+#include "motion/text_scanner.h"
+
+namespace mocast::motion {
+
+namespace {
+
+constexpr int kMaxDepth = 1000;
+constexpr int kMaxJoints = 100000;
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
+  return true;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (TextScanner::isBlank(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && (TextScanner::isBlank(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+bool parseChannelName(std::string_view s, Channel& out) {
+  static constexpr std::pair<std::string_view, Channel> kNames[] = {
+      {"Xposition", Channel::Xposition}, {"Yposition", Channel::Yposition},
+      {"Zposition", Channel::Zposition}, {"Xrotation", Channel::Xrotation},
+      {"Yrotation", Channel::Yrotation}, {"Zrotation", Channel::Zrotation}};
+  for (auto& [name, c] : kNames)
+    if (iequals(s, name)) return out = c, true;
+  return false;
+}
+
+std::string quoted(std::string_view s) {
+  std::string out = "'";
+  for (char c : s.substr(0, 40)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  if (s.size() > 40) out += "...";
+  return out + "'";
+}
+
+const char* kBvhHint = "a BVH file starts with HIERARCHY, then ROOT/JOINT blocks, then MOTION";
+
+class BvhParser {
+ public:
+  BvhParser(std::string_view path, std::string_view text, const LoadOptions& options)
+      : sc_(path, text), text_(text), options_(options) {}
+
+  Result<Clip> run() {
+    clip_.path = std::string(sc_.path());
+    clip_.format = Format::Bvh;
+    if (const void* nul = std::memchr(text_.data(), '\0', text_.size())) {
+      const char* at = static_cast<const char*>(nul);
+      return makeError(sc_.path(), lineOf(at), 0, "file contains binary data (a NUL byte)",
+                       "this is not a text BVH file; re-export it as BVH text");
+    }
+    if (text_.size() >= 3 && std::memcmp(text_.data(), "\xEF\xBB\xBF", 3) == 0)
+      sc_.advance(text_.data() + 3);  // UTF-8 byte-order mark
+    MOCAST_TRY(parseHierarchy());
+    MOCAST_TRY(parseMotionHeader());
+    MOCAST_TRY(parseRows());
+    finishClip(clip_, options_);
+    return std::move(clip_);
+  }
+
+ private:
+  int lineOf(const char* at) const {
+    return 1 + static_cast<int>(std::count(text_.data(), at, '\n'));
+  }
+
+  void warn(std::string what) { clip_.warnings.push_back({sc_.line(), std::move(what)}); }
+
+  void warnTrailing(std::string_view keyword) {
+    std::string_view rest = trim(sc_.restOfLine());
+    if (!rest.empty())
+      warn("ignored " + quoted(rest) + " after " + std::string(keyword));
+  }
+
+  Status expectNumbers(double* out, int n, std::string_view what) {
+    for (int i = 0; i < n; ++i) {
+      sc_.skipBlanks();
+      if (sc_.atEol())
+        return sc_.error(std::string(what) + " needs " + std::to_string(n) + " numbers, found " +
+                             std::to_string(i),
+                         "write " + std::string(what) + " followed by x y z");
+      MOCAST_TRY(number(out[i], what));
+    }
+    return okStatus();
+  }
+
+  Status number(double& out, std::string_view what) {
+    const char* at = sc_.pos();
+    switch (sc_.number(out)) {
+      case TextScanner::NumberStatus::Ok: break;
+      case TextScanner::NumberStatus::NotANumber: {
+        std::string_view bad = sc_.token();
+        return sc_.errorAt(at, "expected a number in " + std::string(what) + ", found " + quoted(bad),
+                           "values are decimal numbers such as -12.5 or 1.2e-06");
+      }
+      case TextScanner::NumberStatus::NotFinite:
+        return sc_.errorAt(at, "value in " + std::string(what) + " is not finite (NaN or infinity)",
+                           "replace NaN/inf values in the exporter that wrote this file");
+      case TextScanner::NumberStatus::TooLarge:
+        return sc_.errorAt(at, "value in " + std::string(what) + " is outside the float range",
+                           "values must be below 3.4e38 in magnitude");
+    }
+    if (!sc_.atEol() && !TextScanner::isBlank(*sc_.pos())) {
+      return sc_.error("unexpected character " + quoted(std::string_view(sc_.pos(), 1)) +
+                           " after a number in " + std::string(what),
+                       "separate values with spaces or tabs");
+    }
+    return okStatus();
+  }
+
+  Status parseHierarchy() {
+    sc_.skipWhitespace();
+    if (sc_.atEnd())
+      return makeError(sc_.path(), 1, 1, "file is empty", kBvhHint);
+    const char* at = sc_.pos();
+    std::string_view kw = sc_.token();
+    if (!iequals(kw, "HIERARCHY"))
+      return sc_.errorAt(at, "expected HIERARCHY, found " + quoted(kw), kBvhHint);
+    warnTrailing("HIERARCHY");
+
+    std::vector<int> stack;     // open joints
+    int pending = -1;           // declared joint waiting for its '{'
+    std::vector<bool> hasOffset;
+    std::vector<bool> hasChannels;
+    bool sawRoot = false;
+
+    for (;;) {
+      sc_.skipWhitespace();
+      if (sc_.atEnd()) {
+        return sc_.error("file ends inside the HIERARCHY section",
+                         "the file is truncated: it needs closing braces and a MOTION section");
+      }
+      at = sc_.pos();
+      std::string_view tok = sc_.token();
+
+      if (pending >= 0 && tok != "{")
+        return sc_.errorAt(at, "expected '{' after joint " + quoted(joint(pending).name) +
+                                   ", found " + quoted(tok),
+                           "every ROOT, JOINT and End Site is followed by a { ... } block");
+
+      if (iequals(tok, "ROOT") || iequals(tok, "JOINT")) {
+        bool isRoot = iequals(tok, "ROOT");
+        if (isRoot && !stack.empty())
+          return sc_.errorAt(at, "ROOT inside another joint",
+                             "close the previous ROOT with '}' first, or use JOINT");
+        if (!isRoot && stack.empty())
+          return sc_.errorAt(at, sawRoot ? "JOINT after the ROOT block was closed"
+                                         : "JOINT before any ROOT",
+                             "a JOINT must be inside a ROOT's { } block; check the braces");
+        if (!stack.empty() && joint(stack.back()).endSite)
+          return sc_.errorAt(at, "joint inside an End Site", "End Site blocks hold only an OFFSET");
+        if (int(stack.size()) >= kMaxDepth)
+          return sc_.errorAt(at, "joints nest more than " + std::to_string(kMaxDepth) + " deep",
+                             "a real skeleton nests a few dozen joints; this file is malformed");
+        if (clip_.skeleton.jointCount() >= kMaxJoints)
+          return sc_.errorAt(at, "more than " + std::to_string(kMaxJoints) + " joints",
+                             "this file is malformed or not a character skeleton");
+        std::string_view name = trim(sc_.restOfLine());
+        bool braceOnLine = false;
+        if (!name.empty() && name.back() == '{') {
+          name.remove_suffix(1);
+          name = trim(name);
+          braceOnLine = true;
+        }
+        if (name.empty())
+          return sc_.errorAt(at, std::string(isRoot ? "ROOT" : "JOINT") + " has no name",
+                             "write the joint's name after the keyword");
+        sawRoot = sawRoot || isRoot;
+        pending = clip_.skeleton.addJoint(std::string(name), stack.empty() ? -1 : stack.back(),
+                                          glm::dvec3(0.0), {});
+        hasOffset.push_back(false);
+        hasChannels.push_back(false);
+        if (braceOnLine) stack.push_back(pending), pending = -1;
+      } else if (iequals(tok, "End")) {
+        const char* siteAt = sc_.pos();
+        std::string_view site = sc_.token();
+        if (!iequals(site, "Site"))
+          return sc_.errorAt(siteAt, "expected 'Site' after 'End', found " + quoted(site),
+                             "End Site blocks are written 'End Site'");
+        if (stack.empty())
+          return sc_.errorAt(at, "End Site outside any joint", "check the braces above this line");
+        if (joint(stack.back()).endSite)
+          return sc_.errorAt(at, "End Site inside an End Site", "check the braces above this line");
+        std::string_view rest = trim(sc_.restOfLine());
+        bool braceOnLine = rest == "{";
+        if (!rest.empty() && !braceOnLine) warn("ignored " + quoted(rest) + " after End Site");
+        pending = clip_.skeleton.addJoint(joint(stack.back()).name + "_End", stack.back(),
+                                          glm::dvec3(0.0), {}, true);
+        hasOffset.push_back(false);
+        hasChannels.push_back(false);
+        if (braceOnLine) stack.push_back(pending), pending = -1;
+      } else if (tok == "{") {
+        if (pending < 0)
+          return sc_.errorAt(at, "'{' without a joint", "a { block must follow ROOT, JOINT or End Site");
+        stack.push_back(pending);
+        pending = -1;
+      } else if (tok == "}") {
+        if (stack.empty())
+          return sc_.errorAt(at, "unmatched '}'", "remove it, or add the joint it was meant to close");
+        int j = stack.back();
+        if (!hasOffset[j])
+          return sc_.errorAt(at, "joint " + quoted(joint(j).name) + " has no OFFSET",
+                             "every joint and End Site needs an OFFSET x y z line");
+        stack.pop_back();
+      } else if (iequals(tok, "OFFSET")) {
+        if (stack.empty())
+          return sc_.errorAt(at, "OFFSET outside any joint", "OFFSET belongs inside a joint's { }");
+        int j = stack.back();
+        if (hasOffset[j])
+          return sc_.errorAt(at, "second OFFSET for joint " + quoted(joint(j).name),
+                             "a joint has exactly one OFFSET");
+        double v[3];
+        MOCAST_TRY(expectNumbers(v, 3, "OFFSET"));
+        sc_.skipBlanks();
+        if (!sc_.atEol())
+          return sc_.error("OFFSET has more than 3 values", "write OFFSET x y z");
+        joint(j).offset = glm::dvec3(v[0], v[1], v[2]);
+        hasOffset[j] = true;
+      } else if (iequals(tok, "CHANNELS")) {
+        MOCAST_TRY(parseChannels(at, stack, hasChannels));
+      } else if (iequals(tok, "MOTION")) {
+        if (!stack.empty())
+          return sc_.errorAt(at, "MOTION before joint " + quoted(joint(stack.back()).name) +
+                                     " is closed",
+                             "a '}' is missing above this line");
+        if (!sawRoot) return sc_.errorAt(at, "MOTION before any ROOT", kBvhHint);
+        warnTrailing("MOTION");
+        break;
+      } else {
+        return sc_.errorAt(at, "unknown keyword " + quoted(tok),
+                           "expected ROOT, JOINT, End Site, OFFSET, CHANNELS, '{', '}' or MOTION");
+      }
+    }
+    layoutChannels();
+    return okStatus();
+  }
+
+  Status parseChannels(const char* at, const std::vector<int>& stack,
+                       std::vector<bool>& hasChannels) {
+    if (stack.empty())
+      return sc_.errorAt(at, "CHANNELS outside any joint", "CHANNELS belongs inside a joint's { }");
+    int j = stack.back();
+    if (joint(j).endSite)
+      return sc_.errorAt(at, "CHANNELS inside an End Site", "End Sites have no channels");
+    if (hasChannels[j])
+      return sc_.errorAt(at, "second CHANNELS line for joint " + quoted(joint(j).name),
+                         "a joint has one CHANNELS line");
+    sc_.skipBlanks();
+    const char* countAt = sc_.pos();
+    double count = 0;
+    if (sc_.number(count) != TextScanner::NumberStatus::Ok || count != std::floor(count))
+      return sc_.errorAt(countAt, "CHANNELS needs a whole channel count",
+                         "write CHANNELS 3 Zrotation Xrotation Yrotation");
+    if (count < 0 || count > 6)
+      return sc_.errorAt(countAt,
+                         "CHANNELS count " + std::to_string(int64_t(count)) + " is not 0 to 6",
+                         "a joint has up to 3 position and 3 rotation channels");
+    std::vector<Channel> channels;
+    for (int i = 0; i < int(count); ++i) {
+      const char* nameAt = sc_.pos();
+      std::string_view name = sc_.token();
+      if (name.empty())
+        return sc_.errorAt(nameAt, "CHANNELS lists " + std::to_string(i) + " names but declares " +
+                                       std::to_string(int(count)),
+                           "make the count match the channel names");
+      Channel c;
+      if (!parseChannelName(name, c))
+        return sc_.errorAt(nameAt, "unknown channel " + quoted(name),
+                           "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation");
+      if (std::find(channels.begin(), channels.end(), c) != channels.end())
+        return sc_.errorAt(nameAt, "channel " + quoted(name) + " appears twice",
+                           "each channel may appear once per joint");
+      channels.push_back(c);
+    }
+    sc_.skipBlanks();
+    if (!sc_.atEol())
+      return sc_.error("CHANNELS declares " + std::to_string(int(count)) + " but lists more names",
+                       "make the count match the channel names");
+    joint(j).channels = std::move(channels);
+    joint(j).firstChannel = declaredChannels_;  // columns follow the order of CHANNELS lines
+    declaredChannels_ += int(count);
+    hasChannels[j] = true;
+    return okStatus();
+  }
+
+  void layoutChannels() {
+    Skeleton& s = clip_.skeleton;
+    s.channelCount = declaredChannels_;
+    bool nonRootPosition = false;
+    for (const Joint& j : s.joints)
+      if (j.parent >= 0)
+        for (Channel c : j.channels) nonRootPosition = nonRootPosition || isPosition(c);
+    if (nonRootPosition)
+      warn(std::string("non-root joints have position channels; they ") +
+           (options_.nonRootPositions == NonRootPositions::Replace ? "replace" : "add to") +
+           " the OFFSET values");
+  }
+
+  Status parseMotionHeader() {
+    sc_.skipWhitespace();
+    const char* at = sc_.pos();
+    std::string_view tok = sc_.token();
+    if (tok.empty())
+      return sc_.errorAt(at, "file ends after MOTION", "the MOTION section needs Frames: and Frame Time:");
+    if (iequals(tok, "Frames")) {
+      sc_.skipBlanks();
+      if (!sc_.atEol() && *sc_.pos() == ':') sc_.advance(sc_.pos() + 1);
+    } else if (!iequals(tok, "Frames:")) {
+      return sc_.errorAt(at, "expected 'Frames:' after MOTION, found " + quoted(tok),
+                         "write 'Frames: N' on the line after MOTION");
+    }
+    sc_.skipBlanks();
+    const char* numAt = sc_.pos();
+    double frames = 0;
+    if (sc_.number(frames) != TextScanner::NumberStatus::Ok || frames < 0 ||
+        frames != std::floor(frames))
+      return sc_.errorAt(numAt, "Frames: needs a whole number of frames",
+                         "write 'Frames: N' with N the number of motion rows");
+    claimedFrames_ = frames;
+    warnTrailing("Frames:");
+
+    sc_.skipWhitespace();
+    at = sc_.pos();
+    std::string_view frame = sc_.token();
+    std::string_view time = sc_.token();
+    bool joined = iequals(frame, "Frame") && (iequals(time, "Time:") || iequals(time, "Time"));
+    if (!joined)
+      return sc_.errorAt(at, "expected 'Frame Time:' after Frames:, found " + quoted(frame),
+                         "write 'Frame Time: 0.0333333' (seconds per frame)");
+    if (iequals(time, "Time")) {
+      sc_.skipBlanks();
+      if (!sc_.atEol() && *sc_.pos() == ':') sc_.advance(sc_.pos() + 1);
+    }
+    sc_.skipBlanks();
+    double dt = 0;
+    MOCAST_TRY(number(dt, "Frame Time"));
+    warnTrailing("Frame Time:");
+    if (!(dt > 0)) {
+      warn("Frame Time is " + std::to_string(dt) + "; using 1/60 s");
+      dt = 1.0 / 60.0;
+    }
+    clip_.frameTime = dt;
+    clip_.fps = snapFrameRate(1.0 / dt);
+    clip_.datasetFps = clip_.fps;
+    return okStatus();
+  }
+
+  Status parseRows() {
+    const int channels = clip_.skeleton.channelCount;
+    std::vector<float>& values = clip_.values;
+    if (channels == 0) {
+      clip_.frameCount = int(std::min(claimedFrames_, 1e6));
+      return okStatus();
+    }
+    // Trust the Frames: claim only as far as the bytes left could hold it (a "2 GB" claim must
+    // not allocate 2 GB).
+    double remaining = double(text_.size() - size_t(sc_.pos() - text_.data()));
+    double plausible = std::min(claimedFrames_, remaining / (2.0 * channels) + 1);
+    values.reserve(size_t(plausible) * channels);
+
+    int rows = 0;
+    for (;;) {
+      sc_.skipWhitespace();
+      if (sc_.atEnd()) break;
+      int rowLine = sc_.line();
+      size_t base = values.size();
+      values.resize(base + channels);
+      float* out = values.data() + base;
+      int got = 0;
+      for (; got < channels; ++got) {
+        sc_.skipBlanks();
+        if (sc_.atEol()) break;
+        double v;
+        MOCAST_TRY(number(v, "the motion row"));
+        out[got] = static_cast<float>(v);
+      }
+      if (got < channels) {
+        values.resize(base);
+        int eolCol = sc_.col();
+        sc_.skipWhitespace();
+        if (sc_.atEnd()) {  // a cut-off last row: keep what came before
+          clip_.warnings.push_back({rowLine, "dropped the partial last row (" +
+                                                 std::to_string(got) + " of " +
+                                                 std::to_string(channels) + " values)"});
+          break;
+        }
+        return makeError(sc_.path(), rowLine, eolCol,
+                         "motion row has " + std::to_string(got) + " values, expected " +
+                             std::to_string(channels),
+                         "every row needs one value per declared channel; rows may not wrap");
+      }
+      sc_.skipBlanks();
+      if (!sc_.atEol())
+        return sc_.error("motion row has more than " + std::to_string(channels) + " values",
+                         "every row needs exactly one value per declared channel");
+      ++rows;
+    }
+    clip_.frameCount = rows;
+    if (double(rows) != claimedFrames_)
+      clip_.warnings.push_back({0, "Frames: says " + std::to_string(int64_t(claimedFrames_)) +
+                                       " but the file has " + std::to_string(rows) + " rows"});
+    return okStatus();
+  }
+
+  Joint& joint(int i) { return clip_.skeleton.joints[i]; }
+
+  TextScanner sc_;
+  std::string_view text_;
+  const LoadOptions& options_;
+  Clip clip_;
+  int declaredChannels_ = 0;
+  double claimedFrames_ = 0;
+};
+
+}  // namespace
+
+double snapFrameRate(double fps) {
+  static constexpr double kCommon[] = {23.976, 24, 25, 29.97, 30, 50, 59.94, 60, 100, 119.88, 120, 240};
+  for (double c : kCommon)
+    if (std::fabs(fps - c) <= c * 1e-3) return c;
+  return fps;
+}
+
+Result<Clip> parseBvh(std::string_view path, std::string_view text, const LoadOptions& options) {
+  return BvhParser(path, text, options).run();
+}
+
+Result<Clip> loadBvh(const std::string& path, const LoadOptions& options) {
+  auto text = readWholeFile(path);
+  if (!text) return text.error();
+  return parseBvh(path, *text, options);
+}
+
+}  // namespace mocast::motion

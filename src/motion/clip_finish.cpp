@@ -1,0 +1,39 @@
+// Reader post-processing shared by all formats (see clip_finish.h).
+#include "motion/clip_finish.h"
+
+#include <algorithm>
+
+namespace mocast::motion {
+
+std::string_view formatName(Format f) {
+  switch (f) {
+    case Format::Bvh: return "bvh";
+    case Format::H36m: return "h36m";
+    case Format::Cmu: return "cmu";
+  }
+  return "?";
+}
+
+void finishClip(Clip& clip, const LoadOptions& options) {
+  if (options.fps > 0) {
+    clip.fps = options.fps;
+    clip.frameTime = 1.0 / options.fps;
+    clip.fpsEstimated = false;
+    if (clip.format == Format::Bvh) clip.datasetFps = options.fps;
+  }
+  if (options.skipFrames > 0 && clip.frameCount > 0) {
+    int skip = std::min(options.skipFrames, clip.frameCount);
+    size_t stride = size_t(clip.skeleton.channelCount);
+    clip.values.erase(clip.values.begin(), clip.values.begin() + skip * stride);
+    clip.frameCount -= skip;
+  }
+  clip.up = options.up ? *options.up : detectUpAxis(clip);
+  clip.units = detectUnits(clip);
+  if (options.units) {
+    clip.units.units = *options.units;
+    clip.units.overridden = true;
+    clip.units.reason = "set by the user";
+  }
+}
+
+}  // namespace mocast::motion

@@ -1,0 +1,59 @@
+// The shipped joint sets (see joint_set.h); indices are LearnTrajDep's.
+#include "motion/joint_set.h"
+
+#include <algorithm>
+
+namespace mocast::motion {
+
+namespace {
+
+JointSet makeSet(std::string name, Format f, int joints, std::vector<int> ignored,
+                 std::vector<std::pair<int, int>> twins) {
+  JointSet s;
+  s.name = std::move(name);
+  s.skeleton = f;
+  s.skeletonJoints = joints;
+  for (int j = 0; j < joints; ++j)
+    if (std::find(ignored.begin(), ignored.end(), j) == ignored.end()) s.used.push_back(j);
+  s.twins = std::move(twins);
+  return s;
+}
+
+}  // namespace
+
+std::vector<int> JointSet::usedDims() const {
+  std::vector<int> dims;
+  for (int j : used)
+    for (int a = 0; a < 3; ++a) dims.push_back(3 * j + a);
+  return dims;
+}
+
+const JointSet& h36m22() {
+  static const JointSet s = makeSet("h36m-22", Format::H36m, 32,
+                                    {0, 1, 6, 11, 16, 20, 23, 24, 28, 31},
+                                    {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}});
+  return s;
+}
+
+const JointSet& cmu25() {
+  static const JointSet s =
+      makeSet("cmu-25", Format::Cmu, 38, {0, 1, 2, 7, 8, 13, 16, 20, 29, 24, 27, 33, 36},
+              {{16, 15}, {20, 15}, {29, 15}, {24, 23}, {27, 23}, {33, 32}, {36, 32}});
+  return s;
+}
+
+std::optional<JointSet> findJointSet(std::string_view name) {
+  if (name == "h36m-22") return h36m22();
+  if (name == "cmu-25") return cmu25();
+  return std::nullopt;
+}
+
+std::vector<std::string> jointSetNames() { return {"h36m-22", "cmu-25"}; }
+
+std::optional<JointSet> jointSetFor(Format f) {
+  if (f == Format::H36m) return h36m22();
+  if (f == Format::Cmu) return cmu25();
+  return std::nullopt;
+}
+
+}  // namespace mocast::motion

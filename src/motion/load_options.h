@@ -1,0 +1,21 @@
+// Choices a user can make when a clip is read: how to treat BVH position channels on non-root
+// joints, and overrides for the detected units, up axis and frame rate (viewer.md §2).
+#pragma once
+
+#include <optional>
+
+#include "motion/units.h"
+
+namespace mocast::motion {
+
+enum class NonRootPositions { Replace, Add };  // Replace: the channel replaces that OFFSET value
+
+struct LoadOptions {
+  NonRootPositions nonRootPositions = NonRootPositions::Replace;
+  std::optional<Units> units;  // override the detected units
+  std::optional<UpAxis> up;    // override the detected up axis
+  double fps = 0.0;            // > 0: override the stated frame rate
+  int skipFrames = 0;          // drop this many leading frames (e.g. a T-pose first frame)
+};
+
+}  // namespace mocast::motion

@@ -1,0 +1,121 @@
+// A cursor over a whole text file held in memory, shared by the BVH and exp-map readers. It knows
+// line and column (for `FILE:LINE:COL` errors), treats CR, LF and CRLF alike, and parses numbers
+// with std::from_chars, reading underflow as 0 and refusing NaN, infinity and float overflow.
+#pragma once
+
+#include <cfloat>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "motion/result.h"
+
+namespace mocast::motion {
+
+class TextScanner {
+ public:
+  TextScanner(std::string_view path, std::string_view text)
+      : path_(path), begin_(text.data()), p_(text.data()), end_(text.data() + text.size()),
+        lineStart_(text.data()) {}
+
+  bool atEnd() const { return p_ >= end_; }
+  bool atEol() const { return p_ >= end_ || *p_ == '\n' || *p_ == '\r'; }
+  const char* pos() const { return p_; }
+  int line() const { return line_; }
+  int col() const { return static_cast<int>(p_ - lineStart_) + 1; }
+  int colOf(const char* at) const { return static_cast<int>(at - lineStart_) + 1; }
+  const std::string& path() const { return path_; }
+
+  static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+
+  // Spaces and tabs, not newlines.
+  void skipBlanks() {
+    while (p_ < end_ && isBlank(*p_)) ++p_;
+  }
+  // One newline of any flavour, if there is one.
+  bool skipNewline() {
+    if (p_ >= end_) return false;
+    if (*p_ == '\r') {
+      ++p_;
+      if (p_ < end_ && *p_ == '\n') ++p_;
+    } else if (*p_ == '\n') {
+      ++p_;
+    } else {
+      return false;
+    }
+    ++line_;
+    lineStart_ = p_;
+    return true;
+  }
+  // Blanks and newlines.
+  void skipWhitespace() {
+    for (;;) {
+      skipBlanks();
+      if (!skipNewline()) return;
+    }
+  }
+  // The rest of the current line (without its newline), leaving the cursor before the newline.
+  std::string_view restOfLine() {
+    const char* s = p_;
+    while (p_ < end_ && *p_ != '\n' && *p_ != '\r') ++p_;
+    return {s, size_t(p_ - s)};
+  }
+  // The next run of non-whitespace characters on this line ("" at end of line).
+  std::string_view token() {
+    skipBlanks();
+    const char* s = p_;
+    while (p_ < end_ && !isBlank(*p_) && *p_ != '\n' && *p_ != '\r') ++p_;
+    return {s, size_t(p_ - s)};
+  }
+  void skipToEol() {
+    while (p_ < end_ && *p_ != '\n' && *p_ != '\r') ++p_;
+  }
+  void advance(const char* to) { p_ = to; }
+
+  enum class NumberStatus { Ok, NotANumber, NotFinite, TooLarge };
+
+  // Parses a number starting at the cursor (no leading blanks skipped). On success the cursor
+  // moves past it. Underflow reads as 0, as viewer.md §2 asks.
+  NumberStatus number(double& out) {
+    const char* s = p_;
+    if (s < end_ && *s == '+') ++s;  // from_chars rejects a leading '+'
+    auto [q, ec] = std::from_chars(s, end_, out);
+    if (q == s) return NumberStatus::NotANumber;
+    if (ec == std::errc::result_out_of_range) {
+      if (exponentIsNegative(s, q)) {
+        out = 0.0;
+      } else {
+        p_ = q;
+        return NumberStatus::TooLarge;
+      }
+    }
+    p_ = q;
+    if (!std::isfinite(out)) return NumberStatus::NotFinite;
+    if (std::fabs(out) > FLT_MAX) return NumberStatus::TooLarge;
+    return NumberStatus::Ok;
+  }
+
+  Error errorAt(const char* at, std::string what, std::string hint) const {
+    return makeError(path_, line_, colOf(at), std::move(what), std::move(hint));
+  }
+  Error error(std::string what, std::string hint) const {
+    return errorAt(p_, std::move(what), std::move(hint));
+  }
+
+ private:
+  static bool exponentIsNegative(const char* s, const char* e) {
+    for (const char* c = s; c + 1 < e; ++c)
+      if ((*c == 'e' || *c == 'E') && c[1] == '-') return true;
+    return false;
+  }
+
+  std::string path_;
+  const char* begin_;
+  const char* p_;
+  const char* end_;
+  const char* lineStart_;
+  int line_ = 1;
+};
+
+}  // namespace mocast::motion
