@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.18)
 project(mocast VERSION 0.1.0 LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD 17)  # LibTorch 1.13 headers fail under clang in C++20 mode
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -25,10 +25,12 @@ endif()
 
 set(MOCAST_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real motion data (read in place)")
 
-add_subdirectory(src/motion)
 if(MOCAST_WITH_TORCH)
-  #add_subdirectory(src/model)
+  find_package(Torch REQUIRED)  # here, so that its imported targets are visible to tests too
 endif()
+
+add_subdirectory(src/motion)
+add_subdirectory(src/model)
 add_subdirectory(src/app)
 
 if(MOCAST_TESTS)

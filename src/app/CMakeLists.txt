@@ -7,10 +7,12 @@ add_library(mocast_app_core STATIC
   clip_options.cpp
   cmd_info.cpp
   cmd_positions.cpp
+  cmd_train.cpp
   frame_range.cpp
+  model_plugin.cpp
 )
 target_include_directories(mocast_app_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(mocast_app_core PUBLIC mocast_motion nlohmann_json::nlohmann_json)
+target_link_libraries(mocast_app_core PUBLIC mocast_motion mocast_model_core nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 add_executable(mocast main.cpp)
 target_link_libraries(mocast PRIVATE mocast_app_core)

@@ -9,11 +9,14 @@ namespace mocast::app {
 
 CommandRun setupInfoCommand(CLI::App& parent);
 CommandRun setupPositionsCommand(CLI::App& parent);
+CommandRun setupTrainCommand(CLI::App& parent);
+void recordCommandLine(int argc, char** argv);
 
 const std::vector<CliCommand>& cliCommands() {
   static const std::vector<CliCommand> commands = {
       {"info", "describe a clip: format, joints, frames, rate, units", setupInfoCommand},
       {"positions", "world joint positions in mm after forward kinematics", setupPositionsCommand},
+      {"train", "train a LearnTraj GCN or Dense-GCN", setupTrainCommand},
   };
   return commands;
 }
@@ -28,6 +31,7 @@ Error usageError(std::string what, std::string hint) {
 }
 
 int runCli(int argc, char** argv) {
+  recordCommandLine(argc, argv);
   CLI::App app{"mocast: see, measure and export human motion predictions (LearnTraj GCN, Dense-GCN)",
                "mocast"};
   app.require_subcommand(0, 1);

@@ -1,0 +1,15 @@
+// Loads the LibTorch model plugin (libmocast_model.so, beside the executable) on first use. Only
+// commands that need a GCN call this, so the others never pay LibTorch's start-up.
+#pragma once
+
+#include "model/model_api.h"
+#include "motion/result.h"
+
+namespace mocast::app {
+
+Result<model::ModelApi*> modelApi();
+
+// The folder holding the running executable.
+std::string executableDir();
+
+}  // namespace mocast::app

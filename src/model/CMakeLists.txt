@@ -1,0 +1,37 @@
+# mocast_model_core: the model side that needs no LibTorch (DCT, datasets, protocols, evaluation,
+# checkpoint metadata, the state-dict reader, zero-velocity).
+# mocast_model: the LibTorch part (GCNs, training, import), a shared library that the app loads
+# with dlopen and that torch-linked tests link directly. No GL anywhere here.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+
+add_library(mocast_model_core STATIC
+  checkpoint_meta.cpp
+  dataset.cpp
+  dct.cpp
+  evaluate.cpp
+  model_spec.cpp
+  numpy_random.cpp
+  predictor.cpp
+  protocol.cpp
+  state_dict.cpp
+  train_config.cpp
+)
+target_link_libraries(mocast_model_core PUBLIC mocast_motion nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
+set_target_properties(mocast_model_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(MOCAST_WITH_TORCH)
+  add_library(mocast_model SHARED
+    gcn_modules.cpp
+    gcn_ops.cpp
+    gcn_predictor.cpp
+    plugin.cpp
+    trainer.cpp
+  )
+  target_link_libraries(mocast_model PUBLIC mocast_model_core torch)
+  # The fused kernels are built for this machine's vector units (mocast is always built where it
+  # runs, by scripts/setup).
+  set_source_files_properties(gcn_ops.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")
+  set_target_properties(mocast_model PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

@@ -1,0 +1,50 @@
+// The H3.6M and CMU datasets as LearnTrajDep reads them: which files make up a split, and each
+// file as zero-rooted world positions at the 25 Hz dataset rate, in mm (models.md §3). Windows
+// are slices of these sequences; they stream from ../shared/data, nothing is copied.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/positions.h"
+#include "motion/result.h"
+
+namespace mocast::model {
+
+enum class Dataset { H36m, Cmu };
+std::string datasetName(Dataset d);
+
+const std::vector<std::string>& h36mActions();  // LTD's order: walking, eating, smoking, ...
+const std::vector<std::string>& cmuActions();   // basketball, basketball_signal, ...
+
+struct SequenceFile {
+  std::string path;
+  std::string action;
+  int subject = 0;     // H3.6M subject (S1 → 1); 0 for CMU
+  int subaction = 0;   // H3.6M 1|2; CMU file number k
+};
+
+struct FileListing {
+  std::vector<SequenceFile> files;
+  std::vector<std::string> missing;  // expected files that are not there
+};
+
+// S{subject}/{action}_{1,2}.txt for each subject and action.
+FileListing listH36m(const std::string& dataDir, const std::vector<int>& subjects,
+                     const std::vector<std::string>& actions = h36mActions());
+// {split}/{action}/{action}_{k}.txt for k = 1, 2, ... as long as files exist.
+FileListing listCmu(const std::string& dataDir, const std::string& split,
+                    const std::vector<std::string>& actions = cmuActions());
+
+// A file's frames at 25 Hz (every second frame), root translation and rotation zeroed, in mm.
+Result<motion::Positions> loadDatasetSequence(const std::string& path);
+
+// A whole split, loaded (sequences[i] belongs to listing.files[i]).
+struct LoadedSplit {
+  FileListing listing;
+  std::vector<motion::Positions> sequences;
+};
+Result<LoadedSplit> loadSplit(const FileListing& listing);
+
+}  // namespace mocast::model

@@ -1,0 +1,114 @@
+// LtdGcn and DenseGcn (see gcn_modules.h).
+#include "model/gcn_modules.h"
+
+#include <cmath>
+
+#include <torch/torch.h>
+
+namespace mocast::model {
+
+GraphConvolutionImpl::GraphConvolutionImpl(int64_t in, int64_t out, int64_t nodes) {
+  weight = register_parameter("weight", torch::empty({in, out}));
+  att = register_parameter("att", torch::empty({nodes, nodes}));
+  bias = register_parameter("bias", torch::empty({out}));
+  resetParameters();
+}
+
+void GraphConvolutionImpl::resetParameters() {
+  // LTD: every tensor from U(-1/sqrt(out), 1/sqrt(out)), the adjacency included.
+  torch::NoGradGuard guard;
+  double stdv = 1.0 / std::sqrt(double(weight.size(1)));
+  weight.uniform_(-stdv, stdv);
+  att.uniform_(-stdv, stdv);
+  bias.uniform_(-stdv, stdv);
+}
+
+BatchNormFlatImpl::BatchNormFlatImpl(int64_t channels) {
+  weight = register_parameter("weight", torch::ones({channels}));
+  bias = register_parameter("bias", torch::zeros({channels}));
+  running_mean = register_buffer("running_mean", torch::zeros({channels}));
+  running_var = register_buffer("running_var", torch::ones({channels}));
+  num_batches_tracked = register_buffer("num_batches_tracked", torch::zeros({}, torch::kLong));
+}
+
+torch::Tensor convBnAct(const GraphConvolution& gc, BatchNormFlat& bn, const torch::Tensor& x,
+                        BnActSettings settings, std::uint64_t seed) {
+  settings.seed = seed;
+  return batchNormActDropout(gc->product(x), gc->bias, bn->weight, bn->bias, bn->running_mean,
+                             bn->running_var, bn->num_batches_tracked, settings);
+}
+
+GcBlockImpl::GcBlockImpl(int64_t features, int64_t nodes) {
+  gc1 = register_module("gc1", GraphConvolution(features, features, nodes));
+  bn1 = register_module("bn1", BatchNormFlat(nodes * features));
+  gc2 = register_module("gc2", GraphConvolution(features, features, nodes));
+  bn2 = register_module("bn2", BatchNormFlat(nodes * features));
+}
+
+LtdGcn::LtdGcn(const ModelSpec& spec) : spec_(spec) {
+  const int64_t n = spec.nodeCount, h = spec.hidden;
+  gc1_ = register_module("gc1", GraphConvolution(spec.dctN, h, n));
+  bn1_ = register_module("bn1", BatchNormFlat(n * h));
+  gcbs_ = register_module("gcbs", torch::nn::ModuleList());
+  for (int i = 0; i < spec.numStage; ++i) gcbs_->push_back(GcBlock(h, n));
+  gc7_ = register_module("gc7", GraphConvolution(h, spec.dctN, n));
+}
+
+torch::Tensor LtdGcn::forward(const torch::Tensor& x) {
+  BnActSettings st;
+  st.activation = Activation::Tanh;
+  st.dropout = is_training() ? spec_.dropout : 0.0;
+  st.training = is_training();
+  torch::Tensor y = convBnAct(gc1_, bn1_, x, st, seeds.next());
+  for (const auto& m : *gcbs_) {
+    auto* block = m->as<GcBlockImpl>();
+    torch::Tensor z = convBnAct(block->gc1, block->bn1, y, st, seeds.next());
+    z = convBnAct(block->gc2, block->bn2, z, st, seeds.next());
+    y = z + y;
+  }
+  return gc7_->product(y) + gc7_->bias + x;
+}
+
+DenseBlockImpl::DenseBlockImpl(int64_t in, int64_t mid, int64_t out, int64_t nodes) {
+  gc1 = register_module("gc1", GraphConvolution(in, mid, nodes));
+  bn1 = register_module("bn1", BatchNormFlat(nodes * mid));
+  gc2 = register_module("gc2", GraphConvolution(mid, out, nodes));
+  bn2 = register_module("bn2", BatchNormFlat(nodes * out));
+}
+
+DenseGcn::DenseGcn(const ModelSpec& spec) : spec_(spec) {
+  const int64_t n = spec.nodeCount;
+  gcIn_ = register_module("gc_in", GraphConvolution(spec.dctN, spec.hidden, n));
+  bnIn_ = register_module("bn_in", BatchNormFlat(n * spec.hidden));
+  blocks_ = register_module("blocks", torch::nn::ModuleList());
+  int64_t width = spec.hidden;
+  for (int l = 0; l < spec.numStage; ++l) {
+    int64_t mid = spec.firstLayer == DenseFirstLayer::Keep ? width : spec.growth;
+    blocks_->push_back(DenseBlock(width, mid, spec.growth, n));
+    width += spec.growth;
+  }
+  gcOut_ = register_module("gc_out", GraphConvolution(width, spec.dctN, n));
+}
+
+torch::Tensor DenseGcn::forward(const torch::Tensor& x) {
+  BnActSettings st;
+  st.activation = Activation::LeakyRelu;
+  st.slope = spec_.leakySlope;
+  st.dropout = is_training() ? spec_.dropout : 0.0;
+  st.training = is_training();
+  std::vector<torch::Tensor> features{convBnAct(gcIn_, bnIn_, x, st, seeds.next())};
+  for (const auto& m : *blocks_) {
+    auto* block = m->as<DenseBlockImpl>();
+    torch::Tensor in = features.size() == 1 ? features[0] : torch::cat(features, 2);
+    torch::Tensor z = convBnAct(block->gc1, block->bn1, in, st, seeds.next());
+    features.push_back(convBnAct(block->gc2, block->bn2, z, st, seeds.next()));
+  }
+  return gcOut_->product(torch::cat(features, 2)) + gcOut_->bias + x;
+}
+
+std::shared_ptr<GcnNet> makeNet(const ModelSpec& spec) {
+  if (spec.arch == Arch::Dense) return std::make_shared<DenseGcn>(spec);
+  return std::make_shared<LtdGcn>(spec);
+}
+
+}  // namespace mocast::model

@@ -1,0 +1,96 @@
+// LibTorch modules for LearnTraj's GCN (LtdGcn) and Dense-GCN (DenseGcn). Parameter and buffer
+// names equal PyTorch's state_dict keys, so weights move both ways:
+//
+//   LtdGcn (models.md §1):   gc1.{weight,att,bias}  bn1.{weight,bias,running_mean,running_var,
+//                            num_batches_tracked}  gcbs.{i}.gc1/bn1/gc2/bn2.*  gc7.*
+//   DenseGcn (models.md §8, §10): gc_in.*  bn_in.*  blocks.{l}.gc1/bn1/gc2/bn2.*  gc_out.*
+//
+// Both take and return DCT coefficients in mocast's node-major layout [N, B, dct_n]; the global
+// residual (+ input) is inside forward().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <torch/nn/module.h>
+#include <torch/nn/modules/container/modulelist.h>
+
+#include "model/gcn_ops.h"
+#include "model/model_spec.h"
+
+namespace mocast::model {
+
+struct GraphConvolutionImpl : torch::nn::Module {
+  GraphConvolutionImpl(int64_t in, int64_t out, int64_t nodes);
+  torch::Tensor weight, att, bias;
+  void resetParameters();
+  // A·(X·W), without the bias (which the following BN, or the output layer, adds).
+  torch::Tensor product(const torch::Tensor& x) const { return graphConv(x, weight, att); }
+};
+TORCH_MODULE(GraphConvolution);
+
+// BatchNorm1d over the flattened N·F vector, one channel per (node, feature).
+struct BatchNormFlatImpl : torch::nn::Module {
+  explicit BatchNormFlatImpl(int64_t channels);
+  torch::Tensor weight, bias, running_mean, running_var, num_batches_tracked;
+};
+TORCH_MODULE(BatchNormFlat);
+
+// Graph conv → BN (+ conv bias) → activation → dropout, through the fused op.
+torch::Tensor convBnAct(const GraphConvolution& gc, BatchNormFlat& bn, const torch::Tensor& x,
+                        BnActSettings settings, std::uint64_t seed);
+
+// Per-step dropout seeds: each layer of each training step gets its own.
+struct DropoutSeeds {
+  std::uint64_t step = 0;
+  std::uint64_t next() { return step = step * 6364136223846793005ull + 1442695040888963407ull; }
+};
+
+class GcnNet : public torch::nn::Module {
+ public:
+  virtual torch::Tensor forward(const torch::Tensor& dctNodeMajor) = 0;
+  DropoutSeeds seeds;
+};
+
+struct GcBlockImpl : torch::nn::Module {
+  GcBlockImpl(int64_t features, int64_t nodes);
+  GraphConvolution gc1{nullptr}, gc2{nullptr};
+  BatchNormFlat bn1{nullptr}, bn2{nullptr};
+};
+TORCH_MODULE(GcBlock);
+
+class LtdGcn : public GcnNet {
+ public:
+  explicit LtdGcn(const ModelSpec& spec);
+  torch::Tensor forward(const torch::Tensor& x) override;
+
+ private:
+  ModelSpec spec_;
+  GraphConvolution gc1_{nullptr}, gc7_{nullptr};
+  BatchNormFlat bn1_{nullptr};
+  torch::nn::ModuleList gcbs_;
+};
+
+struct DenseBlockImpl : torch::nn::Module {
+  DenseBlockImpl(int64_t in, int64_t mid, int64_t out, int64_t nodes);
+  GraphConvolution gc1{nullptr}, gc2{nullptr};
+  BatchNormFlat bn1{nullptr}, bn2{nullptr};
+};
+TORCH_MODULE(DenseBlock);
+
+class DenseGcn : public GcnNet {
+ public:
+  explicit DenseGcn(const ModelSpec& spec);
+  torch::Tensor forward(const torch::Tensor& x) override;
+
+ private:
+  ModelSpec spec_;
+  GraphConvolution gcIn_{nullptr}, gcOut_{nullptr};
+  BatchNormFlat bnIn_{nullptr};
+  torch::nn::ModuleList blocks_;
+};
+
+std::shared_ptr<GcnNet> makeNet(const ModelSpec& spec);
+
+}  // namespace mocast::model

@@ -1,0 +1,294 @@
+// Graph convolution and the fused BN + activation + dropout (see gcn_ops.h).
+//
+// [SECTION] fast elementwise helpers (vectorisable tanh, dropout hash)
+// [SECTION] forward and backward kernels, one node at a time
+// [SECTION] autograd glue
+#include "model/gcn_ops.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include <ATen/Parallel.h>
+#include <torch/autograd.h>
+
+namespace mocast::model {
+
+// [SECTION] fast elementwise helpers ------------------------------------------------------------
+
+namespace {
+
+// exp for |x| <= 20 by 2^k · p(r): a branch-free form the compiler vectorises. The degree-7
+// Taylor polynomial on |r| <= ln2/2 is accurate to about 1e-8 relative.
+inline float fastExp(float x) {
+  const float kLog2e = 1.44269504088896341f;
+  const float kLn2Hi = 0.693145751953125f, kLn2Lo = 1.42860682030941723212e-6f;
+  // Round to nearest by the 1.5·2^23 trick: plain float arithmetic, so it vectorises.
+  const float kRound = 12582912.0f;
+  float k = (x * kLog2e + kRound) - kRound;
+  float r = x - k * kLn2Hi;
+  r = r - k * kLn2Lo;
+  float p = 1.0f / 5040.0f;
+  p = p * r + 1.0f / 720.0f;
+  p = p * r + 1.0f / 120.0f;
+  p = p * r + 1.0f / 24.0f;
+  p = p * r + 1.0f / 6.0f;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  p = p * r + 1.0f;
+  std::int32_t bits = (std::int32_t(k) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, 4);
+  return p * scale;
+}
+
+inline float fastTanh(float x) {
+  float c = std::fmin(std::fmax(x, -9.0f), 9.0f);
+  // Near zero, e^2x - 1 cancels; the odd series is exact to float there.
+  float c2 = c * c;
+  float small = c * (1.0f + c2 * (-1.0f / 3.0f + c2 * (2.0f / 15.0f + c2 * (-17.0f / 315.0f))));
+  float e = fastExp(2.0f * c);
+  float large = (e - 1.0f) / (e + 1.0f);
+  return std::fabs(c) < 0.0625f ? small : large;
+}
+
+inline float activate(float z, Activation act, float slope) {
+  return act == Activation::Tanh ? fastTanh(z) : (z > 0.0f ? z : z * slope);
+}
+
+// A 32-bit integer hash (murmur3 finaliser) of an element index under a seed: keep when below
+// the threshold. 32-bit multiplies keep it vectorisable.
+inline bool keepElement(std::uint32_t index, std::uint32_t seed, std::uint32_t threshold) {
+  std::uint32_t h = index * 0x9E3779B1u ^ seed;
+  h ^= h >> 16;
+  h *= 0x85EBCA6Bu;
+  h ^= h >> 13;
+  h *= 0xC2B2AE35u;
+  h ^= h >> 16;
+  return h < threshold;
+}
+
+struct Shape {
+  std::int64_t n, b, f;
+};
+
+// [SECTION] forward and backward kernels --------------------------------------------------------
+
+struct DropoutMask {
+  bool active = false;
+  std::uint32_t seed = 0, threshold = 0;
+  float scale = 1.0f;  // 1 / (1 - p)
+  static DropoutMask make(double p, std::uint64_t seed) {
+    DropoutMask m;
+    if (p <= 0.0) return m;
+    m.active = true;
+    m.seed = std::uint32_t(seed ^ (seed >> 32));
+    double keep = 1.0 - p;
+    m.threshold = std::uint32_t(std::min(4294967295.0, std::floor(keep * 4294967296.0)));
+    m.scale = float(1.0 / keep);
+    return m;
+  }
+};
+
+void forwardTrainNode(const float* x, float* y, Shape s, std::int64_t n, const float* gamma,
+                      const float* beta, const float* bias, float* runningMean, float* runningVar,
+                      float* meanOut, float* invstdOut, const BnActSettings& st,
+                      const DropoutMask& mask) {
+  const std::int64_t F = s.f, B = s.b;
+  std::vector<float> mean(F, 0.0f), var(F, 0.0f), scale(F), shift(F);
+  const float* base = x + n * B * F;
+  for (std::int64_t b = 0; b < B; ++b) {
+    const float* row = base + b * F;
+    for (std::int64_t f = 0; f < F; ++f) mean[f] += row[f];
+  }
+  for (std::int64_t f = 0; f < F; ++f) mean[f] /= float(B);
+  for (std::int64_t b = 0; b < B; ++b) {
+    const float* row = base + b * F;
+    for (std::int64_t f = 0; f < F; ++f) {
+      float d = row[f] - mean[f];
+      var[f] += d * d;
+    }
+  }
+  const float m = float(st.momentum);
+  for (std::int64_t f = 0; f < F; ++f) {
+    std::int64_t c = n * F + f;
+    float biased = var[f] / float(B);
+    float invstd = 1.0f / std::sqrt(biased + float(st.eps));
+    meanOut[c] = mean[f];
+    invstdOut[c] = invstd;
+    runningMean[c] = (1.0f - m) * runningMean[c] + m * (mean[f] + bias[f]);
+    runningVar[c] = (1.0f - m) * runningVar[c] + m * (B > 1 ? var[f] / float(B - 1) : biased);
+    scale[f] = gamma[c] * invstd;
+    shift[f] = beta[c] - mean[f] * scale[f];
+  }
+  const float slope = float(st.slope);
+  for (std::int64_t b = 0; b < B; ++b) {
+    const float* row = base + b * F;
+    float* out = y + (n * B + b) * F;
+    std::uint32_t first = std::uint32_t((n * B + b) * F);
+    if (st.activation == Activation::Tanh) {
+      for (std::int64_t f = 0; f < F; ++f) out[f] = fastTanh(row[f] * scale[f] + shift[f]);
+    } else {
+      for (std::int64_t f = 0; f < F; ++f) {
+        float z = row[f] * scale[f] + shift[f];
+        out[f] = z > 0.0f ? z : z * slope;
+      }
+    }
+    if (mask.active)
+      for (std::int64_t f = 0; f < F; ++f)
+        out[f] = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold) ? out[f] * mask.scale : 0.0f;
+  }
+}
+
+void forwardEvalNode(const float* x, float* y, Shape s, std::int64_t n, const float* gamma,
+                     const float* beta, const float* bias, const float* runningMean,
+                     const float* runningVar, const BnActSettings& st) {
+  const std::int64_t F = s.f, B = s.b;
+  std::vector<float> scale(F), shift(F);
+  for (std::int64_t f = 0; f < F; ++f) {
+    std::int64_t c = n * F + f;
+    scale[f] = gamma[c] / std::sqrt(runningVar[c] + float(st.eps));
+    shift[f] = beta[c] + (bias[f] - runningMean[c]) * scale[f];
+  }
+  const float slope = float(st.slope);
+  for (std::int64_t b = 0; b < B; ++b) {
+    const float* row = x + (n * B + b) * F;
+    float* out = y + (n * B + b) * F;
+    for (std::int64_t f = 0; f < F; ++f) out[f] = activate(row[f] * scale[f] + shift[f], st.activation, slope);
+  }
+}
+
+void backwardNode(const float* x, const float* y, const float* gy, float* gx, Shape s,
+                  std::int64_t n, const float* gamma, const float* mean, const float* invstd,
+                  float* gGamma, float* gBeta, const BnActSettings& st, const DropoutMask& mask) {
+  const std::int64_t F = s.f, B = s.b;
+  std::vector<float> sumG(F, 0.0f), sumGX(F, 0.0f);
+  const float* mu = mean + n * F;
+  const float* is = invstd + n * F;
+  const float unscale = mask.active ? 1.0f / mask.scale : 1.0f;
+  const float slope = float(st.slope);
+  for (std::int64_t b = 0; b < B; ++b) {
+    std::int64_t o = (n * B + b) * F;
+    std::uint32_t first = std::uint32_t(o);
+    for (std::int64_t f = 0; f < F; ++f) {
+      float a = y[o + f] * unscale;  // activation output where kept
+      float d = st.activation == Activation::Tanh ? 1.0f - a * a : (a > 0.0f ? 1.0f : slope);
+      float g = gy[o + f] * d;
+      if (mask.active) g = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold) ? g * mask.scale : 0.0f;
+      float xhat = (x[o + f] - mu[f]) * is[f];
+      gx[o + f] = g;
+      sumG[f] += g;
+      sumGX[f] += g * xhat;
+    }
+  }
+  std::vector<float> k(F);
+  for (std::int64_t f = 0; f < F; ++f) {
+    gGamma[n * F + f] = sumGX[f];
+    gBeta[n * F + f] = sumG[f];
+    k[f] = gamma[n * F + f] * is[f] / float(B);
+  }
+  for (std::int64_t b = 0; b < B; ++b) {
+    std::int64_t o = (n * B + b) * F;
+    for (std::int64_t f = 0; f < F; ++f) {
+      float xhat = (x[o + f] - mu[f]) * is[f];
+      gx[o + f] = k[f] * (float(B) * gx[o + f] - sumG[f] - xhat * sumGX[f]);
+    }
+  }
+}
+
+// [SECTION] autograd glue -----------------------------------------------------------------------
+
+class BnActFunction : public torch::autograd::Function<BnActFunction> {
+ public:
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, torch::Tensor x,
+                               torch::Tensor gamma, torch::Tensor beta, torch::Tensor bias,
+                               torch::Tensor runningMean, torch::Tensor runningVar,
+                               std::int64_t activation, double slope, double dropout,
+                               double momentum, double eps, std::int64_t seed) {
+    BnActSettings st;
+    st.activation = Activation(activation);
+    st.slope = slope, st.dropout = dropout, st.momentum = momentum, st.eps = eps;
+    st.training = true;
+    Shape s{x.size(0), x.size(1), x.size(2)};
+    auto y = torch::empty_like(x);
+    auto mean = torch::empty({s.n * s.f}, x.options());
+    auto invstd = torch::empty({s.n * s.f}, x.options());
+    DropoutMask mask = DropoutMask::make(dropout, std::uint64_t(seed));
+    const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(), *pb = beta.data_ptr<float>(),
+                *pbias = bias.data_ptr<float>();
+    float *py = y.data_ptr<float>(), *prm = runningMean.data_ptr<float>(), *prv = runningVar.data_ptr<float>(),
+          *pm = mean.data_ptr<float>(), *pi = invstd.data_ptr<float>();
+    at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
+      for (std::int64_t n = lo; n < hi; ++n)
+        forwardTrainNode(px, py, s, n, pg, pb, pbias, prm, prv, pm, pi, st, mask);
+    });
+    ctx->save_for_backward({x, y, mean, invstd, gamma});
+    ctx->saved_data["activation"] = activation;
+    ctx->saved_data["slope"] = slope;
+    ctx->saved_data["dropout"] = dropout;
+    ctx->saved_data["seed"] = seed;
+    return y;
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    auto saved = ctx->get_saved_variables();
+    torch::Tensor x = saved[0], y = saved[1], mean = saved[2], invstd = saved[3], gamma = saved[4];
+    BnActSettings st;
+    st.activation = Activation(ctx->saved_data["activation"].toInt());
+    st.slope = ctx->saved_data["slope"].toDouble();
+    DropoutMask mask = DropoutMask::make(ctx->saved_data["dropout"].toDouble(),
+                                         std::uint64_t(ctx->saved_data["seed"].toInt()));
+    torch::Tensor gy = grads[0].contiguous();
+    Shape s{x.size(0), x.size(1), x.size(2)};
+    auto gx = torch::empty_like(x);
+    auto gGamma = torch::empty_like(gamma);
+    auto gBeta = torch::empty_like(gamma);
+    const float *px = x.data_ptr<float>(), *py = y.data_ptr<float>(), *pgy = gy.data_ptr<float>(),
+                *pg = gamma.data_ptr<float>(), *pm = mean.data_ptr<float>(), *pi = invstd.data_ptr<float>();
+    float *pgx = gx.data_ptr<float>(), *pgg = gGamma.data_ptr<float>(), *pgb = gBeta.data_ptr<float>();
+    at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
+      for (std::int64_t n = lo; n < hi; ++n) backwardNode(px, py, pgy, pgx, s, n, pg, pm, pi, pgg, pgb, st, mask);
+    });
+    // The conv bias cancels in training-mode BN, so its gradient is exactly zero: leave it undefined.
+    return {gx, gGamma, gBeta, torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor(),
+            torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor()};
+  }
+};
+
+}  // namespace
+
+torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& att) {
+  const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
+  torch::Tensor support = x.reshape({n * b, fin}).mm(weight);
+  return att.mm(support.view({n, b * fout})).view({n, b, fout});
+}
+
+torch::Tensor batchNormActDropout(const torch::Tensor& xIn, const torch::Tensor& bias,
+                                  const torch::Tensor& gamma, const torch::Tensor& beta,
+                                  torch::Tensor& runningMean, torch::Tensor& runningVar,
+                                  torch::Tensor& batchesTracked, const BnActSettings& st) {
+  torch::Tensor x = xIn.contiguous();
+  if (st.training) {
+    {
+      torch::NoGradGuard guard;
+      batchesTracked.add_(1);
+    }
+    return BnActFunction::apply(x, gamma, beta, bias, runningMean, runningVar,
+                                std::int64_t(st.activation), st.slope, st.dropout, st.momentum,
+                                st.eps, std::int64_t(st.seed & 0x7FFFFFFFFFFFFFFFull));
+  }
+  torch::NoGradGuard guard;
+  Shape s{x.size(0), x.size(1), x.size(2)};
+  auto y = torch::empty_like(x);
+  const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(), *pb = beta.data_ptr<float>(),
+              *pbias = bias.data_ptr<float>(), *prm = runningMean.data_ptr<float>(),
+              *prv = runningVar.data_ptr<float>();
+  float* py = y.data_ptr<float>();
+  at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t n = lo; n < hi; ++n) forwardEvalNode(px, py, s, n, pg, pb, pbias, prm, prv, st);
+  });
+  return y;
+}
+
+}  // namespace mocast::model

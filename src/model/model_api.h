@@ -1,0 +1,49 @@
+// The door between the LibTorch-free program and the mocast_model plugin (libmocast_model.so).
+// The app loads the plugin with dlopen only when a command needs a GCN, so `mocast info`, the
+// viewer's first frame and every test that needs no LibTorch skip its ~0.6 s start-up.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "model/predictor.h"
+#include "motion/result.h"
+
+namespace mocast::model {
+
+struct TrainRequest {
+  std::string configPath;
+  std::string outDir;        // default runs/<name>
+  int epochs = 0;            // > 0 overrides the config
+  int threads = 0;           // > 0 overrides the config
+  std::string resumeDir;     // continue from this checkpoint folder
+  std::string commandLine;   // recorded in meta.json
+  bool json = false;         // one JSON line per epoch on stdout
+};
+
+struct ImportRequest {
+  std::string arch;          // "ltd" | "dense"
+  std::string preset;        // h36m-3d-10-10 | h36m-3d-10-25 | cmu-3d-10-25
+  std::string file;
+  std::string outDir;
+  std::string name;          // default: <arch>-<preset>-imported
+  bool half = false;
+  std::string commandLine;
+};
+
+class ModelApi {
+ public:
+  virtual ~ModelApi() = default;
+  virtual Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& checkpointDir) = 0;
+  virtual int train(const TrainRequest& request) = 0;  // prints progress; returns an exit status
+  virtual Status importPytorch(const ImportRequest& request) = 0;
+  // Copies a checkpoint's meta.json and weights (optionally as float16) to `outDir`.
+  virtual Status packCheckpoint(const std::string& inDir, const std::string& outDir, bool half) = 0;
+  virtual void setThreads(int threads) = 0;
+};
+
+}  // namespace mocast::model
+
+// The plugin's one exported symbol.
+extern "C" mocast::model::ModelApi* mocast_model_api_v1();

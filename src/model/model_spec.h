@@ -1,0 +1,39 @@
+// What a model is, independent of its weights: the architecture and its hyper-parameters, the
+// window it sees (input_n observed + output_n future frames, dct_n coefficients) and the joint
+// set it predicts. Stored in each checkpoint's meta.json and checked on load.
+#pragma once
+
+#include <string>
+
+namespace mocast::model {
+
+enum class Arch { Ltd, Dense, ZeroVelocity };
+std::string archName(Arch a);  // "ltd", "dense", "zero-velocity"
+
+enum class DenseFirstLayer { Keep, Bottleneck };
+
+struct ModelSpec {
+  Arch arch = Arch::Ltd;
+  std::string jointSet = "h36m-22";
+  int nodeCount = 66;  // 3 × used joints
+  int inputN = 10;
+  int outputN = 10;
+  int dctN = 15;
+  int hidden = 256;    // LTD hidden width, and Dense-GCN's C0
+  int numStage = 12;   // GC blocks
+  double dropout = 0.5;
+  // Dense-GCN only (models.md §8, §10)
+  DenseFirstLayer firstLayer = DenseFirstLayer::Bottleneck;
+  int growth = 128;
+  double leakySlope = 0.01;
+
+  int seqLen() const { return inputN + outputN; }
+};
+
+// Named presets: h36m-3d-10-10, h36m-3d-10-25, cmu-3d-10-25 (LTD's settings, models.md §1.5).
+bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* dataset = nullptr);
+
+// Learnable parameter count, by arithmetic over the shapes (models.md §1.6).
+long long parameterCount(const ModelSpec& spec);
+
+}  // namespace mocast::model

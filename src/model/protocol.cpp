@@ -1,0 +1,98 @@
+// Test-window selection (see protocol.h).
+#include "model/protocol.h"
+
+#include <map>
+
+#include "model/numpy_random.h"
+
+namespace mocast::model {
+
+namespace {
+constexpr std::uint32_t kSeed = 1234567890;
+}
+
+std::string protocolName(Protocol p) { return p == Protocol::Ltd8 ? "ltd8" : "hri256"; }
+
+std::vector<int> h36mWindowStarts(int frames1, int frames2, int draws, int inputN) {
+  NumpyRandomState rng(kSeed);
+  std::vector<int> first, second;
+  for (int i = 0; i < draws; ++i) {
+    first.push_back(int(rng.randint(16, frames1 - 150)) + 50 - inputN);
+    second.push_back(int(rng.randint(16, frames2 - 150)) + 50 - inputN);
+  }
+  first.insert(first.end(), second.begin(), second.end());
+  return first;
+}
+
+std::vector<int> cmuWindowStarts(int frames, int inputN) {
+  NumpyRandomState rng(kSeed);
+  std::vector<int> out;
+  for (int i = 0; i < 8; ++i) out.push_back(int(rng.randint(0, frames - 75)) + 50 - inputN);
+  return out;
+}
+
+Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protocol protocol,
+                             int inputN, int outputN, int subject) {
+  TestSet set;
+  set.dataset = dataset;
+  set.protocol = protocol;
+  if (dataset == Dataset::H36m) {
+    FileListing all = listH36m(dataDir, {subject});
+    set.missingFiles = all.missing;
+    std::map<std::string, std::map<int, size_t>> byAction;
+    for (size_t i = 0; i < all.files.size(); ++i) byAction[all.files[i].action][all.files[i].subaction] = i;
+    FileListing used;
+    for (const std::string& a : h36mActions()) {
+      auto it = byAction.find(a);
+      if (it == byAction.end() || it->second.size() < 2) {
+        set.incomplete.push_back(a);
+        continue;
+      }
+      set.actions.push_back(a);
+      used.files.push_back(all.files[it->second[1]]);
+      used.files.push_back(all.files[it->second[2]]);
+    }
+    auto split = loadSplit(used);
+    if (!split) return split.error();
+    set.split = std::move(*split);
+    int draws = protocol == Protocol::Ltd8 ? 4 : 128;
+    for (size_t a = 0; a < set.actions.size(); ++a) {
+      int s1 = int(2 * a), s2 = int(2 * a + 1);
+      int n1 = set.split.sequences[s1].frames, n2 = set.split.sequences[s2].frames;
+      if (n1 < 167 || n2 < 167)
+        return makeError(used.files[s1].path, 0, 0, "sequence too short for the test protocol",
+                         "the H3.6M protocol needs at least 167 frames at 25 Hz");
+      std::vector<int> starts = h36mWindowStarts(n1, n2, draws, inputN);
+      for (size_t k = 0; k < starts.size(); ++k) {
+        int seq = k < size_t(draws) ? s1 : s2;
+        set.windows.push_back({set.actions[a], seq == s1 ? 1 : 2, used.files[seq].path, starts[k], seq});
+      }
+    }
+  } else {
+    if (protocol != Protocol::Ltd8)
+      return makeError("", 0, 0, "the hri256 protocol is defined for H3.6M only",
+                       "use --protocol ltd8 for CMU");
+    FileListing test = listCmu(dataDir, "test");
+    set.missingFiles = test.missing;
+    for (const std::string& a : cmuActions()) {
+      bool found = false;
+      for (const auto& f : test.files) found = found || f.action == a;
+      (found ? set.actions : set.incomplete).push_back(a);
+    }
+    auto split = loadSplit(test);
+    if (!split) return split.error();
+    set.split = std::move(*split);
+    for (size_t i = 0; i < set.split.sequences.size(); ++i) {
+      int n = set.split.sequences[i].frames;
+      if (n <= 75)
+        return makeError(test.files[i].path, 0, 0, "sequence too short for the CMU protocol",
+                         "the CMU protocol needs more than 75 frames at 25 Hz");
+      for (int s : cmuWindowStarts(n, inputN))
+        set.windows.push_back({test.files[i].action, test.files[i].subaction, test.files[i].path, s, int(i)});
+    }
+  }
+  (void)outputN;
+  return set;
+}
+
+}  // namespace mocast::model

@@ -1,0 +1,46 @@
+// Training configuration: every setting has one definition here with its default and its JSON
+// key (configs/train/*.json); `mocast train` flags override a few of them. Defaults follow
+// LearnTrajDep's schedule (models.md §1.5, §4.4).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "model/dataset.h"
+#include "model/model_spec.h"
+#include "motion/result.h"
+
+namespace mocast::model {
+
+struct TrainConfig {
+  std::string name;                 // "name": also the checkpoint's name; contains the arch
+  ModelSpec spec;                   // "arch", "preset" or "input_n"/"output_n"/"dct_n", "hidden", ...
+  Dataset dataset = Dataset::H36m;  // "dataset": "h36m" | "cmu"
+  std::string dataDir;              // "data_dir", relative to the config file's folder
+  double lr = 5e-4;                 // "lr"
+  int lrDecayEvery = 2;             // "lr_decay_every" (epochs)
+  double lrGamma = 0.96;            // "lr_gamma"
+  double maxNorm = 1.0;             // "max_norm": gradient clip
+  int batchSize = 16;               // "batch_size"
+  int epochs = 50;                  // "epochs"
+  std::uint64_t seed = 1;           // "seed"
+  int threads = 2;                  // "threads": LibTorch intra-op threads
+  std::vector<int> trainSubjects{1, 6, 7, 8, 9};  // "train_subjects" (H3.6M)
+  std::vector<int> validationSubjects{11};        // "validation_subjects" (H3.6M)
+  int testSubject = 5;                            // "test_subject" (H3.6M)
+  double holdoutFraction = 0.1;     // "holdout_fraction": validation from the end of each training
+                                    // file when no validation subject is present
+  int maxTrainWindows = 0;          // "max_train_windows": 0 = all windows each epoch
+  int validationStride = 1;         // "validation_stride": take every k-th validation window
+  bool halfWeights = false;         // "half_weights": store the final weights as float16
+  nlohmann::json source;            // the config as read
+};
+
+// Reads a config file; relative data_dir is resolved against the file's folder.
+Result<TrainConfig> readTrainConfig(const std::string& path);
+Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::string& path,
+                                        const std::string& baseDir);
+
+}  // namespace mocast::model
