@@ -6,13 +6,24 @@ add_library(mocast_app_core STATIC
   cli.cpp
   clip_options.cpp
   cmd_info.cpp
+  cmd_checkpoints.cpp
+  cmd_eval.cpp
   cmd_positions.cpp
+  cmd_predict.cpp
+  cmd_render.cpp
   cmd_train.cpp
   frame_range.cpp
   model_plugin.cpp
+  offscreen_frames.cpp
+  palette.cpp
+  predictors.cpp
+  resources.cpp
+  scene_builder.cpp
+  session.cpp
+  view_options.cpp
 )
 target_include_directories(mocast_app_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(mocast_app_core PUBLIC mocast_motion mocast_model_core nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(mocast_app_core PUBLIC mocast_motion mocast_model_core mocast_render nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 add_executable(mocast main.cpp)
 target_link_libraries(mocast PRIVATE mocast_app_core)

@@ -10,6 +10,11 @@ namespace mocast::app {
 CommandRun setupInfoCommand(CLI::App& parent);
 CommandRun setupPositionsCommand(CLI::App& parent);
 CommandRun setupTrainCommand(CLI::App& parent);
+CommandRun setupEvalCommand(CLI::App& parent);
+CommandRun setupPredictCommand(CLI::App& parent);
+CommandRun setupImportCommand(CLI::App& parent);
+CommandRun setupPackCommand(CLI::App& parent);
+CommandRun setupRenderCommand(CLI::App& parent);
 void recordCommandLine(int argc, char** argv);
 
 const std::vector<CliCommand>& cliCommands() {
@@ -17,6 +22,11 @@ const std::vector<CliCommand>& cliCommands() {
       {"info", "describe a clip: format, joints, frames, rate, units", setupInfoCommand},
       {"positions", "world joint positions in mm after forward kinematics", setupPositionsCommand},
       {"train", "train a LearnTraj GCN or Dense-GCN", setupTrainCommand},
+      {"eval", "score models on the H3.6M or CMU test protocol", setupEvalCommand},
+      {"predict", "forecast one window of a clip", setupPredictCommand},
+      {"import-pytorch", "turn PyTorch weights into a checkpoint", setupImportCommand},
+      {"pack-checkpoint", "copy a checkpoint's meta and weights", setupPackCommand},
+      {"render", "draw the scene offscreen to PNG", setupRenderCommand},
   };
   return commands;
 }

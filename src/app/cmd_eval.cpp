@@ -1,0 +1,231 @@
+// `mocast eval --checkpoint DIR [--checkpoint DIR ...] [--zero-velocity] --data DIR
+// [--protocol ltd8|hri256] [--json] [--list-windows]`: MPJPE per action at 80/160/320/400 ms
+// (+560/1000 ms for 25-frame models), LearnTrajDep's way, beside the published numbers in
+// configs/published/*.json, naming the actions the data cannot cover.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli.h"
+#include "app/model_plugin.h"
+#include "app/predictors.h"
+#include "app/resources.h"
+#include "model/evaluate.h"
+#include "model/protocol.h"
+#include "motion/file_io.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct EvalOptions {
+  std::vector<std::string> checkpoints;
+  bool zeroVelocity = false;
+  std::string data;
+  std::string protocol = "ltd8";
+  bool json = false;
+  bool listWindows = false;
+  int threads = 0;
+  int inputN = 10;
+};
+
+Result<model::Dataset> datasetOfFolder(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return makeError(dir, 0, 0, "data folder not found", "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
+  if (fs::is_directory(dir + "/S5", ec) || fs::is_directory(dir + "/S1", ec)) return model::Dataset::H36m;
+  if (fs::is_directory(dir + "/test", ec)) return model::Dataset::Cmu;
+  return makeError(dir, 0, 0, "not an H3.6M (S1/, S5/ ...) or CMU (train/, test/) data folder",
+                   "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
+}
+
+struct PublishedRow {
+  std::string model, action;
+  std::vector<std::optional<double>> mpjpe;
+};
+
+// Published rows for this dataset and protocol, aligned to `horizonsMs`.
+std::vector<PublishedRow> publishedRows(const std::string& dataset, const std::string& protocol,
+                                        const std::vector<int>& horizonsMs,
+                                        const std::vector<std::string>& evaluatedActions) {
+  std::vector<PublishedRow> rows;
+  std::string dir = resourcePath("configs/published");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return rows;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    auto text = readWholeFile(f.string(), 1 << 20);
+    if (!text) continue;
+    nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    if (j.is_discarded() || j.value("protocol", "") != protocol || !j.contains("datasets") ||
+        !j["datasets"].contains(dataset))
+      continue;
+    const auto& d = j["datasets"][dataset];
+    std::vector<int> ms = d.value("horizons_ms", std::vector<int>{});
+    auto align = [&](const nlohmann::json& values) {
+      std::vector<std::optional<double>> out(horizonsMs.size());
+      for (size_t h = 0; h < horizonsMs.size(); ++h)
+        for (size_t k = 0; k < ms.size() && k < values.size(); ++k)
+          if (ms[k] == horizonsMs[h] && values[k].is_number()) out[h] = values[k].get<double>();
+      return out;
+    };
+    std::string name = j.value("model", f.stem().string());
+    std::vector<double> sum(horizonsMs.size(), 0.0);
+    std::vector<int> count(horizonsMs.size(), 0);
+    for (const std::string& action : evaluatedActions) {
+      if (!d["actions"].contains(action)) continue;
+      PublishedRow r{name, action, align(d["actions"][action])};
+      for (size_t h = 0; h < r.mpjpe.size(); ++h)
+        if (r.mpjpe[h]) sum[h] += *r.mpjpe[h], ++count[h];
+      rows.push_back(r);
+    }
+    PublishedRow same{name, "average (same actions)", {}};
+    for (size_t h = 0; h < horizonsMs.size(); ++h)
+      same.mpjpe.push_back(count[h] == int(evaluatedActions.size()) && count[h] > 0
+                               ? std::optional<double>(sum[h] / count[h])
+                               : std::nullopt);
+    rows.push_back(same);
+    if (d.contains("average")) rows.push_back({name, "average (as published, all actions)", align(d["average"])});
+  }
+  return rows;
+}
+
+nlohmann::json valuesJson(const std::vector<std::optional<double>>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : v) a.push_back(x ? nlohmann::json(std::round(*x * 1000) / 1000) : nlohmann::json(nullptr));
+  return a;
+}
+
+void printRow(const std::string& action, const std::string& model, const std::vector<std::optional<double>>& v) {
+  std::printf("%-24s %-36s", action.c_str(), model.c_str());
+  for (const auto& x : v) {
+    if (x) std::printf(" %7.1f", *x);
+    else std::printf(" %7s", "-");
+  }
+  std::printf("\n");
+}
+
+int runEval(EvalOptions& o) {
+  if (o.protocol != "ltd8" && o.protocol != "hri256")
+    return reportError(usageError("--protocol must be ltd8 or hri256", "ltd8: LearnTrajDep's 8 windows per action; hri256: 256"));
+  auto dataset = datasetOfFolder(o.data);
+  if (!dataset) return reportError(dataset.error());
+  std::string datasetName = model::datasetName(*dataset);
+  model::Protocol protocol = o.protocol == "ltd8" ? model::Protocol::Ltd8 : model::Protocol::Hri256;
+
+  if (o.listWindows) {
+    auto set = model::buildTestSet(*dataset, o.data, protocol, o.inputN, 0);
+    if (!set) return reportError(set.error());
+    nlohmann::json windows = nlohmann::json::array();
+    for (const auto& w : set->windows)
+      windows.push_back({{"action", w.action}, {"subaction", w.subaction}, {"file", w.file}, {"first_frame", w.firstFrame}});
+    if (o.json) {
+      std::cout << nlohmann::json{{"protocol", o.protocol}, {"dataset", datasetName}, {"input_n", o.inputN},
+                                  {"windows", windows}, {"incomplete_actions", set->incomplete}}.dump(1)
+                << "\n";
+    } else {
+      for (const auto& w : set->windows)
+        std::printf("%-18s %d %6d  %s\n", w.action.c_str(), w.subaction, w.firstFrame, w.file.c_str());
+      if (!set->incomplete.empty()) {
+        std::printf("incomplete (not evaluated):");
+        for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
+        std::printf("\n");
+      }
+    }
+    return 0;
+  }
+  if (o.checkpoints.empty() && !o.zeroVelocity)
+    return reportError(usageError("eval needs at least one --checkpoint or --zero-velocity",
+                                  "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 --zero-velocity --data ../shared/data/cmu"));
+  if (o.threads > 0 && !o.checkpoints.empty()) {
+    auto api = modelApi();
+    if (!api) return reportError(api.error());
+    (*api)->setThreads(o.threads);
+  }
+  auto predictors = openPredictors(o.checkpoints, o.zeroVelocity, datasetName);
+  if (!predictors) return reportError(predictors.error());
+  std::vector<model::Predictor*> models;
+  int inputN = -1;
+  for (auto& p : *predictors) {
+    const auto& info = p->info();
+    std::string expected = *dataset == model::Dataset::H36m ? "h36m-22" : "cmu-25";
+    if (info.jointSet.name != expected)
+      return reportError(makeError(info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
+                                   "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+                                       info.jointSet.name + "); this data gives " + expected,
+                                   "evaluate it on the dataset it was trained on"));
+    if (inputN >= 0 && info.spec.inputN != inputN)
+      return reportError(usageError("models observe different numbers of frames (" + std::to_string(inputN) + " and " +
+                                        std::to_string(info.spec.inputN) + ")",
+                                    "evaluate models with the same input_n together"));
+    inputN = info.spec.inputN;
+    models.push_back(p.get());
+  }
+  auto set = model::buildTestSet(*dataset, o.data, protocol, inputN, 0);
+  if (!set) return reportError(set.error());
+  model::EvalTable table = model::evaluate(models, *set);
+  auto published = publishedRows(datasetName, o.protocol, table.horizonsMs, set->actions);
+  std::string note = "MPJPE in mm averaged over all " + std::to_string(models.front()->info().jointSet.skeletonJoints) +
+                     " skeleton joints (LearnTrajDep's convention); " + std::to_string(set->windows.size()) +
+                     " test windows";
+  if (o.json) {
+    nlohmann::json rows = nlohmann::json::array(), pub = nlohmann::json::array();
+    for (const auto& r : table.rows)
+      rows.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}, {"windows", r.windows}});
+    for (const auto& r : published) pub.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}});
+    std::cout << nlohmann::json{{"protocol", o.protocol}, {"dataset", datasetName}, {"horizons_ms", table.horizonsMs},
+                                {"rows", rows}, {"published", pub}, {"actions", set->actions},
+                                {"incomplete_actions", set->incomplete}, {"missing_files", set->missingFiles},
+                                {"note", note}}.dump(1)
+              << "\n";
+    return 0;
+  }
+  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), datasetName.c_str(), o.data.c_str(), note.c_str());
+  if (!set->incomplete.empty()) {
+    std::printf("not evaluated, files missing from the data:");
+    for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
+    std::printf("\n(averages below cover the %zu evaluated actions; compare them with the published 'same actions' rows)\n",
+                set->actions.size());
+  }
+  std::printf("\n%-24s %-36s", "action", "model");
+  for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
+  std::printf("\n");
+  std::vector<std::string> actions = set->actions;
+  actions.push_back("average");
+  for (const std::string& action : actions) {
+    for (const auto& r : table.rows)
+      if (r.action == action) printRow(action, r.model, r.mpjpe);
+    for (const auto& r : published)
+      if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0)) printRow(r.action, r.model, r.mpjpe);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRun setupEvalCommand(CLI::App& parent) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = parent.add_subcommand("eval", "Evaluate models on the H3.6M or CMU test protocol");
+  cmd->add_option("--checkpoint", o->checkpoints, "a checkpoint folder (repeat for several models)");
+  cmd->add_flag("--zero-velocity", o->zeroVelocity, "add the zero-velocity baseline");
+  cmd->add_option("--data", o->data, "dataset folder: ../shared/data/h36m (S5 is the test subject) or ../shared/data/cmu")->required();
+  cmd->add_option("--protocol", o->protocol, "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");
+  cmd->add_flag("--json", o->json, "print {protocol, horizons_ms, rows: [{model, action, mpjpe_mm}], ...}");
+  cmd->add_flag("--list-windows", o->listWindows, "print the test windows instead of evaluating");
+  cmd->add_option("--input-n", o->inputN, "observed frames, for --list-windows without a checkpoint (default 10)");
+  cmd->add_option("--threads", o->threads, "LibTorch threads");
+  return [o] { return runEval(*o); };
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,26 @@
+// Opening the models a command names: a checkpoint folder (through the LibTorch plugin) or the
+// built-in zero-velocity baseline, which is a model wherever a model can appear.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/predictor.h"
+#include "motion/result.h"
+
+namespace mocast::app {
+
+inline constexpr const char* kZeroVelocity = "zero-velocity";
+
+// `name` is a checkpoint folder or "zero-velocity". Zero-velocity takes its joint set and
+// window from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).
+Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
+                                                        const std::string& datasetHint,
+                                                        const model::Predictor* like = nullptr);
+
+// The models of a command line: each --checkpoint, then zero-velocity if asked for.
+Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
+    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint);
+
+}  // namespace mocast::app

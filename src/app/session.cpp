@@ -1,0 +1,202 @@
+// The session document (see session.h).
+#include "app/session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "motion/fk.h"
+#include "motion/joint_set.h"
+#include "motion/load.h"
+#include "motion/metrics.h"
+
+namespace mocast::app {
+
+Session::Session() = default;
+Session::~Session() = default;
+
+Status Session::openClip(const std::string& path, const motion::LoadOptions& options) {
+  auto clip = motion::loadClip(path, options);
+  if (!clip) return clip.error();
+  for (const Track& t : tracks_)
+    if (auto set = motion::jointSetFor(clip->format); !set || set->name != t.predictor->info().jointSet.name)
+      return makeError(path, 0, 0,
+                       "model " + t.name + " expects " + t.predictor->info().jointSet.name + "; this clip gives " +
+                           (set ? set->name : "a BVH skeleton"),
+                       "remove the model first, or open a clip of its dataset");
+  clip_ = std::make_unique<motion::Clip>(std::move(*clip));
+  motion::FkOptions fk;
+  bool dataset = clip_->format != motion::Format::Bvh;
+  fk.zeroRoot = dataset;  // the models' convention: the root's translation and rotation removed
+  fk.datasetRate = dataset;
+  fk.yUp = true;
+  fk.nonRootPositions = options.nonRootPositions;
+  truth_ = motion::forwardKinematics(*clip_, fk);
+  parents_ = clip_->skeleton.parents();
+  jointNames_ = clip_->skeleton.names();
+  floorY_ = 0.0f;
+  if (!truth_.xyz.empty()) {
+    floorY_ = 1e30f;
+    for (size_t i = 1; i < truth_.xyz.size(); i += 3) floorY_ = std::min(floorY_, truth_.xyz[i]);
+  }
+  resetCache();
+  windowStart_ = std::min(windowStart_, lastStart());
+  horizon_ = std::clamp(horizon_, 1, outputN());
+  return okStatus();
+}
+
+Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
+  const model::PredictorInfo& info = predictor->info();
+  if (clip_) {
+    auto set = motion::jointSetFor(clip_->format);
+    if (!set || set->name != info.jointSet.name)
+      return makeError(source, 0, 0,
+                       "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+                           info.jointSet.name + "); this clip gives " +
+                           (set ? set->name : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) + " joints"),
+                       "open a clip of the model's dataset, or a model trained on this clip's skeleton");
+    if (!tracks_.empty() && info.spec.inputN != inputN())
+      return makeError(source, 0, 0, "this model observes " + std::to_string(info.spec.inputN) + " frames, the others " +
+                                         std::to_string(inputN()),
+                       "compare models with the same input length");
+  }
+  Track t;
+  t.name = info.name;
+  t.source = source;
+  t.predictor = std::move(predictor);
+  tracks_.push_back(std::move(t));
+  predictorMutex_.push_back(std::make_unique<std::mutex>());
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  cache_.emplace_back(size_t(std::max(0, lastStart() + 1)));
+  horizon_ = std::clamp(horizon_, 1, outputN());
+  windowStart_ = std::clamp(windowStart_, 0, lastStart());
+  return okStatus();
+}
+
+void Session::removeTrack(size_t index) {
+  if (index >= tracks_.size()) return;
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  tracks_.erase(tracks_.begin() + long(index));
+  cache_.erase(cache_.begin() + long(index));
+  predictorMutex_.erase(predictorMutex_.begin() + long(index));
+}
+
+double Session::realFrameMs() const {
+  if (!clip_ || clip_->format == motion::Format::Bvh) return labelledFrameMs();
+  return 1000.0 * clip_->datasetStep / clip_->fps;
+}
+
+int Session::inputN() const {
+  int n = 10;
+  if (!tracks_.empty()) n = tracks_.front().predictor->info().spec.inputN;
+  return n;
+}
+
+int Session::outputN() const {
+  int n = 0;
+  for (const Track& t : tracks_) n = std::max(n, t.predictor->info().spec.outputN);
+  return n > 0 ? n : 10;
+}
+
+void Session::setWindowStart(int s) { windowStart_ = std::clamp(s, 0, lastStart()); }
+void Session::setHorizon(int h) { horizon_ = std::clamp(h, 1, outputN()); }
+
+void Session::resetCache() {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  cache_.assign(tracks_.size(), std::vector<std::shared_ptr<const Forecast>>(size_t(std::max(0, lastStart() + 1))));
+}
+
+std::shared_ptr<const Forecast> Session::cachedForecast(size_t track, int start) const {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  if (track >= cache_.size() || start < 0 || size_t(start) >= cache_[track].size()) return nullptr;
+  return cache_[track][size_t(start)];
+}
+
+std::shared_ptr<const Forecast> Session::forecast(size_t track, int start) {
+  if (auto f = cachedForecast(track, start)) return f;
+  if (!clip_ || track >= tracks_.size() || start < 0 || start > lastStart()) return nullptr;
+  computeBatch(track, {start});
+  return cachedForecast(track, start);
+}
+
+void Session::computeBatch(size_t track, const std::vector<int>& starts) {
+  model::Predictor& p = *tracks_[track].predictor;
+  const model::PredictorInfo& info = p.info();
+  const motion::JointSet& set = info.jointSet;
+  const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = set.nodeCount();
+  const int batch = int(starts.size());
+  std::vector<float> in(size_t(batch) * inN * nodes), out(size_t(batch) * outN * nodes);
+  for (int b = 0; b < batch; ++b)
+    for (int t = 0; t < inN; ++t)
+      for (size_t k = 0; k < set.used.size(); ++k)
+        std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k], truth_.at(starts[b] + t, set.used[k]), 3 * sizeof(float));
+  {
+    std::lock_guard<std::mutex> lock(*predictorMutex_[track]);
+    p.predictNodes(in.data(), batch, out.data());
+  }
+  std::vector<std::shared_ptr<const Forecast>> made;
+  for (int b = 0; b < batch; ++b) {
+    auto f = std::make_shared<Forecast>();
+    f->predicted.resize(outN, truth_.joints);
+    f->predicted.fps = truth_.fps;
+    motion::Positions truth;
+    truth.resize(outN, truth_.joints);
+    for (int t = 0; t < outN; ++t) {
+      int frame = std::min(starts[b] + inN + t, truth_.frames - 1);
+      // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (§4.2).
+      std::memcpy(f->predicted.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
+      std::memcpy(truth.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
+      model::scatterNodes(set, &out[(size_t(b) * outN + t) * nodes], f->predicted.at(t, 0));
+      f->predicted.frameIndex[t] = frame;
+    }
+    f->mpjpe = motion::mpjpePerFrame(f->predicted, truth);
+    made.push_back(f);
+  }
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  if (track >= cache_.size()) return;
+  for (int b = 0; b < batch; ++b)
+    if (size_t(starts[b]) < cache_[track].size()) cache_[track][size_t(starts[b])] = made[size_t(b)];
+}
+
+std::vector<float> Session::rollingError(size_t track) const {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  std::vector<float> out;
+  if (track >= cache_.size()) return out;
+  out.reserve(cache_[track].size());
+  for (const auto& f : cache_[track]) {
+    if (!f || f->mpjpe.empty()) {
+      out.push_back(std::nanf(""));
+      continue;
+    }
+    double sum = 0;
+    for (float e : f->mpjpe) sum += e;
+    out.push_back(float(sum / f->mpjpe.size()));
+  }
+  return out;
+}
+
+void Session::computeAll(const std::atomic<bool>* cancel, const std::function<void(int, int)>& progress) {
+  const int starts = lastStart() + 1;
+  const int total = starts * int(tracks_.size());
+  int done = 0;
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    // Nearest to the current start first, so what the user looks at fills in first.
+    std::vector<int> order(size_t(std::max(starts, 0)));
+    for (int s = 0; s < starts; ++s) order[size_t(s)] = s;
+    int here = windowStart_;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(a - here) < std::abs(b - here); });
+    std::vector<int> batch;
+    for (size_t i = 0; i <= order.size(); ++i) {
+      if (i < order.size() && !cachedForecast(t, order[i])) batch.push_back(order[i]);
+      if ((batch.size() == 64 || i == order.size()) && !batch.empty()) {
+        if (cancel && *cancel) return;
+        computeBatch(t, batch);
+        batch.clear();
+      }
+      if (i < order.size()) ++done;
+      if (progress && (done % 64 == 0 || done == total)) progress(done, total);
+    }
+  }
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,108 @@
+// The one document everyone reads: a clip (as ground-truth positions at the models' rate), the
+// models (tracks) and the current prediction start and horizon, with forecasts and errors cached
+// per start frame. The viewer, `mocast render`, `predict`-like exports all go through it.
+//
+// Frame indices are at the session rate: the dataset's 25 Hz for H3.6M/CMU clips, the clip's
+// own rate otherwise. A window starting at s observes frames s..s+inputN-1 and predicts the
+// next outputN frames; the "prediction start" is s + inputN.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "model/predictor.h"
+#include "motion/clip.h"
+#include "motion/load_options.h"
+#include "motion/positions.h"
+
+namespace mocast::app {
+
+struct Forecast {
+  motion::Positions predicted;  // outputN × joints, mm
+  std::vector<float> mpjpe;     // per predicted frame, averaged over every skeleton joint
+};
+
+struct Track {
+  std::string name;    // meta.json name, or "zero-velocity"
+  std::string source;  // checkpoint folder, or "zero-velocity"
+  glm::vec4 color{1.0f};
+  bool visible = true;
+  std::shared_ptr<model::Predictor> predictor;
+};
+
+class Session {
+ public:
+  Session();
+  ~Session();
+
+  Status openClip(const std::string& path, const motion::LoadOptions& options = {});
+  // Adds a model; it must predict the clip's joint set. Clears nothing else.
+  Status addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source);
+  void removeTrack(size_t index);
+
+  bool hasClip() const { return clip_ != nullptr; }
+  const motion::Clip& clip() const { return *clip_; }
+  const motion::Positions& truth() const { return truth_; }  // every frame, session rate
+  const std::vector<int>& parents() const { return parents_; }
+  const std::vector<std::string>& jointNames() const { return jointNames_; }
+  double fps() const { return truth_.fps; }
+  // Milliseconds per frame as the models label them (40 for the datasets' 25 Hz convention).
+  double labelledFrameMs() const { return 1000.0 / fps(); }
+  // Real milliseconds per session frame when the clip's true rate differs from the label (CMU).
+  double realFrameMs() const;
+  int frameCount() const { return truth_.frames; }
+  float floorHeight() const { return floorY_; }
+
+  std::vector<Track>& tracks() { return tracks_; }
+  const std::vector<Track>& tracks() const { return tracks_; }
+  int inputN() const;   // of the models (10 without models)
+  int outputN() const;  // the longest horizon among the models (10 without models)
+  // Valid window starts: 0 .. lastStart().
+  int lastStart() const { return std::max(0, frameCount() - inputN() - outputN()); }
+
+  int windowStart() const { return windowStart_; }
+  void setWindowStart(int s);
+  int predictionStart() const { return windowStart_ + inputN(); }
+  void setPredictionStart(int p) { setWindowStart(p - inputN()); }
+  int horizon() const { return horizon_; }  // 1..outputN
+  void setHorizon(int h);
+
+  // The forecast of `track` for the window starting at `start`, computed now if needed.
+  std::shared_ptr<const Forecast> forecast(size_t track, int start);
+  // The cached forecast or nullptr (never computes).
+  std::shared_ptr<const Forecast> cachedForecast(size_t track, int start) const;
+  // Mean MPJPE over the horizon of every window start (NaN where not computed yet).
+  std::vector<float> rollingError(size_t track) const;
+  // Computes every missing forecast, in batches, nearest to the current start first.
+  // `cancel` stops it early; `progress` gets (done, total).
+  void computeAll(const std::atomic<bool>* cancel = nullptr,
+                  const std::function<void(int, int)>& progress = {});
+
+  // Errors worth showing the user (load failures, incompatible models).
+  std::vector<std::string>& messages() { return messages_; }
+
+ private:
+  void resetCache();
+  void computeBatch(size_t track, const std::vector<int>& starts);
+
+  std::unique_ptr<motion::Clip> clip_;
+  motion::Positions truth_;
+  std::vector<int> parents_;
+  std::vector<std::string> jointNames_;
+  float floorY_ = 0.0f;
+  std::vector<Track> tracks_;
+  int windowStart_ = 0;
+  int horizon_ = 1;
+  mutable std::mutex cacheMutex_;
+  std::vector<std::vector<std::shared_ptr<const Forecast>>> cache_;  // [track][start]
+  std::vector<std::unique_ptr<std::mutex>> predictorMutex_;
+  std::vector<std::string> messages_;
+};
+
+}  // namespace mocast::app

@@ -1,0 +1,49 @@
+// Things drawn over the 3D view with Dear ImGui's draw lists, shared by the viewer and offscreen
+// renders (PNG, GIF): the legend (one swatch per sequence, plus the heat ramp when it is on) and
+// a caption line. Also the ImGui set-up for offscreen frames.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "render/colormap.h"
+
+struct ImDrawList;
+
+namespace mocast::render {
+
+struct LegendEntry {
+  std::string label;
+  glm::vec4 color;
+};
+
+struct Legend {
+  std::vector<LegendEntry> entries;
+  bool showHeat = false;
+  HeatRamp heat;
+};
+
+// Draws the legend in the top-left corner of the rectangle (x, y, w, h) (ImGui coordinates).
+void drawLegend(ImDrawList* list, const Legend& legend, float x, float y);
+// Draws a caption in the bottom-left corner.
+void drawCaption(ImDrawList* list, const std::string& text, float x, float y, float w, float h);
+
+// ImGui for offscreen frames: a context with the default font and the GL3 backend.
+class OffscreenImGui {
+ public:
+  OffscreenImGui();
+  ~OffscreenImGui();
+  bool ok() const { return ok_; }
+  // Starts a frame of the given size; returns the foreground draw list.
+  ImDrawList* begin(int width, int height);
+  // Renders what was drawn into the bound framebuffer.
+  void end();
+
+ private:
+  void* context_ = nullptr;
+  bool ok_ = false;
+};
+
+}  // namespace mocast::render

@@ -1,0 +1,283 @@
+// Scene rendering (see renderer.h).
+//
+// [SECTION] meshes
+// [SECTION] multisampled target
+// [SECTION] drawing
+#include "render/renderer.h"
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/gl_check.h"
+
+namespace mocast::render {
+
+namespace {
+
+struct Vertex {
+  glm::vec3 position, normal;
+};
+
+// Per-instance data shared by spheres, cylinders and shadow discs.
+struct Instance {
+  glm::vec3 start, end;
+  float radius;
+  glm::vec4 color;
+};
+
+GLuint uploadMesh(const std::vector<Vertex>& v, const std::vector<unsigned>& idx, GLuint& vbo, GLuint& ibo) {
+  GLuint vao;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glGenBuffers(1, &ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(unsigned)), idx.data(), GL_STATIC_DRAW);
+  return vao;
+}
+
+// Instance attributes 2..5 from `buffer`, advancing once per instance.
+void bindInstances(GLuint buffer) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  const GLsizei stride = sizeof(Instance);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, start)));
+  glVertexAttribDivisor(2, 1);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, end)));
+  glVertexAttribDivisor(3, 1);
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, radius)));
+  glVertexAttribDivisor(4, 1);
+  glEnableVertexAttribArray(5);
+  glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, color)));
+  glVertexAttribDivisor(5, 1);
+}
+
+}  // namespace
+
+// [SECTION] meshes -------------------------------------------------------------------------------
+
+Renderer::Renderer() = default;
+
+Renderer::~Renderer() {
+  for (Mesh* m : {&sphere_, &cylinder_, &quad_}) {
+    if (m->vao) glDeleteVertexArrays(1, &m->vao);
+    if (m->vertices) glDeleteBuffers(1, &m->vertices);
+    if (m->indices) glDeleteBuffers(1, &m->indices);
+  }
+  if (instanceBuffer_) glDeleteBuffers(1, &instanceBuffer_);
+  if (msFramebuffer_) glDeleteFramebuffers(1, &msFramebuffer_);
+  if (msColor_) glDeleteRenderbuffers(1, &msColor_);
+  if (msDepth_) glDeleteRenderbuffers(1, &msDepth_);
+}
+
+void Renderer::buildMeshes() {
+  const int slices = 16, stacks = 10;
+  std::vector<Vertex> v;
+  std::vector<unsigned> idx;
+  for (int i = 0; i <= stacks; ++i) {
+    float phi = float(M_PI) * float(i) / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      float theta = 2.0f * float(M_PI) * float(j) / slices;
+      glm::vec3 p(std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta));
+      v.push_back({p, p});
+    }
+  }
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      unsigned a = unsigned(i * (slices + 1) + j), b = a + unsigned(slices + 1);
+      idx.insert(idx.end(), {a, a + 1, b, a + 1, b + 1, b});  // counter-clockwise seen from outside
+    }
+  sphere_.vao = uploadMesh(v, idx, sphere_.vertices, sphere_.indices);
+  bindInstances(instanceBuffer_);
+  sphere_.indexCount = GLsizei(idx.size());
+
+  v.clear();
+  idx.clear();
+  for (int j = 0; j <= slices; ++j) {
+    float theta = 2.0f * float(M_PI) * float(j) / slices;
+    glm::vec3 n(std::cos(theta), std::sin(theta), 0.0f);
+    v.push_back({glm::vec3(n.x, n.y, 0.0f), n});
+    v.push_back({glm::vec3(n.x, n.y, 1.0f), n});
+  }
+  for (int j = 0; j < slices; ++j) {
+    unsigned a = unsigned(2 * j);
+    idx.insert(idx.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+  }
+  cylinder_.vao = uploadMesh(v, idx, cylinder_.vertices, cylinder_.indices);
+  bindInstances(instanceBuffer_);
+  cylinder_.indexCount = GLsizei(idx.size());
+
+  // The floor and shadow quad: corners in -1..1 (attribute 0 as vec2).
+  glGenVertexArrays(1, &quad_.vao);
+  glBindVertexArray(quad_.vao);
+  const float corners[] = {-1, -1, 1, -1, 1, 1, -1, 1};
+  const unsigned quadIdx[] = {0, 1, 2, 0, 2, 3};
+  glGenBuffers(1, &quad_.vertices);
+  glBindBuffer(GL_ARRAY_BUFFER, quad_.vertices);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glGenBuffers(1, &quad_.indices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quad_.indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof quadIdx, quadIdx, GL_STATIC_DRAW);
+  bindInstances(instanceBuffer_);
+  quad_.indexCount = 6;
+  glBindVertexArray(0);
+}
+
+Status Renderer::init(int samples) {
+  samples_ = samples;
+  MOCAST_TRY(skeletonShader_.build("skeleton"));
+  MOCAST_TRY(floorShader_.build("floor"));
+  MOCAST_TRY(shadowShader_.build("shadow"));
+  glGenBuffers(1, &instanceBuffer_);
+  buildMeshes();
+  if (!MOCAST_GL_CHECK()) return makeError("OpenGL", 0, 0, "renderer set-up failed", "see the GL errors above");
+  return okStatus();
+}
+
+// [SECTION] multisampled target ------------------------------------------------------------------
+
+void Renderer::ensureTargets(int width, int height) {
+  if (width == targetWidth_ && height == targetHeight_ && msFramebuffer_) return;
+  targetWidth_ = width;
+  targetHeight_ = height;
+  if (!msFramebuffer_) {
+    glGenFramebuffers(1, &msFramebuffer_);
+    glGenRenderbuffers(1, &msColor_);
+    glGenRenderbuffers(1, &msDepth_);
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, msColor_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
+}
+
+// [SECTION] drawing ------------------------------------------------------------------------------
+
+void Renderer::render(const Scene& scene, GLuint target, int width, int height) {
+  ensureTargets(width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
+  glViewport(0, 0, width, height);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  for (const View& view : scene.views) drawView(scene, view);
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  MOCAST_GL_CHECK();
+}
+
+void Renderer::drawView(const Scene& scene, const View& view) {
+  const Viewport& vp = view.viewport;
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, vp.y, vp.width, vp.height);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const glm::mat4 viewProj = view.camera.viewProjection(float(vp.width) / float(std::max(vp.height, 1)));
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+
+  if (scene.showFloor) {
+    floorShader_.use();
+    floorShader_.set("uViewProj", viewProj);
+    floorShader_.set("uFloorY", scene.floorY);
+    floorShader_.set("uCenter", scene.floorCenter);
+    floorShader_.set("uExtent", 6000.0f);
+    floorShader_.set("uCell", scene.floorCell);
+    floorShader_.set("uColorA", scene.floorColorA);
+    floorShader_.set("uColorB", scene.floorColorB);
+    floorShader_.set("uBackground", scene.background);
+    glBindVertexArray(quad_.vao);
+    glVertexAttribDivisor(2, 0);
+    glDisableVertexAttribArray(2);
+    glDrawElements(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr);
+
+    std::vector<Instance> shadows;
+    for (const Figure& f : view.figures) {
+      if (!f.castShadow) continue;
+      for (size_t j = 0; j < f.joints.size(); ++j)
+        if (f.hidden.empty() || !f.hidden[j]) shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0)});
+    }
+    if (!shadows.empty()) {
+      glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shadows.size() * sizeof(Instance)), shadows.data(), GL_STREAM_DRAW);
+      shadowShader_.use();
+      shadowShader_.set("uViewProj", viewProj);
+      shadowShader_.set("uFloorY", scene.floorY);
+      shadowShader_.set("uRadius", 70.0f);
+      shadowShader_.set("uOpacity", 0.22f);
+      glEnableVertexAttribArray(2);
+      glVertexAttribDivisor(2, 1);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      glDrawElementsInstanced(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr, GLsizei(shadows.size()));
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    }
+  }
+
+  std::vector<Instance> joints, bones;
+  for (const Figure& f : view.figures) {
+    auto colorOf = [&](size_t j) { return f.jointColors.size() == f.joints.size() ? f.jointColors[j] : f.color; };
+    for (size_t j = 0; j < f.joints.size(); ++j) {
+      if (!f.hidden.empty() && f.hidden[j]) continue;
+      joints.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j)});
+      int p = j < f.parents.size() ? f.parents[j] : -1;
+      if (p < 0 || (!f.hidden.empty() && f.hidden[size_t(p)])) continue;
+      if (glm::length(f.joints[j] - f.joints[size_t(p)]) < 1.0f) continue;  // zero-length bone
+      glm::vec4 c = (colorOf(j) + colorOf(size_t(p))) * 0.5f;
+      bones.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c});
+    }
+  }
+  skeletonShader_.use();
+  skeletonShader_.set("uViewProj", viewProj);
+  skeletonShader_.set("uEye", view.camera.eye());
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  auto draw = [&](const Mesh& mesh, const std::vector<Instance>& instances, int mode) {
+    if (instances.empty()) return;
+    glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(), GL_STREAM_DRAW);
+    skeletonShader_.set("uMode", mode);
+    glBindVertexArray(mesh.vao);
+    glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr, GLsizei(instances.size()));
+  };
+  draw(sphere_, joints, 0);
+  glDisable(GL_CULL_FACE);  // cylinders are open tubes
+  draw(cylinder_, bones, 1);
+  glBindVertexArray(0);
+}
+
+Image Renderer::readPixels(GLuint target, int width, int height) const {
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.rgba.resize(size_t(width) * height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  img.flipVertically();
+  for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return img;
+}
+
+}  // namespace mocast::render

@@ -1,0 +1,79 @@
+// Shader compilation (see shader.h). Compile errors are programmer errors in shaders/, but they
+// are reported as values so a broken driver shows up in the error panel instead of aborting.
+#include "render/shader.h"
+
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/embedded_shaders.h"
+
+namespace mocast::render {
+
+namespace {
+
+const char* findSource(const std::string& file) {
+  for (const EmbeddedShader& s : embeddedShaders())
+    if (file == s.name) return s.source;
+  return nullptr;
+}
+
+Result<GLuint> compile(GLenum type, const std::string& file) {
+  const char* source = findSource(file);
+  if (!source) return makeError(file, 0, 0, "shader not embedded", "add it to shaders/ and re-run cmake");
+  GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetShaderInfoLog(s, sizeof log - 1, nullptr, log);
+    glDeleteShader(s);
+    return makeError("shaders/" + file, 0, 0, std::string("shader does not compile: ") + log,
+                     "this OpenGL needs 3.3 core; check MESA_GL_VERSION_OVERRIDE");
+  }
+  return s;
+}
+
+}  // namespace
+
+ShaderProgram::~ShaderProgram() {
+  if (program_) glDeleteProgram(program_);
+}
+
+Status ShaderProgram::build(const std::string& name) {
+  auto vs = compile(GL_VERTEX_SHADER, name + ".vert.glsl");
+  if (!vs) return vs.error();
+  auto fs = compile(GL_FRAGMENT_SHADER, name + ".frag.glsl");
+  if (!fs) {
+    glDeleteShader(*vs);
+    return fs.error();
+  }
+  program_ = glCreateProgram();
+  glAttachShader(program_, *vs);
+  glAttachShader(program_, *fs);
+  glLinkProgram(program_);
+  glDeleteShader(*vs);
+  glDeleteShader(*fs);
+  GLint ok = 0;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetProgramInfoLog(program_, sizeof log - 1, nullptr, log);
+    return makeError("shaders/" + name, 0, 0, std::string("shader program does not link: ") + log,
+                     "check the shader interfaces");
+  }
+  return okStatus();
+}
+
+void ShaderProgram::set(const char* name, const glm::mat4& m) const {
+  glUniformMatrix4fv(glGetUniformLocation(program_, name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void ShaderProgram::set(const char* name, const glm::vec3& v) const {
+  glUniform3f(glGetUniformLocation(program_, name), v.x, v.y, v.z);
+}
+void ShaderProgram::set(const char* name, float v) const { glUniform1f(glGetUniformLocation(program_, name), v); }
+void ShaderProgram::set(const char* name, int v) const { glUniform1i(glGetUniformLocation(program_, name), v); }
+
+}  // namespace mocast::render
