@@ -12,6 +12,8 @@ add_library(mocast_app_core STATIC
   cmd_predict.cpp
   cmd_render.cpp
   cmd_train.cpp
+  cmd_view.cpp
+  demo.cpp
   frame_range.cpp
   model_plugin.cpp
   offscreen_frames.cpp
@@ -20,7 +22,13 @@ add_library(mocast_app_core STATIC
   resources.cpp
   scene_builder.cpp
   session.cpp
+  plot_widgets.cpp
   view_options.cpp
+  viewer.cpp
+  viewer_commands.cpp
+  viewer_panels.cpp
+  viewer_script.cpp
+  viewer_settings.cpp
 )
 target_include_directories(mocast_app_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(mocast_app_core PUBLIC mocast_motion mocast_model_core mocast_render nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

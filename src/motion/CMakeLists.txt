@@ -15,6 +15,7 @@ add_library(mocast_motion STATIC
   metrics.cpp
   result.cpp
   skeleton.cpp
+  synthetic_walk.cpp
   units.cpp
 )
 target_include_directories(mocast_motion PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -1,0 +1,41 @@
+// Small plots drawn with Dear ImGui's draw lists (ImPlot is not in Debian): line plots with
+// several coloured series and a cursor, and labelled horizontal bars. They return where the user
+// clicked so that plots can move the shared playhead.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+namespace mocast::app {
+
+struct PlotSeries {
+  std::string label;
+  glm::vec4 color;
+  std::vector<float> values;  // NaN = missing
+};
+
+struct LinePlotSpec {
+  const char* id;
+  float height = 120.0f;
+  std::vector<float> xLabels;      // one label value per x index (e.g. ms); empty = indices
+  const char* xUnit = "";
+  const char* yUnit = "mm";
+  std::optional<int> cursor;       // x index of the vertical cursor
+  std::optional<std::pair<int, int>> band;  // shaded x range
+};
+
+// Returns the x index clicked (or dragged to), if any.
+std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeries>& series);
+
+struct Bar {
+  std::string label;
+  std::vector<float> values;   // one per series (models)
+};
+
+// Grouped horizontal bars, one row per entry; returns nothing (display only).
+void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors, float maxValue);
+
+}  // namespace mocast::app

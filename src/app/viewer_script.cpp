@@ -1,0 +1,182 @@
+// Scripted viewer input (see viewer_script.h).
+#include "app/viewer_script.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "render/gl.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "app/viewer.h"
+#include "app/viewer_commands.h"
+#include "motion/file_io.h"
+#include "render/gl_check.h"
+
+namespace mocast::app {
+
+Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path) {
+  auto text = readWholeFile(path, 1 << 20);
+  if (!text) return text.error();
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded() || !(j.is_array() || (j.is_object() && j.contains("steps"))))
+    return makeError(path, 0, 0, "a viewer script is a JSON list of steps (or {\"steps\": [...]})",
+                     "see src/app/viewer_script.h for the step kinds");
+  auto s = std::make_unique<ViewerScript>();
+  s->path_ = path;
+  s->steps_ = j.is_array() ? j : j["steps"];
+  return s;
+}
+
+namespace {
+int keyCode(const std::string& k) {
+  if (k == "Space") return GLFW_KEY_SPACE;
+  if (k == "Left") return GLFW_KEY_LEFT;
+  if (k == "Right") return GLFW_KEY_RIGHT;
+  if (k == "Home") return GLFW_KEY_HOME;
+  if (k == "End") return GLFW_KEY_END;
+  if (k == "Esc") return GLFW_KEY_ESCAPE;
+  if (k == ",") return GLFW_KEY_COMMA;
+  if (k == ".") return GLFW_KEY_PERIOD;
+  if (k == "+") return GLFW_KEY_EQUAL;
+  if (k == "-") return GLFW_KEY_MINUS;
+  if (k.size() == 1 && k[0] >= 'a' && k[0] <= 'z') return k[0] - 'a' + 'A';
+  if (k.size() == 1 && ((k[0] >= 'A' && k[0] <= 'Z') || (k[0] >= '0' && k[0] <= '9'))) return k[0];
+  return 0;
+}
+}  // namespace
+
+void ViewerScript::step(Viewer& viewer) {
+  if (waitFrames_ > 0) {
+    --waitFrames_;
+    return;
+  }
+  while (next_ < steps_.size()) {
+    const nlohmann::json& s = steps_[next_];
+    std::string where = path_ + " step " + std::to_string(next_ + 1);
+    if (s.contains("wait_models")) {
+      if (viewer.pendingModels() > 0 && ++framesWaited_ < 3000) return;
+      framesWaited_ = 0;
+    } else if (s.contains("wait_forecasts")) {
+      if (viewer.forecastDone_ < viewer.forecastTotal_ && ++framesWaited_ < 6000) return;
+      framesWaited_ = 0;
+    }
+    ++next_;
+    if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());
+    if (s.contains("command")) {
+      if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>())) c->run(viewer);
+      else failures_.push_back(where + ": unknown command " + s["command"].dump());
+    }
+    if (s.contains("set_start")) viewer.session().setPredictionStart(s["set_start"].get<int>());
+    if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
+    if (s.contains("toggle_track")) {
+      size_t i = s["toggle_track"].get<size_t>();
+      if (i < viewer.session().tracks().size()) viewer.session().tracks()[i].visible = !viewer.session().tracks()[i].visible;
+      else failures_.push_back(where + ": no track " + std::to_string(i));
+    }
+    if (s.contains("screenshot")) viewer.requestScreenshot(s["screenshot"].get<std::string>());
+    if (s.contains("expect")) {
+      const auto& e = s["expect"];
+      auto fail = [&](const std::string& what) { failures_.push_back(where + ": " + what); };
+      if (e.contains("layout") && e["layout"].get<std::string>() != viewer.settings().layout)
+        fail("layout is " + viewer.settings().layout);
+      if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat) fail("heat differs");
+      if (e.contains("tracks") && e["tracks"].get<size_t>() != viewer.session().tracks().size())
+        fail("tracks: " + std::to_string(viewer.session().tracks().size()));
+      if (e.contains("horizon") && e["horizon"].get<int>() != viewer.session().horizon())
+        fail("horizon is " + std::to_string(viewer.session().horizon()));
+      if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
+        fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
+      if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing()) fail("playing differs");
+      if (e.contains("messages") && e["messages"].get<size_t>() != viewer.messages_.size())
+        fail("messages: " + std::to_string(viewer.messages_.size()));
+    }
+    if (s.contains("key")) {
+      pressKey_ = keyCode(s["key"].get<std::string>());
+      if (!pressKey_) failures_.push_back(where + ": unknown key " + s["key"].dump());
+      shift_ = s.value("shift", false);
+      ctrl_ = s.value("ctrl", false);
+      waitFrames_ = 1;
+      return;
+    }
+    if (s.contains("drag")) {
+      dragX_ = s["drag"][0].get<float>();
+      dragY_ = s["drag"][1].get<float>();
+      dragFrames_ = 6;
+      waitFrames_ = 7;
+      return;
+    }
+    if (s.contains("scroll")) {
+      scroll_ = s["scroll"].get<float>();
+      waitFrames_ = 1;
+      return;
+    }
+    if (s.contains("frames")) {
+      waitFrames_ = s["frames"].get<int>();
+      return;
+    }
+    if (s.contains("screenshot")) {
+      waitFrames_ = 1;
+      return;
+    }
+  }
+}
+
+void ViewerScript::injectInput(Viewer& viewer) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (releaseKey_) {
+    io.KeysDown[releaseKey_] = false;
+    io.KeyShift = io.KeyCtrl = false;
+    releaseKey_ = 0;
+  }
+  if (pressKey_) {
+    io.KeysDown[pressKey_] = true;
+    io.KeyShift = shift_;
+    io.KeyCtrl = ctrl_;
+    releaseKey_ = pressKey_;
+    pressKey_ = 0;
+  }
+  if (dragFrames_ > 0) {
+    float cx = float(viewer.sceneX_) + viewer.sceneW_ * 0.5f;
+    float cy = io.DisplaySize.y - (float(viewer.sceneY_) + viewer.sceneH_ * 0.5f);
+    int done = 6 - dragFrames_;
+    io.MousePos = ImVec2(cx + dragX_ * done / 5.0f, cy + dragY_ * done / 5.0f);
+    io.MouseDown[0] = dragFrames_ > 1;
+    --dragFrames_;
+  }
+  if (scroll_ != 0.0f) {
+    float cx = float(viewer.sceneX_) + viewer.sceneW_ * 0.5f;
+    float cy = io.DisplaySize.y - (float(viewer.sceneY_) + viewer.sceneH_ * 0.5f);
+    io.MousePos = ImVec2(cx, cy);
+    io.MouseWheel = scroll_;
+    scroll_ = 0.0f;
+  }
+}
+
+int ViewerScript::report(Viewer& viewer, const std::string& path) {
+  int glErrors = render::glErrorCount();
+  nlohmann::json r = {{"script", path_},
+                      {"steps", steps_.size()},
+                      {"steps_run", next_},
+                      {"gl_errors", glErrors},
+                      {"failures", failures_},
+                      {"messages", viewer.messages_},
+                      {"state",
+                       {{"layout", viewer.settings().layout},
+                        {"heat", viewer.settings().heat},
+                        {"tracks", viewer.session().tracks().size()},
+                        {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
+                        {"horizon", viewer.session().horizon()},
+                        {"camera_yaw", viewer.camera_.yawDegrees},
+                        {"camera_distance", viewer.camera_.distance}}}};
+  if (!path.empty()) {
+    std::ofstream out(path);
+    out << r.dump(2) << "\n";
+  }
+  for (const std::string& f : failures_) std::fprintf(stderr, "%s\n", f.c_str());
+  if (glErrors) std::fprintf(stderr, "%s: %d GL errors\n", path_.c_str(), glErrors);
+  return failures_.empty() && glErrors == 0 && next_ == steps_.size() ? 0 : 1;
+}
+
+}  // namespace mocast::app

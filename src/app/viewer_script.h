@@ -1,0 +1,46 @@
+// Scripted input for the viewer (`mocast view --script tests/gui/NAME.json`): a list of steps run
+// one per frame through the same paths as a user's input (commands, injected key presses and
+// mouse drags, scrubbing), with screenshots. At the end it writes a JSON report (GL errors, final
+// state) and the viewer exits with status 0 only if every step worked and no GL error occurred.
+//
+// Steps: {"open": PATH}, {"wait_models": true}, {"wait_forecasts": true}, {"frames": N},
+// {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
+// {"scroll": STEPS}, {"set_start": S}, {"set_horizon": H}, {"toggle_track": I},
+// {"screenshot": PATH}, {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H}}.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "motion/result.h"
+
+namespace mocast::app {
+
+class Viewer;
+
+class ViewerScript {
+ public:
+  static Result<std::unique_ptr<ViewerScript>> load(const std::string& path);
+  void step(Viewer& viewer);         // before the frame's ImGui NewFrame
+  void injectInput(Viewer& viewer);  // after the backends' NewFrame, before ImGui::NewFrame
+  bool finished() const { return next_ >= steps_.size() && waitFrames_ == 0 && releaseKey_ == 0; }
+  int report(Viewer& viewer, const std::string& path);
+
+ private:
+  std::string path_;
+  nlohmann::json steps_;
+  size_t next_ = 0;
+  int waitFrames_ = 0;
+  int framesWaited_ = 0;
+  std::vector<std::string> failures_;
+  // input injected on the next frame
+  int pressKey_ = 0, releaseKey_ = 0;
+  bool shift_ = false, ctrl_ = false;
+  float dragX_ = 0, dragY_ = 0;
+  int dragFrames_ = 0;
+  float scroll_ = 0;
+};
+
+}  // namespace mocast::app

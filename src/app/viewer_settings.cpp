@@ -1,0 +1,65 @@
+// Viewer settings persistence (see viewer_settings.h).
+#include "app/viewer_settings.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "motion/file_io.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+
+std::string ViewerSettings::configPath() {
+  if (const char* d = std::getenv("MOCAST_CONFIG_DIR"); d && *d) return std::string(d) + "/viewer.json";
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return std::string(x) + "/mocast/viewer.json";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.config/mocast/viewer.json";
+  return "mocast-viewer.json";
+}
+
+void ViewerSettings::addFlags(CLI::App* cmd) {
+#define MOCAST_FLAG(type, name, key, flag, def, help) cmd->add_option(flag, name, help)->capture_default_str();
+  MOCAST_VIEWER_SETTINGS(MOCAST_FLAG)
+#undef MOCAST_FLAG
+}
+
+void ViewerSettings::load() {
+  auto text = readWholeFile(configPath(), 1 << 20);
+  if (!text) return;
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (!j.is_object()) return;
+#define MOCAST_LOAD(type, name, key, flag, def, help)      \
+  if (j.contains(key)) try {                               \
+      name = j[key].get<type>();                           \
+    } catch (const nlohmann::json::exception&) {           \
+    }
+  MOCAST_VIEWER_SETTINGS(MOCAST_LOAD)
+#undef MOCAST_LOAD
+  if (j.contains("recent_files") && j["recent_files"].is_array())
+    for (const auto& f : j["recent_files"])
+      if (f.is_string()) recentFiles.push_back(f.get<std::string>());
+}
+
+bool ViewerSettings::save() const {
+  nlohmann::json j;
+#define MOCAST_SAVE(type, name, key, flag, def, help) j[key] = name;
+  MOCAST_VIEWER_SETTINGS(MOCAST_SAVE)
+#undef MOCAST_SAVE
+  j["recent_files"] = recentFiles;
+  fs::path p(configPath());
+  std::error_code ec;
+  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+  return writeFileAtomic(p.string(), j.dump(2) + "\n").ok();
+}
+
+void ViewerSettings::addRecent(const std::string& path) {
+  std::string absolute = fs::absolute(path).lexically_normal().string();
+  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute), recentFiles.end());
+  recentFiles.insert(recentFiles.begin(), absolute);
+  if (recentFiles.size() > 12) recentFiles.resize(12);
+}
+
+}  // namespace mocast::app

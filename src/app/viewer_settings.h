@@ -1,0 +1,41 @@
+// The viewer's settings, each defined once with its type, default, config key, command-line flag
+// and help. They persist between runs in $XDG_CONFIG_HOME/mocast/viewer.json (or
+// $MOCAST_CONFIG_DIR/viewer.json), and every one can be set with --flag=value.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace mocast::app {
+
+//        type         member          config key         CLI flag            default     help
+#define MOCAST_VIEWER_SETTINGS(X)                                                                              \
+  X(int, windowWidth, "window_width", "--window-width", 1400, "window width in pixels")                     \
+  X(int, windowHeight, "window_height", "--window-height", 860, "window height in pixels")                  \
+  X(std::string, layout, "layout", "--layout", "overlay", "overlay or side-by-side")                        \
+  X(bool, heat, "heat", "--heat", false, "tint joints by their error")                                      \
+  X(bool, showGroundTruth, "show_ground_truth", "--show-ground-truth", true, "draw the ground truth")         \
+  X(bool, showFloor, "show_floor", "--show-floor", true, "draw the floor")                                  \
+  X(bool, followRoot, "follow_root", "--follow-root", true, "camera follows the root")                      \
+  X(float, speed, "speed", "--speed", 1.0f, "playback speed factor")                                       \
+  X(bool, loop, "loop", "--loop", true, "loop the horizon while playing")                                   \
+  X(bool, advance, "advance", "--advance", false, "after the horizon, move the start on")                   \
+  X(bool, sortJointBars, "sort_joint_bars", "--sort-joint-bars", false, "sort the per-joint error bars")    \
+  X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")
+
+struct ViewerSettings {
+#define MOCAST_DECLARE(type, name, key, flag, def, help) type name = def;
+  MOCAST_VIEWER_SETTINGS(MOCAST_DECLARE)
+#undef MOCAST_DECLARE
+  std::vector<std::string> recentFiles;  // most recent first
+
+  void addFlags(CLI::App* cmd);
+  void load();         // from the config file, silently keeping defaults for what is absent
+  bool save() const;   // atomically
+  void addRecent(const std::string& path);
+  static std::string configPath();
+};
+
+}  // namespace mocast::app
