@@ -27,17 +27,20 @@ render::Figure figureFrom(const Session& session, const float* frame, const glm:
 
 void frameCamera(const Session& session, render::OrbitCamera& camera) {
   const motion::Positions& p = session.truth();
-  if (p.xyz.empty()) return;
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (size_t i = 0; i + 2 < p.xyz.size(); i += 3)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p.xyz[i + a]), hi[a] = std::max(hi[a], p.xyz[i + a]);
-  // Zero-rooted clips stay near the origin; a travelling BVH clip is framed on its first frame.
-  if (glm::length(hi - lo) > 6000.0f) {
-    lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
+  if (p.xyz.empty() || p.joints == 0) return;
+  // The camera follows the root, so frame the largest single pose rather than the whole path.
+  glm::vec3 largest(0.0f), firstLo(0.0f), firstHi(0.0f);
+  const int stride = std::max(1, p.frames / 200);
+  for (int f = 0; f < p.frames; f += stride) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
     for (int j = 0; j < p.joints; ++j)
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p.at(0, j)[a]), hi[a] = std::max(hi[a], p.at(0, j)[a]);
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p.at(f, j)[a]), hi[a] = std::max(hi[a], p.at(f, j)[a]);
+    largest = glm::max(largest, hi - lo);
+    if (f == 0) firstLo = lo, firstHi = hi;
   }
-  camera.frame(lo, hi);
+  glm::vec3 center = (firstLo + firstHi) * 0.5f;
+  center.y = (firstLo.y + firstHi.y) * 0.5f;
+  camera.frame(center - largest * 0.5f, center + largest * 0.5f);
 }
 
 render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width, int height) {
@@ -96,6 +99,9 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
     return scene;
   }
   const int n = int(models.size());
+  // Narrow viewports see less across: step back so the figure still fits.
+  const float aspect = float(width) / float(n) / float(std::max(height, 1));
+  if (aspect < 1.0f) camera.distance /= std::max(aspect, 0.3f);
   for (int i = 0; i < n; ++i) {
     int x0 = width * i / n, x1 = width * (i + 1) / n;
     render::View view{{x0, 0, x1 - x0, height}, camera, {}};

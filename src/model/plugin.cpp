@@ -1,9 +1,11 @@
 // The mocast_model plugin: implements ModelApi (model_api.h) on top of LibTorch. Loaded by the
 // app with dlopen; everything that needs LibTorch is reached from here.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include <dlfcn.h>
 #include <malloc.h>
 
 #include <ATen/Parallel.h>
@@ -20,6 +22,67 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// tools/convert_legacy_checkpoint.py: beside $MOCAST_HOME, in the source tree above the plugin
+// (build/libmocast_model.so → tools/), in an installed share/mocast, or under the working folder.
+std::string findConvertTool() {
+  const std::string rel = "tools/convert_legacy_checkpoint.py";
+  std::vector<fs::path> roots;
+  if (const char* home = std::getenv("MOCAST_HOME")) roots.emplace_back(home);
+  Dl_info info;
+  if (::dladdr(reinterpret_cast<void*>(&findConvertTool), &info) && info.dli_fname) {
+    fs::path dir = fs::absolute(fs::path(info.dli_fname)).parent_path();
+    for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      roots.push_back(dir);
+      roots.push_back(dir / "share/mocast");
+    }
+  }
+  roots.emplace_back(".");
+  std::error_code ec;
+  for (const fs::path& root : roots)
+    if (fs::is_regular_file(root / rel, ec)) return (root / rel).string();
+  return "";
+}
+
+std::string shellQuoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs the conversion tool on a legacy file; the converted bytes, or why it failed.
+Result<std::string> convertLegacyFile(const std::string& file) {
+  const std::string python = "/usr/bin/python3";
+  std::string tool = findConvertTool();
+  std::string hint = "install python3-torch and run: " + python + " tools/convert_legacy_checkpoint.py " + file +
+                     " converted.pt, then import converted.pt";
+  if (tool.empty() || !fs::exists(python))
+    return makeError(file, 0, 0, "legacy (pre-1.6) PyTorch checkpoint, and " +
+                                     std::string(tool.empty() ? "tools/convert_legacy_checkpoint.py was not found"
+                                                              : python + " is not installed"),
+                     hint);
+  std::string tmp = temporaryPathFor((fs::temp_directory_path() / "mocast-legacy.pt").string());
+  std::string log = tmp + ".log";
+  std::string command = python + " " + shellQuoted(tool) + " " + shellQuoted(file) + " " + shellQuoted(tmp) +
+                        " >" + shellQuoted(log) + " 2>&1";
+  int status = std::system(command.c_str());
+  auto output = readWholeFile(log, 1 << 20);
+  std::remove(log.c_str());
+  if (status != 0) {
+    std::remove(tmp.c_str());
+    std::string why = output ? *output : "";
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    size_t lastLine = why.find_last_of('\n');
+    if (lastLine != std::string::npos) why = why.substr(lastLine + 1);
+    return makeError(file, 0, 0,
+                     "legacy (pre-1.6) PyTorch checkpoint that " + tool + " could not convert" +
+                         (why.empty() ? std::string() : ": " + why),
+                     "the file is damaged or holds no state dict; check that torch.load(FILE) works in Python");
+  }
+  auto converted = readWholeFile(tmp, size_t(2) << 30);
+  std::remove(tmp.c_str());
+  return converted;
+}
+
 Status importPytorchFile(const ImportRequest& r) {
   ModelSpec spec;
   std::string dataset;
@@ -35,15 +98,7 @@ Status importPytorchFile(const ImportRequest& r) {
   std::string source = r.file;
   if (sniffCheckpointFile(*bytes) == CheckpointFileKind::LegacyPickle) {
     // Legacy files need PyTorch itself; Debian's python3-torch converts them when present.
-    std::string tmp = temporaryPathFor((fs::temp_directory_path() / "mocast-legacy.pt").string());
-    std::string tool = "tools/convert_legacy_checkpoint.py";
-    std::string command = "/usr/bin/python3 " + tool + " '" + r.file + "' '" + tmp + "' >/dev/null 2>&1";
-    bool ok = fs::exists(tool) && fs::exists("/usr/bin/python3") && std::system(command.c_str()) == 0;
-    if (!ok)
-      return makeError(r.file, 0, 0, "legacy (pre-1.6) PyTorch checkpoint, and it could not be converted here",
-                       "install python3-torch and run: /usr/bin/python3 tools/convert_legacy_checkpoint.py " + r.file + " converted.pt");
-    auto convertedBytes = readWholeFile(tmp, size_t(2) << 30);
-    std::remove(tmp.c_str());
+    auto convertedBytes = convertLegacyFile(r.file);
     if (!convertedBytes) return convertedBytes.error();
     *bytes = std::move(*convertedBytes);
     source = r.file + " (converted from the legacy format)";

@@ -272,7 +272,10 @@ class Unpickler {
       if (!ok1 || !ok2 || t->shape.size() != t->stride.size()) return fail("tensor with a bad shape");
       return push(t);
     }
-    if ((name == "torch._utils._rebuild_parameter" || name == "torch._utils._rebuild_parameter_with_state") &&
+    // Wrappers whose first argument is the value itself: parameters, and LibTorch's typed
+    // containers (torch::pickle_save writes a Dict[str, Tensor] as restore_type_tag(dict, type)).
+    if ((name == "torch._utils._rebuild_parameter" || name == "torch._utils._rebuild_parameter_with_state" ||
+         name == "torch.jit._pickle.restore_type_tag") &&
         a && !a->empty())
       return push((*a)[0]);
     PyRef o = make(PyObj::Kind::Opaque);  // numpy scalars, argparse namespaces, ...

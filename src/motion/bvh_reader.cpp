@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "motion/clip_finish.h"
 #include "motion/file_io.h"
@@ -61,9 +63,9 @@ class BvhParser {
   Result<Clip> run() {
     clip_.path = std::string(sc_.path());
     clip_.format = Format::Bvh;
-    if (const void* nul = std::memchr(text_.data(), '\0', text_.size())) {
+    if (const void* nul = text_.empty() ? nullptr : std::memchr(text_.data(), '\0', text_.size())) {
       const char* at = static_cast<const char*>(nul);
-      return makeError(sc_.path(), lineOf(at), 0, "file contains binary data (a NUL byte)",
+      return makeError(sc_.path(), sc_.lineOf(at), 0, "file contains binary data (a NUL byte)",
                        "this is not a text BVH file; re-export it as BVH text");
     }
     if (text_.size() >= 3 && std::memcmp(text_.data(), "\xEF\xBB\xBF", 3) == 0)
@@ -76,8 +78,19 @@ class BvhParser {
   }
 
  private:
-  int lineOf(const char* at) const {
-    return 1 + static_cast<int>(std::count(text_.data(), at, '\n'));
+  // `tok`, the token just read, is KEYWORD, "KEYWORD:" or "KEYWORD:value", in any case. Leaves the
+  // cursor after the colon, if there is one.
+  bool keywordWithColon(std::string_view tok, std::string_view keyword) {
+    if (tok.size() < keyword.size() || !iequals(tok.substr(0, keyword.size()), keyword))
+      return false;
+    if (tok.size() == keyword.size()) {  // the colon may stand apart: "Frames : 10"
+      sc_.skipBlanks();
+      if (!sc_.atEol() && *sc_.pos() == ':') sc_.advance(sc_.pos() + 1);
+      return true;
+    }
+    if (tok[keyword.size()] != ':') return false;
+    sc_.advance(tok.data() + keyword.size() + 1);
+    return true;
   }
 
   void warn(std::string what) { clip_.warnings.push_back({sc_.line(), std::move(what)}); }
@@ -188,6 +201,7 @@ class BvhParser {
         hasChannels.push_back(false);
         if (braceOnLine) stack.push_back(pending), pending = -1;
       } else if (iequals(tok, "End")) {
+        sc_.skipBlanks();
         const char* siteAt = sc_.pos();
         std::string_view site = sc_.token();
         if (!iequals(site, "Site"))
@@ -198,8 +212,9 @@ class BvhParser {
         if (joint(stack.back()).endSite)
           return sc_.errorAt(at, "End Site inside an End Site", "check the braces above this line");
         std::string_view rest = trim(sc_.restOfLine());
-        bool braceOnLine = rest == "{";
-        if (!rest.empty() && !braceOnLine) warn("ignored " + quoted(rest) + " after End Site");
+        bool braceOnLine = !rest.empty() && rest.back() == '{';
+        if (braceOnLine) rest = trim(rest.substr(0, rest.size() - 1));
+        if (!rest.empty()) warn("ignored " + quoted(rest) + " after End Site");
         pending = clip_.skeleton.addJoint(joint(stack.back()).name + "_End", stack.back(),
                                           glm::dvec3(0.0), {}, true);
         hasOffset.push_back(false);
@@ -264,15 +279,17 @@ class BvhParser {
     sc_.skipBlanks();
     const char* countAt = sc_.pos();
     double count = 0;
-    if (sc_.number(count) != TextScanner::NumberStatus::Ok || count != std::floor(count))
+    if (sc_.number(count) != TextScanner::NumberStatus::Ok || count != std::floor(count) ||
+        !(sc_.atEol() || TextScanner::isBlank(*sc_.pos())))
       return sc_.errorAt(countAt, "CHANNELS needs a whole channel count",
                          "write CHANNELS 3 Zrotation Xrotation Yrotation");
     if (count < 0 || count > 6)
       return sc_.errorAt(countAt,
-                         "CHANNELS count " + std::to_string(int64_t(count)) + " is not 0 to 6",
+                         "CHANNELS count " + std::string(countAt, sc_.pos()) + " is not 0 to 6",
                          "a joint has up to 3 position and 3 rotation channels");
     std::vector<Channel> channels;
     for (int i = 0; i < int(count); ++i) {
+      sc_.skipBlanks();
       const char* nameAt = sc_.pos();
       std::string_view name = sc_.token();
       if (name.empty())
@@ -318,19 +335,18 @@ class BvhParser {
     std::string_view tok = sc_.token();
     if (tok.empty())
       return sc_.errorAt(at, "file ends after MOTION", "the MOTION section needs Frames: and Frame Time:");
-    if (iequals(tok, "Frames")) {
-      sc_.skipBlanks();
-      if (!sc_.atEol() && *sc_.pos() == ':') sc_.advance(sc_.pos() + 1);
-    } else if (!iequals(tok, "Frames:")) {
+    if (!keywordWithColon(tok, "Frames"))
       return sc_.errorAt(at, "expected 'Frames:' after MOTION, found " + quoted(tok),
                          "write 'Frames: N' on the line after MOTION");
-    }
     sc_.skipBlanks();
     const char* numAt = sc_.pos();
     double frames = 0;
     if (sc_.number(frames) != TextScanner::NumberStatus::Ok || frames < 0 ||
         frames != std::floor(frames))
       return sc_.errorAt(numAt, "Frames: needs a whole number of frames",
+                         "write 'Frames: N' with N the number of motion rows");
+    if (frames > double(std::numeric_limits<int>::max()))
+      return sc_.errorAt(numAt, "Frames: claims more than 2147483647 frames",
                          "write 'Frames: N' with N the number of motion rows");
     claimedFrames_ = frames;
     warnTrailing("Frames:");
@@ -339,14 +355,9 @@ class BvhParser {
     at = sc_.pos();
     std::string_view frame = sc_.token();
     std::string_view time = sc_.token();
-    bool joined = iequals(frame, "Frame") && (iequals(time, "Time:") || iequals(time, "Time"));
-    if (!joined)
+    if (!iequals(frame, "Frame") || !keywordWithColon(time, "Time"))
       return sc_.errorAt(at, "expected 'Frame Time:' after Frames:, found " + quoted(frame),
                          "write 'Frame Time: 0.0333333' (seconds per frame)");
-    if (iequals(time, "Time")) {
-      sc_.skipBlanks();
-      if (!sc_.atEol() && *sc_.pos() == ':') sc_.advance(sc_.pos() + 1);
-    }
     sc_.skipBlanks();
     double dt = 0;
     MOCAST_TRY(number(dt, "Frame Time"));
@@ -364,10 +375,7 @@ class BvhParser {
   Status parseRows() {
     const int channels = clip_.skeleton.channelCount;
     std::vector<float>& values = clip_.values;
-    if (channels == 0) {
-      clip_.frameCount = int(std::min(claimedFrames_, 1e6));
-      return okStatus();
-    }
+    if (channels == 0) return parseEmptyRows();
     // Trust the Frames: claim only as far as the bytes left could hold it (a "2 GB" claim must
     // not allocate 2 GB).
     double remaining = double(text_.size() - size_t(sc_.pos() - text_.data()));
@@ -383,13 +391,20 @@ class BvhParser {
       values.resize(base + channels);
       float* out = values.data() + base;
       int got = 0;
+      bool cutOff = false;  // the file ends inside a number ("0.5e"): a truncated last row
       for (; got < channels; ++got) {
         sc_.skipBlanks();
         if (sc_.atEol()) break;
+        const char* valueAt = sc_.pos();
         double v;
-        MOCAST_TRY(number(v, "the motion row"));
+        Status parsed = number(v, "the motion row");
+        if (!parsed.ok()) {
+          if ((cutOff = isCutOffNumberAtEnd(valueAt))) break;
+          return parsed.error();
+        }
         out[got] = static_cast<float>(v);
       }
+      if (cutOff) sc_.skipToEol();
       if (got < channels) {
         values.resize(base);
         int eolCol = sc_.col();
@@ -409,6 +424,8 @@ class BvhParser {
       if (!sc_.atEol())
         return sc_.error("motion row has more than " + std::to_string(channels) + " values",
                          "every row needs exactly one value per declared channel");
+      if (rows == std::numeric_limits<int>::max())
+        return sc_.error("more than 2147483647 motion rows", "split the clip into smaller files");
       ++rows;
     }
     clip_.frameCount = rows;
@@ -416,6 +433,44 @@ class BvhParser {
       clip_.warnings.push_back({0, "Frames: says " + std::to_string(int64_t(claimedFrames_)) +
                                        " but the file has " + std::to_string(rows) + " rows"});
     return okStatus();
+  }
+
+  // Without channels every row is an empty line: count the lines after the Frame Time line (so
+  // that a claim cannot make more frames than the file holds) and refuse values on them.
+  Status parseEmptyRows() {
+    int rows = -1;  // the first line end closes the Frame Time line
+    for (;;) {
+      sc_.skipBlanks();
+      if (!sc_.atEol())
+        return sc_.error("motion row has a value, but no joint declares channels",
+                         "remove the values, or declare the joints' CHANNELS");
+      if (!sc_.skipNewline()) break;
+      if (rows == std::numeric_limits<int>::max())
+        return sc_.error("more than 2147483647 motion rows", "split the clip into smaller files");
+      ++rows;
+    }
+    clip_.frameCount = std::max(rows, 0);
+    if (double(clip_.frameCount) != claimedFrames_)
+      clip_.warnings.push_back({0, "Frames: says " + std::to_string(int64_t(claimedFrames_)) +
+                                       " but the file has " + std::to_string(clip_.frameCount) +
+                                       " rows"});
+    return okStatus();
+  }
+
+  // True when the token at `at` is the last thing in the file and only the start of a number
+  // ("-", "1e", "2.5e-"), as when a file is cut off in the middle of a value.
+  bool isCutOffNumberAtEnd(const char* at) const {
+    const char* end = text_.data() + text_.size();
+    const char* e = at;
+    while (e < end && std::strchr("0123456789+-.eE", *e) && *e != '\0') ++e;
+    for (const char* c = e; c < end; ++c)
+      if (!std::isspace(static_cast<unsigned char>(*c))) return false;
+    if (e == at) return false;
+    const char* digits = *at == '+' ? at + 1 : at;
+    if (digits == e) return true;
+    double v;
+    auto [q, ec] = std::from_chars(digits, e, v);
+    return q != e && ec != std::errc::result_out_of_range;
   }
 
   Joint& joint(int i) { return clip_.skeleton.joints[i]; }
@@ -432,9 +487,13 @@ class BvhParser {
 
 double snapFrameRate(double fps) {
   static constexpr double kCommon[] = {23.976, 24, 25, 29.97, 30, 50, 59.94, 60, 100, 119.88, 120, 240};
+  // The nearest within 0.1%: 0.041667 s (24 fps written with 6 decimals) is 23.9998 fps, which
+  // is within 0.1% of 23.976 too.
+  double best = fps, gap = 1e300;
   for (double c : kCommon)
-    if (std::fabs(fps - c) <= c * 1e-3) return c;
-  return fps;
+    if (std::fabs(fps - c) <= c * 1e-3 && std::fabs(fps - c) < gap)
+      best = c, gap = std::fabs(fps - c);
+  return best;
 }
 
 Result<Clip> parseBvh(std::string_view path, std::string_view text, const LoadOptions& options) {

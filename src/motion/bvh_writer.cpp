@@ -2,6 +2,7 @@
 #include "motion/bvh_writer.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -21,7 +22,13 @@ void appendNumber(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
+// Below float's normal range the reader reads 0 (viewer.md §2 #9), so write 0 there too.
+float flushTiny(float v) {
+  return std::fabs(v) < FLT_MIN ? 0.0f : v;
+}
+
 void appendFloat(std::string& out, float v) {
+  v = flushTiny(v);
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
@@ -34,17 +41,28 @@ std::vector<std::vector<int>> childrenOf(const Skeleton& s) {
   return children;
 }
 
+// The rotation nearest to `m` (Newton's iteration for the polar factor). LTD's Rodrigues with
+// eps 1e-7 is orthogonal only to about 1e-7, and near gimbal lock Euler angles read from such a
+// matrix would be off by far more than that.
+glm::dmat3 nearestRotation(glm::dmat3 m) {
+  for (int i = 0; i < 3; ++i) m = 0.5 * (m + glm::transpose(glm::inverse(m)));
+  return m;
+}
+
 // Euler angles (degrees) for M = Rz(a) Rx(b) Ry(c), intrinsic ZXY.
-glm::dvec3 eulerZXY(const glm::dmat3& m) {
-  // M(row,col) = m[col][row]. For ZXY: M(2,1) = sin(b).
-  double sb = std::clamp(m[1][2], -1.0, 1.0);
-  double b = std::asin(sb);
+glm::dvec3 eulerZXY(const glm::dmat3& rotation) {
+  const glm::dmat3 m = nearestRotation(rotation);
+  // M(row,col) = m[col][row]. For ZXY: M(2,1) = sin(b), (M(0,1), M(1,1)) = cos(b)(−sin a, cos a)
+  // and (M(2,0), M(2,2)) = cos(b)(−sin c, cos c). Taking b from atan2(sin b, cos b) rather than
+  // asin keeps it accurate near ±90°, where asin loses half its digits.
+  double cb = std::hypot(m[1][0], m[1][1]);
+  double b = std::atan2(m[1][2], cb);
   double a, c;
-  if (std::fabs(sb) < 0.9999999) {
-    a = std::atan2(-m[1][0], m[1][1]);  // -M(0,1), M(1,1)
-    c = std::atan2(-m[0][2], m[2][2]);  // -M(2,0), M(2,2)
-  } else {  // gimbal lock: put everything in Z
-    a = std::atan2(m[0][1], m[0][0]);
+  if (cb > 1e-12) {
+    a = std::atan2(-m[1][0], m[1][1]);
+    c = std::atan2(-m[0][2], m[2][2]);
+  } else {                             // gimbal lock: only a ± c is defined; put it all in Z
+    a = std::atan2(m[0][1], m[0][0]);  // M(1,0), M(0,0)
     c = 0.0;
   }
   return glm::degrees(glm::dvec3(a, b, c));
@@ -78,9 +96,14 @@ Result<std::string> formatBvh(const Clip& clip) {
       continue;
     }
     const Joint& j = s.joints[item.joint];
-    if (j.endSite) out += indent + "End Site\n";
-    else out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n";
-    out += indent + "{\n";
+    if (j.endSite) {
+      out += indent + "End Site\n" + indent + "{\n";
+    } else if (!j.name.empty() && j.name.back() == '{') {
+      // The reader takes a '{' that ends the line as the block's brace: give it one to take.
+      out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + " {\n";
+    } else {
+      out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n" + indent + "{\n";
+    }
     out += indent + "  OFFSET ";
     appendNumber(out, j.offset.x);
     out += ' ';
@@ -153,9 +176,9 @@ Clip toEulerClip(const Clip& clip) {
         if (isPosition(src.channels[c])) o[dst.firstChannel + int(k++)] = in[src.firstChannel + int(c)];
       if (k < dst.channels.size()) {
         glm::dvec3 e = eulerZXY(localRotation(src, in));
-        o[dst.firstChannel + int(k)] = float(e.x);
-        o[dst.firstChannel + int(k) + 1] = float(e.y);
-        o[dst.firstChannel + int(k) + 2] = float(e.z);
+        o[dst.firstChannel + int(k)] = flushTiny(float(e.x));
+        o[dst.firstChannel + int(k) + 1] = flushTiny(float(e.y));
+        o[dst.firstChannel + int(k) + 2] = flushTiny(float(e.z));
       }
     }
   }

@@ -2,7 +2,10 @@
 // checked, and a cut-off last row is dropped with a warning, as for BVH.
 #include "motion/expmap_reader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
+#include <limits>
 
 #include "motion/clip_finish.h"
 #include "motion/dataset_skeletons.h"
@@ -37,12 +40,11 @@ int firstRowValueCount(std::string_view text) {
 
 Result<Clip> parseExpmap(std::string_view path, std::string_view text,
                          std::optional<Format> format, const LoadOptions& options) {
-  if (const void* nul = std::memchr(text.data(), '\0', text.size())) {
-    (void)nul;
-    return makeError(std::string(path), 0, 0, "file contains binary data (a NUL byte)",
-                     "exp-map clips are text files with one comma-separated frame per line");
-  }
   TextScanner sc(path, text);
+  if (const void* nul = text.empty() ? nullptr : std::memchr(text.data(), '\0', text.size()))
+    return makeError(std::string(path), sc.lineOf(static_cast<const char*>(nul)), 0,
+                     "file contains binary data (a NUL byte)",
+                     "exp-map clips are text files with one comma-separated frame per line");
   sc.skipWhitespace();
   if (sc.atEnd()) return makeError(std::string(path), 1, 1, "file is empty", kHint);
 
@@ -93,8 +95,10 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text,
         case TextScanner::NumberStatus::Ok: break;
         case TextScanner::NumberStatus::NotANumber: {
           std::string_view bad = sc.token();
-          return sc.errorAt(at, "expected a number, found '" + std::string(bad.substr(0, 30)) + "'",
-                            kHint);
+          bad = bad.substr(0, std::min(bad.find(','), size_t(30)));
+          std::string shown;
+          for (char c : bad) shown += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+          return sc.errorAt(at, "expected a number, found '" + shown + "'", kHint);
         }
         case TextScanner::NumberStatus::NotFinite:
           return sc.errorAt(at, "value is not finite (NaN or infinity)",
@@ -121,6 +125,8 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text,
     sc.skipBlanks();
     if (!sc.atEol())
       return sc.error("row has more than " + std::to_string(channels) + " values", kHint);
+    if (rows == std::numeric_limits<int>::max())
+      return sc.error("more than 2147483647 rows", "split the clip into smaller files");
     ++rows;
   }
   clip.frameCount = rows;

@@ -1,7 +1,9 @@
 // Forward kinematics (see fk.h).
 #include "motion/fk.h"
 
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
@@ -39,6 +41,14 @@ glm::dmat3 expmapRotation(double rx, double ry, double rz) {
       m[r][c] = R;  // transpose: column r, row c  =  R[r][c]
     }
   return m;
+}
+
+// A double as float, with values past float's range (offsets near 3e38 add up) as ±infinity
+// rather than undefined behaviour.
+float saturatedFloat(double v) {
+  if (v > FLT_MAX) return INFINITY;
+  if (v < -FLT_MAX) return -INFINITY;
+  return float(v);
 }
 
 }  // namespace
@@ -102,7 +112,7 @@ std::vector<int> selectFrames(const Clip& clip, const FkOptions& options) {
   int end = options.frames.end < 0 ? count : std::min(options.frames.end, count);
   int step = std::max(1, options.frames.step);
   std::vector<int> out;
-  for (int f = std::max(0, options.frames.start); f < end; f += step) out.push_back(f);
+  for (int64_t f = std::max(0, options.frames.start); f < end; f += step) out.push_back(int(f));
   return out;
 }
 
@@ -123,7 +133,7 @@ Positions forwardKinematics(const Clip& clip, const FkOptions& options) {
       glm::dvec3 q = p[j] * scale;
       if (swapZ) q = glm::dvec3(q.x, q.z, -q.y);  // Z-up → Y-up, keeping a right-handed frame
       float* o = out.at(int(k), j);
-      o[0] = float(q.x), o[1] = float(q.y), o[2] = float(q.z);
+      o[0] = saturatedFloat(q.x), o[1] = saturatedFloat(q.y), o[2] = saturatedFloat(q.z);
     }
   }
   return out;

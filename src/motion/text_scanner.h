@@ -1,6 +1,7 @@
 // A cursor over a whole text file held in memory, shared by the BVH and exp-map readers. It knows
 // line and column (for `FILE:LINE:COL` errors), treats CR, LF and CRLF alike, and parses numbers
-// with std::from_chars, reading underflow as 0 and refusing NaN, infinity and float overflow.
+// with std::from_chars, reading underflow (below float's normal range) as 0 and refusing NaN,
+// infinity and float overflow.
 #pragma once
 
 #include <cfloat>
@@ -93,6 +94,8 @@ class TextScanner {
     p_ = q;
     if (!std::isfinite(out)) return NumberStatus::NotFinite;
     if (std::fabs(out) > FLT_MAX) return NumberStatus::TooLarge;
+    // Values are stored as float: below float's normal range (1e-40, say) is underflow too.
+    if (std::fabs(out) < FLT_MIN) out = 0.0;
     return NumberStatus::Ok;
   }
 
@@ -101,6 +104,14 @@ class TextScanner {
   }
   Error error(std::string what, std::string hint) const {
     return errorAt(p_, std::move(what), std::move(hint));
+  }
+
+  // 1-based line of a position before the cursor (CR, LF and CRLF each end one line).
+  int lineOf(const char* at) const {
+    int line = 1;
+    for (const char* c = begin_; c < at; ++c)
+      if (*c == '\n' || (*c == '\r' && !(c + 1 < end_ && c[1] == '\n'))) ++line;
+    return line;
   }
 
  private:

@@ -1,0 +1,400 @@
+// `mocast info` and `mocast positions`, run as the user runs them: the built binary as a
+// subprocess. Real files are checked against the README's numbers, the library's FK and the
+// numpy reference (tests/reference/fk_h36m.py); bad flags and bad files must exit 2 with the
+// `FILE:LINE:COL: error: WHAT` and `hint:` lines, print nothing on stdout and write no file.
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bvh_fixtures.h"
+#include "motion/bvh_reader.h"
+#include "motion/expmap_reader.h"
+#include "motion/fk.h"
+#include "motion/load.h"
+#include "test_support.h"
+
+namespace mocast::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+  std::vector<std::string> leftInCwd;  // files the command left in its working folder
+};
+
+// Runs `mocast ARGS` (a shell-quoted string) in a fresh empty folder, stdout and stderr captured
+// outside it. `prefix` goes before the command (e.g. a ulimit).
+CliRun mocast(const std::string& args, const std::string& prefix = "") {
+  // One folder per run, named after the test: ctest runs tests in parallel processes.
+  static int counter = 0;
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string base = scratchDir(std::string("cli-") + test->test_suite_name() + "." +
+                                      test->name() + "-" + std::to_string(counter++));
+  const std::string cwd = base + "/cwd";
+  fs::create_directories(cwd);
+  std::string cmd = "cd '" + cwd + "' && " + prefix + " '" + buildDir() + "/mocast' " + args +
+                    " > '" + base + "/out' 2> '" + base + "/err'";
+  int st = std::system(cmd.c_str());
+  CliRun r;
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = slurp(base + "/out");
+  r.err = slurp(base + "/err");
+  for (auto& e : fs::directory_iterator(cwd)) r.leftInCwd.push_back(e.path().filename().string());
+  return r;
+}
+
+std::string data(const std::string& rel) {
+  return sharedData() + "/" + rel;
+}
+std::string q(const std::string& path) {
+  return "'" + path + "'";
+}
+
+json parseJson(const CliRun& r) {
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  try {
+    return json::parse(r.out);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out.substr(0, 300);
+    return json::object();
+  }
+}
+
+// A user error: status 2, nothing on stdout, exactly the error line and a hint line on stderr.
+void expectUserError(const CliRun& r, const std::string& firstLine) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  std::vector<std::string> lines;
+  std::stringstream s(r.err);
+  for (std::string l; std::getline(s, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 2u) << r.err;
+  EXPECT_EQ(lines[0], firstLine);
+  EXPECT_EQ(lines[1].rfind("hint: ", 0), 0u) << lines[1];
+  EXPECT_GT(lines[1].size(), 6u);
+  EXPECT_TRUE(r.leftInCwd.empty()) << r.leftInCwd[0];
+}
+
+// models.md §3.3 and §3.5, typed in: the parents of the dataset skeletons.
+const std::vector<int> kH36mParents = {-1, 0,  1,  2,  3,  4,  0,  6,  7,  8,  9,
+                                       0,  11, 12, 13, 14, 12, 16, 17, 18, 19, 20,
+                                       19, 22, 12, 24, 25, 26, 27, 28, 27, 30};
+const std::vector<int> kCmuParents = {-1, 0,  1,  2,  3,  4,  5,  0,  7,  8,  9,  10, 11,
+                                      0,  13, 14, 15, 16, 17, 18, 15, 20, 21, 22, 23, 24,
+                                      25, 23, 27, 15, 29, 30, 31, 32, 33, 34, 32, 36};
+
+// --- mocast info -------------------------------------------------------------------------------
+
+void expectJointsMatchLibrary(const json& info, const std::string& path) {
+  motion::Clip clip = motion::loadClip(path).value();
+  ASSERT_EQ(info["joints"].size(), size_t(clip.skeleton.jointCount()));
+  for (int j = 0; j < clip.skeleton.jointCount(); ++j) {
+    const motion::Joint& joint = clip.skeleton.joints[j];
+    EXPECT_EQ(info["joints"][j]["name"], joint.name);
+    EXPECT_EQ(info["joints"][j]["parent"], joint.parent);
+    std::vector<std::string> channels;
+    for (motion::Channel c : joint.channels) channels.emplace_back(motion::channelName(c));
+    EXPECT_EQ(info["joints"][j]["channels"], json(channels));
+  }
+}
+
+TEST(CliInfo, BvhAsTheReadmeSays) {
+  const std::string path = data("bvh/cmu_01_01_playground_forward_jumps.bvh");
+  json info = parseJson(mocast("info " + q(path) + " --json"));
+  EXPECT_EQ(info["format"], "bvh");
+  EXPECT_EQ(info["frames"], 2752);
+  EXPECT_EQ(info["fps"], 120.0);
+  EXPECT_EQ(info["channels"], 96);
+  EXPECT_EQ(info["joints"][0]["name"], "Hips");
+  EXPECT_EQ(info["joints"][0]["parent"], -1);
+  EXPECT_EQ(info["joints"][0]["channels"],
+            json({"Xposition", "Yposition", "Zposition", "Zrotation", "Yrotation", "Xrotation"}));
+  int withChannels = 0;
+  for (auto& j : info["joints"]) withChannels += !j["channels"].empty();
+  EXPECT_EQ(withChannels, 31);
+  EXPECT_EQ(info["units"]["guess"], "cmu");
+  expectJointsMatchLibrary(info, path);
+}
+
+TEST(CliInfo, BandaiWarnsAboutNonRootPositions) {
+  json info = parseJson(mocast("info " + q(data("bvh/bandai1_dash_active_001.bvh")) + " --json"));
+  EXPECT_EQ(info["frames"], 85);
+  EXPECT_EQ(info["fps"], 30.0);
+  EXPECT_EQ(info["channels"], 132);
+  ASSERT_EQ(info["warnings"].size(), 1u);
+  EXPECT_NE(info["warnings"][0]["message"].get<std::string>().find("non-root joints"),
+            std::string::npos);
+}
+
+TEST(CliInfo, H36m) {
+  const std::string path = data("h36m/S5/walking_1.txt");
+  json info = parseJson(mocast("info " + q(path) + " --json"));
+  EXPECT_EQ(info["format"], "h36m");
+  EXPECT_EQ(info["frames"], 3000);  // data README
+  EXPECT_EQ(info["fps"], 50.0);
+  EXPECT_EQ(info["channels"], 99);
+  ASSERT_EQ(info["joints"].size(), 32u);
+  for (int j = 0; j < 32; ++j) EXPECT_EQ(info["joints"][j]["parent"], kH36mParents[j]) << j;
+  EXPECT_EQ(info["joints"][0]["channels"],
+            json({"Xposition", "Yposition", "Zposition", "Xexpmap", "Yexpmap", "Zexpmap"}));
+  EXPECT_EQ(info["joints"][2]["name"], "RightLeg");
+  EXPECT_EQ(info["units"]["guess"], "mm");
+  expectJointsMatchLibrary(info, path);
+}
+
+TEST(CliInfo, Cmu) {
+  const std::string path = data("cmu/test/walking/walking_1.txt");
+  json info = parseJson(mocast("info " + q(path) + " --json"));
+  EXPECT_EQ(info["format"], "cmu");
+  EXPECT_EQ(info["channels"], 117);
+  EXPECT_EQ(info["fps"], 120.0);
+  EXPECT_EQ(info["fps_estimated"], true);
+  ASSERT_EQ(info["joints"].size(), 38u);
+  for (int j = 0; j < 38; ++j) EXPECT_EQ(info["joints"][j]["parent"], kCmuParents[j]) << j;
+  expectJointsMatchLibrary(info, path);
+}
+
+TEST(CliInfo, TextOutput) {
+  CliRun r = mocast("info " + q(data("bvh/bandai1_dash_active_001.bvh")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("  format    bvh\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  frames    85 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("joint_Root"), std::string::npos);
+  EXPECT_TRUE(r.leftInCwd.empty());
+}
+
+TEST(CliInfo, HelpAndVersion) {
+  EXPECT_EQ(mocast("info --help").status, 0);
+  CliRun v = mocast("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("mocast"), std::string::npos);
+}
+
+// --- mocast positions ------------------------------------------------------------------------
+
+// Largest gap between CLI JSON positions and a library Positions (frames as listed by the CLI).
+double gapToLibrary(const json& out, const motion::Positions& p) {
+  double worst = 0;
+  EXPECT_EQ(out["frames"].size(), size_t(p.frames));
+  for (size_t k = 0; k < out["frames"].size() && int(k) < p.frames; ++k) {
+    EXPECT_EQ(out["frames"][k].get<int>(), p.frameIndex[k]);
+    for (int j = 0; j < p.joints; ++j)
+      for (int a = 0; a < 3; ++a)
+        worst = std::max(
+            worst, std::fabs(out["positions_mm"][k][j][a].get<double>() - p.at(int(k), j)[a]));
+  }
+  return worst;
+}
+
+TEST(CliPositions, BvhEveryFrameMatchesTheLibrary) {
+  const std::string path = data("bvh/bandai1_dash_active_001.bvh");
+  json out = parseJson(mocast("positions " + q(path) + " --json"));
+  motion::Clip clip = motion::loadClip(path).value();
+  motion::Positions p = motion::forwardKinematics(clip);
+  EXPECT_EQ(out["fps"], 30.0);
+  EXPECT_EQ(out["joint_names"], json(clip.skeleton.names()));
+  ASSERT_EQ(out["positions_mm"].size(), 85u);
+  ASSERT_EQ(out["positions_mm"][0].size(), size_t(clip.skeleton.jointCount()));
+  ASSERT_EQ(out["positions_mm"][0][0].size(), 3u);
+  EXPECT_LT(gapToLibrary(out, p), 1e-3);  // printed to 1e-4 mm; positions up to a few metres
+}
+
+TEST(CliPositions, BvhAddPolicyAndSkippedFrames) {
+  const std::string path = data("bvh/bandai1_walk_normal_001.bvh");
+  json out = parseJson(mocast("positions " + q(path) +
+                              " --json --non-root-positions add --skip-frames 5 --frames 0:3"));
+  motion::LoadOptions o;
+  o.nonRootPositions = motion::NonRootPositions::Add;
+  o.skipFrames = 5;
+  motion::FkOptions fk;
+  fk.nonRootPositions = motion::NonRootPositions::Add;
+  fk.frames = {0, 3, 1};
+  motion::Positions p = motion::forwardKinematics(motion::loadClip(path, o).value(), fk);
+  EXPECT_LT(gapToLibrary(out, p), 1e-3);
+}
+
+json referencePositions(const std::string& file, const std::string& dataset,
+                        const std::string& frames) {
+  std::string cmd = "/usr/bin/python3 '" + sourceDir() + "/tests/reference/fk_h36m.py' '" + file +
+                    "' --dataset " + dataset + " --frames " + frames;
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[65536];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+  EXPECT_EQ(::pclose(p), 0) << cmd;
+  return json::parse(text);
+}
+
+double gapToReference(const json& out, const json& ref) {
+  double worst = 0;
+  EXPECT_EQ(out["frames"], ref["frames"]);
+  for (size_t k = 0; k < ref["frames"].size() && k < out["positions_mm"].size(); ++k)
+    for (size_t j = 0; j < ref["positions_mm"][k].size(); ++j)
+      for (int a = 0; a < 3; ++a)
+        worst = std::max(worst, std::fabs(out["positions_mm"][k][j][a].get<double>() -
+                                          ref["positions_mm"][k][j][a].get<double>()));
+  return worst;
+}
+
+TEST(CliPositions, H36mAt25HzAgainstTheNumpyReference) {
+  const std::string path = data("h36m/S5/walking_1.txt");
+  json out =
+      parseJson(mocast("positions " + q(path) + " --fps 25 --zero-root --frames 10:20:3 --json"));
+  EXPECT_EQ(out["fps"], 25.0);
+  EXPECT_EQ(out["frames"], json({10, 13, 16, 19}));  // END exclusive, at 25 Hz
+  ASSERT_EQ(out["positions_mm"].size(), 4u);
+  ASSERT_EQ(out["positions_mm"][0].size(), 32u);
+  // 1e-3 mm (the FK agreement) + 5e-5 mm (the CLI prints 4 decimals).
+  EXPECT_LT(gapToReference(out, referencePositions(path, "h36m", "10,13,16,19")), 1.05e-3);
+}
+
+TEST(CliPositions, H36mAtItsOwnRate) {
+  // Without --fps, frames are the file's 50 Hz rows; 25 Hz frame k is 50 Hz frame 2k.
+  const std::string path = data("h36m/S5/walking_1.txt");
+  json native = parseJson(mocast("positions " + q(path) + " --zero-root --frames 20:21 --json"));
+  json at25 =
+      parseJson(mocast("positions " + q(path) + " --fps 25 --zero-root --frames 10:11 --json"));
+  EXPECT_EQ(native["fps"], 50.0);
+  EXPECT_EQ(native["frames"], json({20}));
+  EXPECT_EQ(native["positions_mm"], at25["positions_mm"]);
+  json fifty = parseJson(mocast("positions " + q(path) + " --fps 50 --frames 0:3 --json"));
+  EXPECT_EQ(fifty["frames"], json({0, 1, 2}));
+  motion::FkOptions fk;
+  fk.frames = {0, 3, 1};
+  EXPECT_LT(gapToLibrary(fifty, motion::forwardKinematics(motion::loadClip(path).value(), fk)),
+            1e-3);
+}
+
+TEST(CliPositions, CmuAt25HzAgainstTheNumpyReference) {
+  const std::string path = data("cmu/test/running/running_1.txt");
+  // running_1 has 163 rows: 82 frames at 25 Hz (rows 0, 2, ..., 162), so END 100 is clipped.
+  json out =
+      parseJson(mocast("positions " + q(path) + " --fps 25 --zero-root --frames 0:100:27 --json"));
+  EXPECT_EQ(out["fps"], 25.0);
+  EXPECT_EQ(out["frames"], json({0, 27, 54, 81}));
+  ASSERT_EQ(out["positions_mm"][0].size(), 38u);
+  EXPECT_LT(gapToReference(out, referencePositions(path, "cmu", "0,27,54,81")), 1.05e-3);
+}
+
+TEST(CliPositions, FrameRangeEdges) {
+  const std::string path = q(data("bvh/bandai1_dash_active_001.bvh"));  // 85 frames
+  auto frames = [&](const std::string& range) {
+    return parseJson(mocast("positions " + path + " --json --frames " + range))["frames"];
+  };
+  EXPECT_EQ(frames("5:8"), json({5, 6, 7}));
+  EXPECT_EQ(frames("80:1000"), json({80, 81, 82, 83, 84}));  // END past the clip is clipped
+  EXPECT_EQ(frames("::40"), json({0, 40, 80}));
+  EXPECT_EQ(frames("83:"), json({83, 84}));
+  EXPECT_EQ(frames("90:"), json::array());
+  EXPECT_EQ(frames("7:7"), json::array());
+}
+
+TEST(CliPositions, CsvOutput) {
+  CliRun r = mocast("positions " + q(data("h36m/S5/walking_1.txt")) + " --fps 25 --frames 0:2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::stringstream s(r.out);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(s, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("frame,Hips.x,Hips.y,Hips.z,RightUpLeg.x", 0), 0u);
+  EXPECT_EQ(std::count(lines[1].begin(), lines[1].end(), ','), 96);
+  EXPECT_EQ(lines[2].rfind("1,", 0), 0u);
+}
+
+// --- user errors -------------------------------------------------------------------------------
+
+TEST(CliErrors, BadFlags) {
+  const std::string h36m = q(data("h36m/S5/walking_1.txt"));
+  const std::string bvh = q(data("bvh/bandai1_dash_active_001.bvh"));
+  const std::pair<std::string, std::string> cases[] = {
+      {"info", "FILE is required"},
+      {"positions", "FILE is required"},
+      {"info " + bvh + " --bogus", "The following argument was not expected: --bogus"},
+      {"frobnicate", "The following argument was not expected: frobnicate"},
+      {"positions " + h36m + " --fps 33",
+       "--fps 33 is not this clip's rate (50.000000 or the dataset's 25)"},
+      {"positions " + bvh + " --fps 25", "--fps 25 is not this clip's rate (30.000000)"},
+      {"positions " + h36m + " --fps abc", "Could not convert: --fps = abc"},
+      {"positions " + h36m + " --frames 1:2:0", "--frames STEP must be at least 1"},
+      {"positions " + h36m + " --frames a:b", "--frames 'a:b' is not START:END:STEP"},
+      {"positions " + h36m + " --frames 1:2:3:4", "--frames '1:2:3:4' is not START:END:STEP"},
+      {"positions " + h36m + " --frames -1:5", "--frames '-1:5' is not START:END:STEP"},
+      {"positions " + h36m + " --units parsec", "unknown unit 'parsec'"},
+      {"info " + bvh + " --up w", "unknown up axis 'w'"},
+      {"info " + bvh + " --non-root-positions sideways",
+       "--non-root-positions must be replace or add"},
+      {"info " + bvh + " --skip-frames -1", "--skip-frames must be 0 or more"},
+      {"info " + bvh + " --source-fps -5", "--source-fps must be between 0 and 10000"},
+  };
+  for (const auto& [args, what] : cases) {
+    SCOPED_TRACE(args);
+    expectUserError(mocast(args), "command-line:1:0: error: " + what);
+  }
+}
+
+TEST(CliErrors, FilesThatCannotBeRead) {
+  const std::string dir = scratchDir("cli-unreadable");
+  expectUserError(mocast("info " + q(dir + "/missing.bvh")),
+                  dir + "/missing.bvh:0:0: error: cannot open file: No such file or directory");
+  expectUserError(mocast("positions " + q(dir)), dir + ":0:0: error: is a directory, not a file");
+  std::ofstream(dir + "/notes.dat") << "just words\n";
+  expectUserError(mocast("info " + q(dir + "/notes.dat")),
+                  dir + "/notes.dat:1:1: error: unknown clip format");
+}
+
+// Every malformed case of the motion tests, through the CLI: the printed error is exactly the
+// library's (file, line, column, text and hint).
+TEST(CliErrors, EveryMalformedFile) {
+  const std::string dir = scratchDir("cli-malformed");
+  for (const MalformedCase& c : malformedCases()) {
+    SCOPED_TRACE(c.name);
+    const std::string path = dir + "/" + c.name + "." + c.ext;
+    std::ofstream(path, std::ios::binary) << c.text;
+    auto t0 = std::chrono::steady_clock::now();
+    CliRun r = mocast("info " + q(path));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+    auto clip = c.ext == "bvh" ? motion::parseBvh(path, c.text) : motion::parseExpmap(path, c.text);
+    ASSERT_FALSE(clip.ok());
+    expectUserError(r, path + ":" + std::to_string(c.line) + ":" + std::to_string(c.col) +
+                           ": error: " + c.what);
+    EXPECT_EQ(r.err, clip.error().format() + "\n");
+  }
+  // positions and --json report the same way.
+  const std::string path = dir + "/row_short.bvh";
+  expectUserError(mocast("positions " + q(path) + " --json"),
+                  path + ":19:16: error: motion row has 8 values, expected 9");
+}
+
+TEST(CliErrors, HugeFramesClaimStaysSmall) {
+  // Under a 512 MB address-space limit a 2e9-frame claim on a 2-row file must still work.
+  const std::string dir = scratchDir("cli-claim");
+  const std::string path = dir + "/claim.bvh";
+  std::ofstream(path, std::ios::binary) << baseWith("Frames: 2", "Frames: 2000000000");
+  CliRun info = mocast("info " + q(path) + " --json", "ulimit -v 524288;");
+  json j = parseJson(info);
+  EXPECT_EQ(j["frames"], 2);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_EQ(j["warnings"][0]["message"], "Frames: says 2000000000 but the file has 2 rows");
+  json p = parseJson(mocast("positions " + q(path) + " --json", "ulimit -v 524288;"));
+  EXPECT_EQ(p["frames"], json({0, 1}));
+}
+
+}  // namespace
+}  // namespace mocast::testing

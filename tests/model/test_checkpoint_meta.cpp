@@ -1,0 +1,132 @@
+// Checkpoint metadata (checkpoint_meta.h): meta.json round trip, and every broken meta.json or a
+// missing folder gives an error that names meta.json and says what to do, both through the C++
+// API and through `mocast eval --checkpoint` (exit status 2, `FILE:LINE:COL: error:` + `hint:`,
+// no crash, nothing written).
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "model/checkpoint_meta.h"
+#include "model_test_util.h"
+
+namespace mocast::model {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::expectCliError;
+using testing::mocastBinary;
+using testing::shellQuote;
+using testing::runProcess;
+using testing::scratchDir;
+using testing::sharedData;
+using testing::writeText;
+
+CheckpointMeta cmuMeta(Arch arch) {
+  CheckpointMeta m;
+  m.spec.arch = arch;
+  EXPECT_TRUE(applyPreset("cmu-3d-10-25", m.spec, &m.dataset));
+  m.name = archName(arch) + "-cmu-3d-10-25";
+  m.skeleton = "cmu";
+  m.skeletonJoints = 38;
+  m.parameters = parameterCount(m.spec);
+  return m;
+}
+
+TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
+  for (Arch arch : {Arch::Ltd, Arch::Dense}) {
+    CheckpointMeta m = cmuMeta(arch);
+    m.spec.growth = 64;
+    m.spec.firstLayer = DenseFirstLayer::Keep;
+    m.spec.leakySlope = 0.2;
+    auto back = metaFromJson(metaToJson(m), "meta.json");
+    ASSERT_TRUE(back.ok()) << back.error().format();
+    EXPECT_EQ(back->spec.arch, arch);
+    EXPECT_EQ(back->spec.nodeCount, 75);
+    EXPECT_EQ(back->spec.dctN, 30);
+    EXPECT_EQ(back->spec.outputN, 25);
+    EXPECT_EQ(back->spec.jointSet, "cmu-25");
+    EXPECT_EQ(back->skeletonJoints, 38);
+    EXPECT_EQ(back->parameters, m.parameters);
+    if (arch == Arch::Dense) {
+      EXPECT_EQ(back->spec.growth, 64);
+      EXPECT_EQ(back->spec.firstLayer, DenseFirstLayer::Keep);
+      EXPECT_DOUBLE_EQ(back->spec.leakySlope, 0.2);
+    }
+  }
+}
+
+struct BadMeta {
+  const char* name;
+  void (*mutate)(nlohmann::json&);
+  const char* what;  // expected in the error line
+};
+
+const BadMeta kBadMetas[] = {
+    {"bad-magic", [](nlohmann::json& j) { j["magic"] = "pytorch-checkpoint"; }, "'magic'"},
+    {"missing-field", [](nlohmann::json& j) { j.erase("dct_n"); }, "'dct_n' is missing"},
+    {"wrong-node-n", [](nlohmann::json& j) { j["node_n"] = 66; }, "'node_n' is 66"},
+    {"unknown-joint-set", [](nlohmann::json& j) { j["joint_set"] = "cmu-31"; }, "'joint_set' is 'cmu-31'"},
+    {"wrong-type", [](nlohmann::json& j) { j["input_n"] = "ten"; }, "'input_n' must be an integer"},
+    {"newer-version", [](nlohmann::json& j) { j["format_version"] = 99; }, "format_version 99"},
+};
+
+TEST(CheckpointMeta, EveryBrokenFieldIsNamedWithAHint) {
+  for (const BadMeta& bad : kBadMetas) {
+    nlohmann::json j = metaToJson(cmuMeta(Arch::Ltd));
+    bad.mutate(j);
+    auto m = metaFromJson(j, "ckpt/meta.json");
+    ASSERT_FALSE(m.ok()) << bad.name;
+    EXPECT_EQ(m.error().file, "ckpt/meta.json") << bad.name;
+    EXPECT_NE(m.error().what.find(bad.what), std::string::npos) << bad.name << ": " << m.error().what;
+    EXPECT_FALSE(m.error().hint.empty()) << bad.name;
+  }
+}
+
+TEST(CheckpointMeta, MissingFolderAndInvalidJson) {
+  std::string dir = scratchDir("meta-missing");
+  auto missing = readMeta(dir + "/no-such-checkpoint");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().what.find("checkpoint folder not found"), std::string::npos);
+  EXPECT_FALSE(missing.error().hint.empty());
+  fs::create_directories(dir + "/broken");
+  writeText(dir + "/broken/meta.json", "{\"magic\": \"mocast-checkpoint\", ");
+  auto broken = readMeta(dir + "/broken");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_NE(broken.error().file.find("meta.json"), std::string::npos);
+  EXPECT_NE(broken.error().what.find("not valid JSON"), std::string::npos);
+}
+
+// Snapshot of every file under `dir` (to check that a failing command wrote nothing).
+std::vector<std::string> listing(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(CheckpointMeta, EvalCommandReportsBrokenMetaCleanly) {
+#ifndef MOCAST_TEST_WITH_PLUGIN
+  GTEST_SKIP() << "built without LibTorch: mocast eval --checkpoint needs the model plugin";
+#endif
+  std::string root = scratchDir("meta-cli");
+  for (const BadMeta& bad : kBadMetas) {
+    std::string dir = root + "/" + bad.name;
+    fs::create_directories(dir);
+    nlohmann::json j = metaToJson(cmuMeta(Arch::Ltd));
+    bad.mutate(j);
+    writeText(dir + "/meta.json", j.dump(2));
+    writeText(dir + "/weights.pt", "not reached");
+  }
+  std::vector<std::string> before = listing(root);
+  const std::string eval = shellQuote(mocastBinary()) + " eval --data " + shellQuote(sharedData() + "/cmu") + " --checkpoint ";
+  for (const BadMeta& bad : kBadMetas) {
+    SCOPED_TRACE(bad.name);
+    expectCliError(runProcess(eval + shellQuote(root + "/" + bad.name)), std::string(bad.name) + "/meta.json", bad.what);
+  }
+  SCOPED_TRACE("missing folder");
+  expectCliError(runProcess(eval + shellQuote(root + "/absent")), "absent", "checkpoint folder not found");
+  EXPECT_EQ(listing(root), before);
+}
+
+}  // namespace
+}  // namespace mocast::model
