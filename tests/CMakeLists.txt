@@ -1,16 +1,26 @@
-# Tests mirror the modules: motion (no LibTorch), model (LibTorch, one process per binary),
-# render and app. Data comes from ../shared/data in place; a missing folder fails loudly.
+# Tests mirror the modules: motion (no LibTorch), model (LibTorch: one process per binary, as
+# LibTorch costs ~0.6 s per process), render and app. Real data is read in place from
+# ../shared/data; a missing folder fails loudly.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(MOCAST_TEST_ENV "MOCAST_SHARED_DATA=${MOCAST_SHARED_DATA};MOCAST_SOURCE_DIR=${CMAKE_SOURCE_DIR};MOCAST_BUILD_DIR=${CMAKE_BINARY_DIR}")
+set(MOCAST_TEST_ENV
+  "MOCAST_SHARED_DATA=${MOCAST_SHARED_DATA}"
+  "MOCAST_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "MOCAST_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  "MOCAST_HOME=${CMAKE_SOURCE_DIR}")
 
-if(MOCAST_WITH_TORCH)
-  add_executable(test_model_torch
-    model/test_gcn_ops.cpp
-  )
-  target_link_libraries(test_model_torch PRIVATE mocast_model GTest::gtest_main)
-  # One process for the whole binary: LibTorch costs ~0.6 s per process.
-  add_test(NAME model_torch COMMAND test_model_torch)
-  set_tests_properties(model_torch PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 900)
-endif()
+# Every test binary gets the support header and the default locations.
+function(mocast_test_target target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  target_compile_definitions(${target} PRIVATE
+    MOCAST_DEFAULT_SHARED_DATA="${MOCAST_SHARED_DATA}"
+    MOCAST_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    MOCAST_DEFAULT_BUILD_DIR="${CMAKE_BINARY_DIR}")
+endfunction()
+
+add_subdirectory(motion)
+add_subdirectory(model)
+add_subdirectory(app)
+add_subdirectory(fuzz/replay)  # replays tests/fuzz/regressions (the fuzz targets: MOCAST_FUZZ)
+add_subdirectory(render)   # golden images and the viewer under Xvfb

@@ -1,0 +1,8 @@
+# Renderer tests: golden images through OSMesa (no X) and the real viewer window under Xvfb,
+# driven by the scripts in tests/gui. Every GL test runs pinned to GL 3.3 core.
+set(MOCAST_GL_ENV ${MOCAST_TEST_ENV} "MESA_GL_VERSION_OVERRIDE=3.3FC" "MESA_GLSL_VERSION_OVERRIDE=330")
+
+add_executable(test_render test_golden.cpp test_gui.cpp)
+target_link_libraries(test_render PRIVATE mocast_app_core GTest::gtest_main)
+mocast_test_target(test_render)
+gtest_discover_tests(test_render PROPERTIES ENVIRONMENT "${MOCAST_GL_ENV}" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
