@@ -19,6 +19,19 @@ function(mocast_test_target target)
     MOCAST_DEFAULT_BUILD_DIR="${CMAKE_BINARY_DIR}")
 endfunction()
 
+# Registers each GoogleTest case of `target` as its own ctest test, with an environment list.
+# gtest_discover_tests(PROPERTIES ENVIRONMENT ...) would split the list into separate properties,
+# so the environment is set from a ctest include file that runs after discovery.
+#   mocast_discover_tests(target PREFIX "motion." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
+function(mocast_discover_tests target)
+  cmake_parse_arguments(ARG "" "PREFIX;TIMEOUT" "ENV" ${ARGN})
+  gtest_discover_tests(${target} TEST_PREFIX "${ARG_PREFIX}" TEST_LIST ${target}_TESTS
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  set(env_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_env.cmake")
+  file(WRITE "${env_file}" "set_tests_properties(\${${target}_TESTS} PROPERTIES ENVIRONMENT [==[${ARG_ENV}]==])\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${env_file}")
+endfunction()
+
 add_subdirectory(motion)
 add_subdirectory(model)
 add_subdirectory(app)

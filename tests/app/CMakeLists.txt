@@ -7,13 +7,4 @@ target_link_libraries(test_app PRIVATE mocast_motion nlohmann_json::nlohmann_jso
 target_include_directories(test_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
 mocast_test_target(test_app)
 add_dependencies(test_app mocast)
-gtest_discover_tests(test_app
-  TEST_PREFIX "app."
-  TEST_LIST test_app_TESTS
-  PROPERTIES TIMEOUT 300
-  DISCOVERY_TIMEOUT 60)
-# PROPERTIES would split the MOCAST_TEST_ENV list into separate properties: set it from a ctest
-# include file that runs after discovery, on the discovered list.
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/test_app_env.cmake"
-  "set_tests_properties(\${test_app_TESTS} PROPERTIES ENVIRONMENT [==[${MOCAST_TEST_ENV}]==])\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/test_app_env.cmake")
+mocast_discover_tests(test_app PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})

@@ -5,4 +5,4 @@ set(MOCAST_GL_ENV ${MOCAST_TEST_ENV} "MESA_GL_VERSION_OVERRIDE=3.3FC" "MESA_GLSL
 add_executable(test_render test_golden.cpp test_gui.cpp)
 target_link_libraries(test_render PRIVATE mocast_app_core GTest::gtest_main)
 mocast_test_target(test_render)
-gtest_discover_tests(test_render PROPERTIES ENVIRONMENT "${MOCAST_GL_ENV}" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+mocast_discover_tests(test_render PREFIX "render." TIMEOUT 600 ENV ${MOCAST_GL_ENV})
