@@ -15,6 +15,7 @@ CommandRun setupPredictCommand(CLI::App& parent);
 CommandRun setupImportCommand(CLI::App& parent);
 CommandRun setupPackCommand(CLI::App& parent);
 CommandRun setupRenderCommand(CLI::App& parent);
+CommandRun setupExportCommand(CLI::App& parent);
 CommandRun setupViewCommand(CLI::App& parent);
 CommandRun setupDemoClipCommand(CLI::App& parent);
 void recordCommandLine(int argc, char** argv);
@@ -29,6 +30,7 @@ const std::vector<CliCommand>& cliCommands() {
       {"import-pytorch", "turn PyTorch weights into a checkpoint", setupImportCommand},
       {"pack-checkpoint", "copy a checkpoint's meta and weights", setupPackCommand},
       {"render", "draw the scene offscreen to PNG", setupRenderCommand},
+      {"export", "write a forecast as GIF, glTF/GLB, BVH or PNG frames", setupExportCommand},
       {"view", "the 3D viewer", setupViewCommand},
       {"demo-clip", "write mocast's own demo walk", setupDemoClipCommand},
   };

@@ -55,7 +55,8 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
     scene.views.push_back({{0, 0, width, height}, settings.camera, {}});
     return scene;
   }
-  step = std::clamp(step, 1, session.outputN());
+  // Steps <= 0 are the observed frames of the window (0 the last one): the ground truth alone.
+  step = std::clamp(step, 1 - session.inputN(), session.outputN());
   const int frame = std::min(session.predictionStart() + step - 1, session.frameCount() - 1);
   const float* truthFrame = session.truth().frame(frame);
 
@@ -72,6 +73,7 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
   for (size_t t = 0; t < session.tracks().size(); ++t) {
     const Track& track = session.tracks()[t];
     if (!track.visible) continue;
+    if (step <= 0) continue;
     auto forecast = session.forecast(t, session.windowStart());
     if (!forecast || step > forecast->predicted.frames) continue;
     render::Figure f = figureFrom(session, forecast->predicted.frame(step - 1), track.color);
@@ -128,6 +130,11 @@ std::string captionText(const Session& session, int step) {
   std::string file = std::filesystem::path(session.clip().path).filename().string();
   char buf[256];
   double ms = step * session.labelledFrameMs();
+  if (step <= 0) {  // an observed frame (exports of the whole window)
+    std::snprintf(buf, sizeof buf, "%s  start %d  observed %.0f ms", file.c_str(), session.predictionStart(),
+                  (step - 1) * session.labelledFrameMs());
+    return buf;
+  }
   if (std::fabs(session.realFrameMs() - session.labelledFrameMs()) > 0.5)
     std::snprintf(buf, sizeof buf, "%s  start %d  +%.0f ms (%d/%d; %.0f ms real)", file.c_str(), session.predictionStart(),
                   ms, step, session.outputN(), step * session.realFrameMs());

@@ -25,7 +25,7 @@ struct ViewSettings {
 void frameCamera(const Session& session, render::OrbitCamera& camera);
 
 // The scene at horizon step `step` (1..outputN) of the current window, for a target of
-// width × height pixels.
+// width × height pixels. Steps 1-inputN..0 are the observed frames, drawn without the models.
 render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width, int height);
 
 // Legend entries for the visible sequences.

@@ -4,6 +4,7 @@ find_package(glm REQUIRED)
 
 add_library(mocast_motion STATIC
   bvh_reader.cpp
+  bvh_from_positions.cpp
   bvh_writer.cpp
   clip_finish.cpp
   dataset_skeletons.cpp

@@ -49,6 +49,8 @@ glm::dmat3 nearestRotation(glm::dmat3 m) {
   return m;
 }
 
+}  // namespace
+
 // Euler angles (degrees) for M = Rz(a) Rx(b) Ry(c), intrinsic ZXY.
 glm::dvec3 eulerZXY(const glm::dmat3& rotation) {
   const glm::dmat3 m = nearestRotation(rotation);
@@ -67,8 +69,6 @@ glm::dvec3 eulerZXY(const glm::dmat3& rotation) {
   }
   return glm::degrees(glm::dvec3(a, b, c));
 }
-
-}  // namespace
 
 Result<std::string> formatBvh(const Clip& clip) {
   const Skeleton& s = clip.skeleton;

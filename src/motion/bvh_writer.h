@@ -4,6 +4,9 @@
 
 #include <string>
 
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
 #include "motion/clip.h"
 
 namespace mocast::motion {
@@ -16,5 +19,8 @@ Status saveBvh(const Clip& clip, const std::string& path);
 
 // The same motion with every exp-map rotation re-expressed as ZXY Euler channels in degrees.
 Clip toEulerClip(const Clip& clip);
+
+// Euler angles in degrees (Z, X, Y) with rotation = Rz Rx Ry, the order toEulerClip writes.
+glm::dvec3 eulerZXY(const glm::dmat3& rotation);
 
 }  // namespace mocast::motion
