@@ -22,5 +22,6 @@ endfunction()
 add_subdirectory(motion)
 add_subdirectory(model)
 add_subdirectory(app)
+add_subdirectory(export)  # mocast export: GIF, glTF/GLB, BVH, PNG frames
 add_subdirectory(fuzz/replay)  # replays tests/fuzz/regressions (the fuzz targets: MOCAST_FUZZ)
 add_subdirectory(render)   # golden images and the viewer under Xvfb
