@@ -108,8 +108,7 @@ Window expectedWindow(const std::string& clip, int start) {
   int outN = int(pred["predicted_mm"].size());
   json pos = parseJson(mocast("positions " + q(data(clip)) + " --fps 25 --zero-root --y-up --json --frames " +
                               std::to_string(start) + ":" + std::to_string(start + w.inputN + outN)));
-  w.truth = pos["frames"];
-  if (w.truth.is_null()) w.truth = pos["positions_mm"];
+  w.truth = pos["positions_mm"];
   EXPECT_EQ(w.truth.size(), size_t(w.inputN + outN)) << pos.dump().substr(0, 300);
   w.predicted = json::array();
   for (int k = 0; k < w.inputN; ++k) w.predicted.push_back(w.truth[size_t(k)]);
