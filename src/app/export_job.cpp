@@ -1,6 +1,7 @@
 // Running one export (see export_job.h).
 #include "app/export_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

@@ -228,6 +228,9 @@ Status GifWriter::finish() {
   gif_ = nullptr;
   if (ok != GIF_OK) return makeError(path_, 0, 0, gifError(path_, err, "finish the file"), "check the disk");
   std::error_code ec;
+  // giflib creates files 0600; give the GIF the mode every other output gets.
+  namespace fs = std::filesystem;
+  fs::permissions(tmp_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) return makeError(path_, 0, 0, "cannot move the GIF into place: " + ec.message(), "check the folder's permissions");
   tmp_.clear();

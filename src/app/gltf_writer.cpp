@@ -3,6 +3,7 @@
 // built where the joints stand in that frame.
 #include "app/gltf_writer.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -132,10 +133,10 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
     used.insert(name);
     return name;
   };
-  std::vector<float> times(size_t(n));
+  std::vector<float> times(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) times[size_t(k)] = float(k / frames.fps);
   const int timeAccessor = bin.addFloats(times, 1, "SCALAR", 0, true);
-  std::vector<std::vector<int>> children(size_t(joints));
+  std::vector<std::vector<int>> children(static_cast<size_t>(joints));
   for (int j = 0; j < joints; ++j)
     if (parents[size_t(j)] >= 0) children[size_t(parents[size_t(j)])].push_back(j);
 
@@ -146,8 +147,8 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
     const std::string key = asciiNodeName(seq.name);
     const int first = int(nodes.size());
     // World rotations and local TRS per frame and joint.
-    std::vector<glm::quat> world(size_t(joints));
-    std::vector<std::vector<float>> trans(size_t(joints)), rots(size_t(joints));
+    std::vector<glm::quat> world(static_cast<size_t>(joints));
+    std::vector<std::vector<float>> trans(static_cast<size_t>(joints)), rots(static_cast<size_t>(joints));
     for (int f = 0; f < n; ++f)
       for (int j = 0; j < joints; ++j) {
         int pj = parents[size_t(j)];

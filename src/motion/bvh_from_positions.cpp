@@ -97,7 +97,7 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
   out.units.units = Units::Millimetre;
   out.units.reason = "written by mocast export in millimetres";
   out.up = UpAxis::Y;
-  std::vector<int> childCount(size_t(joints), 0);
+  std::vector<int> childCount(static_cast<size_t>(joints), 0);
   for (const Joint& j : src.joints)
     if (j.parent >= 0) ++childCount[size_t(j.parent)];
   for (const Joint& j : src.joints) {
@@ -110,12 +110,12 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
     out.skeleton.addJoint(j.name, j.parent, o, ch, endSite);
   }
   const Skeleton& s = out.skeleton;
-  std::vector<std::vector<int>> children(size_t(joints));
+  std::vector<std::vector<int>> children(static_cast<size_t>(joints));
   for (int j = 0; j < joints; ++j)
     if (s.joints[size_t(j)].parent >= 0) children[size_t(s.joints[size_t(j)].parent)].push_back(j);
   out.values.assign(size_t(out.frameCount) * s.channelCount, 0.0f);
-  std::vector<glm::dvec3> fitted(size_t(joints));
-  std::vector<glm::dmat3> world(size_t(joints));
+  std::vector<glm::dvec3> fitted(static_cast<size_t>(joints));
+  std::vector<glm::dmat3> world(static_cast<size_t>(joints));
   double boneSum = 0, posSum = 0;
   long bones = 0, points = 0;
   for (int f = 0; f < positions.frames; ++f) {
@@ -153,7 +153,7 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
       for (int a = 0; a < 3; ++a) row[k++] = float(e[a]);
     }
     // Measure what the written (float) channels reproduce, as a reader will see them.
-    std::vector<glm::dvec3> back(size_t(joints));
+    std::vector<glm::dvec3> back(static_cast<size_t>(joints));
     poseFrame(s, row, false, NonRootPositions::Replace, back.data());
     for (int j = 0; j < joints; ++j) {
       double err = glm::length(back[size_t(j)] - target(j));

@@ -4,8 +4,12 @@
 // expected positions from `mocast predict --json` / `mocast positions --json`.
 #include <gif_lib.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -148,8 +152,9 @@ TEST(ExportGif, H36mWindowDecodesWithGiflibAndIdentify) {
   EXPECT_EQ(count, 20);
   // The reserved colours, from configs/palette.json, are in the global palette exactly.
   json pal = paletteJson();
-  std::vector<std::string> reserved = {pal["background"], pal["floor"][0], pal["floor"][1], pal["ground_truth"],
-                                       pal["models"]["zero-velocity"]};
+  std::vector<std::string> reserved;
+  for (const json& c : {pal["background"], pal["floor"][0], pal["floor"][1], pal["ground_truth"], pal["models"]["zero-velocity"]})
+    reserved.push_back(c.get<std::string>());
   for (const std::string& hex : reserved)
     EXPECT_NE(std::find(d.palette.begin(), d.palette.end(), hexBytes(hex)), d.palette.end()) << hex;
   // Every frame against the PNG render of the same frame: reserved colours kept exactly, the
