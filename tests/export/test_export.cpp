@@ -313,23 +313,23 @@ TEST(ExportBvh, CmuForecastReadsBackToThePredictedPositions) { checkBvh(kCmu, 40
 
 TEST(ExportErrors, BadArgumentsWriteNothing) {
   const std::string c = "export --clip " + q(data(kH36m)) + " --zero-velocity ";
-  expectUserError(mocast(c + "--start 10 --format webm --out a.webm"), "error: unknown --format 'webm'");
+  expectUserError(mocast(c + "--start 10 --format webm --out a.webm"), "command-line:1:0: error: unknown --format 'webm'");
   expectUserError(mocast(c + "--start 10 --format gif --out a.png"),
-                  "error: --format gif writes a .gif file; --out is 'a.png'");
-  expectUserError(mocast(c + "--format gif --out a.gif"), "error: --range window needs --start S");
-  expectUserError(mocast(c + "--start 10 --format glb --fps 30 --out a.glb"), "error: --fps applies to gif and png-seq only");
-  expectUserError(mocast(c + "--start 10 --format gif --fps 0.5e3 --out a.gif"), "error: --fps must lie in (0, 100]");
-  expectUserError(mocast(c + "--start 10 --format gif --range all --out a.gif"), "error: unknown --range 'all'");
+                  "command-line:1:0: error: --format gif writes a .gif file; --out is 'a.png'");
+  expectUserError(mocast(c + "--format gif --out a.gif"), "command-line:1:0: error: --range window needs --start S");
+  expectUserError(mocast(c + "--start 10 --format glb --fps 30 --out a.glb"), "command-line:1:0: error: --fps applies to gif and png-seq only");
+  expectUserError(mocast(c + "--start 10 --format gif --fps 0.5e3 --out a.gif"), "command-line:1:0: error: --fps must lie in (0, 100]");
+  expectUserError(mocast(c + "--start 10 --format gif --range all --out a.gif"), "command-line:1:0: error: unknown --range 'all'");
   expectUserError(mocast(c + "--start 10 --format gif --size 10x10 --out a.gif"),
-                  "error: --size '10x10' is not WIDTHxHEIGHT between 16 and 8192");
+                  "command-line:1:0: error: --size '10x10' is not WIDTHxHEIGHT between 16 and 8192");
   expectUserError(mocast(c + "--start 10 --format gif --out no/such/dir/a.gif"),
-                  "no/such/dir/a.gif: error: the folder no/such/dir does not exist");
+                  "no/such/dir/a.gif:0:0: error: the folder no/such/dir does not exist");
   CliRun past = mocast(c + "--start 99999 --format glb --out a.glb");
   EXPECT_EQ(past.status, 2);
   EXPECT_NE(past.err.find("is past the last window start"), std::string::npos) << past.err;
   EXPECT_TRUE(past.leftInCwd.empty());
   expectUserError(mocast("export --clip " + q(data(kH36m)) + " --start 10 --format bvh --out a.bvh"),
-                  "error: a BVH holds one prediction; this export has 0 models");
+                  "command-line:1:0: error: a BVH holds one prediction; this export has 0 models");
 }
 
 TEST(ExportJob, CancelledGifLeavesNothingBehind) {

@@ -9,6 +9,12 @@ import validator from 'gltf-validator';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
+// three.js's FileLoader (used for the inlined .bin) reports progress with the browser's
+// ProgressEvent, which node 20 lacks.
+globalThis.ProgressEvent ??= class ProgressEvent extends Event {
+  constructor(type, init = {}) { super(type); Object.assign(this, init); }
+};
+
 const [file, expectedFile] = process.argv.slice(2);
 const bytes = new Uint8Array(fs.readFileSync(file));
 const readExternal = (uri) =>
