@@ -22,11 +22,16 @@ int main(int argc, char** argv) {
   double minSeconds = 0.2, fps = 25;
   for (int i = 1; i + 1 < argc; i += 2) {
     std::string a = argv[i];
-    if (a == "--frames") dir = argv[i + 1];
-    else if (a == "--out") out = argv[i + 1];
-    else if (a == "--round") round = std::atoi(argv[i + 1]);
-    else if (a == "--min-seconds") minSeconds = std::atof(argv[i + 1]);
-    else if (a == "--fps") fps = std::atof(argv[i + 1]);
+    if (a == "--frames")
+      dir = argv[i + 1];
+    else if (a == "--out")
+      out = argv[i + 1];
+    else if (a == "--round")
+      round = std::atoi(argv[i + 1]);
+    else if (a == "--min-seconds")
+      minSeconds = std::atof(argv[i + 1]);
+    else if (a == "--fps")
+      fps = std::atof(argv[i + 1]);
   }
   std::vector<std::string> names;
   for (auto& e : fs::directory_iterator(dir))
@@ -49,16 +54,21 @@ int main(int argc, char** argv) {
     auto t0 = std::chrono::steady_clock::now();
     std::vector<const render::Image*> samples;
     for (auto& f : frames) samples.push_back(&f);
-    app::GifWriter gif(out, frames[0].width, frames[0].height, app::buildGifPalette(samples, reserved));
+    app::GifWriter gif(out, frames[0].width, frames[0].height,
+                       app::buildGifPalette(samples, reserved));
     for (size_t k = 0; k < frames.size(); ++k)
-      if (Status s = gif.add(frames[k], delays[k]); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().format().c_str()), 1;
-    if (Status s = gif.finish(); !s.ok()) return std::fprintf(stderr, "%s\n", s.error().format().c_str()), 1;
+      if (Status s = gif.add(frames[k], delays[k]); !s.ok())
+        return std::fprintf(stderr, "%s\n", s.error().format().c_str()), 1;
+    if (Status s = gif.finish(); !s.ok())
+      return std::fprintf(stderr, "%s\n", s.error().format().c_str()), 1;
     double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     best = std::min(best, dt), total += dt, ++reps;
   }
-  std::printf("{\"tool\": \"mocast\", \"round\": %d, \"frames\": %zu, \"width\": %d, \"height\": %d, \"reps\": %d, "
-              "\"best_s\": %.6f, \"mean_s\": %.6f, \"bytes\": %llu}\n",
-              round, frames.size(), frames[0].width, frames[0].height, reps, best, total / reps,
-              (unsigned long long)fs::file_size(out));
+  std::printf(
+      "{\"tool\": \"mocast\", \"round\": %d, \"frames\": %zu, \"width\": %d, \"height\": %d, "
+      "\"reps\": %d, "
+      "\"best_s\": %.6f, \"mean_s\": %.6f, \"bytes\": %llu}\n",
+      round, frames.size(), frames[0].width, frames[0].height, reps, best, total / reps,
+      (unsigned long long)fs::file_size(out));
   return 0;
 }

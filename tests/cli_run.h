@@ -48,7 +48,8 @@ inline CliRun mocast(const std::string& args, const std::string& prefix = "") {
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   r.out = slurp(base + "/out");
   r.err = slurp(base + "/err");
-  for (auto& e : std::filesystem::directory_iterator(cwd)) r.leftInCwd.push_back(e.path().filename().string());
+  for (auto& e : std::filesystem::directory_iterator(cwd))
+    r.leftInCwd.push_back(e.path().filename().string());
   return r;
 }
 

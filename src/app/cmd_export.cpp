@@ -22,18 +22,26 @@ struct ExportOptions {
 int runExportCommand(const ExportOptions& o) {
   ExportRequest r;
   auto format = parseExportFormat(o.format);
-  if (!format) return reportError(usageError("unknown --format '" + o.format + "'", "use gif, gltf, glb, bvh or png-seq"));
+  if (!format)
+    return reportError(
+        usageError("unknown --format '" + o.format + "'", "use gif, gltf, glb, bvh or png-seq"));
   r.format = *format;
   r.out = o.out;
   r.fps = o.fps;
   r.horizon = o.horizon;
-  if (o.range == "window") r.range = ExportRange::Window;
-  else if (o.range == "clip") r.range = ExportRange::Clip;
-  else return reportError(usageError("unknown --range '" + o.range + "'", "use window (one forecast) or clip (every frame)"));
+  if (o.range == "window")
+    r.range = ExportRange::Window;
+  else if (o.range == "clip")
+    r.range = ExportRange::Clip;
+  else
+    return reportError(usageError("unknown --range '" + o.range + "'",
+                                  "use window (one forecast) or clip (every frame)"));
   if (r.range == ExportRange::Window && o.view.start < 0)
-    return reportError(usageError("--range window needs --start S", "e.g. --start 100, the first observed frame"));
+    return reportError(
+        usageError("--range window needs --start S", "e.g. --start 100, the first observed frame"));
   if (r.range == ExportRange::Window && o.horizon != 0)
-    return reportError(usageError("--horizon is for --range clip", "a window export shows every step of the forecast"));
+    return reportError(usageError("--horizon is for --range clip",
+                                  "a window export shows every step of the forecast"));
   auto size = o.view.parsedSize();
   if (!size) return reportError(size.error());
   r.width = size->first, r.height = size->second;
@@ -53,13 +61,21 @@ int runExportCommand(const ExportOptions& o) {
 
 CommandRun setupExportCommand(CLI::App& parent) {
   auto o = std::make_shared<ExportOptions>();
-  CLI::App* cmd = parent.add_subcommand("export", "Write a forecast as GIF, glTF/GLB, BVH or PNG frames");
+  CLI::App* cmd =
+      parent.add_subcommand("export", "Write a forecast as GIF, glTF/GLB, BVH or PNG frames");
   o->view.addTo(cmd, false);
-  cmd->add_option("--format", o->format, "gif, gltf (+ .bin), glb, bvh (one model) or png-seq (a folder)")->required();
+  cmd->add_option("--format", o->format,
+                  "gif, gltf (+ .bin), glb, bvh (one model) or png-seq (a folder)")
+      ->required();
   cmd->add_option("--out", o->out, "the file to write (a new folder for png-seq)")->required();
-  cmd->add_option("--fps", o->fps, "GIF / PNG frame rate (default: the clip's 25 Hz); glTF and BVH keep the frame times");
-  cmd->add_option("--range", o->range, "window: the observed and predicted frames of --start (default); clip: every frame");
-  cmd->add_option("--horizon", o->horizon, "with --range clip, the forecast step each frame shows (default: the last)");
+  cmd->add_option(
+      "--fps", o->fps,
+      "GIF / PNG frame rate (default: the clip's 25 Hz); glTF and BVH keep the frame times");
+  cmd->add_option(
+      "--range", o->range,
+      "window: the observed and predicted frames of --start (default); clip: every frame");
+  cmd->add_option("--horizon", o->horizon,
+                  "with --range clip, the forecast step each frame shows (default: the last)");
   return [o] { return runExportCommand(*o); };
 }
 

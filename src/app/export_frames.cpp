@@ -27,14 +27,17 @@ Result<ExportFrames> collectExportFrames(Session& session, ExportRange range, in
     for (int k = 0; k < inN + outN; ++k) out.frames.push_back({s + k, s, k - inN + 1});
   } else {
     if (horizon < 1 || horizon > outN)
-      return usageError("--horizon " + std::to_string(horizon) + " is outside 1.." + std::to_string(outN),
-                        "pick a forecast step the models predict");
+      return usageError(
+          "--horizon " + std::to_string(horizon) + " is outside 1.." + std::to_string(outN),
+          "pick a forecast step the models predict");
     // Frame f shows the forecast made from the window starting at f - inputN - horizon + 1.
-    for (int s = 0; s <= session.lastStart(); ++s) out.frames.push_back({s + inN + horizon - 1, s, horizon});
+    for (int s = 0; s <= session.lastStart(); ++s)
+      out.frames.push_back({s + inN + horizon - 1, s, horizon});
   }
   if (out.frames.empty() || out.frames.back().frame >= session.frameCount())
-    return usageError("the clip is too short for one window of " + std::to_string(inN + outN) + " frames",
-                      "pick a longer clip");
+    return usageError(
+        "the clip is too short for one window of " + std::to_string(inN + outN) + " frames",
+        "pick a longer clip");
   const int joints = session.truth().joints, n = int(out.frames.size());
   auto init = [&](ExportSequence& q) {
     q.positions.resize(n, joints);
@@ -47,7 +50,8 @@ Result<ExportFrames> collectExportFrames(Session& session, ExportRange range, in
   truth.color = palette().groundTruth;
   init(truth);
   for (int k = 0; k < n; ++k) {
-    std::memcpy(truth.positions.at(k, 0), session.truth().frame(out.frames[size_t(k)].frame), sizeof(float) * 3 * joints);
+    std::memcpy(truth.positions.at(k, 0), session.truth().frame(out.frames[size_t(k)].frame),
+                sizeof(float) * 3 * joints);
     truth.positions.frameIndex[size_t(k)] = out.frames[size_t(k)].frame;
   }
   out.sequences.push_back(truth);
@@ -67,12 +71,14 @@ Result<ExportFrames> collectExportFrames(Session& session, ExportRange range, in
         std::memcpy(q.positions.at(k, 0), truth.positions.at(k, 0), sizeof(float) * 3 * joints);
         continue;
       }
-      if (f.step > forecast->predicted.frames) {  // a shorter horizon than the others: hold its last pose
+      if (f.step >
+          forecast->predicted.frames) {  // a shorter horizon than the others: hold its last pose
         std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(forecast->predicted.frames - 1),
                     sizeof(float) * 3 * joints);
         continue;
       }
-      std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(f.step - 1), sizeof(float) * 3 * joints);
+      std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(f.step - 1),
+                  sizeof(float) * 3 * joints);
       q.mpjpe[size_t(k)] = forecast->mpjpe[size_t(f.step - 1)];
     }
     out.sequences.push_back(std::move(q));

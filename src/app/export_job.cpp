@@ -21,8 +21,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // ImGui's float → byte conversion (IM_F32_TO_INT8_SAT), which is how the legend's colours land.
-std::uint8_t toByte(float x) { return std::uint8_t(int(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f)); }
-Rgb toRgb(glm::vec3 c) { return {toByte(c.r), toByte(c.g), toByte(c.b)}; }
+std::uint8_t toByte(float x) {
+  return std::uint8_t(int(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f));
+}
+Rgb toRgb(glm::vec3 c) {
+  return {toByte(c.r), toByte(c.g), toByte(c.b)};
+}
 
 std::string sizeText(const std::string& path) {
   std::error_code ec;
@@ -32,10 +36,13 @@ std::string sizeText(const std::string& path) {
   return buf;
 }
 
-Error cancelled(const std::string& out) { return makeError(out, 0, 0, "export cancelled", "nothing was written"); }
+Error cancelled(const std::string& out) {
+  return makeError(out, 0, 0, "export cancelled", "nothing was written");
+}
 
 // Renders the exported frames one by one (resampled to the output rate) and hands them on.
-Status renderFrames(Session& session, const ExportRequest& r, const ExportFrames& frames, const ExportProgress& progress,
+Status renderFrames(Session& session, const ExportRequest& r, const ExportFrames& frames,
+                    const ExportProgress& progress,
                     const std::function<Status(const render::Image&, int index, int total)>& sink) {
   auto renderer = OffscreenFrames::create(r.width, r.height);
   if (!renderer) return renderer.error();
@@ -54,8 +61,8 @@ Status renderFrames(Session& session, const ExportRequest& r, const ExportFrames
   return okStatus();
 }
 
-Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& frames, const ExportProgress& progress,
-                 ExportResult& result) {
+Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& frames,
+                 const ExportProgress& progress, ExportResult& result) {
   const double fps = r.fps > 0 ? r.fps : frames.fps;
   const int total = int(resampleFrames(int(frames.frames.size()), frames.fps, fps).size());
   std::vector<int> delays = gifDelays(total, fps);
@@ -77,7 +84,8 @@ Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& f
   } else {
     ExportFrames sampled = frames;
     sampled.frames.clear();
-    for (int i = 0; i < 8; ++i) sampled.frames.push_back(frames.frames[frames.frames.size() * size_t(i) / 8]);
+    for (int i = 0; i < 8; ++i)
+      sampled.frames.push_back(frames.frames[frames.frames.size() * size_t(i) / 8]);
     ExportRequest once = r;
     once.fps = 0;
     MOCAST_TRY(renderFrames(session, once, sampled, {}, [&](const render::Image& img, int, int) {
@@ -87,25 +95,29 @@ Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& f
     std::vector<const render::Image*> samples;
     for (const auto& img : kept) samples.push_back(&img);
     gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved));
-    MOCAST_TRY(renderFrames(session, r, frames, progress,
-                            [&](const render::Image& img, int k, int) { return gif->add(img, delays[size_t(k)]); }));
+    MOCAST_TRY(renderFrames(
+        session, r, frames, progress,
+        [&](const render::Image& img, int k, int) { return gif->add(img, delays[size_t(k)]); }));
   }
   MOCAST_TRY(gif->finish());
   result.written.push_back(r.out);
-  result.notes.push_back(std::to_string(total) + " frames at " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                         ", " + sizeText(r.out));
+  result.notes.push_back(std::to_string(total) + " frames at " + std::to_string(r.width) + "x" +
+                         std::to_string(r.height) + ", " + sizeText(r.out));
   return okStatus();
 }
 
-Status exportPngs(Session& session, const ExportRequest& r, const ExportFrames& frames, const ExportProgress& progress,
-                  ExportResult& result) {
+Status exportPngs(Session& session, const ExportRequest& r, const ExportFrames& frames,
+                  const ExportProgress& progress, ExportResult& result) {
   std::error_code ec;
   if (fs::exists(r.out, ec) && !(fs::is_directory(r.out, ec) && fs::is_empty(r.out, ec)))
-    return makeError(r.out, 0, 0, "the output folder exists and is not empty", "pick a new folder for --out");
+    return makeError(r.out, 0, 0, "the output folder exists and is not empty",
+                     "pick a new folder for --out");
   // Frames go into a temporary folder beside the target, renamed into place at the end.
   const std::string tmp = temporaryPathFor(r.out);
   fs::create_directories(tmp, ec);
-  if (ec) return makeError(r.out, 0, 0, "cannot create the output folder: " + ec.message(), "check the path");
+  if (ec)
+    return makeError(r.out, 0, 0, "cannot create the output folder: " + ec.message(),
+                     "check the path");
   int count = 0;
   Status s = renderFrames(session, r, frames, progress, [&](const render::Image& img, int k, int) {
     char name[32];
@@ -116,7 +128,9 @@ Status exportPngs(Session& session, const ExportRequest& r, const ExportFrames& 
   if (s.ok()) {
     fs::remove(r.out, ec);  // an empty folder, if any
     fs::rename(tmp, r.out, ec);
-    if (ec) s = makeError(r.out, 0, 0, "cannot move the frames into place: " + ec.message(), "check the folder");
+    if (ec)
+      s = makeError(r.out, 0, 0, "cannot move the frames into place: " + ec.message(),
+                    "check the folder");
   }
   if (!s.ok()) {
     fs::remove_all(tmp, ec);
@@ -127,7 +141,8 @@ Status exportPngs(Session& session, const ExportRequest& r, const ExportFrames& 
   return okStatus();
 }
 
-Status exportGltf(Session& session, const ExportRequest& r, const ExportFrames& frames, ExportResult& result) {
+Status exportGltf(Session& session, const ExportRequest& r, const ExportFrames& frames,
+                  ExportResult& result) {
   GltfMetadata meta;
   meta.source = session.clip().path;
   meta.sourceFps = session.clip().fps;
@@ -135,20 +150,27 @@ Status exportGltf(Session& session, const ExportRequest& r, const ExportFrames& 
   meta.predictionStart = session.predictionStart();
   meta.inputN = session.inputN();
   meta.outputN = session.outputN();
-  meta.animationName = asciiNodeName(fs::path(meta.source).stem().string()) +
-                       (frames.range == ExportRange::Window ? "_start" + std::to_string(meta.predictionStart) : "_clip");
+  meta.animationName =
+      asciiNodeName(fs::path(meta.source).stem().string()) +
+      (frames.range == ExportRange::Window ? "_start" + std::to_string(meta.predictionStart)
+                                           : "_clip");
   bool binary = r.format == ExportFormat::Glb;
   MOCAST_TRY(writeGltf(frames, session.jointNames(), session.parents(), meta, r.out, binary));
   result.written.push_back(r.out);
-  if (!binary) result.written.push_back((fs::path(r.out).parent_path() / (fs::path(r.out).stem().string() + ".bin")).string());
+  if (!binary)
+    result.written.push_back(
+        (fs::path(r.out).parent_path() / (fs::path(r.out).stem().string() + ".bin")).string());
   result.notes.push_back(std::to_string(frames.frames.size()) + " keys per joint, " +
-                         std::to_string(frames.sequences.size()) + " sequences, " + sizeText(r.out));
+                         std::to_string(frames.sequences.size()) + " sequences, " +
+                         sizeText(r.out));
   return okStatus();
 }
 
-Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& frames, ExportResult& result) {
+Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& frames,
+                 ExportResult& result) {
   if (frames.sequences.size() != 2)
-    return usageError("a BVH holds one prediction; this export has " + std::to_string(frames.sequences.size() - 1) + " models",
+    return usageError("a BVH holds one prediction; this export has " +
+                          std::to_string(frames.sequences.size() - 1) + " models",
                       "name exactly one model: one --checkpoint, or --zero-velocity");
   auto fit = motion::fitRotations(session.clip(), frames.sequences[1].positions);
   if (!fit) return fit.error();
@@ -158,7 +180,8 @@ Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& f
   std::snprintf(buf, sizeof buf,
                 "bone-length deviation of the prediction: max %.3f mm, mean %.3f mm; "
                 "fitted joints off the prediction: max %.3f mm, mean %.3f mm",
-                fit->maxBoneDeviationMm, fit->meanBoneDeviationMm, fit->maxPositionErrorMm, fit->meanPositionErrorMm);
+                fit->maxBoneDeviationMm, fit->meanBoneDeviationMm, fit->maxPositionErrorMm,
+                fit->meanPositionErrorMm);
   result.notes.push_back(buf);
   return okStatus();
 }
@@ -166,18 +189,24 @@ Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& f
 }  // namespace
 
 std::optional<ExportFormat> parseExportFormat(const std::string& name) {
-  for (ExportFormat f : {ExportFormat::Gif, ExportFormat::Gltf, ExportFormat::Glb, ExportFormat::Bvh, ExportFormat::PngSeq})
+  for (ExportFormat f : {ExportFormat::Gif, ExportFormat::Gltf, ExportFormat::Glb,
+                         ExportFormat::Bvh, ExportFormat::PngSeq})
     if (name == exportFormatName(f)) return f;
   return std::nullopt;
 }
 
 const char* exportFormatName(ExportFormat f) {
   switch (f) {
-    case ExportFormat::Gif: return "gif";
-    case ExportFormat::Gltf: return "gltf";
-    case ExportFormat::Glb: return "glb";
-    case ExportFormat::Bvh: return "bvh";
-    case ExportFormat::PngSeq: return "png-seq";
+    case ExportFormat::Gif:
+      return "gif";
+    case ExportFormat::Gltf:
+      return "gltf";
+    case ExportFormat::Glb:
+      return "glb";
+    case ExportFormat::Bvh:
+      return "bvh";
+    case ExportFormat::PngSeq:
+      return "png-seq";
   }
   return "?";
 }
@@ -202,7 +231,8 @@ std::vector<Rgb> reservedGifColors(const Session& session, const ViewSettings& v
   if (view.heat) {
     for (const glm::vec3& c : pal.heat.stops) out.push_back(toRgb(c));
     const int steps = 32;  // the legend's ramp, as render/overlay.cpp draws it
-    for (int i = 0; i < steps; ++i) out.push_back(toRgb(pal.heat.at(pal.heat.maxMm * (i + 0.5f) / steps)));
+    for (int i = 0; i < steps; ++i)
+      out.push_back(toRgb(pal.heat.at(pal.heat.maxMm * (i + 0.5f) / steps)));
     out.push_back({200, 200, 200});
   }
   return out;
@@ -211,47 +241,68 @@ std::vector<Rgb> reservedGifColors(const Session& session, const ViewSettings& v
 Status checkExportRequest(const ExportRequest& r) {
   const char* want = nullptr;
   switch (r.format) {
-    case ExportFormat::Gif: want = ".gif"; break;
-    case ExportFormat::Gltf: want = ".gltf"; break;
-    case ExportFormat::Glb: want = ".glb"; break;
-    case ExportFormat::Bvh: want = ".bvh"; break;
-    case ExportFormat::PngSeq: break;
+    case ExportFormat::Gif:
+      want = ".gif";
+      break;
+    case ExportFormat::Gltf:
+      want = ".gltf";
+      break;
+    case ExportFormat::Glb:
+      want = ".glb";
+      break;
+    case ExportFormat::Bvh:
+      want = ".bvh";
+      break;
+    case ExportFormat::PngSeq:
+      break;
   }
   if (r.out.empty()) return usageError("--out is empty", "name the file to write");
   if (want && fs::path(r.out).extension() != want)
-    return usageError(std::string("--format ") + exportFormatName(r.format) + " writes a " + want + " file; --out is '" +
-                          r.out + "'",
+    return usageError(std::string("--format ") + exportFormatName(r.format) + " writes a " + want +
+                          " file; --out is '" + r.out + "'",
                       std::string("e.g. --out forecast") + want);
   if (!std::isfinite(r.fps) || r.fps < 0 || r.fps > 100)
-    return usageError("--fps must lie in (0, 100]", "GIF viewers round delays under 2 cs up: 50 fps is the practical top");
+    return usageError("--fps must lie in (0, 100]",
+                      "GIF viewers round delays under 2 cs up: 50 fps is the practical top");
   if (r.fps > 0 && r.format != ExportFormat::Gif && r.format != ExportFormat::PngSeq)
-    return usageError("--fps applies to gif and png-seq only", "glTF and BVH keep the clip's own frame times");
+    return usageError("--fps applies to gif and png-seq only",
+                      "glTF and BVH keep the clip's own frame times");
   std::error_code ec;
   fs::path parent = fs::path(r.out).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
-    return makeError(r.out, 0, 0, "the folder " + parent.string() + " does not exist", "create it first");
+    return makeError(r.out, 0, 0, "the folder " + parent.string() + " does not exist",
+                     "create it first");
   return okStatus();
 }
 
-Result<ExportResult> runExport(Session& session, const ExportRequest& r, const ExportProgress& progress) {
+Result<ExportResult> runExport(Session& session, const ExportRequest& r,
+                               const ExportProgress& progress) {
   MOCAST_TRY(checkExportRequest(r));
   int horizon = r.horizon > 0 ? r.horizon : session.outputN();
   auto frames = collectExportFrames(session, r.range, horizon);
   if (!frames) return frames.error();
   ExportResult result;
   switch (r.format) {
-    case ExportFormat::Gif: MOCAST_TRY(exportGif(session, r, *frames, progress, result)); break;
-    case ExportFormat::PngSeq: MOCAST_TRY(exportPngs(session, r, *frames, progress, result)); break;
+    case ExportFormat::Gif:
+      MOCAST_TRY(exportGif(session, r, *frames, progress, result));
+      break;
+    case ExportFormat::PngSeq:
+      MOCAST_TRY(exportPngs(session, r, *frames, progress, result));
+      break;
     case ExportFormat::Gltf:
-    case ExportFormat::Glb: MOCAST_TRY(exportGltf(session, r, *frames, result)); break;
-    case ExportFormat::Bvh: MOCAST_TRY(exportBvh(session, r, *frames, result)); break;
+    case ExportFormat::Glb:
+      MOCAST_TRY(exportGltf(session, r, *frames, result));
+      break;
+    case ExportFormat::Bvh:
+      MOCAST_TRY(exportBvh(session, r, *frames, result));
+      break;
   }
   for (size_t s = 1; s < frames->sequences.size(); ++s) {
     int predicted = 0;
     for (float e : frames->sequences[s].mpjpe) predicted += !std::isnan(e);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%s: mean MPJPE %.2f mm over %d predicted frames", frames->sequences[s].name.c_str(),
-                  frames->sequences[s].meanMpjpe(), predicted);
+    std::snprintf(buf, sizeof buf, "%s: mean MPJPE %.2f mm over %d predicted frames",
+                  frames->sequences[s].name.c_str(), frames->sequences[s].meanMpjpe(), predicted);
     result.notes.push_back(buf);
   }
   return result;

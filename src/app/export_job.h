@@ -43,10 +43,12 @@ using ExportProgress = std::function<bool(int done, int total)>;
 // Checks the request before anything is computed: extension of --out, fps, format options.
 Status checkExportRequest(const ExportRequest& request);
 
-Result<ExportResult> runExport(Session& session, const ExportRequest& request, const ExportProgress& progress = {});
+Result<ExportResult> runExport(Session& session, const ExportRequest& request,
+                               const ExportProgress& progress = {});
 
 // The colours a GIF keeps exactly: background, floor, legend swatches and text, heat ramp.
-std::vector<std::array<std::uint8_t, 3>> reservedGifColors(const Session& session, const ViewSettings& view);
+std::vector<std::array<std::uint8_t, 3>> reservedGifColors(const Session& session,
+                                                           const ViewSettings& view);
 
 // Which exported frame each output frame shows at `fps` (nearest earlier frame: a fixed timestep).
 std::vector<int> resampleFrames(int frames, double sourceFps, double fps);

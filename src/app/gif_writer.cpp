@@ -18,9 +18,15 @@ namespace {
 constexpr int kTransparent = 255;
 constexpr int kBins = 1 << 18;  // 6 bits per channel for the histogram
 
-std::uint32_t pack(const std::uint8_t* p) { return std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]; }
-std::uint32_t pack(const Rgb& c) { return std::uint32_t(c[0]) << 16 | std::uint32_t(c[1]) << 8 | c[2]; }
-int bin(std::uint32_t rgb) { return int((rgb >> 18 & 63) << 12 | (rgb >> 10 & 63) << 6 | (rgb >> 2 & 63)); }
+std::uint32_t pack(const std::uint8_t* p) {
+  return std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2];
+}
+std::uint32_t pack(const Rgb& c) {
+  return std::uint32_t(c[0]) << 16 | std::uint32_t(c[1]) << 8 | c[2];
+}
+int bin(std::uint32_t rgb) {
+  return int((rgb >> 18 & 63) << 12 | (rgb >> 10 & 63) << 6 | (rgb >> 2 & 63));
+}
 
 struct Bin {
   double count = 0, r = 0, g = 0, b = 0;
@@ -50,7 +56,8 @@ void measure(Box& box, const std::vector<Bin>& hist) {
 
 std::string gifError(const std::string& path, int code, const char* doing) {
   const char* why = GifErrorString(code);
-  return std::string("cannot ") + doing + ": " + (why ? why : "giflib error " + std::to_string(code));
+  return std::string("cannot ") + doing + ": " +
+         (why ? why : "giflib error " + std::to_string(code));
 }
 
 }  // namespace
@@ -63,11 +70,13 @@ std::vector<int> gifDelays(int frames, double fps) {
   return out;
 }
 
-std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& samples, const std::vector<Rgb>& reserved) {
+std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& samples,
+                                 const std::vector<Rgb>& reserved) {
   std::vector<Rgb> palette;
   std::vector<std::uint32_t> exact;
   for (const Rgb& c : reserved)
-    if (std::find(exact.begin(), exact.end(), pack(c)) == exact.end() && palette.size() < size_t(kTransparent))
+    if (std::find(exact.begin(), exact.end(), pack(c)) == exact.end() &&
+        palette.size() < size_t(kTransparent))
       palette.push_back(c), exact.push_back(pack(c));
   std::sort(exact.begin(), exact.end());
   std::vector<Bin> hist(kBins);
@@ -86,7 +95,8 @@ std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& sample
   std::vector<Box> boxes{all};
   const size_t free = size_t(kTransparent) - palette.size();
   while (boxes.size() < free) {
-    auto it = std::max_element(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.score < b.score; });
+    auto it = std::max_element(boxes.begin(), boxes.end(),
+                               [](const Box& a, const Box& b) { return a.score < b.score; });
     if (it->score <= 0) break;  // every box is one bin already
     Box box = std::move(*it);
     boxes.erase(it);
@@ -116,7 +126,8 @@ std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& sample
       const Bin& h = hist[size_t(i)];
       n += h.count, r += h.r, g += h.g, bl += h.b;
     }
-    palette.push_back({std::uint8_t(std::lround(r / n)), std::uint8_t(std::lround(g / n)), std::uint8_t(std::lround(bl / n))});
+    palette.push_back({std::uint8_t(std::lround(r / n)), std::uint8_t(std::lround(g / n)),
+                       std::uint8_t(std::lround(bl / n))});
   }
   return palette;
 }
@@ -142,21 +153,27 @@ Status GifWriter::open() {
   tmp_ = temporaryPathFor(path_);
   int err = 0;
   GifFileType* gif = EGifOpenFileName(tmp_.c_str(), false, &err);
-  if (!gif) return makeError(path_, 0, 0, gifError(path_, err, "create the file"), "check that the folder exists and is writable");
+  if (!gif)
+    return makeError(path_, 0, 0, gifError(path_, err, "create the file"),
+                     "check that the folder exists and is writable");
   gif_ = gif;
   EGifSetGifVersion(gif, true);
   GifColorType colors[256] = {};
-  for (size_t i = 0; i < palette_.size(); ++i) colors[i] = {palette_[i][0], palette_[i][1], palette_[i][2]};
+  for (size_t i = 0; i < palette_.size(); ++i)
+    colors[i] = {palette_[i][0], palette_[i][1], palette_[i][2]};
   ColorMapObject* map = GifMakeMapObject(256, colors);
   int ok = EGifPutScreenDesc(gif, width_, height_, 8, 0, map);
   GifFreeMapObject(map);
-  if (ok != GIF_OK) return makeError(path_, 0, 0, gifError(path_, gif->Error, "write the header"), "check the disk");
+  if (ok != GIF_OK)
+    return makeError(path_, 0, 0, gifError(path_, gif->Error, "write the header"),
+                     "check the disk");
   // NETSCAPE2.0 application extension: loop count 0 = forever.
   const GifByteType loop[3] = {1, 0, 0};
   if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) != GIF_OK ||
-      EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") != GIF_OK || EGifPutExtensionBlock(gif, 3, loop) != GIF_OK ||
-      EGifPutExtensionTrailer(gif) != GIF_OK)
-    return makeError(path_, 0, 0, gifError(path_, gif->Error, "write the loop extension"), "check the disk");
+      EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") != GIF_OK ||
+      EGifPutExtensionBlock(gif, 3, loop) != GIF_OK || EGifPutExtensionTrailer(gif) != GIF_OK)
+    return makeError(path_, 0, 0, gifError(path_, gif->Error, "write the loop extension"),
+                     "check the disk");
   lookup_.assign(size_t(1) << 24, 0xffff);
   previous_.assign(size_t(width_) * height_, 0);
   indices_.resize(previous_.size());
@@ -180,8 +197,10 @@ int GifWriter::nearest(std::uint32_t rgb) {
 
 Status GifWriter::add(const render::Image& frame, int delayCs) {
   if (frame.width != width_ || frame.height != height_)
-    return makeError(path_, 0, 0, "frame size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                                      " differs from the GIF's", "render every frame at one size");
+    return makeError(path_, 0, 0,
+                     "frame size " + std::to_string(frame.width) + "x" +
+                         std::to_string(frame.height) + " differs from the GIF's",
+                     "render every frame at one size");
   if (!gif_) MOCAST_TRY(open());
   GifFileType* gif = static_cast<GifFileType*>(gif_);
   const size_t n = indices_.size();
@@ -193,7 +212,9 @@ Status GifWriter::add(const render::Image& frame, int delayCs) {
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) {
         size_t i = size_t(y) * width_ + x;
-        if (indices_[i] != previous_[i]) x0 = std::min(x0, x), x1 = std::max(x1, x + 1), y0 = std::min(y0, y), y1 = std::max(y1, y + 1);
+        if (indices_[i] != previous_[i])
+          x0 = std::min(x0, x), x1 = std::max(x1, x + 1), y0 = std::min(y0, y),
+          y1 = std::max(y1, y + 1);
       }
     if (x1 <= x0) x0 = y0 = 0, x1 = y1 = 1;  // nothing changed: one transparent pixel
   }
@@ -211,7 +232,8 @@ Status GifWriter::add(const render::Image& frame, int delayCs) {
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       size_t i = size_t(y) * width_ + x;
-      line[size_t(x - x0)] = delta && indices_[i] == previous_[i] ? GifPixelType(kTransparent) : indices_[i];
+      line[size_t(x - x0)] =
+          delta && indices_[i] == previous_[i] ? GifPixelType(kTransparent) : indices_[i];
     }
     if (EGifPutLine(gif, line.data(), x1 - x0) != GIF_OK)
       return makeError(path_, 0, 0, gifError(path_, gif->Error, "write a frame"), "check the disk");
@@ -222,17 +244,24 @@ Status GifWriter::add(const render::Image& frame, int delayCs) {
 }
 
 Status GifWriter::finish() {
-  if (frames_ == 0) return makeError(path_, 0, 0, "a GIF needs at least one frame", "export a non-empty range");
+  if (frames_ == 0)
+    return makeError(path_, 0, 0, "a GIF needs at least one frame", "export a non-empty range");
   int err = 0;
   int ok = EGifCloseFile(static_cast<GifFileType*>(gif_), &err);
   gif_ = nullptr;
-  if (ok != GIF_OK) return makeError(path_, 0, 0, gifError(path_, err, "finish the file"), "check the disk");
+  if (ok != GIF_OK)
+    return makeError(path_, 0, 0, gifError(path_, err, "finish the file"), "check the disk");
   std::error_code ec;
   // giflib creates files 0600; give the GIF the mode every other output gets.
   namespace fs = std::filesystem;
-  fs::permissions(tmp_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
+  fs::permissions(tmp_,
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                      fs::perms::others_read,
+                  ec);
   std::filesystem::rename(tmp_, path_, ec);
-  if (ec) return makeError(path_, 0, 0, "cannot move the GIF into place: " + ec.message(), "check the folder's permissions");
+  if (ec)
+    return makeError(path_, 0, 0, "cannot move the GIF into place: " + ec.message(),
+                     "check the folder's permissions");
   tmp_.clear();
   return okStatus();
 }

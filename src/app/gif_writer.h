@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "motion/result.h"
 #include "motion/file_io.h"
+#include "motion/result.h"
 #include "render/image.h"
 
 namespace mocast::app {
@@ -22,7 +22,8 @@ std::vector<int> gifDelays(int frames, double fps);
 
 // At most 255 colours (index 255 is kept for "unchanged" pixels): `reserved` first, exactly
 // (duplicates dropped), then median-cut boxes of the other colours of `samples`.
-std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& samples, const std::vector<Rgb>& reserved);
+std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& samples,
+                                 const std::vector<Rgb>& reserved);
 
 // Writes frames one at a time into a temporary file; finish() renames it into place. Destroying
 // an unfinished writer (an error, a cancel) removes the temporary file.
@@ -43,8 +44,8 @@ class GifWriter {
   std::string path_, tmp_;
   int width_, height_;
   std::vector<Rgb> palette_;
-  void* gif_ = nullptr;  // GifFileType*
-  std::vector<std::uint16_t> lookup_;       // 24-bit colour → palette index, 0xffff = not yet known
+  void* gif_ = nullptr;                // GifFileType*
+  std::vector<std::uint16_t> lookup_;  // 24-bit colour → palette index, 0xffff = not yet known
   std::vector<std::uint8_t> previous_, indices_;  // the canvas so far, and this frame's indices
   int frames_ = 0;
 };

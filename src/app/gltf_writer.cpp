@@ -37,22 +37,28 @@ struct BinaryBuilder {
     if (target) view["target"] = target;
     bytes.append(static_cast<const char*>(data), size);
     views.push_back(view);
-    json a{{"bufferView", int(views.size()) - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
+    json a{{"bufferView", int(views.size()) - 1},
+           {"componentType", componentType},
+           {"count", count},
+           {"type", type}};
     if (!min.is_null()) a["min"] = min, a["max"] = max;
     accessors.push_back(a);
     return int(accessors.size()) - 1;
   }
-  int addFloats(const std::vector<float>& v, int components, const char* type, int target = 0, bool bounds = false) {
+  int addFloats(const std::vector<float>& v, int components, const char* type, int target = 0,
+                bool bounds = false) {
     json mn = nullptr, mx = nullptr;
     if (bounds) {
       mn = json::array(), mx = json::array();
       for (int c = 0; c < components; ++c) {
         float lo = INFINITY, hi = -INFINITY;
-        for (size_t i = size_t(c); i < v.size(); i += size_t(components)) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+        for (size_t i = size_t(c); i < v.size(); i += size_t(components))
+          lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
         mn.push_back(lo), mx.push_back(hi);
       }
     }
-    return add(v.data(), v.size() * sizeof(float), kFloat, int(v.size()) / components, type, target, mn, mx);
+    return add(v.data(), v.size() * sizeof(float), kFloat, int(v.size()) / components, type, target,
+               mn, mx);
   }
 };
 
@@ -76,29 +82,40 @@ glm::quat arc(glm::vec3 a, glm::vec3 b) {
 
 std::string hexColor(const glm::vec4& c) {
   char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(c.r * 255)), int(std::lround(c.g * 255)),
-                int(std::lround(c.b * 255)));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(c.r * 255)),
+                int(std::lround(c.g * 255)), int(std::lround(c.b * 255)));
   return buf;
 }
 
-float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
 
-json number(float v) { return std::isnan(v) ? json(nullptr) : json(std::round(double(v) * 1e3) / 1e3); }
+json number(float v) {
+  return std::isnan(v) ? json(nullptr) : json(std::round(double(v) * 1e3) / 1e3);
+}
 
 // A stick (4-sided prism) from a to b and a small octahedron at b, for one joint.
-void addStick(std::vector<float>& pos, std::vector<std::uint16_t>& idx, glm::vec3 a, glm::vec3 b, float radius,
-              bool bone) {
+void addStick(std::vector<float>& pos, std::vector<std::uint16_t>& idx, glm::vec3 a, glm::vec3 b,
+              float radius, bool bone) {
   auto base = std::uint16_t(pos.size() / 3);
   auto push = [&](glm::vec3 v) { pos.insert(pos.end(), {v.x, v.y, v.z}); };
-  auto tri = [&](int i, int j, int k) { idx.insert(idx.end(), {std::uint16_t(base + i), std::uint16_t(base + j), std::uint16_t(base + k)}); };
+  auto tri = [&](int i, int j, int k) {
+    idx.insert(idx.end(),
+               {std::uint16_t(base + i), std::uint16_t(base + j), std::uint16_t(base + k)});
+  };
   // Octahedron at the joint.
   float r = radius * 1.6f;
-  for (glm::vec3 d : {glm::vec3(r, 0, 0), glm::vec3(-r, 0, 0), glm::vec3(0, r, 0), glm::vec3(0, -r, 0), glm::vec3(0, 0, r), glm::vec3(0, 0, -r)}) push(b + d);
-  const int oct[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (glm::vec3 d : {glm::vec3(r, 0, 0), glm::vec3(-r, 0, 0), glm::vec3(0, r, 0),
+                      glm::vec3(0, -r, 0), glm::vec3(0, 0, r), glm::vec3(0, 0, -r)})
+    push(b + d);
+  const int oct[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                         {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   for (auto& t : oct) tri(t[0], t[1], t[2]);
   if (!bone) return;
   glm::vec3 axis = glm::normalize(b - a);
-  glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+  glm::vec3 u = glm::normalize(
+      glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
   glm::vec3 v = glm::cross(axis, u);
   for (glm::vec3 end : {a, b})
     for (int k = 0; k < 4; ++k) {
@@ -119,12 +136,15 @@ std::string asciiNodeName(const std::string& raw) {
   return out.empty() ? "joint" : out;
 }
 
-Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& jointNames, const std::vector<int>& parents,
-                 const GltfMetadata& meta, const std::string& path, bool binary) {
+Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& jointNames,
+                 const std::vector<int>& parents, const GltfMetadata& meta, const std::string& path,
+                 bool binary) {
   const int n = int(frames.frames.size()), joints = int(parents.size());
-  if (n == 0 || frames.sequences.empty()) return makeError(path, 0, 0, "nothing to export", "export a non-empty range");
+  if (n == 0 || frames.sequences.empty())
+    return makeError(path, 0, 0, "nothing to export", "export a non-empty range");
   BinaryBuilder bin;
-  json nodes = json::array(), skins = json::array(), meshes = json::array(), materials = json::array();
+  json nodes = json::array(), skins = json::array(), meshes = json::array(),
+       materials = json::array();
   json channels = json::array(), samplers = json::array(), sceneNodes = json::array();
   std::set<std::string> used;
   auto unique = [&](const std::string& raw) {
@@ -148,7 +168,8 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
     const int first = int(nodes.size());
     // World rotations and local TRS per frame and joint.
     std::vector<glm::quat> world(static_cast<size_t>(joints));
-    std::vector<std::vector<float>> trans(static_cast<size_t>(joints)), rots(static_cast<size_t>(joints));
+    std::vector<std::vector<float>> trans(static_cast<size_t>(joints)),
+        rots(static_cast<size_t>(joints));
     for (int f = 0; f < n; ++f)
       for (int j = 0; j < joints; ++j) {
         int pj = parents[size_t(j)];
@@ -175,9 +196,10 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
     for (int j = 0; j < joints; ++j) {
       int pj = parents[size_t(j)];
       glm::vec3 t = pj >= 0 ? at(p, 0, j) - at(p, 0, pj) : at(p, 0, j);
-      json node{{"name", unique(key + "_" + jointNames[size_t(j)])},
-                {"translation", {t.x, t.y, t.z}},
-                {"extras", {{"bvhName", jointNames[size_t(j)]}, {"joint", j}, {"sequence", seq.name}}}};
+      json node{
+          {"name", unique(key + "_" + jointNames[size_t(j)])},
+          {"translation", {t.x, t.y, t.z}},
+          {"extras", {{"bvhName", jointNames[size_t(j)]}, {"joint", j}, {"sequence", seq.name}}}};
       if (!children[size_t(j)].empty()) {
         json c = json::array();
         for (int k : children[size_t(j)]) c.push_back(first + k);
@@ -186,9 +208,11 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
       nodes.push_back(node);
       int transAcc = bin.addFloats(trans[size_t(j)], 3, "VEC3");
       int rotAcc = bin.addFloats(rots[size_t(j)], 4, "VEC4");
-      for (auto [acc, pathName] : {std::pair<int, const char*>{transAcc, "translation"}, {rotAcc, "rotation"}}) {
+      for (auto [acc, pathName] :
+           {std::pair<int, const char*>{transAcc, "translation"}, {rotAcc, "rotation"}}) {
         samplers.push_back({{"input", timeAccessor}, {"output", acc}, {"interpolation", "LINEAR"}});
-        channels.push_back({{"sampler", int(samplers.size()) - 1}, {"target", {{"node", first + j}, {"path", pathName}}}});
+        channels.push_back({{"sampler", int(samplers.size()) - 1},
+                            {"target", {{"node", first + j}, {"path", pathName}}}});
       }
     }
     // Skin: inverse bind matrices are translations by minus the first frame's joint positions.
@@ -223,30 +247,37 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
       }
     }
     int posAcc = bin.addFloats(pos, 3, "VEC3", kArrayBuffer, true);
-    int jointAcc = bin.add(jointIdx.data(), jointIdx.size(), kUnsignedByte, int(jointIdx.size() / 4), "VEC4", kArrayBuffer);
+    int jointAcc = bin.add(jointIdx.data(), jointIdx.size(), kUnsignedByte,
+                           int(jointIdx.size() / 4), "VEC4", kArrayBuffer);
     int weightAcc = bin.addFloats(weights, 4, "VEC4", kArrayBuffer);
-    int idxAcc = bin.add(idx.data(), idx.size() * 2, kUnsignedShort, int(idx.size()), "SCALAR", kElementArrayBuffer);
+    int idxAcc = bin.add(idx.data(), idx.size() * 2, kUnsignedShort, int(idx.size()), "SCALAR",
+                         kElementArrayBuffer);
     glm::vec4 c = seq.color;
-    materials.push_back({{"name", key},
-                         {"pbrMetallicRoughness",
-                          {{"baseColorFactor", {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), 1.0}},
-                           {"metallicFactor", 0.0},
-                           {"roughnessFactor", 0.8}}},
-                         {"extras", {{"legendColor", hexColor(c)}, {"sequence", seq.name}}}});
+    materials.push_back(
+        {{"name", key},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), 1.0}},
+           {"metallicFactor", 0.0},
+           {"roughnessFactor", 0.8}}},
+         {"extras", {{"legendColor", hexColor(c)}, {"sequence", seq.name}}}});
     meshes.push_back({{"name", key + "_figure"},
                       {"primitives",
-                       {{{"attributes", {{"POSITION", posAcc}, {"JOINTS_0", jointAcc}, {"WEIGHTS_0", weightAcc}}},
+                       {{{"attributes",
+                          {{"POSITION", posAcc}, {"JOINTS_0", jointAcc}, {"WEIGHTS_0", weightAcc}}},
                          {"indices", idxAcc},
                          {"material", int(materials.size()) - 1}}}}});
-    nodes.push_back({{"name", unique(key + "_figure")}, {"mesh", int(meshes.size()) - 1}, {"skin", int(skins.size()) - 1}});
+    nodes.push_back({{"name", unique(key + "_figure")},
+                     {"mesh", int(meshes.size()) - 1},
+                     {"skin", int(skins.size()) - 1}});
     sceneNodes.push_back(int(nodes.size()) - 1);
     json perFrame = json::array();
     for (float e : seq.mpjpe) perFrame.push_back(number(e));
-    sequencesMeta.push_back({{"name", seq.name},
-                             {"nodePrefix", key},
-                             {"source", seq.source},
-                             {"legendColor", hexColor(c)},
-                             {"mpjpeMm", {{"mean", number(seq.meanMpjpe())}, {"perFrame", perFrame}}}});
+    sequencesMeta.push_back(
+        {{"name", seq.name},
+         {"nodePrefix", key},
+         {"source", seq.source},
+         {"legendColor", hexColor(c)},
+         {"mpjpeMm", {{"mean", number(seq.meanMpjpe())}, {"perFrame", perFrame}}}});
   }
   json frameIndex = json::array();
   for (const ExportFrame& f : frames.frames) frameIndex.push_back(f.frame);
@@ -273,7 +304,8 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
            {"skins", skins},
            {"meshes", meshes},
            {"materials", materials},
-           {"animations", {{{"name", meta.animationName}, {"channels", channels}, {"samplers", samplers}}}},
+           {"animations",
+            {{{"name", meta.animationName}, {"channels", channels}, {"samplers", samplers}}}},
            {"buffers", {buffer}},
            {"bufferViews", bin.views},
            {"accessors", bin.accessors}};
@@ -290,7 +322,9 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
   }
   // GLB: 12-byte header, a JSON chunk padded with spaces, a BIN chunk padded with zeros.
   while (text.size() % 4) text.push_back(' ');
-  auto u32 = [](std::string& out, std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  auto u32 = [](std::string& out, std::uint32_t v) {
+    out.append(reinterpret_cast<const char*>(&v), 4);
+  };
   std::string glb;
   u32(glb, 0x46546C67);  // "glTF"
   u32(glb, 2);

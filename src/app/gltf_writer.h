@@ -23,8 +23,9 @@ struct GltfMetadata {
 // bone (from its parent) from the first frame's direction to the frame's direction, and its local
 // translation places it exactly at the exported position, so any loader's world positions are
 // the exported positions whatever the bone lengths.
-Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& jointNames, const std::vector<int>& parents,
-                 const GltfMetadata& meta, const std::string& path, bool binary);
+Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& jointNames,
+                 const std::vector<int>& parents, const GltfMetadata& meta, const std::string& path,
+                 bool binary);
 
 // "Left Arm.001" → "Left_Arm_001": what survives three.js's name sanitising unchanged.
 std::string asciiNodeName(const std::string& raw);

@@ -83,7 +83,8 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
   const int joints = src.jointCount();
   if (positions.joints != joints)
     return makeError(source.path, 0, 0,
-                     "positions have " + std::to_string(positions.joints) + " joints, the skeleton " + std::to_string(joints),
+                     "positions have " + std::to_string(positions.joints) +
+                         " joints, the skeleton " + std::to_string(joints),
                      "fit positions of this clip's skeleton");
   const double scale = source.units.mmPerUnit();
   const bool swapZ = source.up == UpAxis::Z;
@@ -127,7 +128,8 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
     for (int j = 0; j < joints; ++j) {
       const Joint& joint = s.joints[size_t(j)];
       const glm::dmat3 base = joint.parent >= 0 ? world[size_t(joint.parent)] : glm::dmat3(1.0);
-      fitted[size_t(j)] = joint.parent >= 0 ? fitted[size_t(joint.parent)] + base * joint.offset : target(j);
+      fitted[size_t(j)] =
+          joint.parent >= 0 ? fitted[size_t(joint.parent)] + base * joint.offset : target(j);
       std::vector<glm::dvec3> u, v;
       for (int c : children[size_t(j)]) {
         double len = glm::length(s.joints[size_t(c)].offset);
@@ -142,8 +144,10 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
         v.push_back(glm::normalize(d) * len);
       }
       glm::dmat3 w = base;
-      if (u.size() == 1) w = arc(u[0], v[0]) * base;
-      else if (u.size() > 1) w = bestRotation(u, v) * base;
+      if (u.size() == 1)
+        w = arc(u[0], v[0]) * base;
+      else if (u.size() > 1)
+        w = bestRotation(u, v) * base;
       world[size_t(j)] = w;
       if (joint.endSite) continue;
       glm::dvec3 e = eulerZXY(glm::transpose(base) * w);

@@ -48,7 +48,9 @@ std::array<int, 3> hexBytes(const std::string& hex) {
           std::stoi(hex.substr(5, 2), nullptr, 16)};
 }
 
-json paletteJson() { return json::parse(slurp(sourceDir() + "/configs/palette.json")); }
+json paletteJson() {
+  return json::parse(slurp(sourceDir() + "/configs/palette.json"));
+}
 
 // Decoded GIF: frames composited onto the canvas as a viewer shows them.
 struct DecodedGif {
@@ -69,7 +71,8 @@ DecodedGif decodeGif(const std::string& path) {
   d.width = gif->SWidth, d.height = gif->SHeight, d.frames = gif->ImageCount;
   if (gif->SColorMap)
     for (int i = 0; i < gif->SColorMap->ColorCount; ++i)
-      d.palette.push_back({gif->SColorMap->Colors[i].Red, gif->SColorMap->Colors[i].Green, gif->SColorMap->Colors[i].Blue});
+      d.palette.push_back({gif->SColorMap->Colors[i].Red, gif->SColorMap->Colors[i].Green,
+                           gif->SColorMap->Colors[i].Blue});
   std::vector<std::uint8_t> canvas(size_t(d.width) * d.height * 3, 0);
   for (int i = 0; i < gif->ImageCount; ++i) {
     const SavedImage& img = gif->SavedImages[i];
@@ -80,9 +83,11 @@ DecodedGif decodeGif(const std::string& path) {
     d.localMaps = d.localMaps || img.ImageDesc.ColorMap != nullptr;
     for (int k = 0; k < img.ExtensionBlockCount; ++k) {
       const ExtensionBlock& e = img.ExtensionBlocks[k];
-      if (e.Function == APPLICATION_EXT_FUNC_CODE && e.ByteCount == 11 && std::string((char*)e.Bytes, 11) == "NETSCAPE2.0" &&
-          k + 1 < img.ExtensionBlockCount && img.ExtensionBlocks[k + 1].ByteCount == 3)
-        d.loopCount = img.ExtensionBlocks[k + 1].Bytes[1] | img.ExtensionBlocks[k + 1].Bytes[2] << 8;
+      if (e.Function == APPLICATION_EXT_FUNC_CODE && e.ByteCount == 11 &&
+          std::string((char*)e.Bytes, 11) == "NETSCAPE2.0" && k + 1 < img.ExtensionBlockCount &&
+          img.ExtensionBlocks[k + 1].ByteCount == 3)
+        d.loopCount = img.ExtensionBlocks[k + 1].Bytes[1] | img.ExtensionBlocks[k + 1].Bytes[2]
+                                                                << 8;
     }
     const ColorMapObject* map = img.ImageDesc.ColorMap ? img.ImageDesc.ColorMap : gif->SColorMap;
     for (int y = 0; y < img.ImageDesc.Height; ++y)
@@ -90,7 +95,8 @@ DecodedGif decodeGif(const std::string& path) {
         int idx = img.RasterBits[y * img.ImageDesc.Width + x];
         if (idx == gcb.TransparentColor) continue;
         size_t o = (size_t(y + img.ImageDesc.Top) * d.width + x + img.ImageDesc.Left) * 3;
-        canvas[o] = map->Colors[idx].Red, canvas[o + 1] = map->Colors[idx].Green, canvas[o + 2] = map->Colors[idx].Blue;
+        canvas[o] = map->Colors[idx].Red, canvas[o + 1] = map->Colors[idx].Green,
+        canvas[o + 2] = map->Colors[idx].Blue;
       }
     d.rgb.push_back(canvas);
   }
@@ -107,11 +113,13 @@ struct Window {
 
 Window expectedWindow(const std::string& clip, int start) {
   Window w;
-  json pred = parseJson(mocast("predict --zero-velocity --json --clip " + q(data(clip)) + " --start " + std::to_string(start)));
+  json pred = parseJson(mocast("predict --zero-velocity --json --clip " + q(data(clip)) +
+                               " --start " + std::to_string(start)));
   w.inputN = pred["input_n"];
   int outN = int(pred["predicted_mm"].size());
-  json pos = parseJson(mocast("positions " + q(data(clip)) + " --fps 25 --zero-root --y-up --json --frames " +
-                              std::to_string(start) + ":" + std::to_string(start + w.inputN + outN)));
+  json pos = parseJson(
+      mocast("positions " + q(data(clip)) + " --fps 25 --zero-root --y-up --json --frames " +
+             std::to_string(start) + ":" + std::to_string(start + w.inputN + outN)));
   w.truth = pos["positions_mm"];
   EXPECT_EQ(w.truth.size(), size_t(w.inputN + outN)) << pos.dump().substr(0, 300);
   w.predicted = json::array();
@@ -131,7 +139,8 @@ Window expectedWindow(const std::string& clip, int start) {
 TEST(ExportGif, H36mWindowDecodesWithGiflibAndIdentify) {
   const std::string dir = scratchDir("export-gif");
   const std::string gif = dir + "/walk.gif", pngs = dir + "/frames";
-  const std::string common = "--clip " + q(data(kH36m)) + " --zero-velocity --start 100 --size 480x360 ";
+  const std::string common =
+      "--clip " + q(data(kH36m)) + " --zero-velocity --start 100 --size 480x360 ";
   CliRun r = mocast("export " + common + "--format gif --out " + q(gif));
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(mocast("export " + common + "--format png-seq --out " + q(pngs)).status, 0);
@@ -148,12 +157,14 @@ TEST(ExportGif, H36mWindowDecodesWithGiflibAndIdentify) {
   ASSERT_EQ(st, 0) << "ImageMagick identify is needed (scripts/setup installs imagemagick)";
   std::stringstream lines(ident);
   int count = 0;
-  for (std::string line; std::getline(lines, line); ++count) EXPECT_EQ(line, "4 480 360") << "frame " << count;
+  for (std::string line; std::getline(lines, line); ++count)
+    EXPECT_EQ(line, "4 480 360") << "frame " << count;
   EXPECT_EQ(count, 20);
   // The reserved colours, from configs/palette.json, are in the global palette exactly.
   json pal = paletteJson();
   std::vector<std::string> reserved;
-  for (const json& c : {pal["background"], pal["floor"][0], pal["floor"][1], pal["ground_truth"], pal["models"]["zero-velocity"]})
+  for (const json& c : {pal["background"], pal["floor"][0], pal["floor"][1], pal["ground_truth"],
+                        pal["models"]["zero-velocity"]})
     reserved.push_back(c.get<std::string>());
   for (const std::string& hex : reserved)
     EXPECT_NE(std::find(d.palette.begin(), d.palette.end(), hexBytes(hex)), d.palette.end()) << hex;
@@ -188,7 +199,9 @@ TEST(ExportGif, H36mWindowDecodesWithGiflibAndIdentify) {
 
 TEST(ExportGif, DelaysCarryTheRoundingAt30Fps) {
   const std::string gif = scratchDir("export-gif30") + "/walk30.gif";
-  CliRun r = mocast("export --clip " + q(data(kH36m)) + " --zero-velocity --start 50 --size 160x120 --fps 30 --format gif --out " + q(gif));
+  CliRun r =
+      mocast("export --clip " + q(data(kH36m)) +
+             " --zero-velocity --start 50 --size 160x120 --fps 30 --format gif --out " + q(gif));
   ASSERT_EQ(r.status, 0) << r.err;
   // 20 frames at 25 Hz shown at 30 fps: output frame k shows source frame floor(k·25/30).
   int expectedFrames = 0;
@@ -216,8 +229,11 @@ std::string nodeChecker() {
     ADD_FAILURE() << "node and npm are needed for the glTF tests (scripts/setup installs nodejs)";
     return "";
   }
-  if (!fs::exists(dir + "/node_modules/gltf-validator") || !fs::exists(dir + "/node_modules/three")) {
-    auto [st, out] = shell("cd '" + dir + "' && flock '" + buildDir() + "/npm-tests-node.lock' npm install --no-package-lock --no-audit --no-fund --loglevel=error 2>&1");
+  if (!fs::exists(dir + "/node_modules/gltf-validator") ||
+      !fs::exists(dir + "/node_modules/three")) {
+    auto [st, out] = shell("cd '" + dir + "' && flock '" + buildDir() +
+                           "/npm-tests-node.lock' npm install --no-package-lock --no-audit "
+                           "--no-fund --loglevel=error 2>&1");
     EXPECT_EQ(st, 0) << out;
   }
   return dir + "/check_gltf.mjs";
@@ -226,18 +242,21 @@ std::string nodeChecker() {
 void checkGltf(const std::string& clip, int start, const std::string& format) {
   const std::string checker = nodeChecker();
   ASSERT_FALSE(checker.empty());
-  const std::string dir = scratchDir("export-" + format + "-" + fs::path(clip).parent_path().filename().string());
+  const std::string dir =
+      scratchDir("export-" + format + "-" + fs::path(clip).parent_path().filename().string());
   const std::string out = dir + "/forecast." + format;
-  CliRun r = mocast("export --clip " + q(data(clip)) + " --zero-velocity --start " + std::to_string(start) +
-                    " --format " + format + " --out " + q(out));
+  CliRun r = mocast("export --clip " + q(data(clip)) + " --zero-velocity --start " +
+                    std::to_string(start) + " --format " + format + " --out " + q(out));
   ASSERT_EQ(r.status, 0) << r.err;
   if (format == "gltf") EXPECT_TRUE(fs::exists(dir + "/forecast.bin"));
   Window w = expectedWindow(clip, start);
-  json expected{{"times", json::array()}, {"sequences", {{"ground truth", w.truth}, {"zero-velocity", w.predicted}}}};
+  json expected{{"times", json::array()},
+                {"sequences", {{"ground truth", w.truth}, {"zero-velocity", w.predicted}}}};
   for (size_t k = 0; k < w.truth.size(); ++k) expected["times"].push_back(double(k) / 25.0);
   fs::path expectedPath = fs::path(dir) / "expected.json";
   std::ofstream(expectedPath) << expected.dump();
-  auto [st, out2] = shell("node '" + checker + "' '" + out + "' '" + expectedPath.string() + "' 2>&1");
+  auto [st, out2] =
+      shell("node '" + checker + "' '" + out + "' '" + expectedPath.string() + "' 2>&1");
   ASSERT_EQ(st, 0) << out2;
   json rep = json::parse(out2);
   EXPECT_EQ(rep["errors"], 0) << rep["messages"].dump(1);
@@ -250,7 +269,8 @@ void checkGltf(const std::string& clip, int start, const std::string& format) {
   EXPECT_EQ(rep["names"], 2 * w.truth[0].size());  // every joint node kept a unique name
   // Metadata: source, model, start and the MPJPE summary, as `mocast predict` scores it.
   json doc;
-  if (format == "gltf") doc = json::parse(slurp(out));
+  if (format == "gltf")
+    doc = json::parse(slurp(out));
   else {
     std::string glb = slurp(out);
     std::uint32_t len;
@@ -262,7 +282,8 @@ void checkGltf(const std::string& clip, int start, const std::string& format) {
   EXPECT_EQ(extras["windowStart"], start);
   EXPECT_EQ(extras["predictionStart"], start + w.inputN);
   EXPECT_EQ(extras["sequences"][1]["name"], "zero-velocity");
-  json pred = parseJson(mocast("predict --zero-velocity --json --clip " + q(data(clip)) + " --start " + std::to_string(start)));
+  json pred = parseJson(mocast("predict --zero-velocity --json --clip " + q(data(clip)) +
+                               " --start " + std::to_string(start)));
   double mean = 0;
   for (double e : pred["mpjpe_mm"]) mean += e / double(pred["mpjpe_mm"].size());
   EXPECT_NEAR(double(extras["sequences"][1]["mpjpeMm"]["mean"]), mean, 0.01);
@@ -270,15 +291,21 @@ void checkGltf(const std::string& clip, int start, const std::string& format) {
   EXPECT_EQ(doc["skins"].size(), 2u);
 }
 
-TEST(ExportGltf, H36mGltfValidatesAndThreeJsMatchesTheForecast) { checkGltf(kH36m, 100, "gltf"); }
-TEST(ExportGltf, CmuGlbValidatesAndThreeJsMatchesTheForecast) { checkGltf(kCmu, 40, "glb"); }
+TEST(ExportGltf, H36mGltfValidatesAndThreeJsMatchesTheForecast) {
+  checkGltf(kH36m, 100, "gltf");
+}
+TEST(ExportGltf, CmuGlbValidatesAndThreeJsMatchesTheForecast) {
+  checkGltf(kCmu, 40, "glb");
+}
 
 // --- BVH ---------------------------------------------------------------------------------------
 
 void checkBvh(const std::string& clip, int start) {
-  const std::string out = scratchDir("export-bvh-" + fs::path(clip).parent_path().filename().string()) + "/forecast.bvh";
-  CliRun r = mocast("export --clip " + q(data(clip)) + " --zero-velocity --start " + std::to_string(start) +
-                    " --format bvh --out " + q(out));
+  const std::string out =
+      scratchDir("export-bvh-" + fs::path(clip).parent_path().filename().string()) +
+      "/forecast.bvh";
+  CliRun r = mocast("export --clip " + q(data(clip)) + " --zero-velocity --start " +
+                    std::to_string(start) + " --format bvh --out " + q(out));
   ASSERT_EQ(r.status, 0) << r.err;
   double maxDev = -1;
   auto at = r.out.find("bone-length deviation of the prediction: max ");
@@ -296,7 +323,8 @@ void checkBvh(const std::string& clip, int start) {
   for (int f = 0; f < p.frames; ++f)
     for (int j = 0; j < joints; ++j) {
       const float* x = p.at(f, j);
-      double e = std::hypot(x[0] - double(w.predicted[size_t(f)][size_t(j)][0]), x[1] - double(w.predicted[size_t(f)][size_t(j)][1]),
+      double e = std::hypot(x[0] - double(w.predicted[size_t(f)][size_t(j)][0]),
+                            x[1] - double(w.predicted[size_t(f)][size_t(j)][1]),
                             x[2] - double(w.predicted[size_t(f)][size_t(j)][2]));
       worst = std::max(worst, e);
     }
@@ -306,30 +334,41 @@ void checkBvh(const std::string& clip, int start) {
   EXPECT_LT(worst, 0.05) << "zero-velocity keeps the skeleton's own bone lengths";
 }
 
-TEST(ExportBvh, H36mForecastReadsBackToThePredictedPositions) { checkBvh(kH36m, 100); }
-TEST(ExportBvh, CmuForecastReadsBackToThePredictedPositions) { checkBvh(kCmu, 40); }
+TEST(ExportBvh, H36mForecastReadsBackToThePredictedPositions) {
+  checkBvh(kH36m, 100);
+}
+TEST(ExportBvh, CmuForecastReadsBackToThePredictedPositions) {
+  checkBvh(kCmu, 40);
+}
 
 // --- errors and cancelling -----------------------------------------------------------------------
 
 TEST(ExportErrors, BadArgumentsWriteNothing) {
   const std::string c = "export --clip " + q(data(kH36m)) + " --zero-velocity ";
-  expectUserError(mocast(c + "--start 10 --format webm --out a.webm"), "command-line:1:0: error: unknown --format 'webm'");
+  expectUserError(mocast(c + "--start 10 --format webm --out a.webm"),
+                  "command-line:1:0: error: unknown --format 'webm'");
   expectUserError(mocast(c + "--start 10 --format gif --out a.png"),
                   "command-line:1:0: error: --format gif writes a .gif file; --out is 'a.png'");
-  expectUserError(mocast(c + "--format gif --out a.gif"), "command-line:1:0: error: --range window needs --start S");
-  expectUserError(mocast(c + "--start 10 --format glb --fps 30 --out a.glb"), "command-line:1:0: error: --fps applies to gif and png-seq only");
-  expectUserError(mocast(c + "--start 10 --format gif --fps 0.5e3 --out a.gif"), "command-line:1:0: error: --fps must lie in (0, 100]");
-  expectUserError(mocast(c + "--start 10 --format gif --range all --out a.gif"), "command-line:1:0: error: unknown --range 'all'");
-  expectUserError(mocast(c + "--start 10 --format gif --size 10x10 --out a.gif"),
-                  "command-line:1:0: error: --size '10x10' is not WIDTHxHEIGHT between 16 and 8192");
+  expectUserError(mocast(c + "--format gif --out a.gif"),
+                  "command-line:1:0: error: --range window needs --start S");
+  expectUserError(mocast(c + "--start 10 --format glb --fps 30 --out a.glb"),
+                  "command-line:1:0: error: --fps applies to gif and png-seq only");
+  expectUserError(mocast(c + "--start 10 --format gif --fps 0.5e3 --out a.gif"),
+                  "command-line:1:0: error: --fps must lie in (0, 100]");
+  expectUserError(mocast(c + "--start 10 --format gif --range all --out a.gif"),
+                  "command-line:1:0: error: unknown --range 'all'");
+  expectUserError(
+      mocast(c + "--start 10 --format gif --size 10x10 --out a.gif"),
+      "command-line:1:0: error: --size '10x10' is not WIDTHxHEIGHT between 16 and 8192");
   expectUserError(mocast(c + "--start 10 --format gif --out no/such/dir/a.gif"),
                   "no/such/dir/a.gif:0:0: error: the folder no/such/dir does not exist");
   CliRun past = mocast(c + "--start 99999 --format glb --out a.glb");
   EXPECT_EQ(past.status, 2);
   EXPECT_NE(past.err.find("is past the last window start"), std::string::npos) << past.err;
   EXPECT_TRUE(past.leftInCwd.empty());
-  expectUserError(mocast("export --clip " + q(data(kH36m)) + " --start 10 --format bvh --out a.bvh"),
-                  "command-line:1:0: error: a BVH holds one prediction; this export has 0 models");
+  expectUserError(
+      mocast("export --clip " + q(data(kH36m)) + " --start 10 --format bvh --out a.bvh"),
+      "command-line:1:0: error: a BVH holds one prediction; this export has 0 models");
 }
 
 TEST(ExportJob, CancelledGifLeavesNothingBehind) {
