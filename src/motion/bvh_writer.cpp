@@ -164,6 +164,7 @@ Clip toEulerClip(const Clip& clip) {
     column += int(j.channels.size());
   }
   s.channelCount = column;
+  s.rootTranslationScale = 1.0;  // applied to the values below: BVH has no such scale
   out.values.assign(size_t(clip.frameCount) * column, 0.0f);
   for (int f = 0; f < clip.frameCount; ++f) {
     const float* in = clip.row(f);
@@ -173,7 +174,10 @@ Clip toEulerClip(const Clip& clip) {
       const Joint& dst = s.joints[ji];
       size_t k = 0;
       for (size_t c = 0; c < src.channels.size(); ++c)
-        if (isPosition(src.channels[c])) o[dst.firstChannel + int(k++)] = in[src.firstChannel + int(c)];
+        if (isPosition(src.channels[c])) {
+          float scale = src.parent < 0 ? float(clip.skeleton.rootTranslationScale) : 1.0f;
+          o[dst.firstChannel + int(k++)] = in[src.firstChannel + int(c)] * scale;
+        }
       if (k < dst.channels.size()) {
         glm::dvec3 e = eulerZXY(localRotation(src, in));
         o[dst.firstChannel + int(k)] = flushTiny(float(e.x));

@@ -106,6 +106,10 @@ constexpr JointRow kCmu[38] = {
 }  // namespace
 
 Skeleton h36mSkeleton() { return build(kH36m, 32, 1.0); }
-Skeleton cmuSkeleton() { return build(kCmu, 38, 70.0); }
+Skeleton cmuSkeleton() {
+  Skeleton s = build(kCmu, 38, 70.0);
+  s.rootTranslationScale = 70.0;
+  return s;
+}
 
 }  // namespace mocast::motion

@@ -82,6 +82,7 @@ void poseFrame(const Skeleton& skeleton, const float* row, bool zeroRoot,
         Channel c = j.channels[k];
         if (!isPosition(c)) continue;
         double v = row[j.firstChannel + int(k)];
+        if (isRoot) v *= skeleton.rootTranslationScale;
         int axis = channelAxis(c);
         if (isRoot || nonRootPositions == NonRootPositions::Replace) offset[axis] = v;
         else offset[axis] += v;

@@ -42,6 +42,9 @@ struct Joint {
 struct Skeleton {
   std::vector<Joint> joints;  // parents always come before their children
   int channelCount = 0;       // values per frame row
+  // Root position channels are multiplied by this before use. The CMU exp-map data keeps its
+  // translation in raw units while its offsets are scaled ×70 (LearnTrajDep's code).
+  double rootTranslationScale = 1.0;
 
   int jointCount() const { return static_cast<int>(joints.size()); }
   int find(std::string_view name) const;  // -1 when absent
