@@ -1,6 +1,7 @@
 # mocast_motion: clips, skeletons, readers and writers, FK, units, metrics. Plain C++: no LibTorch,
 # no GL.
 find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(mocast_motion STATIC
   bvh_reader.cpp
@@ -10,8 +11,11 @@ add_library(mocast_motion STATIC
   expmap_reader.cpp
   file_io.cpp
   fk.cpp
+  joint_map.cpp
   joint_set.cpp
   load.cpp
+  local_poses.cpp
+  mapped_motion.cpp
   metrics.cpp
   result.cpp
   skeleton.cpp
@@ -19,5 +23,5 @@ add_library(mocast_motion STATIC
   units.cpp
 )
 target_include_directories(mocast_motion PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(mocast_motion PUBLIC glm::glm)
+target_link_libraries(mocast_motion PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(mocast_motion PROPERTIES POSITION_INDEPENDENT_CODE ON)

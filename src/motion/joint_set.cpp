@@ -8,8 +8,9 @@ namespace mocast::motion {
 namespace {
 
 JointSet makeSet(std::string name, Format f, int joints, std::vector<int> ignored,
-                 std::vector<std::pair<int, int>> twins) {
+                 std::vector<std::pair<int, int>> twins, double framesHz) {
   JointSet s;
+  s.framesHz = framesHz;
   s.name = std::move(name);
   s.skeleton = f;
   s.skeletonJoints = joints;
@@ -28,17 +29,28 @@ std::vector<int> JointSet::usedDims() const {
   return dims;
 }
 
+bool JointSet::isUsed(int joint) const {
+  return std::binary_search(used.begin(), used.end(), joint);
+}
+
+bool JointSet::isConstant(int joint) const {
+  if (isUsed(joint)) return false;
+  for (auto [ignored, twin] : twins)
+    if (ignored == joint) return false;
+  return true;
+}
+
 const JointSet& h36m22() {
   static const JointSet s = makeSet("h36m-22", Format::H36m, 32,
                                     {0, 1, 6, 11, 16, 20, 23, 24, 28, 31},
-                                    {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}});
+                                    {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}}, 25.0);
   return s;
 }
 
 const JointSet& cmu25() {
   static const JointSet s =
       makeSet("cmu-25", Format::Cmu, 38, {0, 1, 2, 7, 8, 13, 16, 20, 29, 24, 27, 33, 36},
-              {{16, 15}, {20, 15}, {29, 15}, {24, 23}, {27, 23}, {33, 32}, {36, 32}});
+              {{16, 15}, {20, 15}, {29, 15}, {24, 23}, {27, 23}, {33, 32}, {36, 32}}, 60.0);
   return s;
 }
 
