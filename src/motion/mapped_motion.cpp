@@ -135,7 +135,10 @@ void MappedMotion::toSource(const float* predicted, const MappedSample& observed
     int parent = ds.joints[size_t(j)].parent;
     if (!scaleBones_) q[size_t(j)] = p[size_t(j)];
     else if (parent < 0 || set.isConstant(j)) q[size_t(j)] = observed.target[size_t(j)];
-    else if (zeroLengthJoint(set, j)) q[size_t(j)] = q[size_t(parent)];
+    else if (zeroLengthJoint(set, j))
+      // The dataset puts it on its parent; the source may not (a neck above the chest): keep the
+      // source's own offset, so that the bones below it get back their source lengths.
+      q[size_t(j)] = q[size_t(parent)] + observed.target[size_t(j)] - observed.target[size_t(parent)];
     else {
       // The predicted bone direction at the source's own bone length.
       glm::dvec3 bone = observed.target[size_t(j)] - observed.target[size_t(parent)];

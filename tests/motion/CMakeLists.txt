@@ -5,8 +5,10 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(test_motion
   test_bvh_policy.cpp
   test_fk_reference.cpp
+  test_joint_maps.cpp
   test_malformed.cpp
   test_real_data.cpp
+  test_resample.cpp
   test_round_trip.cpp
   test_units.cpp
 )
