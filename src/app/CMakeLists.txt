@@ -15,6 +15,7 @@ add_library(mocast_app_core STATIC
   cmd_view.cpp
   demo.cpp
   frame_range.cpp
+  joint_maps.cpp
   model_plugin.cpp
   offscreen_frames.cpp
   palette.cpp
@@ -22,6 +23,7 @@ add_library(mocast_app_core STATIC
   resources.cpp
   scene_builder.cpp
   session.cpp
+  session_mapped.cpp
   plot_widgets.cpp
   view_options.cpp
   viewer.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "app/joint_maps.h"
 #include "motion/fk.h"
 #include "motion/joint_set.h"
 #include "motion/load.h"
@@ -15,16 +16,32 @@ namespace mocast::app {
 Session::Session() = default;
 Session::~Session() = default;
 
-Status Session::openClip(const std::string& path, const motion::LoadOptions& options) {
+Status Session::openClip(const std::string& path, const motion::LoadOptions& options,
+                         const motion::MappingOptions& mapping) {
   auto clip = motion::loadClip(path, options);
   if (!clip) return clip.error();
-  for (const Track& t : tracks_)
-    if (auto set = motion::jointSetFor(clip->format); !set || set->name != t.predictor->info().jointSet.name)
+  std::optional<motion::MappedMotion> mapped;
+  motion::MappingOptions m = mapping;
+  m.nonRootPositions = options.nonRootPositions;
+  for (const Track& t : tracks_) {
+    const motion::JointSet& want = t.predictor->info().jointSet;
+    if (clip->format == motion::Format::Bvh) {
+      if (mapped) continue;  // every track predicts the same joint set (addTrack checks)
+      auto b = bindClip(*clip, want, m.map);
+      if (!b) return b.error();
+      auto made = motion::MappedMotion::make(*clip, std::move(*b), m);
+      if (!made) return made.error();
+      mapped = std::move(*made);
+    } else if (auto set = motion::jointSetFor(clip->format); !set || set->name != want.name) {
       return makeError(path, 0, 0,
-                       "model " + t.name + " expects " + t.predictor->info().jointSet.name + "; this clip gives " +
-                           (set ? set->name : "a BVH skeleton"),
+                       "model " + t.name + " expects " + want.name + "; this clip gives " +
+                           (set ? set->name : "another joint set"),
                        "remove the model first, or open a clip of its dataset");
+    }
+  }
   clip_ = std::make_unique<motion::Clip>(std::move(*clip));
+  mapping_ = m;
+  mapped_ = std::move(mapped);
   motion::FkOptions fk;
   bool dataset = clip_->format != motion::Format::Bvh;
   fk.zeroRoot = dataset;  // the models' convention: the root's translation and rotation removed
@@ -47,7 +64,14 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
 
 Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
   const model::PredictorInfo& info = predictor->info();
-  if (clip_) {
+  if (clip_ && clip_->format == motion::Format::Bvh) {
+    if (mapped_ && mapped_->jointSet().name != info.jointSet.name)
+      return makeError(source, 0, 0,
+                       "this model predicts " + info.jointSet.name + "; the clip is mapped to " +
+                           mapped_->jointSet().name + " for the other models",
+                       "compare models of one joint set");
+    if (!mapped_) MOCAST_TRY(mapClipTo(info.jointSet));
+  } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
     if (!set || set->name != info.jointSet.name)
       return makeError(source, 0, 0,
@@ -86,16 +110,35 @@ double Session::realFrameMs() const {
   return 1000.0 * clip_->datasetStep / clip_->fps;
 }
 
+Status Session::mapClipTo(const motion::JointSet& set) {
+  if (!clip_ || clip_->format != motion::Format::Bvh) return okStatus();
+  auto b = bindClip(*clip_, set, mapping_.map);
+  if (!b) return b.error();
+  auto made = motion::MappedMotion::make(*clip_, std::move(*b), mapping_);
+  if (!made) return made.error();
+  mapped_ = std::move(*made);
+  return okStatus();
+}
+
+double Session::framesPerModelFrame() const {
+  return mapped_ ? mapped_->clipFps() / mapped_->modelFps() : 1.0;
+}
+
+// A mapped window of n model frames observes the clip frames that span (n − 1) model steps, and
+// shows the clip frames inside the n model steps it predicts.
 int Session::inputN() const {
   int n = 10;
   if (!tracks_.empty()) n = tracks_.front().predictor->info().spec.inputN;
+  if (mapped_) return int(std::ceil((n - 1) * framesPerModelFrame() - 1e-9)) + 1;
   return n;
 }
 
 int Session::outputN() const {
   int n = 0;
   for (const Track& t : tracks_) n = std::max(n, t.predictor->info().spec.outputN);
-  return n > 0 ? n : 10;
+  if (n == 0) n = 10;
+  if (mapped_) return std::max(1, int(std::floor(n * framesPerModelFrame() + 1e-9)));
+  return n;
 }
 
 void Session::setWindowStart(int s) { windowStart_ = std::clamp(s, 0, lastStart()); }
@@ -120,6 +163,7 @@ std::shared_ptr<const Forecast> Session::forecast(size_t track, int start) {
 }
 
 void Session::computeBatch(size_t track, const std::vector<int>& starts) {
+  if (mapped_) return computeMappedBatch(track, starts);
   model::Predictor& p = *tracks_[track].predictor;
   const model::PredictorInfo& info = p.info();
   const motion::JointSet& set = info.jointSet;

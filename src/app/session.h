@@ -4,13 +4,16 @@
 //
 // Frame indices are at the session rate: the dataset's 25 Hz for H3.6M/CMU clips, the clip's
 // own rate otherwise. A window starting at s observes frames s..s+inputN-1 and predicts the
-// next outputN frames; the "prediction start" is s + inputN.
+// next outputN frames; the "prediction start" is s + inputN. A BVH clip reaches the models
+// through a joint map (motion/mapped_motion.h): the models see it resampled to their own rate,
+// and inputN / outputN count the clip's frames those model frames span.
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "model/predictor.h"
 #include "motion/clip.h"
 #include "motion/load_options.h"
+#include "motion/mapped_motion.h"
 #include "motion/positions.h"
 
 namespace mocast::app {
@@ -41,7 +45,8 @@ class Session {
   Session();
   ~Session();
 
-  Status openClip(const std::string& path, const motion::LoadOptions& options = {});
+  Status openClip(const std::string& path, const motion::LoadOptions& options = {},
+                  const motion::MappingOptions& mapping = {});
   // Adds a model; it must predict the clip's joint set. Clears nothing else.
   Status addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source);
   void removeTrack(size_t index);
@@ -61,8 +66,12 @@ class Session {
 
   std::vector<Track>& tracks() { return tracks_; }
   const std::vector<Track>& tracks() const { return tracks_; }
-  int inputN() const;   // of the models (10 without models)
-  int outputN() const;  // the longest horizon among the models (10 without models)
+  int inputN() const;   // of the models (10 without models), in session frames
+  int outputN() const;  // the longest horizon among the models (10 without models), session frames
+
+  // The joint map a BVH clip is fed to the models through (null for dataset clips and before a
+  // model is added).
+  const motion::MappedMotion* mapped() const { return mapped_ ? &*mapped_ : nullptr; }
   // Valid window starts: 0 .. lastStart().
   int lastStart() const { return std::max(0, frameCount() - inputN() - outputN()); }
 
@@ -90,8 +99,15 @@ class Session {
  private:
   void resetCache();
   void computeBatch(size_t track, const std::vector<int>& starts);
+  void computeMappedBatch(size_t track, const std::vector<int>& starts);
+  // Binds the clip to a joint map for `set` when it is a BVH clip (no-op otherwise).
+  Status mapClipTo(const motion::JointSet& set);
+  // Model frames → session frames for window lengths (1 when no map is in use).
+  double framesPerModelFrame() const;
 
   std::unique_ptr<motion::Clip> clip_;
+  motion::MappingOptions mapping_;
+  std::optional<motion::MappedMotion> mapped_;
   motion::Positions truth_;
   std::vector<int> parents_;
   std::vector<std::string> jointNames_;

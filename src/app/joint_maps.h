@@ -1,0 +1,19 @@
+// The shipped joint maps (configs/jointmaps under the resource root), read once, and the one
+// place the app binds a BVH clip to a model's joint set through them.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/joint_map.h"
+
+namespace mocast::app {
+
+Result<std::vector<motion::JointMap>> shippedJointMaps();
+
+// The detected map (or the one named `forced`) for `clip` and `set`.
+Result<motion::MapBinding> bindClip(const motion::Clip& clip, const motion::JointSet& set,
+                                    std::string_view forced);
+
+}  // namespace mocast::app
