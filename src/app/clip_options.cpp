@@ -12,6 +12,25 @@ void ClipOptions::addTo(CLI::App* cmd) {
   cmd->add_option("--non-root-positions", nonRootPositions,
                   "BVH position channels on non-root joints: replace (default) or add to OFFSET");
   cmd->add_option("--skip-frames", skipFrames, "drop this many frames at the start (e.g. a T-pose)");
+  mapOption = cmd->add_option("--map", map, "BVH clips: the joint map to use (configs/jointmaps); default: detected")
+                  ->expected(0, 1);
+  cmd->add_flag("--no-bone-scale", noBoneScale,
+                "BVH clips: feed the clip's own bone lengths instead of the model's");
+  cmd->add_option("--model-fps", modelFps,
+                  "BVH clips: the real rate of the model's frames (default 25 for h36m-22, 60 for cmu-25)");
+}
+
+Result<motion::MappingOptions> ClipOptions::toMappingOptions() const {
+  motion::MappingOptions o;
+  o.map = map;
+  o.scaleBones = !noBoneScale;
+  if (modelFps < 0 || modelFps > 1000)
+    return usageError("--model-fps must be between 0 and 1000", "e.g. --model-fps 25");
+  o.modelFps = modelFps;
+  auto load = toLoadOptions();
+  if (!load) return load.error();
+  o.nonRootPositions = load->nonRootPositions;
+  return o;
 }
 
 Result<motion::LoadOptions> ClipOptions::toLoadOptions() const {

@@ -1,5 +1,6 @@
 // Command-line options shared by every command that opens a clip: unit, up-axis and frame-rate
-// overrides and the BVH non-root position policy. Defined once here, used by all commands.
+// overrides, the BVH non-root position policy, and how a BVH clip meets a model (joint map, bone
+// scaling, model rate). Defined once here, used by all commands.
 #pragma once
 
 #include <string>
@@ -7,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "motion/load_options.h"
+#include "motion/mapped_motion.h"
 #include "motion/result.h"
 
 namespace mocast::app {
@@ -17,9 +19,15 @@ struct ClipOptions {
   double sourceFps = 0;        // --source-fps N
   std::string nonRootPositions = "replace";  // --non-root-positions replace|add
   int skipFrames = 0;          // --skip-frames N
+  std::string map;             // --map [NAME]: a joint map by name; bare --map asks for the mapping
+  bool noBoneScale = false;    // --no-bone-scale
+  double modelFps = 0;         // --model-fps N
+  CLI::Option* mapOption = nullptr;
 
   void addTo(CLI::App* cmd);
   Result<motion::LoadOptions> toLoadOptions() const;
+  Result<motion::MappingOptions> toMappingOptions() const;
+  bool mapGiven() const { return mapOption && mapOption->count() > 0; }
 };
 
 }  // namespace mocast::app

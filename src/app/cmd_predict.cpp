@@ -1,7 +1,8 @@
 // `mocast predict --checkpoint DIR --clip FILE --start S [--json]`: the forecast of one window
 // whose first observed frame is S (at the model's rate), for the whole skeleton in mm: twin joints
 // filled, constant joints from the ground truth (models.md §4.2); with the ground truth and the
-// MPJPE of each predicted frame.
+// MPJPE of each predicted frame. A BVH clip goes through its joint map (the session does it): S
+// and the frames are then the clip's own, and the MPJPE covers the mapped joints.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "app/cli.h"
 #include "app/clip_options.h"
 #include "app/predictors.h"
+#include "app/session.h"
 #include "motion/fk.h"
 #include "motion/load.h"
 #include "motion/metrics.h"
@@ -45,6 +47,68 @@ nlohmann::json framesJson(const motion::Positions& p) {
   return out;
 }
 
+// A BVH clip: the session maps it to the model's joint set and brings the forecast back.
+int runMappedPredict(const PredictOptions& o) {
+  auto load = o.clipOptions.toLoadOptions();
+  if (!load) return reportError(load.error());
+  auto mapping = o.clipOptions.toMappingOptions();
+  if (!mapping) return reportError(mapping.error());
+  Session session;
+  if (Status s = session.openClip(o.clip, *load, *mapping); !s.ok()) return reportError(s.error());
+  // Zero-velocity needs a joint set: cmu-25 unless the clip is mapped for another model.
+  auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint, "cmu");
+  if (!predictor) return reportError(predictor.error());
+  std::string name = (*predictor)->info().name;
+  if (Status s = session.addTrack(std::move(*predictor), o.zeroVelocity ? kZeroVelocity : o.checkpoint); !s.ok())
+    return reportError(s.error());
+  const motion::MappedMotion& m = *session.mapped();
+  if (o.start < 0 || o.start > session.lastStart())
+    return reportError(usageError("--start " + std::to_string(o.start) + " is outside the clip: at its " +
+                                      std::to_string(int(session.fps())) + " fps it has " +
+                                      std::to_string(session.frameCount()) + " frames, so the window (" +
+                                      std::to_string(session.inputN()) + " observed + " +
+                                      std::to_string(session.outputN()) + " shown) can start at 0 to " +
+                                      std::to_string(session.lastStart()),
+                                  "pick a start in that range (BVH starts count the clip's own frames)"));
+  auto f = session.forecast(0, o.start);
+  const motion::Positions& all = session.truth();
+  motion::Positions truth;
+  truth.resize(f->predicted.frames, all.joints);
+  for (int t = 0; t < truth.frames; ++t)
+    std::memcpy(truth.at(t, 0), all.at(f->predicted.frameIndex[size_t(t)], 0), sizeof(float) * 3 * all.joints);
+  const motion::MapBinding& b = m.binding();
+  std::vector<std::string> scored;
+  for (int k : m.scoredJoints()) scored.push_back(session.jointNames()[size_t(k)]);
+  if (o.json) {
+    nlohmann::json errors = nlohmann::json::array();
+    for (float e : f->mpjpe) errors.push_back(std::round(double(e) * 1e4) / 1e4);
+    std::cout << nlohmann::json{{"start", o.start},
+                                {"model", name},
+                                {"fps", session.fps()},
+                                {"model_fps", m.modelFps()},
+                                {"input_n", session.inputN()},
+                                {"map", b.map.name},
+                                {"bone_scale", m.scaleBones()},
+                                {"frames", f->predicted.frameIndex},
+                                {"joint_names", session.jointNames()},
+                                {"scored_joints", scored},
+                                {"predicted_mm", framesJson(f->predicted)},
+                                {"ground_truth_mm", framesJson(truth)},
+                                {"mpjpe_mm", errors}}
+                     .dump()
+              << "\n";
+    return 0;
+  }
+  std::printf("%s on %s through %s (%s), observed frames %d-%d at %g fps, model at %g Hz\n", name.c_str(),
+              o.clip.c_str(), b.map.name.c_str(), m.scaleBones() ? "scaled to the model's bones" : "own bone lengths",
+              o.start, o.start + session.inputN() - 1, session.fps(), m.modelFps());
+  std::printf("  frame   ms   MPJPE (mm, %zu mapped joints)\n", scored.size());
+  for (int t = 0; t < f->predicted.frames; ++t)
+    std::printf("  %5d %5d   %.2f\n", f->predicted.frameIndex[size_t(t)], int(std::lround((t + 1) * 1000.0 / session.fps())),
+                f->mpjpe[size_t(t)]);
+  return 0;
+}
+
 int runPredict(const PredictOptions& o) {
   if (o.checkpoint.empty() == !o.zeroVelocity)
     return reportError(usageError("predict needs exactly one of --checkpoint DIR and --zero-velocity",
@@ -53,6 +117,7 @@ int runPredict(const PredictOptions& o) {
   if (!load) return reportError(load.error());
   auto clip = motion::loadClip(o.clip, *load);
   if (!clip) return reportError(clip.error());
+  if (clip->format == motion::Format::Bvh) return runMappedPredict(o);
   std::string datasetHint = clip->format == motion::Format::H36m ? "h36m" : clip->format == motion::Format::Cmu ? "cmu" : "";
   auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint, datasetHint);
   if (!predictor) return reportError(predictor.error());
@@ -126,8 +191,8 @@ CommandRun setupPredictCommand(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand("predict", "Forecast one window of a clip and score it");
   cmd->add_option("--checkpoint", o->checkpoint, "checkpoint folder");
   cmd->add_flag("--zero-velocity", o->zeroVelocity, "use the zero-velocity baseline instead");
-  cmd->add_option("--clip", o->clip, "an H3.6M or CMU exp-map clip")->required();
-  cmd->add_option("--start", o->start, "first observed frame, at the model's rate (25 Hz)")->required();
+  cmd->add_option("--clip", o->clip, "an H3.6M or CMU exp-map clip, or a BVH clip (through a joint map)")->required();
+  cmd->add_option("--start", o->start, "first observed frame, at the model's rate (25 Hz); a BVH clip's own frame")->required();
   cmd->add_flag("--json", o->json, "print {start, joint_names, predicted_mm, ground_truth_mm, mpjpe_mm}");
   o->clipOptions.addTo(cmd);
   return [o] { return runPredict(*o); };

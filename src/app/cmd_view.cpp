@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/cli.h"
+#include "app/clip_options.h"
 #include "app/demo.h"
 #include "app/offscreen_frames.h"
 #include "app/palette.h"
@@ -23,11 +24,13 @@ struct ViewCommandOptions {
   ViewerOptions viewer;
   ViewerSettings settings;
   std::string offscreenOut = "mocast-demo";
+  ClipOptions clip;
 };
 
 // No display: the demo's forecast as a PNG sequence, so the first README command still shows
 // real predictions.
-int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string>& files) {
+int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string>& files,
+                        const ViewerOptions& options) {
   Session session;
   std::vector<std::string> checkpoints;
   std::string clip;
@@ -40,7 +43,7 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
     for (const std::string& f : files) (fs::is_directory(f) ? checkpoints.push_back(f) : void(clip = f));
   }
   if (clip.empty()) return reportError(usageError("no clip to show", "name a clip file"));
-  if (Status s = session.openClip(clip); !s.ok()) return reportError(s.error());
+  if (Status s = session.openClip(clip, options.load, options.mapping); !s.ok()) return reportError(s.error());
   std::string hint = session.clip().format == motion::Format::Cmu ? "cmu" : session.clip().format == motion::Format::H36m ? "h36m" : "";
   auto models = openPredictors(checkpoints, true, hint);
   if (!models) return reportError(models.error());
@@ -84,13 +87,20 @@ CommandRun setupViewCommand(CLI::App& parent) {
   cmd->add_option("--offscreen-out", o->offscreenOut, "where the no-display demo writes its images (default mocast-demo)");
   cmd->preparse_callback([o](size_t) { o->settings.load(); });
   o->settings.addFlags(cmd);
+  o->clip.addTo(cmd);
   return [o] {
+    auto load = o->clip.toLoadOptions();
+    if (!load) return reportError(load.error());
+    auto mapping = o->clip.toMappingOptions();
+    if (!mapping) return reportError(mapping.error());
+    o->viewer.load = *load;
+    o->viewer.mapping = *mapping;
     if (o->settings.layout != "overlay" && o->settings.layout != "side-by-side")
       return reportError(usageError("--layout must be overlay or side-by-side", "e.g. --layout side-by-side"));
     if (!render::WindowContext::displayAvailable()) {
       if (!o->viewer.script.empty())
         return reportError(usageError("--script needs a display", "run it under xvfb-run -a"));
-      return renderDemoOffscreen(o->offscreenOut, o->viewer.files);
+      return renderDemoOffscreen(o->offscreenOut, o->viewer.files, o->viewer);
     }
     Viewer viewer;
     return viewer.run(o->viewer, o->settings);

@@ -1,13 +1,18 @@
 // Shipped joint maps (see joint_maps.h).
 #include "app/joint_maps.h"
 
+#include <cstdlib>
+
 #include "app/resources.h"
 
 namespace mocast::app {
 
 Result<std::vector<motion::JointMap>> shippedJointMaps() {
-  static const Result<std::vector<motion::JointMap>> maps =
-      motion::loadJointMaps(resourcePath("configs/jointmaps"));
+  // MOCAST_JOINTMAPS points at another folder of maps (a user's own, or a test's source tree).
+  static const Result<std::vector<motion::JointMap>> maps = [] {
+    const char* env = std::getenv("MOCAST_JOINTMAPS");
+    return motion::loadJointMaps(env && *env ? std::string(env) : resourcePath("configs/jointmaps"));
+  }();
   return maps;
 }
 

@@ -1,5 +1,5 @@
-// The shipped joint maps (configs/jointmaps under the resource root), read once, and the one
-// place the app binds a BVH clip to a model's joint set through them.
+// The shipped joint maps (configs/jointmaps under the resource root, or $MOCAST_JOINTMAPS), read
+// once, and the one place the app binds a BVH clip to a model's joint set through them.
 #pragma once
 
 #include <string_view>

@@ -23,6 +23,7 @@ void ViewOptions::addTo(CLI::App* cmd, bool startRequired) {
   cmd->add_option("--yaw", yaw, "camera yaw in degrees (default 30)");
   cmd->add_option("--pitch", pitch, "camera pitch in degrees (default 15)");
   cmd->add_option("--zoom", zoom, "camera zoom factor (default 1)");
+  clipOptions.addTo(cmd);
 }
 
 Result<std::pair<int, int>> ViewOptions::parsedSize() const {
@@ -35,7 +36,11 @@ Result<std::pair<int, int>> ViewOptions::parsedSize() const {
 
 Status ViewOptions::openSession(Session& session) const {
   if (overlay && sideBySide) return usageError("--overlay and --side-by-side exclude each other", "pick one layout");
-  MOCAST_TRY(session.openClip(clip));
+  auto load = clipOptions.toLoadOptions();
+  if (!load) return load.error();
+  auto mapping = clipOptions.toMappingOptions();
+  if (!mapping) return mapping.error();
+  MOCAST_TRY(session.openClip(clip, *load, *mapping));
   std::string hint = session.clip().format == motion::Format::Cmu ? "cmu" : session.clip().format == motion::Format::H36m ? "h36m" : "";
   auto models = openPredictors(checkpoints, zeroVelocity, hint);
   if (!models) return models.error();

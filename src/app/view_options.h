@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/clip_options.h"
 #include "app/scene_builder.h"
 #include "app/session.h"
 
@@ -22,6 +23,7 @@ struct ViewOptions {
   bool heat = false;
   bool noLegend = false;
   float yaw = 30.0f, pitch = 15.0f, zoom = 1.0f;
+  ClipOptions clipOptions;
 
   void addTo(CLI::App* cmd, bool startRequired);
   Result<std::pair<int, int>> parsedSize() const;

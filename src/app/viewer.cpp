@@ -122,7 +122,7 @@ void Viewer::openPath(const std::string& path) {
     return loadCheckpointAsync(path);
   }
   stopForecasts();
-  Status s = session_.openClip(path);
+  Status s = session_.openClip(path, options_.load, options_.mapping);
   if (!s.ok()) {
     message(s.error().format());
     restartForecasts();

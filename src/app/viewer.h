@@ -33,6 +33,8 @@ struct ViewerOptions {
   std::string scriptReport;        // where the script's result JSON goes
   bool hidden = false;             // no visible window (tests)
   bool noSave = false;             // do not write settings back
+  motion::LoadOptions load;        // how clips are read (--units, --up, ...)
+  motion::MappingOptions mapping;  // how BVH clips meet the models (--map, --no-bone-scale, ...)
 };
 
 class Viewer {

@@ -255,6 +255,20 @@ struct ViewerPanels {
                          c.datasetFps, s.realFrameMs());
     ImGui::TextWrapped("units: %s (%s)", std::string(motion::unitsName(c.units.units)).c_str(), c.units.reason.c_str());
     ImGui::Text("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
+    if (const motion::MappedMotion* m = s.mapped()) {
+      const motion::MapBinding& b = m->binding();
+      ImGui::TextWrapped("joint map: %s, %d of %d %s joints; models see it at %g Hz, %s", b.map.name.c_str(), b.covered,
+                         b.required, b.set.name.c_str(), m->modelFps(),
+                         m->scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
+      if (!b.unmapped.empty() && ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)", b.unmapped.size())) {
+        std::string names;
+        for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
+        ImGui::TextWrapped("%s", names.c_str());
+        ImGui::TreePop();
+      }
+    } else if (c.format == motion::Format::Bvh) {
+      ImGui::TextDisabled("joint map: picked when a model is added");
+    }
     if (!c.warnings.empty() && ImGui::TreeNode("warnings", "%zu warnings", c.warnings.size())) {
       for (const auto& w : c.warnings) ImGui::TextWrapped("line %d: %s", w.line, w.what.c_str());
       ImGui::TreePop();

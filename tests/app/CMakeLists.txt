@@ -17,3 +17,15 @@ gtest_discover_tests(test_app
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/test_app_env.cmake"
   "set_tests_properties(\${test_app_TESTS} PROPERTIES ENVIRONMENT [==[${MOCAST_TEST_ENV}]==])\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/test_app_env.cmake")
+
+# Mapped BVH clips with the committed CMU checkpoints, in process through the model plugin (links
+# the app core, not LibTorch). Its own test so that it can run alone: ctest -R app_mapped_models.
+add_executable(test_mapped_models test_mapped_models.cpp)
+target_link_libraries(test_mapped_models PRIVATE mocast_app_core nlohmann_json::nlohmann_json GTest::gtest_main)
+mocast_test_target(test_mapped_models)
+add_dependencies(test_mapped_models mocast)
+if(MOCAST_WITH_TORCH)
+  add_dependencies(test_mapped_models mocast_model)
+endif()
+add_test(NAME app_mapped_models COMMAND test_mapped_models)
+set_tests_properties(app_mapped_models PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 900)

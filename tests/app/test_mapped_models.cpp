@@ -1,0 +1,83 @@
+// A mapped cgspeed CMU BVH clip with the CMU checkpoints in $MOCAST_HOME/assets/checkpoints, loaded
+// through the model plugin into a Session as the viewer does: over 50 windows spread over the clip
+// each model's mean error beats zero-velocity's on the same windows. Skipped (with a message)
+// while no cmu-25 checkpoint is there; the joint maps come from the source tree.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/predictors.h"
+#include "app/session.h"
+#include "test_support.h"
+
+namespace mocast::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> cmuCheckpoints() {
+  std::vector<std::string> out;
+  fs::path dir = fs::path(envOr("MOCAST_HOME", sourceDir())) / "assets" / "checkpoints";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::ifstream meta(e.path() / "meta.json");
+    nlohmann::json j = nlohmann::json::parse(meta, nullptr, false);
+    if (!j.is_discarded() && j.value("joint_set", "") == "cmu-25") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Mean over the windows of each window's mean MPJPE over its horizon.
+double meanError(app::Session& s, size_t track, const std::vector<int>& starts) {
+  double sum = 0.0;
+  for (int start : starts) {
+    auto f = s.forecast(track, start);
+    EXPECT_TRUE(f);
+    double w = 0.0;
+    for (float e : f->mpjpe) w += e / f->mpjpe.size();
+    sum += w / starts.size();
+  }
+  return sum;
+}
+
+TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
+  std::vector<std::string> checkpoints = cmuCheckpoints();
+  if (checkpoints.empty())
+    GTEST_SKIP() << "no cmu-25 checkpoint under $MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
+                 << envOr("MOCAST_HOME", sourceDir()) << ")";
+  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+  // The maps of this tree, whatever MOCAST_HOME holds the checkpoints.
+  setenv("MOCAST_JOINTMAPS", (sourceDir() + "/configs/jointmaps").c_str(), 0);
+  const std::string clip = sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh";
+  for (const std::string& checkpoint : checkpoints) {
+    app::Session s;
+    ASSERT_TRUE(s.openClip(clip).ok());
+    auto model = app::openPredictor(checkpoint, "cmu");
+    ASSERT_TRUE(model.ok()) << model.error().format();
+    auto zero = app::openPredictor(app::kZeroVelocity, "cmu", model->get());
+    ASSERT_TRUE(zero.ok());
+    std::string name = (*model)->info().name;
+    ASSERT_TRUE(s.addTrack(std::move(*model), checkpoint).ok());
+    ASSERT_TRUE(s.addTrack(std::move(*zero), app::kZeroVelocity).ok());
+    ASSERT_TRUE(s.mapped());
+    EXPECT_EQ(s.mapped()->binding().map.name, "cgspeed-cmu-25");
+    std::vector<int> starts;
+    for (int k = 0; k < 50; ++k) starts.push_back(k * s.lastStart() / 49);
+    double ours = meanError(s, 0, starts), still = meanError(s, 1, starts);
+    std::printf("%s on %s through %s at %g Hz: %.1f mm, zero-velocity %.1f mm (50 windows, %d clip frames shown)\n",
+                name.c_str(), fs::path(clip).filename().c_str(), s.mapped()->binding().map.name.c_str(),
+                s.mapped()->modelFps(), ours, still, s.outputN());
+    RecordProperty(name + "_mm", std::to_string(ours));
+    RecordProperty("zero_velocity_mm", std::to_string(still));
+    EXPECT_LT(ours, still) << name;
+  }
+}
+
+}  // namespace
+}  // namespace mocast::testing
