@@ -8,9 +8,8 @@ namespace mocast::motion {
 namespace {
 
 JointSet makeSet(std::string name, Format f, int joints, std::vector<int> ignored,
-                 std::vector<std::pair<int, int>> twins, double framesHz) {
+                 std::vector<std::pair<int, int>> twins) {
   JointSet s;
-  s.framesHz = framesHz;
   s.name = std::move(name);
   s.skeleton = f;
   s.skeletonJoints = joints;
@@ -43,14 +42,14 @@ bool JointSet::isConstant(int joint) const {
 const JointSet& h36m22() {
   static const JointSet s = makeSet("h36m-22", Format::H36m, 32,
                                     {0, 1, 6, 11, 16, 20, 23, 24, 28, 31},
-                                    {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}}, 25.0);
+                                    {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}});
   return s;
 }
 
 const JointSet& cmu25() {
   static const JointSet s =
       makeSet("cmu-25", Format::Cmu, 38, {0, 1, 2, 7, 8, 13, 16, 20, 29, 24, 27, 33, 36},
-              {{16, 15}, {20, 15}, {29, 15}, {24, 23}, {27, 23}, {33, 32}, {36, 32}}, 60.0);
+              {{16, 15}, {20, 15}, {29, 15}, {24, 23}, {27, 23}, {33, 32}, {36, 32}});
   return s;
 }
 
@@ -61,6 +60,8 @@ std::optional<JointSet> findJointSet(std::string_view name) {
 }
 
 std::vector<std::string> jointSetNames() { return {"h36m-22", "cmu-25"}; }
+
+double trainingFramesHz(const JointSet& set) { return set.skeleton == Format::Cmu ? 60.0 : 25.0; }
 
 std::optional<JointSet> jointSetFor(Format f) {
   if (f == Format::H36m) return h36m22();

@@ -19,10 +19,6 @@ struct JointSet {
   int skeletonJoints = 0;                 // 32 or 38
   std::vector<int> used;                  // ascending joint indices the model predicts
   std::vector<std::pair<int, int>> twins; // (ignored joint, joint whose position it copies)
-  // The true rate of the frames the models of this set were trained on: H3.6M files are 50 Hz,
-  // CMU files 120 Hz, and LTD keeps every second frame of both (models.md §3.1, §10), so 25 and
-  // 60 Hz, whatever the "40 ms" labels say. A clip from elsewhere is resampled to this rate.
-  double framesHz = 25.0;
 
   int nodeCount() const { return 3 * int(used.size()); }
   // Flat coordinate indices 3j+axis of the used joints (LTD's dim_used).
@@ -36,6 +32,10 @@ const JointSet& h36m22();
 const JointSet& cmu25();
 std::optional<JointSet> findJointSet(std::string_view name);
 std::vector<std::string> jointSetNames();
+// The true rate of the frames the models of `set` were trained on: H3.6M files are 50 Hz, CMU
+// files 120 Hz, and LTD keeps every second frame of both (models.md §3.1, §10), so 25 and 60 Hz,
+// whatever the "40 ms" labels say. A clip from elsewhere is resampled to this rate.
+double trainingFramesHz(const JointSet& set);
 // The joint set a dataset clip is predicted with.
 std::optional<JointSet> jointSetFor(Format f);
 

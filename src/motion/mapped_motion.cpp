@@ -52,7 +52,7 @@ Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding, co
   m.poses_ = localPoses(clip, options.nonRootPositions);
   m.mmPerUnit_ = clip.units.mmPerUnit();
   m.zUp_ = clip.up == UpAxis::Z;
-  m.modelFps_ = options.modelFps > 0 ? options.modelFps : m.binding_.set.framesHz;
+  m.modelFps_ = options.modelFps > 0 ? options.modelFps : trainingFramesHz(m.binding_.set);
   m.scaleBones_ = options.scaleBones;
   const JointSet& set = m.binding_.set;
   m.pelvis_ = m.binding_.place[0].joint;

@@ -21,7 +21,7 @@ namespace mocast::motion {
 struct MappingOptions {
   std::string map;          // a map name; "" picks the best one
   bool scaleBones = true;   // retarget to the dataset's bone lengths before prediction
-  double modelFps = 0.0;    // > 0: the rate the model's frames are at; 0: JointSet::framesHz
+  double modelFps = 0.0;    // > 0: the rate the model's frames are at; 0: trainingFramesHz(set)
   NonRootPositions nonRootPositions = NonRootPositions::Replace;
 };
 
