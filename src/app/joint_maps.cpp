@@ -11,7 +11,8 @@ Result<std::vector<motion::JointMap>> shippedJointMaps() {
   // MOCAST_JOINTMAPS points at another folder of maps (a user's own, or a test's source tree).
   static const Result<std::vector<motion::JointMap>> maps = [] {
     const char* env = std::getenv("MOCAST_JOINTMAPS");
-    return motion::loadJointMaps(env && *env ? std::string(env) : resourcePath("configs/jointmaps"));
+    return motion::loadJointMaps(env && *env ? std::string(env)
+                                             : resourcePath("configs/jointmaps"));
   }();
   return maps;
 }

@@ -46,9 +46,11 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts) {
     const motion::MappedSample& observed = last[size_t(b)];
     // Whole dataset frames: the last observed one (step −1), then each prediction, twins filled
     // and constant joints kept as observed.
-    std::vector<std::vector<float>> frames(size_t(outN) + 1, std::vector<float>(size_t(joints) * 3));
+    std::vector<std::vector<float>> frames(size_t(outN) + 1,
+                                           std::vector<float>(size_t(joints) * 3));
     for (int j = 0; j < joints; ++j)
-      for (int a = 0; a < 3; ++a) frames[0][size_t(3 * j + a)] = float(observed.dataset[size_t(j)][a]);
+      for (int a = 0; a < 3; ++a)
+        frames[0][size_t(3 * j + a)] = float(observed.dataset[size_t(j)][a]);
     for (int t = 0; t < outN; ++t) {
       frames[size_t(t) + 1] = frames[0];
       model::scatterNodes(set, &out[(size_t(b) * outN + t) * nodes], frames[size_t(t) + 1].data());
@@ -64,7 +66,8 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts) {
     for (int d = 0; d < showN; ++d) {
       int frame = std::min(predictionStart + d, truth_.frames - 1);
       double t = frame / fc;
-      double x = std::clamp((t - (predictionStart - 1) / fc) * fm, 0.0, double(outN));  // 0 = last observed
+      double x = std::clamp((t - (predictionStart - 1) / fc) * fm, 0.0,
+                            double(outN));  // 0 = last observed
       int lo = std::min(int(std::floor(x)), outN - 1);
       double w = x - lo;
       for (size_t i = 0; i < pose.size(); ++i)
@@ -82,7 +85,8 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts) {
   std::lock_guard<std::mutex> lock(cacheMutex_);
   if (track >= cache_.size()) return;
   for (int b = 0; b < batch; ++b)
-    if (size_t(starts[size_t(b)]) < cache_[track].size()) cache_[track][size_t(starts[size_t(b)])] = made[size_t(b)];
+    if (size_t(starts[size_t(b)]) < cache_[track].size())
+      cache_[track][size_t(starts[size_t(b)])] = made[size_t(b)];
 }
 
 }  // namespace mocast::app

@@ -31,7 +31,8 @@ std::pair<int, int> locate(const std::string& text, const std::string& key) {
 Result<std::vector<std::string>> nameList(const nlohmann::json& v, const std::string& path,
                                           const std::string& text, const std::string& key) {
   std::vector<std::string> out;
-  if (v.is_string()) out.push_back(v.get<std::string>());
+  if (v.is_string())
+    out.push_back(v.get<std::string>());
   else if (v.is_array())
     for (const auto& e : v)
       if (e.is_string()) out.push_back(e.get<std::string>());
@@ -194,8 +195,10 @@ MapBinding bindJointMap(const JointMap& map, const Skeleton& source) {
   std::vector<int> required = requiredTargets(b.set);
   b.required = int(required.size());
   for (int j : required) {
-    if (b.place[size_t(j)].resolved()) ++b.covered;
-    else b.missing.push_back(datasetJointName(b.set, j));
+    if (b.place[size_t(j)].resolved())
+      ++b.covered;
+    else
+      b.missing.push_back(datasetJointName(b.set, j));
   }
   for (int i = 0; i < source.jointCount(); ++i)
     if (b.datasetOf[size_t(i)] < 0 && !source.joints[size_t(i)].endSite)

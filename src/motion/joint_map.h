@@ -17,17 +17,17 @@ namespace mocast::motion {
 // One target of a map: a dataset joint and where it is on the source skeleton.
 struct MapTarget {
   int datasetJoint = -1;
-  std::string targetName;          // as written in the file (datasetJointName)
-  std::vector<std::string> names;  // aliases of the one source joint; empty when `along` is used
+  std::string targetName;             // as written in the file (datasetJointName)
+  std::vector<std::string> names;     // aliases of the one source joint; empty when `along` is used
   std::vector<std::string> from, to;  // along: from + t × (to − from), each a list of aliases
   double t = 0.0;
 };
 
 struct JointMap {
-  std::string name;         // file stem, e.g. "cgspeed-h36m-22"
+  std::string name;  // file stem, e.g. "cgspeed-h36m-22"
   std::string path;
-  std::string skeleton;     // which source skeleton it is written for (one line)
-  std::string jointSet;     // "h36m-22" or "cmu-25"
+  std::string skeleton;  // which source skeleton it is written for (one line)
+  std::string jointSet;  // "h36m-22" or "cmu-25"
   std::vector<MapTarget> targets;
 };
 
@@ -55,20 +55,21 @@ struct MapBinding {
   JointMap map;
   JointSet set;
   struct Place {
-    int joint = -1;         // a single source joint, or
+    int joint = -1;          // a single source joint, or
     int from = -1, to = -1;  // a point along a source bone
     double t = 0.0;
     bool resolved() const { return joint >= 0 || (from >= 0 && to >= 0); }
   };
-  std::vector<Place> place;            // per dataset joint (skeletonJoints entries)
-  std::vector<int> datasetOf;          // per source joint: the dataset joint it stands for, or -1
-  std::vector<std::string> missing;    // required targets that did not resolve (target names)
-  std::vector<std::string> unmapped;   // source joints (not end sites) that stand for no target
-  int covered = 0;                     // required targets resolved
+  std::vector<Place> place;           // per dataset joint (skeletonJoints entries)
+  std::vector<int> datasetOf;         // per source joint: the dataset joint it stands for, or -1
+  std::vector<std::string> missing;   // required targets that did not resolve (target names)
+  std::vector<std::string> unmapped;  // source joints (not end sites) that stand for no target
+  int covered = 0;                    // required targets resolved
   int required = 0;
 
   bool complete() const { return missing.empty(); }
-  std::string summary() const;  // "cgspeed-h36m-22: 23 of 23 model joints, 12 source joints unmapped"
+  std::string summary()
+      const;  // "cgspeed-h36m-22: 23 of 23 model joints, 12 source joints unmapped"
 };
 
 MapBinding bindJointMap(const JointMap& map, const Skeleton& source);

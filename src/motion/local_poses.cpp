@@ -23,8 +23,10 @@ LocalPoses localPoses(const Clip& clip, NonRootPositions nonRootPositions) {
         if (!isPosition(j.channels[k])) continue;
         double v = row[j.firstChannel + int(k)];
         int axis = channelAxis(j.channels[k]);
-        if (j.parent < 0 || nonRootPositions == NonRootPositions::Replace) offset[axis] = v;
-        else offset[axis] += v;
+        if (j.parent < 0 || nonRootPositions == NonRootPositions::Replace)
+          offset[axis] = v;
+        else
+          offset[axis] += v;
       }
       size_t at = size_t(f) * p.joints + size_t(i);
       p.offset[at] = offset;
@@ -58,7 +60,8 @@ LocalPoses resamplePoses(const LocalPoses& poses, double fps) {
   out.rotation.resize(size_t(out.frames) * out.joints);
   out.offset.resize(size_t(out.frames) * out.joints);
   for (int f = 0; f < out.frames; ++f)
-    samplePose(poses, f / fps, &out.rotation[size_t(f) * out.joints], &out.offset[size_t(f) * out.joints]);
+    samplePose(poses, f / fps, &out.rotation[size_t(f) * out.joints],
+               &out.offset[size_t(f) * out.joints]);
   return out;
 }
 

@@ -12,16 +12,19 @@ namespace {
 
 // Places of the dataset joints on a posed source skeleton: a joint, a point along a bone, or,
 // for an unmapped zero-length joint, its parent's place.
-void placeTargets(const MapBinding& b, const std::vector<glm::dvec3>& source, std::vector<glm::dvec3>& target) {
+void placeTargets(const MapBinding& b, const std::vector<glm::dvec3>& source,
+                  std::vector<glm::dvec3>& target) {
   const Skeleton& ds = datasetSkeleton(b.set);
   target.assign(size_t(b.set.skeletonJoints), glm::dvec3(0.0));
   for (int j = 0; j < b.set.skeletonJoints; ++j) {
     const MapBinding::Place& p = b.place[size_t(j)];
     int parent = ds.joints[size_t(j)].parent;
-    if (p.joint >= 0) target[size_t(j)] = source[size_t(p.joint)];
+    if (p.joint >= 0)
+      target[size_t(j)] = source[size_t(p.joint)];
     else if (p.from >= 0 && p.to >= 0)
       target[size_t(j)] = glm::mix(source[size_t(p.from)], source[size_t(p.to)], p.t);
-    else if (parent >= 0) target[size_t(j)] = target[size_t(parent)];
+    else if (parent >= 0)
+      target[size_t(j)] = target[size_t(parent)];
   }
 }
 
@@ -40,12 +43,15 @@ glm::dvec3 unit(glm::dvec3 v, glm::dvec3 fallback) {
 
 }  // namespace
 
-Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding, const MappingOptions& options) {
+Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding,
+                                        const MappingOptions& options) {
   if (!binding.complete())
-    return makeError(clip.path, 0, 0, "the joint map " + binding.map.name + " misses joints the model needs",
+    return makeError(clip.path, 0, 0,
+                     "the joint map " + binding.map.name + " misses joints the model needs",
                      "see mocast info FILE --map");
   if (clip.frameCount == 0 || !(clip.fps > 0))
-    return makeError(clip.path, 0, 0, "the clip has no frames to feed a model", "open a clip with motion");
+    return makeError(clip.path, 0, 0, "the clip has no frames to feed a model",
+                     "open a clip with motion");
   MappedMotion m;
   m.skeleton_ = clip.skeleton;
   m.binding_ = std::move(binding);
@@ -57,8 +63,9 @@ Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding, co
   const JointSet& set = m.binding_.set;
   m.pelvis_ = m.binding_.place[0].joint;
   if (m.pelvis_ < 0)
-    return makeError(m.binding_.map.path, 0, 0, "the map places the root (" + datasetJointName(set, 0) +
-                                                  ") along a bone; it must name one source joint",
+    return makeError(m.binding_.map.path, 0, 0,
+                     "the map places the root (" + datasetJointName(set, 0) +
+                         ") along a bone; it must name one source joint",
                      "map the root to the source's pelvis joint");
 
   // The dataset skeleton at rest, as LTD's FK gives it with every rotation zero.
@@ -68,7 +75,8 @@ Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding, co
   for (int j = 0; j < ds.jointCount(); ++j) {
     int parent = ds.joints[size_t(j)].parent;
     m.datasetLength_[size_t(j)] = glm::length(ds.joints[size_t(j)].offset);
-    m.datasetRest_[size_t(j)] = parent < 0 ? glm::dvec3(0.0) : m.datasetRest_[size_t(parent)] + ds.joints[size_t(j)].offset;
+    m.datasetRest_[size_t(j)] =
+        parent < 0 ? glm::dvec3(0.0) : m.datasetRest_[size_t(parent)] + ds.joints[size_t(j)].offset;
   }
 
   // The source at rest: every rotation zero, position channels as in the first frame. Its hips and
@@ -77,11 +85,15 @@ Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding, co
   std::vector<glm::dvec3> rest(size_t(m.poses_.joints)), restTargets;
   poseWorld(m.skeleton_, identity.data(), m.poses_.offset.data(), rest.data());
   placeTargets(m.binding_, rest, restTargets);
-  int l = findDatasetJoint(set, "LeftUpLeg"), r = findDatasetJoint(set, "RightUpLeg"), h = findDatasetJoint(set, "Head");
-  glm::dmat3 src = bodyAxes(restTargets[size_t(l)], restTargets[size_t(r)], restTargets[0], restTargets[size_t(h)]);
-  glm::dmat3 dst = bodyAxes(m.datasetRest_[size_t(l)], m.datasetRest_[size_t(r)], m.datasetRest_[0], m.datasetRest_[size_t(h)]);
+  int l = findDatasetJoint(set, "LeftUpLeg"), r = findDatasetJoint(set, "RightUpLeg"),
+      h = findDatasetJoint(set, "Head");
+  glm::dmat3 src = bodyAxes(restTargets[size_t(l)], restTargets[size_t(r)], restTargets[0],
+                            restTargets[size_t(h)]);
+  glm::dmat3 dst = bodyAxes(m.datasetRest_[size_t(l)], m.datasetRest_[size_t(r)], m.datasetRest_[0],
+                            m.datasetRest_[size_t(h)]);
   if (!std::isfinite(src[0][0] + src[1][1] + src[2][2]))
-    return makeError(clip.path, 0, 0, "the mapped hips or head coincide at rest; the body's axes are undefined",
+    return makeError(clip.path, 0, 0,
+                     "the mapped hips or head coincide at rest; the body's axes are undefined",
                      "check the map's LeftUpLeg, RightUpLeg and Head targets");
   m.align_ = glm::normalize(glm::quat_cast(dst * glm::transpose(src)));
 
@@ -103,7 +115,8 @@ MappedSample MappedMotion::sample(double seconds) const {
   s.toWorld = global[size_t(pelvis_)] * glm::conjugate(align_);
   glm::dquat toModel = glm::conjugate(s.toWorld);
   s.source.resize(size_t(n));
-  for (int k = 0; k < n; ++k) s.source[size_t(k)] = toModel * (world[size_t(k)] * mmPerUnit_ - s.pelvis);
+  for (int k = 0; k < n; ++k)
+    s.source[size_t(k)] = toModel * (world[size_t(k)] * mmPerUnit_ - s.pelvis);
   placeTargets(binding_, s.source, s.target);
 
   const JointSet& set = binding_.set;
@@ -111,9 +124,12 @@ MappedSample MappedMotion::sample(double seconds) const {
   s.dataset.assign(s.target.size(), glm::dvec3(0.0));
   for (int j = 0; j < set.skeletonJoints; ++j) {
     int parent = ds.joints[size_t(j)].parent;
-    if (!scaleBones_) s.dataset[size_t(j)] = s.target[size_t(j)];
-    else if (parent < 0 || set.isConstant(j)) s.dataset[size_t(j)] = datasetRest_[size_t(j)];
-    else if (zeroLengthJoint(set, j)) s.dataset[size_t(j)] = s.dataset[size_t(parent)];
+    if (!scaleBones_)
+      s.dataset[size_t(j)] = s.target[size_t(j)];
+    else if (parent < 0 || set.isConstant(j))
+      s.dataset[size_t(j)] = datasetRest_[size_t(j)];
+    else if (zeroLengthJoint(set, j))
+      s.dataset[size_t(j)] = s.dataset[size_t(parent)];
     else {
       // The source's bone direction at the dataset's bone length.
       glm::dvec3 rest = glm::normalize(ds.joints[size_t(j)].offset);
@@ -124,8 +140,8 @@ MappedSample MappedMotion::sample(double seconds) const {
   return s;
 }
 
-void MappedMotion::toSource(const float* predicted, const MappedSample& observed, const MappedSample& at,
-                            float* out) const {
+void MappedMotion::toSource(const float* predicted, const MappedSample& observed,
+                            const MappedSample& at, float* out) const {
   const JointSet& set = binding_.set;
   const Skeleton& ds = datasetSkeleton(set);
   std::vector<glm::dvec3> p(size_t(set.skeletonJoints)), q(size_t(set.skeletonJoints));
@@ -133,12 +149,15 @@ void MappedMotion::toSource(const float* predicted, const MappedSample& observed
     p[size_t(j)] = glm::dvec3(predicted[3 * j], predicted[3 * j + 1], predicted[3 * j + 2]);
   for (int j = 0; j < set.skeletonJoints; ++j) {
     int parent = ds.joints[size_t(j)].parent;
-    if (!scaleBones_) q[size_t(j)] = p[size_t(j)];
-    else if (parent < 0 || set.isConstant(j)) q[size_t(j)] = observed.target[size_t(j)];
+    if (!scaleBones_)
+      q[size_t(j)] = p[size_t(j)];
+    else if (parent < 0 || set.isConstant(j))
+      q[size_t(j)] = observed.target[size_t(j)];
     else if (zeroLengthJoint(set, j))
       // The dataset puts it on its parent; the source may not (a neck above the chest): keep the
       // source's own offset, so that the bones below it get back their source lengths.
-      q[size_t(j)] = q[size_t(parent)] + observed.target[size_t(j)] - observed.target[size_t(parent)];
+      q[size_t(j)] =
+          q[size_t(parent)] + observed.target[size_t(j)] - observed.target[size_t(parent)];
     else {
       // The predicted bone direction at the source's own bone length.
       glm::dvec3 bone = observed.target[size_t(j)] - observed.target[size_t(parent)];

@@ -19,9 +19,9 @@ namespace mocast::motion {
 // What a user chooses about feeding a mapped clip to a model (defined once; the CLI's --map,
 // --no-bone-scale and --model-fps fill it).
 struct MappingOptions {
-  std::string map;          // a map name; "" picks the best one
-  bool scaleBones = true;   // retarget to the dataset's bone lengths before prediction
-  double modelFps = 0.0;    // > 0: the rate the model's frames are at; 0: trainingFramesHz(set)
+  std::string map;         // a map name; "" picks the best one
+  bool scaleBones = true;  // retarget to the dataset's bone lengths before prediction
+  double modelFps = 0.0;   // > 0: the rate the model's frames are at; 0: trainingFramesHz(set)
   NonRootPositions nonRootPositions = NonRootPositions::Replace;
 };
 
@@ -36,7 +36,8 @@ struct MappedSample {
 
 class MappedMotion {
  public:
-  static Result<MappedMotion> make(const Clip& clip, MapBinding binding, const MappingOptions& options);
+  static Result<MappedMotion> make(const Clip& clip, MapBinding binding,
+                                   const MappingOptions& options);
 
   const MapBinding& binding() const { return binding_; }
   const JointSet& jointSet() const { return binding_.set; }
@@ -58,7 +59,8 @@ class MappedMotion {
   const std::vector<int>& scoredJoints() const { return scored_; }
 
   // Mean angle (degrees) between the model frame's +Y and the clip's world up over its frames: a
-  // check that the map's hips and head give the dataset's upright axes (small for a standing figure).
+  // check that the map's hips and head give the dataset's upright axes (small for a standing
+  // figure).
   double meanUprightDegrees() const;
 
  private:
@@ -70,7 +72,7 @@ class MappedMotion {
   double modelFps_ = 25.0;
   bool scaleBones_ = true;
   int pelvis_ = 0;
-  glm::dquat align_{1, 0, 0, 0};       // pelvis-local rest axes → dataset axes
+  glm::dquat align_{1, 0, 0, 0};         // pelvis-local rest axes → dataset axes
   std::vector<glm::dvec3> datasetRest_;  // dataset skeleton rest positions, mm
   std::vector<double> datasetLength_;    // dataset bone lengths, mm
   std::vector<int> scored_;

@@ -398,3 +398,71 @@ TEST(CliErrors, HugeFramesClaimStaysSmall) {
 
 }  // namespace
 }  // namespace mocast::testing
+
+// --- joint maps: info --map, predict on BVH clips -------------------------------------------------
+
+namespace mapped {
+
+TEST(CliJointMaps, InfoMapNamesTheDetectedMapOfEachSet) {
+  json j = parseJson(mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map --json"));
+  ASSERT_TRUE(j.contains("joint_maps"));
+  EXPECT_EQ(j["joint_maps"]["h36m-22"]["map"], "bandai-h36m-22");
+  EXPECT_EQ(j["joint_maps"]["cmu-25"]["map"], "bandai-cmu-25");
+  for (const char* set : {"h36m-22", "cmu-25"}) {
+    EXPECT_EQ(j["joint_maps"][set]["covered"], j["joint_maps"][set]["required"]);
+    EXPECT_EQ(j["joint_maps"][set]["targets"]["LeftLeg"], "LowerLeg_L");
+  }
+  // One map by name: only its joint set is shown.
+  json one = parseJson(mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map bandai-cmu-25 --json"));
+  EXPECT_EQ(one["joint_maps"].size(), 1u);
+  CliRun text = mocast("info " + q(data("bvh/cmu_102_01_basketball_right_wide_turn.bvh")) + " --map");
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("joint map for h36m-22: asf-h36m-22"), std::string::npos) << text.out;
+}
+
+TEST(CliJointMaps, ClipNoMapCoversIsAUserErrorNamingTheJoints) {
+  std::string renamed = slurp(data("bvh/cmu_131_01_mj_style_start_walk_stop.bvh"));
+  size_t at = renamed.find("JOINT LeftKnee");
+  ASSERT_NE(at, std::string::npos);
+  renamed.replace(at, 14, "JOINT LeftShin");
+  const std::string path = scratchDir("cli-unmapped") + "/renamed.bvh";
+  std::ofstream(path, std::ios::binary) << renamed;
+  CliRun r = mocast("predict --zero-velocity --clip " + q(path) + " --start 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err.rfind(path + ":0:0: error: no joint map covers this skeleton", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("missing LeftLeg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\nhint: "), std::string::npos) << r.err;
+  // A map name that does not exist.
+  CliRun bad = mocast("predict --zero-velocity --clip " + q(data("bvh/bandai1_walk_normal_001.bvh")) +
+                      " --start 0 --map nosuchmap");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no joint map 'nosuchmap' for cmu-25"), std::string::npos) << bad.err;
+}
+
+// Zero-velocity on a BVH clip through its map: the ground truth is the clip's own FK (mm, Y up) at
+// its own rate, and a still figure's error grows over the horizon from near zero.
+TEST(CliJointMaps, PredictOnABvhClip) {
+  const std::string path = data("bvh/bandai1_walk_normal_001.bvh");
+  json j = parseJson(mocast("predict --zero-velocity --clip " + q(path) + " --start 20 --json"));
+  ASSERT_TRUE(j.contains("mpjpe_mm"));
+  EXPECT_EQ(j["map"], "bandai-cmu-25");
+  EXPECT_EQ(j["fps"], 30.0);
+  EXPECT_EQ(j["model_fps"], 60.0);
+  motion::Clip clip = motion::loadClip(path).value();
+  motion::FkOptions fk;
+  fk.yUp = true;
+  motion::Positions truth = motion::forwardKinematics(clip, fk);
+  const auto& frames = j["frames"];
+  ASSERT_GT(frames.size(), 5u);
+  EXPECT_EQ(frames[0], 20 + j["input_n"].get<int>());
+  for (size_t t = 0; t < frames.size(); ++t)
+    for (int k = 0; k < truth.joints; ++k)
+      for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(j["ground_truth_mm"][t][k][a].get<double>(), truth.at(frames[t].get<int>(), k)[a], 2e-3);
+  const auto& e = j["mpjpe_mm"];
+  EXPECT_LT(e[0].get<double>(), e[e.size() - 1].get<double>());
+  EXPECT_GT(e[e.size() - 1].get<double>(), 10.0);  // a walking figure moves within the horizon
+}
+
+}  // namespace mapped

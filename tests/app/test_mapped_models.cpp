@@ -70,9 +70,11 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
     std::vector<int> starts;
     for (int k = 0; k < 50; ++k) starts.push_back(k * s.lastStart() / 49);
     double ours = meanError(s, 0, starts), still = meanError(s, 1, starts);
-    std::printf("%s on %s through %s at %g Hz: %.1f mm, zero-velocity %.1f mm (50 windows, %d clip frames shown)\n",
-                name.c_str(), fs::path(clip).filename().c_str(), s.mapped()->binding().map.name.c_str(),
-                s.mapped()->modelFps(), ours, still, s.outputN());
+    std::printf(
+        "%s on %s through %s at %g Hz: %.1f mm, zero-velocity %.1f mm (50 windows, %d clip frames "
+        "shown)\n",
+        name.c_str(), fs::path(clip).filename().c_str(), s.mapped()->binding().map.name.c_str(),
+        s.mapped()->modelFps(), ours, still, s.outputN());
     RecordProperty(name + "_mm", std::to_string(ours));
     RecordProperty("zero_velocity_mm", std::to_string(still));
     EXPECT_LT(ours, still) << name;

@@ -71,7 +71,9 @@ TEST(JointMaps, EverySharedBvhMapsWithHumanProportions) {
       ASSERT_TRUE(m.ok()) << m.error().format();
       for (int f : {0, clip->frameCount / 2, clip->frameCount - 1}) {
         motion::MappedSample s = m->sample(f / clip->fps);
-        auto len = [&](const char* a, const char* b) { return glm::length(at(s, *set, a) - at(s, *set, b)); };
+        auto len = [&](const char* a, const char* b) {
+          return glm::length(at(s, *set, a) - at(s, *set, b));
+        };
         double lThigh = len("LeftUpLeg", "LeftLeg"), lShin = len("LeftLeg", "LeftFoot");
         double rThigh = len("RightUpLeg", "RightLeg"), rShin = len("RightLeg", "RightFoot");
         double lUpper = len("LeftArm", "LeftForeArm"), lFore = len("LeftForeArm", "LeftHand");
@@ -113,8 +115,10 @@ TEST(JointMaps, FiguresFaceForwardInTheModelFrame) {
       // on the toes, so the toes alone point down more than forward).
       for (const char* side : {"Left", "Right"}) {
         std::string s1 = side;
-        glm::dvec3 hip = at(s, set, (s1 + "UpLeg").c_str()), knee = at(s, set, (s1 + "Leg").c_str());
-        glm::dvec3 ankle = at(s, set, (s1 + "Foot").c_str()), toe = at(s, set, (s1 + "ToeBase").c_str());
+        glm::dvec3 hip = at(s, set, (s1 + "UpLeg").c_str()),
+                   knee = at(s, set, (s1 + "Leg").c_str());
+        glm::dvec3 ankle = at(s, set, (s1 + "Foot").c_str()),
+                   toe = at(s, set, (s1 + "ToeBase").c_str());
         forward += (toe - ankle).z + (knee - 0.5 * (hip + ankle)).z;
       }
     }
@@ -130,7 +134,8 @@ TEST(JointMaps, ScaledBonesHaveTheDatasetLengths) {
     ASSERT_TRUE(b.ok());
     auto m = motion::MappedMotion::make(*clip, *b, {});
     ASSERT_TRUE(m.ok());
-    motion::Skeleton ds = set->skeleton == motion::Format::Cmu ? motion::cmuSkeleton() : motion::h36mSkeleton();
+    motion::Skeleton ds =
+        set->skeleton == motion::Format::Cmu ? motion::cmuSkeleton() : motion::h36mSkeleton();
     motion::MappedSample s = m->sample(1.0);
     for (int j : set->used) {
       int parent = ds.joints[size_t(j)].parent;
@@ -160,11 +165,13 @@ TEST(JointMaps, TheWayBackReproducesTheClipsFk) {
         int f = clip->frameCount / 3;
         motion::MappedSample s = m->sample(f / clip->fps);
         std::vector<float> dataset, back(size_t(truth.joints) * 3);
-        for (const glm::dvec3& p : s.dataset) dataset.insert(dataset.end(), {float(p.x), float(p.y), float(p.z)});
+        for (const glm::dvec3& p : s.dataset)
+          dataset.insert(dataset.end(), {float(p.x), float(p.y), float(p.z)});
         m->toSource(dataset.data(), s, s, back.data());
         double worst = 0.0;
         for (int k = 0; k < truth.joints; ++k)
-          for (int a = 0; a < 3; ++a) worst = std::max(worst, double(std::fabs(back[size_t(3 * k + a)] - truth.at(f, k)[a])));
+          for (int a = 0; a < 3; ++a)
+            worst = std::max(worst, double(std::fabs(back[size_t(3 * k + a)] - truth.at(f, k)[a])));
         EXPECT_LT(worst, 0.05) << fileName(path) << " " << set->name << " scale " << scale;
       }
   }
@@ -188,7 +195,8 @@ TEST(JointMaps, UncoveredSkeletonNamesTheMissingJoints) {
     EXPECT_FALSE(b.error().hint.empty());
   }
   // Forcing a map of another skeleton reports what it misses instead of guessing.
-  auto bandai = motion::chooseJointMap(shippedMaps(), clip->skeleton, motion::h36m22(), "bandai-h36m-22", "renamed.bvh");
+  auto bandai = motion::chooseJointMap(shippedMaps(), clip->skeleton, motion::h36m22(),
+                                       "bandai-h36m-22", "renamed.bvh");
   ASSERT_FALSE(bandai.ok());
   EXPECT_NE(bandai.error().what.find("bandai-h36m-22"), std::string::npos) << bandai.error().what;
   EXPECT_NE(bandai.error().what.find("missing"), std::string::npos) << bandai.error().what;
@@ -197,8 +205,9 @@ TEST(JointMaps, UncoveredSkeletonNamesTheMissingJoints) {
 // The design places the dataset's constant joints at their rest positions: check on real data
 // that LTD's zero-root FK keeps them exactly there.
 TEST(JointMaps, ConstantDatasetJointsSitAtRest) {
-  for (auto [path, set] : {std::pair{sharedData() + "/cmu/train/walking/walking_1.txt", &motion::cmu25()},
-                           std::pair{sharedData() + "/h36m/S1/walking_1.txt", &motion::h36m22()}}) {
+  for (auto [path, set] :
+       {std::pair{sharedData() + "/cmu/train/walking/walking_1.txt", &motion::cmu25()},
+        std::pair{sharedData() + "/h36m/S1/walking_1.txt", &motion::h36m22()}}) {
     auto clip = motion::loadClip(path);
     ASSERT_TRUE(clip.ok()) << clip.error().format();
     motion::FkOptions fk;
@@ -207,13 +216,17 @@ TEST(JointMaps, ConstantDatasetJointsSitAtRest) {
     const motion::Skeleton& ds = motion::datasetSkeleton(*set);
     std::vector<glm::dvec3> rest(size_t(ds.jointCount()));
     for (int j = 0; j < ds.jointCount(); ++j)
-      rest[size_t(j)] = (ds.joints[size_t(j)].parent < 0 ? glm::dvec3(0.0) : rest[size_t(ds.joints[size_t(j)].parent)]) +
-                        ds.joints[size_t(j)].offset;
+      rest[size_t(j)] =
+          (ds.joints[size_t(j)].parent < 0 ? glm::dvec3(0.0)
+                                           : rest[size_t(ds.joints[size_t(j)].parent)]) +
+          ds.joints[size_t(j)].offset;
     for (int j = 0; j < ds.jointCount(); ++j) {
       if (!set->isConstant(j)) continue;
       double worst = 0.0;
       for (int f = 0; f < p.frames; f += 7)
-        worst = std::max(worst, glm::length(glm::dvec3(p.at(f, j)[0], p.at(f, j)[1], p.at(f, j)[2]) - rest[size_t(j)]));
+        worst = std::max(
+            worst,
+            glm::length(glm::dvec3(p.at(f, j)[0], p.at(f, j)[1], p.at(f, j)[2]) - rest[size_t(j)]));
       EXPECT_LT(worst, 0.01) << path << " joint " << j;
     }
   }

@@ -11,7 +11,8 @@ namespace mocast::testing {
 namespace {
 
 // FK of every frame of `poses`, in mm (the clip's units).
-std::vector<glm::dvec3> poseFk(const motion::Clip& clip, const motion::LocalPoses& poses, int frame) {
+std::vector<glm::dvec3> poseFk(const motion::Clip& clip, const motion::LocalPoses& poses,
+                               int frame) {
   std::vector<glm::dvec3> p(size_t(poses.joints));
   size_t at = size_t(frame) * poses.joints;
   motion::poseWorld(clip.skeleton, &poses.rotation[at], &poses.offset[at], p.data());
@@ -19,7 +20,9 @@ std::vector<glm::dvec3> poseFk(const motion::Clip& clip, const motion::LocalPose
   return p;
 }
 
-glm::dvec3 fkAt(const motion::Positions& p, int f, int j) { return glm::dvec3(p.at(f, j)[0], p.at(f, j)[1], p.at(f, j)[2]); }
+glm::dvec3 fkAt(const motion::Positions& p, int f, int j) {
+  return glm::dvec3(p.at(f, j)[0], p.at(f, j)[1], p.at(f, j)[2]);
+}
 
 TEST(Resample, From120To25AndBackMatchesAtSharedFrames) {
   auto clip = motion::loadClip(sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh");
@@ -36,7 +39,8 @@ TEST(Resample, From120To25AndBackMatchesAtSharedFrames) {
   int shared = 0;
   for (int f = 0; f < back.frames && f < truth.frames; f += 24, ++shared) {
     std::vector<glm::dvec3> p = poseFk(*clip, back, f);
-    for (int j = 0; j < truth.joints; ++j) worst = std::max(worst, glm::length(p[size_t(j)] - fkAt(truth, f, j)));
+    for (int j = 0; j < truth.joints; ++j)
+      worst = std::max(worst, glm::length(p[size_t(j)] - fkAt(truth, f, j)));
   }
   EXPECT_GT(shared, 100);
   EXPECT_LT(worst, 1.0);
@@ -46,7 +50,8 @@ TEST(Resample, SamplesBetweenFramesFollowTheMotion) {
   auto clip = motion::loadClip(sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh");
   ASSERT_TRUE(clip.ok());
   motion::Positions truth = motion::forwardKinematics(*clip, {});
-  motion::LocalPoses at25 = motion::resamplePoses(motion::localPoses(*clip, motion::NonRootPositions::Replace), 25.0);
+  motion::LocalPoses at25 =
+      motion::resamplePoses(motion::localPoses(*clip, motion::NonRootPositions::Replace), 25.0);
   // A 25 Hz frame k lies at 120 Hz frame 4.8 k: compare with the original positions interpolated
   // linearly in time. Over 1/120 s the two can only differ by the curvature of the motion.
   std::vector<double> errors;
@@ -56,7 +61,8 @@ TEST(Resample, SamplesBetweenFramesFollowTheMotion) {
     double w = x - a;
     std::vector<glm::dvec3> p = poseFk(*clip, at25, k);
     for (int j = 0; j < truth.joints; ++j) {
-      errors.push_back(glm::length(p[size_t(j)] - glm::mix(fkAt(truth, a, j), fkAt(truth, b, j), w)));
+      errors.push_back(
+          glm::length(p[size_t(j)] - glm::mix(fkAt(truth, a, j), fkAt(truth, b, j), w)));
     }
   }
   // A few capture glitches (a joint flipping between two frames) stand out; the bulk must not.
