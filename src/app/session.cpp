@@ -65,12 +65,12 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
 Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
   const model::PredictorInfo& info = predictor->info();
   if (clip_ && clip_->format == motion::Format::Bvh) {
-    if (mapped_ && mapped_->jointSet().name != info.jointSet.name)
+    if (!tracks_.empty() && mapped_ && mapped_->jointSet().name != info.jointSet.name)
       return makeError(source, 0, 0,
                        "this model predicts " + info.jointSet.name + "; the clip is mapped to " +
                            mapped_->jointSet().name + " for the other models",
                        "compare models of one joint set");
-    if (!mapped_) MOCAST_TRY(mapClipTo(info.jointSet));
+    if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info.jointSet));
   } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
     if (!set || set->name != info.jointSet.name)
@@ -79,11 +79,12 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
                            info.jointSet.name + "); this clip gives " +
                            (set ? set->name : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) + " joints"),
                        "open a clip of the model's dataset, or a model trained on this clip's skeleton");
-    if (!tracks_.empty() && info.spec.inputN != inputN())
-      return makeError(source, 0, 0, "this model observes " + std::to_string(info.spec.inputN) + " frames, the others " +
-                                         std::to_string(inputN()),
-                       "compare models with the same input length");
   }
+  if (clip_ && !tracks_.empty() && info.spec.inputN != tracks_.front().predictor->info().spec.inputN)
+    return makeError(source, 0, 0,
+                     "this model observes " + std::to_string(info.spec.inputN) + " frames, the others " +
+                         std::to_string(tracks_.front().predictor->info().spec.inputN),
+                     "compare models with the same input length");
   Track t;
   t.name = info.name;
   t.source = source;
