@@ -33,6 +33,23 @@ std::vector<std::string> cmuCheckpoints() {
   return out;
 }
 
+// Mean error over the windows at the model steps LTD reports (2, 4, 8, 10, 14, 25: the "80 ...
+// 1000 ms" of the CMU tables), for the note beside the exp-map test-set numbers.
+std::string stepErrors(app::Session& s, size_t track, const std::vector<int>& starts) {
+  std::string out;
+  double r = s.mapped()->clipFps() / s.mapped()->modelFps();
+  for (int k : {2, 4, 8, 10, 14, 25}) {
+    int d = int(std::lround(k * r)) - 1;
+    if (d >= s.outputN()) break;
+    double sum = 0.0;
+    for (int start : starts) sum += s.forecast(track, start)->mpjpe[size_t(d)] / starts.size();
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%sstep %d: %.1f", out.empty() ? "" : ", ", k, sum);
+    out += buf;
+  }
+  return out;
+}
+
 // Mean over the windows of each window's mean MPJPE over its horizon.
 double meanError(app::Session& s, size_t track, const std::vector<int>& starts) {
   double sum = 0.0;
@@ -75,6 +92,8 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
         "shown)\n",
         name.c_str(), fs::path(clip).filename().c_str(), s.mapped()->binding().map.name.c_str(),
         s.mapped()->modelFps(), ours, still, s.outputN());
+    std::printf("  %s per model step (mm): %s\n  zero-velocity: %s\n", name.c_str(),
+                stepErrors(s, 0, starts).c_str(), stepErrors(s, 1, starts).c_str());
     RecordProperty(name + "_mm", std::to_string(ours));
     RecordProperty("zero_velocity_mm", std::to_string(still));
     EXPECT_LT(ours, still) << name;
