@@ -396,8 +396,6 @@ TEST(CliErrors, HugeFramesClaimStaysSmall) {
   EXPECT_EQ(p["frames"], json({0, 1}));
 }
 
-}  // namespace
-}  // namespace mocast::testing
 
 // --- joint maps: info --map, predict on BVH clips -------------------------------------------------
 
@@ -466,3 +464,6 @@ TEST(CliJointMaps, PredictOnABvhClip) {
 }
 
 }  // namespace mapped
+
+}  // namespace
+}  // namespace mocast::testing
