@@ -5,13 +5,14 @@
 
 namespace mocast::app {
 
-void ClipOptions::addTo(CLI::App* cmd) {
+void ClipOptions::addTo(CLI::App* cmd, bool mapping) {
   cmd->add_option("--units", units, "override the detected units: mm, cm, m, in, ft or cmu");
   cmd->add_option("--up", up, "override the detected up axis: y or z");
   cmd->add_option("--source-fps", sourceFps, "override the clip's stated frame rate");
   cmd->add_option("--non-root-positions", nonRootPositions,
                   "BVH position channels on non-root joints: replace (default) or add to OFFSET");
   cmd->add_option("--skip-frames", skipFrames, "drop this many frames at the start (e.g. a T-pose)");
+  if (!mapping) return;
   mapOption = cmd->add_option("--map", map, "BVH clips: the joint map to use (configs/jointmaps); default: detected")
                   ->expected(0, 1);
   cmd->add_flag("--no-bone-scale", noBoneScale,

@@ -24,7 +24,8 @@ struct ClipOptions {
   double modelFps = 0;         // --model-fps N
   CLI::Option* mapOption = nullptr;
 
-  void addTo(CLI::App* cmd);
+  // `mapping`: also the options for BVH clips fed to models (--map, --no-bone-scale, --model-fps).
+  void addTo(CLI::App* cmd, bool mapping = false);
   Result<motion::LoadOptions> toLoadOptions() const;
   Result<motion::MappingOptions> toMappingOptions() const;
   bool mapGiven() const { return mapOption && mapOption->count() > 0; }

@@ -185,7 +185,7 @@ CommandRun setupInfoCommand(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand("info", "Describe a clip: format, joints, frames, rate, units");
   cmd->add_option("FILE", o->file, "a BVH, H3.6M or CMU exp-map clip")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
-  o->clip.addTo(cmd);
+  o->clip.addTo(cmd, true);
   return [o] { return runInfo(*o); };
 }
 

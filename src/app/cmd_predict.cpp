@@ -55,8 +55,8 @@ int runMappedPredict(const PredictOptions& o) {
   if (!mapping) return reportError(mapping.error());
   Session session;
   if (Status s = session.openClip(o.clip, *load, *mapping); !s.ok()) return reportError(s.error());
-  // Zero-velocity needs a joint set: cmu-25 unless the clip is mapped for another model.
-  auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint, "cmu");
+  auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint,
+                                 datasetHint(motion::Format::Bvh));
   if (!predictor) return reportError(predictor.error());
   std::string name = (*predictor)->info().name;
   if (Status s = session.addTrack(std::move(*predictor), o.zeroVelocity ? kZeroVelocity : o.checkpoint); !s.ok())
@@ -194,7 +194,7 @@ CommandRun setupPredictCommand(CLI::App& parent) {
   cmd->add_option("--clip", o->clip, "an H3.6M or CMU exp-map clip, or a BVH clip (through a joint map)")->required();
   cmd->add_option("--start", o->start, "first observed frame, at the model's rate (25 Hz); a BVH clip's own frame")->required();
   cmd->add_flag("--json", o->json, "print {start, joint_names, predicted_mm, ground_truth_mm, mpjpe_mm}");
-  o->clipOptions.addTo(cmd);
+  o->clipOptions.addTo(cmd, true);
   return [o] { return runPredict(*o); };
 }
 

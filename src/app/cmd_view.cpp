@@ -44,7 +44,7 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
   }
   if (clip.empty()) return reportError(usageError("no clip to show", "name a clip file"));
   if (Status s = session.openClip(clip, options.load, options.mapping); !s.ok()) return reportError(s.error());
-  std::string hint = session.clip().format == motion::Format::Cmu ? "cmu" : session.clip().format == motion::Format::H36m ? "h36m" : "";
+  std::string hint = datasetHint(session.clip().format);
   auto models = openPredictors(checkpoints, true, hint);
   if (!models) return reportError(models.error());
   int index = 0;
@@ -87,7 +87,7 @@ CommandRun setupViewCommand(CLI::App& parent) {
   cmd->add_option("--offscreen-out", o->offscreenOut, "where the no-display demo writes its images (default mocast-demo)");
   cmd->preparse_callback([o](size_t) { o->settings.load(); });
   o->settings.addFlags(cmd);
-  o->clip.addTo(cmd);
+  o->clip.addTo(cmd, true);
   return [o] {
     auto load = o->clip.toLoadOptions();
     if (!load) return reportError(load.error());

@@ -7,6 +7,8 @@
 
 namespace mocast::app {
 
+std::string datasetHint(motion::Format format) { return format == motion::Format::H36m ? "h36m" : "cmu"; }
+
 Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
                                                         const std::string& datasetHint,
                                                         const model::Predictor* like) {

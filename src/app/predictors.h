@@ -7,11 +7,16 @@
 #include <vector>
 
 #include "model/predictor.h"
+#include "motion/clip.h"
 #include "motion/result.h"
 
 namespace mocast::app {
 
 inline constexpr const char* kZeroVelocity = "zero-velocity";
+
+// The dataset whose defaults zero-velocity takes for a clip: its own for H3.6M and CMU clips;
+// "cmu" for BVH clips, which reach cmu-25 through their joint map (the cgspeed skeleton's set).
+std::string datasetHint(motion::Format format);
 
 // `name` is a checkpoint folder or "zero-velocity". Zero-velocity takes its joint set and
 // window from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).

@@ -23,7 +23,7 @@ void ViewOptions::addTo(CLI::App* cmd, bool startRequired) {
   cmd->add_option("--yaw", yaw, "camera yaw in degrees (default 30)");
   cmd->add_option("--pitch", pitch, "camera pitch in degrees (default 15)");
   cmd->add_option("--zoom", zoom, "camera zoom factor (default 1)");
-  clipOptions.addTo(cmd);
+  clipOptions.addTo(cmd, true);
 }
 
 Result<std::pair<int, int>> ViewOptions::parsedSize() const {
@@ -41,7 +41,7 @@ Status ViewOptions::openSession(Session& session) const {
   auto mapping = clipOptions.toMappingOptions();
   if (!mapping) return mapping.error();
   MOCAST_TRY(session.openClip(clip, *load, *mapping));
-  std::string hint = session.clip().format == motion::Format::Cmu ? "cmu" : session.clip().format == motion::Format::H36m ? "h36m" : "";
+  std::string hint = datasetHint(session.clip().format);
   auto models = openPredictors(checkpoints, zeroVelocity, hint);
   if (!models) return models.error();
   int index = 0;

@@ -153,7 +153,7 @@ void Viewer::addZeroVelocity() {
   if (!session_.hasClip()) return message("open a clip before adding a model");
   for (const Track& t : session_.tracks())
     if (t.source == kZeroVelocity) return;
-  std::string hint = session_.clip().format == motion::Format::Cmu ? "cmu" : session_.clip().format == motion::Format::H36m ? "h36m" : "";
+  std::string hint = datasetHint(session_.clip().format);
   const model::Predictor* like = session_.tracks().empty() ? nullptr : session_.tracks().front().predictor.get();
   auto p = openPredictor(kZeroVelocity, hint, like);
   if (!p) return message(p.error().format());
