@@ -29,3 +29,10 @@ if(MOCAST_WITH_TORCH)
 endif()
 add_test(NAME app_mapped_models COMMAND test_mapped_models)
 set_tests_properties(app_mapped_models PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 900)
+
+# The session on mapped BVH clips with zero-velocity: in process, no plugin.
+add_executable(test_mapped_session test_mapped_session.cpp)
+target_link_libraries(test_mapped_session PRIVATE mocast_app_core GTest::gtest_main)
+mocast_test_target(test_mapped_session)
+add_test(NAME app_mapped_session COMMAND test_mapped_session)
+set_tests_properties(app_mapped_session PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)

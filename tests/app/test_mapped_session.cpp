@@ -1,0 +1,97 @@
+// The session on BVH clips through a joint map, with zero-velocity (no plugin needed): window
+// lengths in clip frames cover the model's frames at its own rate, and the forecast brought back
+// is the last observed pose carried by the clip's true pelvis, computed here independently from
+// the clip's FK rotations.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <glm/glm.hpp>
+
+#include "app/predictors.h"
+#include "app/session.h"
+#include "motion/fk.h"
+#include "test_support.h"
+
+namespace mocast::testing {
+namespace {
+
+struct Pose {
+  std::vector<glm::dvec3> p;
+  std::vector<glm::dmat3> r;
+};
+
+Pose fkFrame(const motion::Clip& clip, int frame) {
+  Pose out;
+  out.p.resize(size_t(clip.skeleton.jointCount()));
+  out.r.resize(out.p.size());
+  motion::poseFrame(clip.skeleton, clip.row(frame), false, motion::NonRootPositions::Replace,
+                    out.p.data(), out.r.data());
+  for (auto& q : out.p) q *= clip.units.mmPerUnit();
+  return out;
+}
+
+TEST(MappedSession, ZeroVelocityIsTheLastPoseCarriedByTheTrueRoot) {
+  for (const char* name :
+       {"bandai1_walk_normal_001.bvh", "cmu_131_01_mj_style_start_walk_stop.bvh"}) {
+    SCOPED_TRACE(name);
+    app::Session s;
+    ASSERT_TRUE(s.openClip(sharedData() + "/bvh/" + name).ok());
+    auto zero = app::openPredictor(app::kZeroVelocity, app::datasetHint(s.clip().format));
+    ASSERT_TRUE(zero.ok());
+    const int inN = (*zero)->info().spec.inputN, outN = (*zero)->info().spec.outputN;
+    ASSERT_TRUE(s.addTrack(std::move(*zero), app::kZeroVelocity).ok());
+    ASSERT_NE(s.mapped(), nullptr);
+    ASSERT_EQ(s.clip().up, motion::UpAxis::Y);  // so that display axes are file axes
+    const double fc = s.clip().fps, fm = s.mapped()->modelFps();
+    // The observed clip frames span the model's observed time, and no more than one frame extra.
+    EXPECT_GE((s.inputN() - 1) / fc + 1e-9, (inN - 1) / fm);
+    EXPECT_LT((s.inputN() - 2) / fc, (inN - 1) / fm);
+    // The shown frames lie inside the predicted time, up to its end.
+    EXPECT_LE(s.outputN() / fc, outN / fm + 1e-9);
+    EXPECT_GT((s.outputN() + 1) / fc, outN / fm);
+
+    const int pelvis = s.mapped()->binding().place[0].joint;
+    const int start = s.lastStart() / 2, last = start + s.inputN() - 1;
+    auto f = s.forecast(0, start);
+    ASSERT_TRUE(f);
+    Pose seen = fkFrame(s.clip(), last);
+    double worst = 0.0;
+    for (int d = 0; d < f->predicted.frames; ++d) {
+      int frame = f->predicted.frameIndex[size_t(d)];
+      EXPECT_EQ(frame, last + 1 + d);
+      Pose now = fkFrame(s.clip(), frame);
+      glm::dmat3 carry = now.r[size_t(pelvis)] * glm::transpose(seen.r[size_t(pelvis)]);
+      for (int k = 0; k < s.clip().skeleton.jointCount(); ++k) {
+        bool body = false;
+        for (int a = k; a >= 0; a = s.clip().skeleton.joints[size_t(a)].parent) body |= a == pelvis;
+        glm::dvec3 want =
+            body ? now.p[size_t(pelvis)] + carry * (seen.p[size_t(k)] - seen.p[size_t(pelvis)])
+                 : seen.p[size_t(k)];
+        const float* got = f->predicted.at(d, k);
+        worst = std::max(worst, glm::length(want - glm::dvec3(got[0], got[1], got[2])));
+      }
+    }
+    EXPECT_LT(worst, 0.05);
+    // The error grows with the horizon for a moving figure (scored on the mapped joints).
+    EXPECT_GT(f->mpjpe.back(), f->mpjpe.front());
+  }
+}
+
+TEST(MappedSession, ModelsOfAnotherJointSetAreRefused) {
+  app::Session s;
+  ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai1_run_happy_001.bvh").ok());
+  ASSERT_TRUE(
+      s.addTrack(app::openPredictor(app::kZeroVelocity, "cmu").value(), app::kZeroVelocity).ok());
+  Status other =
+      s.addTrack(app::openPredictor(app::kZeroVelocity, "h36m").value(), app::kZeroVelocity);
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.error().what.find("mapped to cmu-25"), std::string::npos) << other.error().what;
+  // With the models gone, the clip maps to the next model's set.
+  s.removeTrack(0);
+  ASSERT_TRUE(
+      s.addTrack(app::openPredictor(app::kZeroVelocity, "h36m").value(), app::kZeroVelocity).ok());
+  EXPECT_EQ(s.mapped()->binding().map.name, "bandai-h36m-22");
+}
+
+}  // namespace
+}  // namespace mocast::testing
