@@ -28,7 +28,8 @@ if(MOCAST_WITH_TORCH)
   add_dependencies(test_mapped_models mocast_model)
 endif()
 add_test(NAME app_mapped_models COMMAND test_mapped_models)
-set_tests_properties(app_mapped_models PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 900)
+set_tests_properties(app_mapped_models PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 900
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The session on mapped BVH clips with zero-velocity: in process, no plugin.
 add_executable(test_mapped_session test_mapped_session.cpp)

@@ -1,7 +1,8 @@
 // A mapped cgspeed CMU BVH clip with the CMU checkpoints in $MOCAST_HOME/assets/checkpoints, loaded
 // through the model plugin into a Session as the viewer does: over 50 windows spread over the clip
 // each model's mean error beats zero-velocity's on the same windows. Skipped (with a message)
-// while no cmu-25 checkpoint is there; the joint maps come from the source tree.
+// while no cmu-25 checkpoint is there ($MOCAST_TEST_CHECKPOINTS overrides the folder); the joint
+// maps come from the source tree.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,7 +23,8 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> cmuCheckpoints() {
   std::vector<std::string> out;
-  fs::path dir = fs::path(envOr("MOCAST_HOME", sourceDir())) / "assets" / "checkpoints";
+  // ctest sets MOCAST_HOME to this tree; MOCAST_TEST_CHECKPOINTS points elsewhere (another tree's).
+  fs::path dir = envOr("MOCAST_TEST_CHECKPOINTS", envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints");
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     std::ifstream meta(e.path() / "meta.json");
