@@ -19,8 +19,9 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts) {
   const motion::JointSet& set = info.jointSet;
   const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = set.nodeCount();
   const int joints = set.skeletonJoints, batch = int(starts.size());
-  const int showN = outputN(), observedN = inputN();
   const double fc = m.clipFps(), fm = m.modelFps();
+  // This model's own horizon in clip frames (outputN() is the longest among the models).
+  const int showN = std::max(1, int(std::floor(outN * fc / fm + 1e-9))), observedN = inputN();
 
   // Model input: inN samples, 1/fm apart, the last at the last observed clip frame.
   std::vector<float> in(size_t(batch) * inN * nodes), out(size_t(batch) * outN * nodes);
