@@ -21,6 +21,7 @@ add_library(mocast_app_core STATIC
   frame_range.cpp
   gif_writer.cpp
   gltf_writer.cpp
+  joint_maps.cpp
   model_plugin.cpp
   offscreen_frames.cpp
   palette.cpp
@@ -28,6 +29,7 @@ add_library(mocast_app_core STATIC
   resources.cpp
   scene_builder.cpp
   session.cpp
+  session_mapped.cpp
   plot_widgets.cpp
   view_options.cpp
   viewer.cpp

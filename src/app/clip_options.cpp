@@ -5,13 +5,33 @@
 
 namespace mocast::app {
 
-void ClipOptions::addTo(CLI::App* cmd) {
+void ClipOptions::addTo(CLI::App* cmd, bool mapping) {
   cmd->add_option("--units", units, "override the detected units: mm, cm, m, in, ft or cmu");
   cmd->add_option("--up", up, "override the detected up axis: y or z");
   cmd->add_option("--source-fps", sourceFps, "override the clip's stated frame rate");
   cmd->add_option("--non-root-positions", nonRootPositions,
                   "BVH position channels on non-root joints: replace (default) or add to OFFSET");
   cmd->add_option("--skip-frames", skipFrames, "drop this many frames at the start (e.g. a T-pose)");
+  if (!mapping) return;
+  mapOption = cmd->add_option("--map", map, "BVH clips: the joint map to use (configs/jointmaps); default: detected")
+                  ->expected(0, 1);
+  cmd->add_flag("--no-bone-scale", noBoneScale,
+                "BVH clips: feed the clip's own bone lengths instead of the model's");
+  cmd->add_option("--model-fps", modelFps,
+                  "BVH clips: the real rate of the model's frames (default 25 for h36m-22, 60 for cmu-25)");
+}
+
+Result<motion::MappingOptions> ClipOptions::toMappingOptions() const {
+  motion::MappingOptions o;
+  o.map = map;
+  o.scaleBones = !noBoneScale;
+  if (modelFps < 0 || modelFps > 1000)
+    return usageError("--model-fps must be between 0 and 1000", "e.g. --model-fps 25");
+  o.modelFps = modelFps;
+  auto load = toLoadOptions();
+  if (!load) return load.error();
+  o.nonRootPositions = load->nonRootPositions;
+  return o;
 }
 
 Result<motion::LoadOptions> ClipOptions::toLoadOptions() const {

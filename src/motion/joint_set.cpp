@@ -28,6 +28,17 @@ std::vector<int> JointSet::usedDims() const {
   return dims;
 }
 
+bool JointSet::isUsed(int joint) const {
+  return std::binary_search(used.begin(), used.end(), joint);
+}
+
+bool JointSet::isConstant(int joint) const {
+  if (isUsed(joint)) return false;
+  for (auto [ignored, twin] : twins)
+    if (ignored == joint) return false;
+  return true;
+}
+
 const JointSet& h36m22() {
   static const JointSet s = makeSet("h36m-22", Format::H36m, 32,
                                     {0, 1, 6, 11, 16, 20, 23, 24, 28, 31},
@@ -49,6 +60,8 @@ std::optional<JointSet> findJointSet(std::string_view name) {
 }
 
 std::vector<std::string> jointSetNames() { return {"h36m-22", "cmu-25"}; }
+
+double trainingFramesHz(const JointSet& set) { return set.skeleton == Format::Cmu ? 60.0 : 25.0; }
 
 std::optional<JointSet> jointSetFor(Format f) {
   if (f == Format::H36m) return h36m22();

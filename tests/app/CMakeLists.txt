@@ -8,3 +8,22 @@ target_include_directories(test_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motio
 mocast_test_target(test_app)
 add_dependencies(test_app mocast)
 mocast_discover_tests(test_app PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
+
+# Mapped BVH clips with the committed CMU checkpoints, in process through the model plugin (links
+# the app core, not LibTorch). Its own test so that it can run alone: ctest -R app_mapped_models.
+add_executable(test_mapped_models test_mapped_models.cpp)
+target_link_libraries(test_mapped_models PRIVATE mocast_app_core nlohmann_json::nlohmann_json GTest::gtest_main)
+mocast_test_target(test_mapped_models)
+add_dependencies(test_mapped_models mocast)
+if(MOCAST_WITH_TORCH)
+  add_dependencies(test_mapped_models mocast_model)
+endif()
+add_test(NAME app_mapped_models COMMAND test_mapped_models)
+set_tests_properties(app_mapped_models PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 900)
+
+# The session on mapped BVH clips with zero-velocity: in process, no plugin.
+add_executable(test_mapped_session test_mapped_session.cpp)
+target_link_libraries(test_mapped_session PRIVATE mocast_app_core GTest::gtest_main)
+mocast_test_target(test_mapped_session)
+add_test(NAME app_mapped_session COMMAND test_mapped_session)
+set_tests_properties(app_mapped_session PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)

@@ -1,0 +1,27 @@
+// Shipped joint maps (see joint_maps.h).
+#include "app/joint_maps.h"
+
+#include <cstdlib>
+
+#include "app/resources.h"
+
+namespace mocast::app {
+
+Result<std::vector<motion::JointMap>> shippedJointMaps() {
+  // MOCAST_JOINTMAPS points at another folder of maps (a user's own, or a test's source tree).
+  static const Result<std::vector<motion::JointMap>> maps = [] {
+    const char* env = std::getenv("MOCAST_JOINTMAPS");
+    return motion::loadJointMaps(env && *env ? std::string(env)
+                                             : resourcePath("configs/jointmaps"));
+  }();
+  return maps;
+}
+
+Result<motion::MapBinding> bindClip(const motion::Clip& clip, const motion::JointSet& set,
+                                    std::string_view forced) {
+  auto maps = shippedJointMaps();
+  if (!maps) return maps.error();
+  return motion::chooseJointMap(*maps, clip.skeleton, set, forced, clip.path);
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,105 @@
+// A mapped cgspeed CMU BVH clip with the CMU checkpoints in $MOCAST_HOME/assets/checkpoints, loaded
+// through the model plugin into a Session as the viewer does: over 50 windows spread over the clip
+// each model's mean error beats zero-velocity's on the same windows. The committed checkpoints
+// must be there: a missing one fails ($MOCAST_TEST_CHECKPOINTS overrides the folder); the joint
+// maps come from the source tree.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/predictors.h"
+#include "app/session.h"
+#include "test_support.h"
+
+namespace mocast::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> cmuCheckpoints() {
+  std::vector<std::string> out;
+  // ctest sets MOCAST_HOME to this tree; MOCAST_TEST_CHECKPOINTS points elsewhere (another tree's).
+  fs::path dir = envOr("MOCAST_TEST_CHECKPOINTS", envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints");
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::ifstream meta(e.path() / "meta.json");
+    nlohmann::json j = nlohmann::json::parse(meta, nullptr, false);
+    if (!j.is_discarded() && j.value("joint_set", "") == "cmu-25") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Mean error over the windows at the model steps LTD reports (2, 4, 8, 10, 14, 25: the "80 ...
+// 1000 ms" of the CMU tables), for the note beside the exp-map test-set numbers.
+std::string stepErrors(app::Session& s, size_t track, const std::vector<int>& starts) {
+  std::string out;
+  double r = s.mapped()->clipFps() / s.mapped()->modelFps();
+  for (int k : {2, 4, 8, 10, 14, 25}) {
+    int d = int(std::lround(k * r)) - 1;
+    if (d >= s.outputN()) break;
+    double sum = 0.0;
+    for (int start : starts) sum += s.forecast(track, start)->mpjpe[size_t(d)] / starts.size();
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%sstep %d: %.1f", out.empty() ? "" : ", ", k, sum);
+    out += buf;
+  }
+  return out;
+}
+
+// Mean over the windows of each window's mean MPJPE over its horizon.
+double meanError(app::Session& s, size_t track, const std::vector<int>& starts) {
+  double sum = 0.0;
+  for (int start : starts) {
+    auto f = s.forecast(track, start);
+    EXPECT_TRUE(f);
+    double w = 0.0;
+    for (float e : f->mpjpe) w += e / f->mpjpe.size();
+    sum += w / starts.size();
+  }
+  return sum;
+}
+
+TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
+  std::vector<std::string> checkpoints = cmuCheckpoints();
+  ASSERT_EQ(checkpoints.size(), 2u) << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints under $MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
+                 << envOr("MOCAST_HOME", sourceDir()) << ")";
+  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+  // The maps of this tree, whatever MOCAST_HOME holds the checkpoints.
+  setenv("MOCAST_JOINTMAPS", (sourceDir() + "/configs/jointmaps").c_str(), 0);
+  const std::string clip = sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh";
+  for (const std::string& checkpoint : checkpoints) {
+    app::Session s;
+    ASSERT_TRUE(s.openClip(clip).ok());
+    auto model = app::openPredictor(checkpoint, "cmu");
+    ASSERT_TRUE(model.ok()) << model.error().format();
+    auto zero = app::openPredictor(app::kZeroVelocity, "cmu", model->get());
+    ASSERT_TRUE(zero.ok());
+    std::string name = (*model)->info().name;
+    ASSERT_TRUE(s.addTrack(std::move(*model), checkpoint).ok());
+    ASSERT_TRUE(s.addTrack(std::move(*zero), app::kZeroVelocity).ok());
+    ASSERT_TRUE(s.mapped());
+    EXPECT_EQ(s.mapped()->binding().map.name, "cgspeed-cmu-25");
+    std::vector<int> starts;
+    for (int k = 0; k < 50; ++k) starts.push_back(k * s.lastStart() / 49);
+    double ours = meanError(s, 0, starts), still = meanError(s, 1, starts);
+    std::printf(
+        "%s on %s through %s at %g Hz: %.1f mm, zero-velocity %.1f mm (50 windows, %d clip frames "
+        "shown)\n",
+        name.c_str(), fs::path(clip).filename().c_str(), s.mapped()->binding().map.name.c_str(),
+        s.mapped()->modelFps(), ours, still, s.outputN());
+    std::printf("  %s per model step (mm): %s\n  zero-velocity: %s\n", name.c_str(),
+                stepErrors(s, 0, starts).c_str(), stepErrors(s, 1, starts).c_str());
+    RecordProperty(name + "_mm", std::to_string(ours));
+    RecordProperty("zero_velocity_mm", std::to_string(still));
+    EXPECT_LT(ours, still) << name;
+  }
+}
+
+}  // namespace
+}  // namespace mocast::testing
