@@ -1,5 +1,6 @@
 // `mocast export --clip F [--checkpoint D ...] [--zero-velocity] --start S --format
-// gif|gltf|glb|bvh|png-seq --out F [--size WxH] [--fps N] [--range window|clip] [--horizon K]`:
+// gif|gltf|glb|bvh|png-seq --out F [--size WxH] [--fps N] [--range window|clip] [--horizon K]
+// [--dither]`:
 // a forecast taken out of mocast (export_job.h does the work; this is the command line).
 #include <cstdio>
 #include <memory>
@@ -17,6 +18,7 @@ struct ExportOptions {
   std::string format, out, range = "window";
   double fps = 0;
   int horizon = 0;
+  bool dither = false;
 };
 
 int runExportCommand(const ExportOptions& o) {
@@ -29,6 +31,7 @@ int runExportCommand(const ExportOptions& o) {
   r.out = o.out;
   r.fps = o.fps;
   r.horizon = o.horizon;
+  r.dither = o.dither;
   if (o.range == "window")
     r.range = ExportRange::Window;
   else if (o.range == "clip")
@@ -76,6 +79,8 @@ CommandRun setupExportCommand(CLI::App& parent) {
       "window: the observed and predicted frames of --start (default); clip: every frame");
   cmd->add_option("--horizon", o->horizon,
                   "with --range clip, the forecast step each frame shows (default: the last)");
+  cmd->add_flag("--dither", o->dither,
+                "GIF: Floyd-Steinberg dithering (smoother gradients, larger file; off by default)");
   return [o] { return runExportCommand(*o); };
 }
 

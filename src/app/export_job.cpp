@@ -79,7 +79,8 @@ Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& f
     }));
     std::vector<const render::Image*> samples;
     for (const auto& img : kept) samples.push_back(&img);
-    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved));
+    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved),
+                                      r.dither);
     for (size_t k = 0; k < kept.size(); ++k) MOCAST_TRY(gif->add(kept[k], delays[k]));
   } else {
     ExportFrames sampled = frames;
@@ -94,7 +95,8 @@ Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& f
     }));
     std::vector<const render::Image*> samples;
     for (const auto& img : kept) samples.push_back(&img);
-    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved));
+    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved),
+                                      r.dither);
     MOCAST_TRY(renderFrames(
         session, r, frames, progress,
         [&](const render::Image& img, int k, int) { return gif->add(img, delays[size_t(k)]); }));
@@ -267,6 +269,8 @@ Status checkExportRequest(const ExportRequest& r) {
   if (r.fps > 0 && r.format != ExportFormat::Gif && r.format != ExportFormat::PngSeq)
     return usageError("--fps applies to gif and png-seq only",
                       "glTF and BVH keep the clip's own frame times");
+  if (r.dither && r.format != ExportFormat::Gif)
+    return usageError("--dither applies to gif only", "PNG frames keep every colour");
   std::error_code ec;
   fs::path parent = fs::path(r.out).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))

@@ -28,6 +28,7 @@ struct ExportRequest {
   double fps = 0;  // frames per second of GIF / PNG output; 0 = the session rate
   ExportRange range = ExportRange::Window;
   int horizon = 0;  // step shown with range Clip; 0 = the last
+  bool dither = false;  // GIF only: Floyd–Steinberg error diffusion
   ViewSettings view;
   OverlayOptions overlay;
 };

@@ -132,8 +132,13 @@ std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& sample
   return palette;
 }
 
-GifWriter::GifWriter(std::string path, int width, int height, std::vector<Rgb> palette)
-    : path_(std::move(path)), width_(width), height_(height), palette_(std::move(palette)) {
+GifWriter::GifWriter(std::string path, int width, int height, std::vector<Rgb> palette,
+                     bool dither)
+    : path_(std::move(path)),
+      width_(width),
+      height_(height),
+      palette_(std::move(palette)),
+      dither_(dither) {
   if (palette_.size() > size_t(kTransparent)) palette_.resize(size_t(kTransparent));
   if (palette_.empty()) palette_.push_back({0, 0, 0});
 }
@@ -195,6 +200,35 @@ int GifWriter::nearest(std::uint32_t rgb) {
   return best;
 }
 
+void GifWriter::ditherIndices(const render::Image& frame) {
+  // Two rows of carried error (this one and the next), one float per channel, with a pixel of
+  // padding each side so the 7/16, 3/16, 5/16, 1/16 taps need no bounds checks.
+  const size_t w = size_t(width_);
+  std::vector<float> here(3 * (w + 2), 0.0f), below(3 * (w + 2), 0.0f);
+  for (int y = 0; y < height_; ++y) {
+    std::fill(below.begin(), below.end(), 0.0f);
+    for (size_t x = 0; x < w; ++x) {
+      const std::uint8_t* p = &frame.rgba[(size_t(y) * w + x) * 4];
+      float want[3];
+      std::uint8_t got[3];
+      for (int c = 0; c < 3; ++c) {
+        want[c] = float(p[c]) + here[3 * (x + 1) + size_t(c)];
+        got[c] = std::uint8_t(std::clamp(std::lround(want[c]), 0L, 255L));
+      }
+      const int index = nearest(std::uint32_t(got[0]) << 16 | std::uint32_t(got[1]) << 8 | got[2]);
+      indices_[size_t(y) * w + x] = std::uint8_t(index);
+      for (int c = 0; c < 3; ++c) {
+        const float e = want[c] - float(palette_[size_t(index)][size_t(c)]);
+        here[3 * (x + 2) + size_t(c)] += e * 7.0f / 16.0f;
+        below[3 * x + size_t(c)] += e * 3.0f / 16.0f;
+        below[3 * (x + 1) + size_t(c)] += e * 5.0f / 16.0f;
+        below[3 * (x + 2) + size_t(c)] += e * 1.0f / 16.0f;
+      }
+    }
+    here.swap(below);
+  }
+}
+
 Status GifWriter::add(const render::Image& frame, int delayCs) {
   if (frame.width != width_ || frame.height != height_)
     return makeError(path_, 0, 0,
@@ -204,7 +238,10 @@ Status GifWriter::add(const render::Image& frame, int delayCs) {
   if (!gif_) MOCAST_TRY(open());
   GifFileType* gif = static_cast<GifFileType*>(gif_);
   const size_t n = indices_.size();
-  for (size_t i = 0; i < n; ++i) indices_[i] = std::uint8_t(nearest(pack(&frame.rgba[i * 4])));
+  if (dither_)
+    ditherIndices(frame);
+  else
+    for (size_t i = 0; i < n; ++i) indices_[i] = std::uint8_t(nearest(pack(&frame.rgba[i * 4])));
   int x0 = 0, y0 = 0, x1 = width_, y1 = height_;  // the rectangle written, [x0, x1) × [y0, y1)
   bool delta = frames_ > 0;
   if (delta) {

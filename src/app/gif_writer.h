@@ -1,6 +1,6 @@
 // Animated GIF output with giflib: one global palette that holds the reserved colours (legend,
 // heat ramp, background) exactly and fills the rest by median cut of the frames' other colours;
-// no dithering; centisecond delays with the rounding carried; NETSCAPE2.0 loop forever.
+// no dithering unless asked (Floyd–Steinberg); centisecond delays with the rounding carried; NETSCAPE2.0 loop forever.
 #pragma once
 
 #include <array>
@@ -26,10 +26,13 @@ std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& sample
                                  const std::vector<Rgb>& reserved);
 
 // Writes frames one at a time into a temporary file; finish() renames it into place. Destroying
-// an unfinished writer (an error, a cancel) removes the temporary file.
+// an unfinished writer (an error, a cancel) removes the temporary file. With `dither`, each
+// frame's quantisation error is diffused Floyd–Steinberg style; flat areas in a palette colour
+// (background, legend) carry no error and stay exact.
 class GifWriter {
  public:
-  GifWriter(std::string path, int width, int height, std::vector<Rgb> palette);
+  GifWriter(std::string path, int width, int height, std::vector<Rgb> palette,
+            bool dither = false);
   ~GifWriter();
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
@@ -40,6 +43,7 @@ class GifWriter {
  private:
   Status open();
   int nearest(std::uint32_t rgb);
+  void ditherIndices(const render::Image& frame);
 
   std::string path_, tmp_;
   int width_, height_;
@@ -48,6 +52,7 @@ class GifWriter {
   std::vector<std::uint16_t> lookup_;  // 24-bit colour → palette index, 0xffff = not yet known
   std::vector<std::uint8_t> previous_, indices_;  // the canvas so far, and this frame's indices
   int frames_ = 0;
+  bool dither_ = false;
 };
 
 }  // namespace mocast::app

@@ -65,7 +65,7 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
   t.source = source;
   t.predictor = std::move(predictor);
   tracks_.push_back(std::move(t));
-  predictorMutex_.push_back(std::make_unique<std::mutex>());
+  predictorMutex_.push_back(std::make_shared<std::mutex>());
   std::lock_guard<std::mutex> lock(cacheMutex_);
   cache_.emplace_back(size_t(std::max(0, lastStart() + 1)));
   horizon_ = std::clamp(horizon_, 1, outputN());
@@ -79,6 +79,22 @@ void Session::removeTrack(size_t index) {
   tracks_.erase(tracks_.begin() + long(index));
   cache_.erase(cache_.begin() + long(index));
   predictorMutex_.erase(predictorMutex_.begin() + long(index));
+}
+
+std::unique_ptr<Session> Session::snapshot() const {
+  auto s = std::make_unique<Session>();
+  if (clip_) s->clip_ = std::make_unique<motion::Clip>(*clip_);
+  s->truth_ = truth_;
+  s->parents_ = parents_;
+  s->jointNames_ = jointNames_;
+  s->floorY_ = floorY_;
+  s->tracks_ = tracks_;
+  s->predictorMutex_ = predictorMutex_;
+  s->windowStart_ = windowStart_;
+  s->horizon_ = horizon_;
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  s->cache_ = cache_;  // forecasts are immutable once made: sharing the pointers is safe
+  return s;
 }
 
 double Session::realFrameMs() const {

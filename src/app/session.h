@@ -84,6 +84,11 @@ class Session {
   void computeAll(const std::atomic<bool>* cancel = nullptr,
                   const std::function<void(int, int)>& progress = {});
 
+  // A copy for another thread (the viewer's export): the clip, the tracks (sharing their
+  // predictors and each predictor's lock, so no model runs twice at once), the current window and
+  // the forecasts cached so far. Later changes to either session do not reach the other.
+  std::unique_ptr<Session> snapshot() const;
+
   // Errors worth showing the user (load failures, incompatible models).
   std::vector<std::string>& messages() { return messages_; }
 
@@ -101,7 +106,7 @@ class Session {
   int horizon_ = 1;
   mutable std::mutex cacheMutex_;
   std::vector<std::vector<std::shared_ptr<const Forecast>>> cache_;  // [track][start]
-  std::vector<std::unique_ptr<std::mutex>> predictorMutex_;
+  std::vector<std::shared_ptr<std::mutex>> predictorMutex_;  // shared with snapshots
   std::vector<std::string> messages_;
 };
 

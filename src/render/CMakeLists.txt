@@ -49,6 +49,7 @@ add_library(mocast_render STATIC
   overlay.cpp
   renderer.cpp
   shader.cpp
+  ui_gate.cpp
   window_context.cpp
   ${MOCAST_SHADER_CPP}
   $<TARGET_OBJECTS:mocast_imgui_gl3>

@@ -6,6 +6,8 @@
 
 #include <GL/osmesa.h>
 
+#include "render/ui_gate.h"
+
 namespace mocast::render {
 
 OffscreenContext::~OffscreenContext() {
@@ -25,6 +27,8 @@ Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create(int width, in
   std::unique_ptr<OffscreenContext> c(new OffscreenContext());
   c->context_ = ctx;
   MOCAST_TRY(c->resize(width, height));
+  // glad's pointers are shared with the viewer's window, which may be drawing on another thread.
+  std::lock_guard<UiGate> gate(uiGate());
   if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)))
     return makeError("OSMesa", 0, 0, "cannot load OpenGL functions", "the Mesa installation looks broken");
   return c;

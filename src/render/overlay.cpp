@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "render/gl.h"
+#include "render/ui_gate.h"
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
@@ -55,6 +56,7 @@ void drawCaption(ImDrawList* list, const std::string& text, float x, float y, fl
 }
 
 OffscreenImGui::OffscreenImGui() {
+  std::lock_guard<UiGate> gate(uiGate());
   IMGUI_CHECKVERSION();
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGuiContext* ctx = ImGui::CreateContext();
@@ -68,6 +70,7 @@ OffscreenImGui::OffscreenImGui() {
 }
 
 OffscreenImGui::~OffscreenImGui() {
+  std::lock_guard<UiGate> gate(uiGate());
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(static_cast<ImGuiContext*>(context_));
   if (ok_) ImGui_ImplOpenGL3_Shutdown();
@@ -76,6 +79,8 @@ OffscreenImGui::~OffscreenImGui() {
 }
 
 ImDrawList* OffscreenImGui::begin(int width, int height) {
+  uiGate().lock();  // held until end()
+  previous_ = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(static_cast<ImGuiContext*>(context_));
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(float(width), float(height));
@@ -88,6 +93,9 @@ ImDrawList* OffscreenImGui::begin(int width, int height) {
 void OffscreenImGui::end() {
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (previous_ && previous_ != context_) ImGui::SetCurrentContext(static_cast<ImGuiContext*>(previous_));
+  previous_ = nullptr;
+  uiGate().unlock();
 }
 
 }  // namespace mocast::render

@@ -30,7 +30,9 @@ void drawLegend(ImDrawList* list, const Legend& legend, float x, float y);
 // Draws a caption in the bottom-left corner.
 void drawCaption(ImDrawList* list, const std::string& text, float x, float y, float w, float h);
 
-// ImGui for offscreen frames: a context with the default font and the GL3 backend.
+// ImGui for offscreen frames: a context with the default font and the GL3 backend. It may run on
+// a worker thread beside the viewer's own ImGui: begin() takes the UI gate (ui_gate.h) and
+// end() gives it back with the previous context current again.
 class OffscreenImGui {
  public:
   OffscreenImGui();
@@ -43,6 +45,7 @@ class OffscreenImGui {
 
  private:
   void* context_ = nullptr;
+  void* previous_ = nullptr;  // the context current before begin()
   bool ok_ = false;
 };
 
