@@ -18,6 +18,7 @@ add_library(mocast_app_core STATIC
   demo.cpp
   export_frames.cpp
   export_job.cpp
+  export_runner.cpp
   frame_range.cpp
   gif_writer.cpp
   gltf_writer.cpp
@@ -32,6 +33,7 @@ add_library(mocast_app_core STATIC
   view_options.cpp
   viewer.cpp
   viewer_commands.cpp
+  viewer_export.cpp
   viewer_panels.cpp
   viewer_script.cpp
   viewer_settings.cpp

@@ -29,6 +29,7 @@
 #include "render/gl_check.h"
 #include "render/image.h"
 #include "render/overlay.h"
+#include "render/ui_gate.h"
 
 namespace mocast::app {
 
@@ -39,6 +40,7 @@ namespace fs = std::filesystem;
 Viewer::Viewer() = default;
 
 Viewer::~Viewer() {
+  exporter_.stop();
   stopForecasts();
   for (std::thread& t : loaders_)
     if (t.joinable()) t.join();
@@ -87,6 +89,9 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
 
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_->window()) && !quit_) {
+    // A whole frame (events reach ImGui here too) under the UI gate: an export's worker draws its
+    // legend with ImGui and loads GL between our frames, never during one.
+    std::lock_guard<render::UiGate> gate(render::uiGate());
     glfwPollEvents();
     auto now = std::chrono::steady_clock::now();
     double dt = std::chrono::duration<double>(now - last).count();
@@ -94,6 +99,8 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     frame(std::min(dt, 0.25));
     if (script_ && script_->finished()) break;
   }
+  exporter_.stop();  // outside the gate: the worker may be waiting for it
+  pollExport();
   int status = 0;
   if (script_) status = script_->report(*this, options_.scriptReport);
   stopForecasts();
@@ -224,6 +231,7 @@ ViewSettings Viewer::viewSettings() const {
 void Viewer::frame(double dt) {
   ++frameIndex_;
   adoptLoadedModels();
+  pollExport();
   if (script_) script_->step(*this);
   if (session_.hasClip() && !cameraFramed_) {
     frameCamera(session_, camera_);

@@ -1,8 +1,10 @@
 // `mocast view`: the 3D comparison GUI. One Viewer owns the window, the Session, the view state
-// and two helper threads: one loads checkpoints (LibTorch starts up while the first frames are
-// already on screen), one fills the forecast cache for every start frame.
+// and three helper threads: one loads checkpoints (LibTorch starts up while the first frames are
+// already on screen), one fills the forecast cache for every start frame, one runs an export on
+// a snapshot of the session.
 //
 // Files: viewer.cpp (loop, input, threads), viewer_panels.cpp (ImGui panels and plots),
+// viewer_export.cpp (the Export dialog),
 // viewer_commands.cpp (the command table behind menus, shortcuts and the help overlay),
 // viewer_script.cpp (scripted input for tests).
 #pragma once
@@ -17,8 +19,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/export_runner.h"
 #include "app/scene_builder.h"
 #include "app/session.h"
+#include "app/viewer_export.h"
 #include "app/viewer_settings.h"
 #include "render/renderer.h"
 #include "render/window_context.h"
@@ -55,6 +59,9 @@ class Viewer {
   void requestScreenshot(const std::string& path = "");
   void toggleHelp() { showHelp_ = !showHelp_; }
   void openDialog() { showOpenDialog_ = true; }
+  void openExportDialog() { showExportDialog_ = true; }
+  void startExport();   // the Export dialog's form, on a worker thread
+  void cancelExport();  // nothing is left at the output path
   void quit() { quit_ = true; }
   void changeSpeed(float factor);
   void message(const std::string& text);
@@ -68,6 +75,10 @@ class Viewer {
   bool helpShown() const { return showHelp_; }
   Layout layout() const { return settings_.layout == "side-by-side" ? Layout::SideBySide : Layout::Overlay; }
   int pendingModels() const;
+  ExportForm& exportForm() { return exportForm_; }
+  const ExportRunner& exporter() const { return exporter_; }
+  const ExportOutcome& lastExport() const { return lastExport_; }
+  bool& exportDialogShown() { return showExportDialog_; }
 
  private:
   friend struct ViewerPanels;
@@ -83,6 +94,7 @@ class Viewer {
   void stopForecasts();
   void loadCheckpointAsync(const std::string& path);
   void saveScreenshot();
+  void pollExport();
   ViewSettings viewSettings() const;
 
   std::unique_ptr<render::WindowContext> window_;
@@ -120,6 +132,12 @@ class Viewer {
   std::thread forecaster_;
   std::atomic<bool> cancelForecasts_{false};
   std::atomic<int> forecastDone_{0}, forecastTotal_{0};
+
+  // The export behind the Export dialog.
+  ExportForm exportForm_;
+  ExportRunner exporter_;
+  ExportOutcome lastExport_;
+  bool showExportDialog_ = false;
 
   std::unique_ptr<ViewerScript> script_;
   int frameIndex_ = 0;

@@ -38,6 +38,8 @@ const std::vector<ViewerCommand>& viewerCommands() {
        [](Viewer& v) { v.openDemo(); }},
       {"add-zero-velocity", "File", "Add zero-velocity baseline", {}, "a model that repeats the last observed frame",
        [](Viewer& v) { v.addZeroVelocity(); }},
+      {"export", "File", "Export...", {GLFW_KEY_E, false, true}, "write the forecast as GIF, glTF/GLB, BVH or PNG frames, in the background",
+       [](Viewer& v) { v.openExportDialog(); }},
       {"screenshot", "File", "Screenshot", {GLFW_KEY_P}, "save the window as a PNG in the current folder",
        [](Viewer& v) { v.requestScreenshot(); }},
       {"quit", "File", "Quit", {GLFW_KEY_Q, false, true}, "close mocast (settings are kept)", [](Viewer& v) { v.quit(); }},

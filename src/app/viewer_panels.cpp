@@ -1,6 +1,6 @@
 // The viewer's ImGui panels: menu bar (from the command table), the timeline with the observed
 // band and the horizon scrubber, the three linked plots, the sequence list, the info panel, the
-// error panel, the open dialog and the help overlay.
+// error panel, the open dialog and the help overlay (the Export dialog is viewer_export.cpp).
 //
 // [SECTION] layout
 // [SECTION] menu bar
@@ -388,6 +388,7 @@ void Viewer::drawPanels() {
   ImGui::End();
 
   ViewerPanels::openDialog(*this);
+  drawExportDialog(*this);
   ViewerPanels::help(*this);
 
   // The 3D area in framebuffer pixels (GL origin at the bottom left).

@@ -30,6 +30,40 @@ Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path
 }
 
 namespace {
+
+// The Export dialog's form from a script step; "" or what is wrong with the step.
+std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
+  if (!j.is_object()) return "export takes an object of options";
+  ExportForm& f = viewer.exportForm();
+  if (j.contains("format")) {
+    auto format = parseExportFormat(j["format"].get<std::string>());
+    if (!format) return "unknown export format " + j["format"].dump();
+    f.format = *format;
+    f.out = withExportExtension(f.out, f.format);
+  }
+  if (j.contains("out")) f.out = j["out"].get<std::string>();
+  if (j.contains("size")) {
+    int w = 0, h = 0;
+    if (std::sscanf(j["size"].get<std::string>().c_str(), "%dx%d", &w, &h) != 2)
+      return "size is WxH, e.g. \"320x240\"";
+    f.size[0] = w, f.size[1] = h;
+  }
+  f.fps = j.value("fps", f.fps);
+  if (j.contains("range")) f.clipRange = j["range"].get<std::string>() == "clip";
+  f.horizon = j.value("horizon", f.horizon);
+  f.dither = j.value("dither", f.dither);
+  f.legend = j.value("legend", f.legend);
+  if (j.contains("tracks")) {
+    f.tracks.assign(viewer.session().tracks().size(), false);
+    for (const auto& t : j["tracks"]) {
+      size_t i = t.get<size_t>();
+      if (i >= f.tracks.size()) return "no track " + std::to_string(i);
+      f.tracks[i] = true;
+    }
+  }
+  return "";
+}
+
 int keyCode(const std::string& k) {
   if (k == "Space") return GLFW_KEY_SPACE;
   if (k == "Left") return GLFW_KEY_LEFT;
@@ -58,6 +92,15 @@ void ViewerScript::step(Viewer& viewer) {
     if (s.contains("wait_models")) {
       if (viewer.pendingModels() > 0 && ++framesWaited_ < 3000) return;
       framesWaited_ = 0;
+    } else if (s.contains("wait_export")) {
+      const auto& w = s["wait_export"];
+      const bool running = viewer.lastExport().state == "running";
+      const bool enough = w.is_object() && viewer.exporter().done() >= w.value("done", 0);
+      auto now = std::chrono::steady_clock::now();
+      if (!waitingExport_) waitSince_ = now, waitingExport_ = true;
+      if (running && !enough && now - waitSince_ < std::chrono::seconds(300)) return;
+      waitingExport_ = false;
+      if (running && !enough) failures_.push_back(where + ": the export took over 300 s");
     } else if (s.contains("wait_forecasts")) {
       if (viewer.forecastDone_ < viewer.forecastTotal_ && ++framesWaited_ < 6000) return;
       framesWaited_ = 0;
@@ -68,6 +111,13 @@ void ViewerScript::step(Viewer& viewer) {
       if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>())) c->run(viewer);
       else failures_.push_back(where + ": unknown command " + s["command"].dump());
     }
+    if (s.contains("export")) {
+      if (std::string error = fillExportForm(viewer, s["export"]); !error.empty())
+        failures_.push_back(where + ": " + error);
+      else
+        viewer.startExport();
+    }
+    if (s.contains("cancel_export")) viewer.cancelExport();
     if (s.contains("set_start")) viewer.session().setPredictionStart(s["set_start"].get<int>());
     if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
     if (s.contains("toggle_track")) {
@@ -89,6 +139,9 @@ void ViewerScript::step(Viewer& viewer) {
       if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
         fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
       if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing()) fail("playing differs");
+      if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
+        fail("export is " + viewer.lastExport().state +
+             (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
       if (e.contains("messages") && e["messages"].get<size_t>() != viewer.messages_.size())
         fail("messages: " + std::to_string(viewer.messages_.size()));
     }
@@ -169,7 +222,14 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
                         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
                         {"horizon", viewer.session().horizon()},
                         {"camera_yaw", viewer.camera_.yawDegrees},
-                        {"camera_distance", viewer.camera_.distance}}}};
+                        {"camera_distance", viewer.camera_.distance}}},
+                      {"export",
+                       {{"state", viewer.lastExport().state},
+                        {"format", viewer.lastExport().format},
+                        {"out", viewer.lastExport().out},
+                        {"written", viewer.lastExport().written},
+                        {"error", viewer.lastExport().error},
+                        {"frames_drawn", viewer.lastExport().framesDrawn}}}};
   if (!path.empty()) {
     std::ofstream out(path);
     out << r.dump(2) << "\n";

@@ -6,9 +6,15 @@
 // Steps: {"open": PATH}, {"wait_models": true}, {"wait_forecasts": true}, {"frames": N},
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
 // {"scroll": STEPS}, {"set_start": S}, {"set_horizon": H}, {"toggle_track": I},
-// {"screenshot": PATH}, {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H}}.
+// {"screenshot": PATH}, {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H,
+// "export": "none|running|done|cancelled|failed"}}. Exports: {"command": "export"} opens the
+// dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH", "fps": N, "range":
+// "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}} fills its form and
+// presses Export; {"wait_export": true} waits for the end, {"wait_export": {"done": N}} for N
+// frames; {"cancel_export": true} presses Cancel.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -34,6 +40,8 @@ class ViewerScript {
   size_t next_ = 0;
   int waitFrames_ = 0;
   int framesWaited_ = 0;
+  std::chrono::steady_clock::time_point waitSince_;  // a wait_export's start (it has a time limit)
+  bool waitingExport_ = false;
   std::vector<std::string> failures_;
   // input injected on the next frame
   int pressKey_ = 0, releaseKey_ = 0;
