@@ -64,6 +64,11 @@ std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
   return "";
 }
 
+nlohmann::json exportJson(const ExportOutcome& e) {
+  return {{"state", e.state},     {"format", e.format}, {"out", e.out},
+          {"written", e.written}, {"error", e.error},   {"frames_drawn", e.framesDrawn}};
+}
+
 int keyCode(const std::string& k) {
   if (k == "Space") return GLFW_KEY_SPACE;
   if (k == "Left") return GLFW_KEY_LEFT;
@@ -101,6 +106,7 @@ void ViewerScript::step(Viewer& viewer) {
       if (running && !enough && now - waitSince_ < std::chrono::seconds(300)) return;
       waitingExport_ = false;
       if (running && !enough) failures_.push_back(where + ": the export took over 300 s");
+      if (!running) exports_.push_back(exportJson(viewer.lastExport()));
     } else if (s.contains("wait_forecasts")) {
       if (viewer.forecastDone_ < viewer.forecastTotal_ && ++framesWaited_ < 6000) return;
       framesWaited_ = 0;
@@ -223,13 +229,8 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
                         {"horizon", viewer.session().horizon()},
                         {"camera_yaw", viewer.camera_.yawDegrees},
                         {"camera_distance", viewer.camera_.distance}}},
-                      {"export",
-                       {{"state", viewer.lastExport().state},
-                        {"format", viewer.lastExport().format},
-                        {"out", viewer.lastExport().out},
-                        {"written", viewer.lastExport().written},
-                        {"error", viewer.lastExport().error},
-                        {"frames_drawn", viewer.lastExport().framesDrawn}}}};
+                      {"export", exportJson(viewer.lastExport())},
+                      {"exports", exports_}};
   if (!path.empty()) {
     std::ofstream out(path);
     out << r.dump(2) << "\n";

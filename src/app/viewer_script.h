@@ -43,6 +43,7 @@ class ViewerScript {
   std::chrono::steady_clock::time_point waitSince_;  // a wait_export's start (it has a time limit)
   bool waitingExport_ = false;
   std::vector<std::string> failures_;
+  nlohmann::json exports_ = nlohmann::json::array();  // each export's outcome, as a wait saw it
   // input injected on the next frame
   int pressKey_ = 0, releaseKey_ = 0;
   bool shift_ = false, ctrl_ = false;
