@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/export_job.h"
+#include "app/gif_writer.h"
 #include "app/view_options.h"
 #include "cli_run.h"
 #include "motion/fk.h"
@@ -369,6 +370,47 @@ TEST(ExportErrors, BadArgumentsWriteNothing) {
   expectUserError(
       mocast("export --clip " + q(data(kH36m)) + " --start 10 --format bvh --out a.bvh"),
       "command-line:1:0: error: a BVH holds one prediction; this export has 0 models");
+}
+
+// --dither: a grey ramp quantised to black and white. Nearest colour alone turns each column
+// all black or all white, so the mean brightness of a column jumps; Floyd–Steinberg keeps each
+// column's mean near its grey. The flat white border (a palette colour) stays exact either way.
+TEST(ExportGif, DitherKeepsTheMeanOfAGreyRamp) {
+  const std::string dir = scratchDir("export-dither");
+  render::Image ramp;
+  ramp.width = 64, ramp.height = 48;
+  ramp.rgba.assign(size_t(ramp.width) * ramp.height * 4, 255);
+  for (int y = 4; y < ramp.height - 4; ++y)
+    for (int x = 0; x < ramp.width; ++x) {
+      std::uint8_t* p = ramp.pixel(x, y);
+      p[0] = p[1] = p[2] = std::uint8_t(x * 4);
+    }
+  auto write = [&](bool dither) {
+    const std::string path = dir + (dither ? "/dithered.gif" : "/plain.gif");
+    app::GifWriter gif(path, ramp.width, ramp.height, {{0, 0, 0}, {255, 255, 255}}, dither);
+    EXPECT_TRUE(gif.add(ramp, 4).ok());
+    EXPECT_TRUE(gif.finish().ok());
+    return decodeGif(path);
+  };
+  DecodedGif plain = write(false), dithered = write(true);
+  ASSERT_EQ(plain.frames, 1);
+  ASSERT_EQ(dithered.frames, 1);
+  double plainWorst = 0, ditheredWorst = 0;
+  for (int x = 0; x < ramp.width; ++x) {
+    double plainMean = 0, ditheredMean = 0;
+    for (int y = 4; y < ramp.height - 4; ++y) {
+      plainMean += plain.rgb[0][(size_t(y) * ramp.width + x) * 3];
+      ditheredMean += dithered.rgb[0][(size_t(y) * ramp.width + x) * 3];
+    }
+    plainMean /= ramp.height - 8, ditheredMean /= ramp.height - 8;
+    plainWorst = std::max(plainWorst, std::fabs(plainMean - x * 4));
+    ditheredWorst = std::max(ditheredWorst, std::fabs(ditheredMean - x * 4));
+  }
+  EXPECT_GT(plainWorst, 100.0);  // a 128 grey becomes white: the test can tell them apart
+  EXPECT_LT(ditheredWorst, 40.0);
+  for (int x = 0; x < ramp.width; ++x)
+    for (int y : {0, 1, ramp.height - 1})
+      EXPECT_EQ(dithered.rgb[0][(size_t(y) * ramp.width + x) * 3 + 1], 255) << x << "," << y;
 }
 
 TEST(ExportJob, CancelledGifLeavesNothingBehind) {
