@@ -5,7 +5,9 @@
 
 namespace mocast::app {
 
-ExportRunner::~ExportRunner() { stop(); }
+ExportRunner::~ExportRunner() {
+  stop();
+}
 
 bool ExportRunner::start(std::unique_ptr<Session> session, ExportRequest request) {
   if (busy()) return false;

@@ -132,8 +132,7 @@ std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& sample
   return palette;
 }
 
-GifWriter::GifWriter(std::string path, int width, int height, std::vector<Rgb> palette,
-                     bool dither)
+GifWriter::GifWriter(std::string path, int width, int height, std::vector<Rgb> palette, bool dither)
     : path_(std::move(path)),
       width_(width),
       height_(height),

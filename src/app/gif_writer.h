@@ -1,6 +1,7 @@
 // Animated GIF output with giflib: one global palette that holds the reserved colours (legend,
 // heat ramp, background) exactly and fills the rest by median cut of the frames' other colours;
-// no dithering unless asked (Floyd–Steinberg); centisecond delays with the rounding carried; NETSCAPE2.0 loop forever.
+// no dithering unless asked (Floyd–Steinberg); centisecond delays with the rounding carried;
+// NETSCAPE2.0 loop forever.
 #pragma once
 
 #include <array>
@@ -31,8 +32,7 @@ std::vector<Rgb> buildGifPalette(const std::vector<const render::Image*>& sample
 // (background, legend) carry no error and stay exact.
 class GifWriter {
  public:
-  GifWriter(std::string path, int width, int height, std::vector<Rgb> palette,
-            bool dither = false);
+  GifWriter(std::string path, int width, int height, std::vector<Rgb> palette, bool dither = false);
   ~GifWriter();
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;

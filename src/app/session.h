@@ -106,7 +106,7 @@ class Session {
   int horizon_ = 1;
   mutable std::mutex cacheMutex_;
   std::vector<std::vector<std::shared_ptr<const Forecast>>> cache_;  // [track][start]
-  std::vector<std::shared_ptr<std::mutex>> predictorMutex_;  // shared with snapshots
+  std::vector<std::shared_ptr<std::mutex>> predictorMutex_;          // shared with snapshots
   std::vector<std::string> messages_;
 };
 

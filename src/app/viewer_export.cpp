@@ -19,14 +19,16 @@ namespace {
 constexpr ExportFormat kFormats[] = {ExportFormat::Gif, ExportFormat::Gltf, ExportFormat::Glb,
                                      ExportFormat::Bvh, ExportFormat::PngSeq};
 
-bool rendersFrames(ExportFormat f) { return f == ExportFormat::Gif || f == ExportFormat::PngSeq; }
+bool rendersFrames(ExportFormat f) {
+  return f == ExportFormat::Gif || f == ExportFormat::PngSeq;
+}
 
 }  // namespace
 
 std::string withExportExtension(const std::string& out, ExportFormat format) {
   fs::path p(out.empty() ? "forecast" : out);
-  p.replace_extension(format == ExportFormat::PngSeq ? "" : std::string(".") +
-                                                              exportFormatName(format));
+  p.replace_extension(format == ExportFormat::PngSeq ? ""
+                                                     : std::string(".") + exportFormatName(format));
   return p.string();
 }
 
@@ -76,7 +78,8 @@ void Viewer::pollExport() {
   if (!result) {
     if (!exporter_.busy()) lastExport_.state = "cancelled";  // stopped with the viewer
     status_ = "exporting " + std::to_string(exporter_.done()) + "/" +
-              std::to_string(exporter_.total()) + (exporter_.cancelRequested() ? ", cancelling" : "");
+              std::to_string(exporter_.total()) +
+              (exporter_.cancelRequested() ? ", cancelling" : "");
     return;
   }
   if (result->ok()) {
@@ -105,7 +108,8 @@ void drawExportDialog(Viewer& v) {
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.3f),
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   // Sized to its contents: the form grows with the tracks and the range options.
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
   if (!ImGui::Begin("Export", &shown, flags)) return ImGui::End();
   ImGui::PushItemWidth(300);
 

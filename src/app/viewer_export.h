@@ -16,11 +16,11 @@ struct ExportForm {
   ExportFormat format = ExportFormat::Gif;
   std::string out = "forecast.gif";
   int size[2] = {640, 480};
-  float fps = 0.0f;  // GIF / PNG frames per second; 0 = the clip's rate
+  float fps = 0.0f;        // GIF / PNG frames per second; 0 = the clip's rate
   bool clipRange = false;  // every frame of the clip, not just the current window
   int horizon = 0;         // with clipRange: the step each frame shows; 0 = the last
   bool dither = false;
-  bool legend = true;       // legend and time caption drawn in (GIF / PNG)
+  bool legend = true;        // legend and time caption drawn in (GIF / PNG)
   std::vector<bool> tracks;  // per session track: exported or not (resized to the tracks)
 };
 

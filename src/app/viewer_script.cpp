@@ -215,22 +215,23 @@ void ViewerScript::injectInput(Viewer& viewer) {
 
 int ViewerScript::report(Viewer& viewer, const std::string& path) {
   int glErrors = render::glErrorCount();
-  nlohmann::json r = {{"script", path_},
-                      {"steps", steps_.size()},
-                      {"steps_run", next_},
-                      {"gl_errors", glErrors},
-                      {"failures", failures_},
-                      {"messages", viewer.messages_},
-                      {"state",
-                       {{"layout", viewer.settings().layout},
-                        {"heat", viewer.settings().heat},
-                        {"tracks", viewer.session().tracks().size()},
-                        {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
-                        {"horizon", viewer.session().horizon()},
-                        {"camera_yaw", viewer.camera_.yawDegrees},
-                        {"camera_distance", viewer.camera_.distance}}},
-                      {"export", exportJson(viewer.lastExport())},
-                      {"exports", exports_}};
+  nlohmann::json r = {
+      {"script", path_},
+      {"steps", steps_.size()},
+      {"steps_run", next_},
+      {"gl_errors", glErrors},
+      {"failures", failures_},
+      {"messages", viewer.messages_},
+      {"state",
+       {{"layout", viewer.settings().layout},
+        {"heat", viewer.settings().heat},
+        {"tracks", viewer.session().tracks().size()},
+        {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
+        {"horizon", viewer.session().horizon()},
+        {"camera_yaw", viewer.camera_.yawDegrees},
+        {"camera_distance", viewer.camera_.distance}}},
+      {"export", exportJson(viewer.lastExport())},
+      {"exports", exports_}};
   if (!path.empty()) {
     std::ofstream out(path);
     out << r.dump(2) << "\n";

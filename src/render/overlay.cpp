@@ -93,7 +93,8 @@ ImDrawList* OffscreenImGui::begin(int width, int height) {
 void OffscreenImGui::end() {
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (previous_ && previous_ != context_) ImGui::SetCurrentContext(static_cast<ImGuiContext*>(previous_));
+  if (previous_ && previous_ != context_)
+    ImGui::SetCurrentContext(static_cast<ImGuiContext*>(previous_));
   previous_ = nullptr;
   uiGate().unlock();
 }
