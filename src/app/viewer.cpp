@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 
@@ -60,6 +61,8 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     std::fprintf(stderr, "%s\n", s.error().format().c_str());
     return 2;
   }
+  const char* glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  windowGlIsMesa_ = glVersion && std::strstr(glVersion, "Mesa");
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

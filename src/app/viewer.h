@@ -138,6 +138,9 @@ class Viewer {
   ExportRunner exporter_;
   ExportOutcome lastExport_;
   bool showExportDialog_ = false;
+  // GIF/PNG export renders through OSMesa on the worker, reloading glad's global GL pointers;
+  // that is safe only when the window's GL is Mesa too (both then dispatch through libglapi).
+  bool windowGlIsMesa_ = false;
 
   std::unique_ptr<ViewerScript> script_;
   int frameIndex_ = 0;

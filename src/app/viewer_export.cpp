@@ -46,7 +46,12 @@ void Viewer::startExport() {
   r.dither = f.format == ExportFormat::Gif && f.dither;
   r.view = viewSettings();  // the picture on screen: layout, heat, camera
   r.overlay = OverlayOptions{f.legend, f.legend};
-  if (Status s = checkExportRequest(r); !s.ok()) {
+  Status s = checkExportRequest(r);
+  if (s.ok() && rendersFrames(r.format) && !windowGlIsMesa_)
+    s = makeError(r.out, 0, 0,
+                  "the viewer renders GIF and PNG exports only when its window uses Mesa's OpenGL",
+                  "run `mocast export` from the command line, or export glTF/GLB/BVH here");
+  if (!s.ok()) {
     lastExport_ = ExportOutcome{};
     lastExport_.state = "failed";
     lastExport_.format = exportFormatName(r.format);
