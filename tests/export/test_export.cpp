@@ -354,6 +354,8 @@ TEST(ExportErrors, BadArgumentsWriteNothing) {
                   "command-line:1:0: error: --range window needs --start S");
   expectUserError(mocast(c + "--start 10 --format glb --fps 30 --out a.glb"),
                   "command-line:1:0: error: --fps applies to gif and png-seq only");
+  expectUserError(mocast(c + "--start 10 --format glb --dither --out a.glb"),
+                  "command-line:1:0: error: --dither applies to gif only");
   expectUserError(mocast(c + "--start 10 --format gif --fps 0.5e3 --out a.gif"),
                   "command-line:1:0: error: --fps must lie in (0, 100]");
   expectUserError(mocast(c + "--start 10 --format gif --range all --out a.gif"),
