@@ -145,7 +145,8 @@ void ViewerScript::step(Viewer& viewer) {
       if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
         fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
       if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing()) fail("playing differs");
-      if (e.contains("export_dialog") && e["export_dialog"].get<bool>() != viewer.exportDialogShown())
+      if (e.contains("export_dialog") &&
+          e["export_dialog"].get<bool>() != viewer.exportDialogShown())
         fail("the Export dialog is not as expected");
       if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
         fail("export is " + viewer.lastExport().state +

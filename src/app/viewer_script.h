@@ -7,10 +7,10 @@
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
 // {"scroll": STEPS}, {"set_start": S}, {"set_horizon": H}, {"toggle_track": I},
 // {"screenshot": PATH}, {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H,
-// "export": "none|running|done|cancelled|failed", "export_dialog": B}}. Exports: {"command": "export"} opens the
-// dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH", "fps": N, "range":
-// "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}} fills its form and
-// presses Export; {"wait_export": true} waits for the end, {"wait_export": {"done": N}} for N
+// "export": "none|running|done|cancelled|failed", "export_dialog": B}}. Exports: {"command":
+// "export"} opens the dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH", "fps": N,
+// "range": "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}} fills its form
+// and presses Export; {"wait_export": true} waits for the end, {"wait_export": {"done": N}} for N
 // frames; {"cancel_export": true} presses Cancel.
 #pragma once
 
