@@ -127,6 +127,16 @@ Status pack(const std::string& inDir, const std::string& outDir, bool half) {
   return saveCheckpoint(outDir, (*predictor)->net(), m, half);
 }
 
+// Training allocates and frees megabyte tensors every layer. glibc would hand each back to the
+// kernel and page-fault it in again on the next step (2.4x slower training, measured): keep freed
+// memory in the heap. Only for training: in the viewer, with a malloc arena per thread, the same
+// settings let idle arenas hold gigabytes (4.3 GB with two models, bench/results/render.json).
+void keepFreedMemoryInTheHeap() {
+  mallopt(M_MMAP_THRESHOLD, 512 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+}
+
 class TorchModelApi final : public ModelApi {
  public:
   Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& dir) override {
@@ -134,7 +144,10 @@ class TorchModelApi final : public ModelApi {
     if (!p) return p.error();
     return std::unique_ptr<Predictor>(std::move(*p));
   }
-  int train(const TrainRequest& request) override { return runTraining(request); }
+  int train(const TrainRequest& request) override {
+    keepFreedMemoryInTheHeap();
+    return runTraining(request);
+  }
   Status importPytorch(const ImportRequest& request) override { return importPytorchFile(request); }
   Status packCheckpoint(const std::string& in, const std::string& out, bool half) override { return pack(in, out, half); }
   void setThreads(int threads) override { at::set_num_threads(threads); }
@@ -145,16 +158,6 @@ class TorchModelApi final : public ModelApi {
 }  // namespace mocast::model
 
 extern "C" mocast::model::ModelApi* mocast_model_api_v1() {
-  // LibTorch allocates and frees megabyte tensors every layer. glibc would hand each back to the
-  // kernel and page-fault it in again on the next step (2.4x slower training, measured): keep
-  // freed memory in the heap instead.
-  static const bool tuned = [] {
-    mallopt(M_MMAP_THRESHOLD, 512 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_TOP_PAD, 64 << 20);
-    return true;
-  }();
-  (void)tuned;
   static mocast::model::TorchModelApi api;
   return &api;
 }
