@@ -2,3 +2,10 @@
 # the motion layer only: no LibTorch, no GL, so its numbers are the readers' and FK's own.
 add_executable(bench_motion motion_bench.cpp)
 target_link_libraries(bench_motion PRIVATE mocast_motion)
+
+# bench_model links the LibTorch model library; only a torch-enabled build (scripts/bench model
+# uses build-bench-torch) has it.
+if(MOCAST_WITH_TORCH)
+  add_executable(bench_model model_bench.cpp)
+  target_link_libraries(bench_model PRIVATE mocast_model)
+endif()

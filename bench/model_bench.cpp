@@ -1,0 +1,181 @@
+// bench_model: speed of mocast's LibTorch LtdGcn and DenseGcn (issue 3 §6) — training samples/s
+// at batch 16 and 256, eval latency at batch 1, eval throughput at batch 256 and a rolling
+// prediction over every window of a 1,500-frame clip. One JSON object per measurement on stdout;
+// scripts/bench model runs it interleaved with bench/model_peer.py (PyTorch) and takes medians.
+//   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <time.h>
+
+#include <torch/torch.h>
+
+#include "model/gcn_predictor.h"
+#include "motion/joint_set.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace mocast::model;
+
+constexpr int kClipFrames = 1500;  // the rolling prediction's clip (issue 3 §6)
+constexpr int kRollingBatch = 256;
+
+struct Options {
+  int threads = 1, round = 0;
+  double minSeconds = 1.0;
+  std::vector<std::string> archs, presets;
+};
+
+// Synthetic smooth trajectories (mm), the same formula as model_peer.py: timings do not depend
+// on the values, but denormals or saturated tanh could, so they stay in a realistic range.
+std::vector<float> syntheticClip(int frames, int nodes) {
+  std::vector<float> c(size_t(frames) * nodes);
+  for (int t = 0; t < frames; ++t)
+    for (int k = 0; k < nodes; ++k)
+      c[size_t(t) * nodes + k] = float(300.0 * std::sin(0.05 * t + 0.7 * k) + 10.0 * k);
+  return c;
+}
+
+// Windows of `len` frames starting at 0, 7, 14, ... (wrapping) as one [B, len, nodes] tensor.
+torch::Tensor windows(const std::vector<float>& clip, int nodes, int batch, int len) {
+  auto t = torch::empty({batch, len, nodes});
+  const int starts = kClipFrames - len + 1;
+  for (int b = 0; b < batch; ++b)
+    std::memcpy(t[b].data_ptr<float>(), &clip[size_t((7 * b) % starts) * nodes], sizeof(float) * len * nodes);
+  return t;
+}
+
+// The trainer's loss (trainer.cpp): mean L2 distance per joint over batch × frames.
+torch::Tensor trajectoryLoss(const torch::Tensor& predicted, const torch::Tensor& target) {
+  return (predicted - target).reshape({predicted.size(0), predicted.size(1), -1, 3}).norm(2, 3).mean();
+}
+
+// One untimed call (unless `warmUp` is false: a batch-256 training step takes long enough on its
+// own, after the batch-16 steps warmed the code up), then calls until minSeconds have passed.
+struct Timing {
+  double seconds = 0;     // mean wall time per call
+  double cpuSeconds = 0;  // mean CPU time of the whole process (all threads) per call
+  int iterations = 0;
+};
+// Process CPU time: on this shared, oversubscribed machine it leaves out the time spent waiting
+// for a core, so it shows the work done (wall time is what the speedups use first).
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+Timing timeIt(const std::function<void()>& f, double minSeconds, int minIterations, bool warmUp = true) {
+  if (warmUp) f();
+  Timing t;
+  const double cpuStart = processCpuSeconds();
+  auto start = Clock::now();
+  double elapsed = 0;
+  while (t.iterations < minIterations || elapsed < minSeconds) {
+    f();
+    ++t.iterations;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  t.seconds = elapsed / t.iterations;
+  t.cpuSeconds = (processCpuSeconds() - cpuStart) / t.iterations;
+  return t;
+}
+
+void emit(const Options& o, const std::string& arch, const std::string& preset, const char* kind,
+          int batch, const Timing& t, double samples) {
+  std::printf("{\"impl\": \"mocast\", \"round\": %d, \"threads\": %d, \"arch\": \"%s\", \"preset\": \"%s\", "
+              "\"kind\": \"%s\", \"batch\": %d, \"seconds\": %.9g, \"cpu_seconds\": %.9g, \"iterations\": %d, "
+              "\"samples\": %.0f}\n",
+              o.round, o.threads, arch.c_str(), preset.c_str(), kind, batch, t.seconds, t.cpuSeconds,
+              t.iterations, samples);
+  std::fflush(stdout);
+}
+
+void benchOne(const Options& o, const std::string& arch, const std::string& preset) {
+  ModelSpec spec;
+  spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
+  applyPreset(preset, spec);  // hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128: defaults
+  torch::manual_seed(1);
+  std::shared_ptr<GcnNet> net = makeNet(spec);
+  const int n = spec.nodeCount, T = spec.seqLen(), inN = spec.inputN, outN = spec.outputN;
+  const std::vector<float> clip = syntheticClip(kClipFrames, n);
+  const DctBasis dct = DctBasis::make(T, spec.dctN);
+
+  // Training: the trainer's step (Adam 5e-4, gradient-norm clip 1, dropout on).
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(5e-4));
+  for (int batch : {16, 256}) {
+    auto target = windows(clip, n, batch, T);
+    auto observed = target.slice(1, 0, inN);
+    net->train();
+    Timing t = timeIt([&] {
+      auto out = net->forward(toCoefficients(padObserved(observed, outN), dct));
+      auto loss = trajectoryLoss(toTrajectories(out, dct), target);
+      optimizer.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+      optimizer.step();
+    }, o.minSeconds, batch == 256 ? 1 : 5, batch == 16);
+    emit(o, arch, preset, batch == 16 ? "train_b16" : "train_b256", batch, t, batch);
+  }
+
+  // Evaluation goes through the Predictor the app uses (DCT → net → IDCT, NoGradGuard).
+  PredictorInfo info;
+  info.spec = spec;
+  info.jointSet = *mocast::motion::findJointSet(spec.jointSet);
+  GcnPredictor predictor(net, info);
+  for (int batch : {1, 256}) {
+    auto obs = windows(clip, n, batch, inN).contiguous();
+    std::vector<float> future(size_t(batch) * outN * n);
+    Timing t = timeIt([&] { predictor.predictNodes(obs.data_ptr<float>(), batch, future.data()); },
+                      o.minSeconds, batch == 1 ? 20 : 1);
+    emit(o, arch, preset, batch == 1 ? "eval_b1" : "eval_b256", batch, t, batch);
+  }
+
+  // Rolling prediction: the observed frames of every window start, in batches of 256.
+  const int starts = kClipFrames - T + 1;
+  std::vector<float> observed(size_t(starts) * inN * n), future(size_t(kRollingBatch) * outN * n);
+  for (int s = 0; s < starts; ++s)
+    std::memcpy(&observed[size_t(s) * inN * n], &clip[size_t(s) * n], sizeof(float) * inN * n);
+  Timing t = timeIt([&] {
+    for (int s = 0; s < starts; s += kRollingBatch)
+      predictor.predictNodes(&observed[size_t(s) * inN * n], std::min(kRollingBatch, starts - s), future.data());
+  }, 0.0, 1, false);  // eval_b256 warmed the same path up
+  emit(o, arch, preset, "rolling_1500", kRollingBatch, t, starts);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) { std::fprintf(stderr, "bench_model: %s needs a value\n", a.c_str()); std::exit(2); }
+      return argv[++i];
+    };
+    if (a == "--threads") o.threads = std::atoi(value().c_str());
+    else if (a == "--round") o.round = std::atoi(value().c_str());
+    else if (a == "--min-seconds") o.minSeconds = std::atof(value().c_str());
+    else if (a == "--arch") o.archs.push_back(value());
+    else if (a == "--preset") o.presets.push_back(value());
+    else { std::fprintf(stderr, "bench_model: unknown option %s\n", a.c_str()); return 2; }
+  }
+  if (o.archs.empty()) o.archs = {"ltd", "dense"};
+  if (o.presets.empty()) o.presets = {"cmu-3d-10-25", "h36m-3d-10-10"};
+  // Both intra-op and inter-op pools fixed, as model_peer.py does with torch.set_num_threads.
+  at::set_num_threads(o.threads);
+  at::set_num_interop_threads(1);
+  for (const auto& preset : o.presets) {
+    ModelSpec probe;
+    if (!applyPreset(preset, probe)) { std::fprintf(stderr, "bench_model: unknown preset %s\n", preset.c_str()); return 2; }
+    for (const auto& arch : o.archs) benchOne(o, arch, preset);
+  }
+  return 0;
+}

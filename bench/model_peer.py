@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+# The PyTorch peer of bench_model: the same measurements on tests/reference/gcn_reference.py's
+# LtdGCN and DenseGCN (imported, not copied) under Debian's python3-torch, with the same data,
+# batches and thread count. One JSON object per measurement, the same fields as bench_model.
+#   model_peer.py --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
+import argparse
+import json
+import os
+import sys
+import time
+
+import torch
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "reference"))
+import gcn_reference as ref  # noqa: E402
+
+CLIP_FRAMES = 1500
+ROLLING_BATCH = 256
+PRESETS = {  # mocast's presets (src/model/model_spec.cpp)
+    "h36m-3d-10-10": dict(node_n=66, input_n=10, output_n=10, dct_n=15),
+    "cmu-3d-10-25": dict(node_n=75, input_n=10, output_n=25, dct_n=30),
+}
+
+
+def synthetic_clip(frames, nodes):
+    """The same formula as bench_model's syntheticClip (mm)."""
+    t = torch.arange(frames, dtype=torch.float64).unsqueeze(1)
+    k = torch.arange(nodes, dtype=torch.float64).unsqueeze(0)
+    return (300.0 * torch.sin(0.05 * t + 0.7 * k) + 10.0 * k).float()
+
+
+def windows(clip, batch, length):
+    starts = CLIP_FRAMES - length + 1
+    return torch.stack([clip[(7 * b) % starts:(7 * b) % starts + length] for b in range(batch)])
+
+
+def time_it(f, min_seconds, min_iterations, warm_up=True):
+    if warm_up:  # one untimed call, as bench_model (not before batch-256 training steps)
+        f()
+    iterations, start, cpu_start = 0, time.perf_counter(), time.process_time()
+    elapsed = 0.0
+    while iterations < min_iterations or elapsed < min_seconds:
+        f()
+        iterations += 1
+        elapsed = time.perf_counter() - start
+    return elapsed / iterations, (time.process_time() - cpu_start) / iterations, iterations
+
+
+def bench_one(args, arch, preset):
+    p = PRESETS[preset]
+    spec = dict(arch=arch, hidden=256, num_stage=12, dropout=0.5, first_layer="bottleneck",
+                growth=128, leaky_slope=0.01, **p)
+    torch.manual_seed(1)
+    model = ref.build(spec)
+    n, inn, outn = p["node_n"], p["input_n"], p["output_n"]
+    seq = inn + outn
+    clip = synthetic_clip(CLIP_FRAMES, n)
+    # DCT matrices made once, as LTD's training script does (ref.to_dct rebuilds them per call).
+    dct_m, idct_m = ref.get_dct_matrix(seq)
+    dct = torch.from_numpy(dct_m[:p["dct_n"]]).float()
+    idct = torch.from_numpy(idct_m[:, :p["dct_n"]]).float()
+    pad = ref.pad_indices(inn, outn)
+
+    def forward(observed):  # [B, inn, N] → trajectories [B, seq, N]
+        coeffs = torch.matmul(dct, observed[:, pad]).transpose(1, 2)
+        return torch.matmul(idct, model(coeffs).transpose(1, 2))
+
+    def emit(kind, batch, timing, samples):
+        seconds, cpu_seconds, iterations = timing
+        print(json.dumps(dict(impl="pytorch", round=args.round, threads=args.threads, arch=arch,
+                              preset=preset, kind=kind, batch=batch, seconds=seconds,
+                              cpu_seconds=cpu_seconds, iterations=iterations, samples=samples)),
+              flush=True)
+
+    optimizer = torch.optim.Adam(model.parameters(), lr=5e-4)
+    model.train()
+    for batch in (16, 256):
+        target = windows(clip, batch, seq)
+        observed = target[:, :inn]
+
+        def step():
+            loss = ref.ltd_loss(forward(observed), target)
+            optimizer.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+            optimizer.step()
+        emit(f"train_b{batch}", batch,
+             time_it(step, args.min_seconds, 1 if batch == 256 else 5, batch == 16), batch)
+
+    model.eval()
+    with torch.no_grad():
+        for batch in (1, 256):
+            observed = windows(clip, batch, inn)
+            emit(f"eval_b{batch}", batch,
+                 time_it(lambda: forward(observed)[:, inn:].contiguous(), args.min_seconds,
+                         20 if batch == 1 else 1), batch)
+
+        starts = CLIP_FRAMES - seq + 1
+        observed = torch.stack([clip[s:s + inn] for s in range(starts)])
+
+        def rolling():
+            for s in range(0, starts, ROLLING_BATCH):
+                forward(observed[s:s + ROLLING_BATCH])[:, inn:].contiguous()
+        # One pass, no untimed one: eval_b256 warmed the same path up.
+        emit("rolling_1500", ROLLING_BATCH, time_it(rolling, 0.0, 1, False), starts)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--threads", type=int, required=True)
+    ap.add_argument("--round", type=int, default=0)
+    ap.add_argument("--min-seconds", type=float, default=1.0)
+    ap.add_argument("--arch", action="append")
+    ap.add_argument("--preset", action="append")
+    args = ap.parse_args()
+    # Fixed explicitly, as bench_model does with at::set_num_threads / set_num_interop_threads.
+    torch.set_num_threads(args.threads)
+    torch.set_num_interop_threads(1)
+    for preset in args.preset or ["cmu-3d-10-25", "h36m-3d-10-10"]:
+        for arch in args.arch or ["ltd", "dense"]:
+            bench_one(args, arch, preset)
+    print(json.dumps(dict(impl="pytorch", kind="versions", torch=torch.__version__,
+                          threads=torch.get_num_threads(), round=args.round)), flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+# Turns the JSON lines of bench_model and bench/model_peer.py (all rounds of one scripts/bench
+# model run) into the table it prints and bench/results/model.json: medians over rounds per
+# (threads, preset, arch, measure), mocast/PyTorch ratios, the issue 3 §6 targets and the machine.
+#   model_report.py RAW.jsonl --out bench/results/model.json [--rounds N --min-seconds S ...]
+import argparse
+import json
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from motion_report import machine_info, read_lines, verdict  # noqa: E402  (same machine block)
+
+KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500"]
+TARGET_TRAIN_RATIO = 2.0      # training samples/s >= 2x PyTorch
+TARGET_LATENCY_MS = 2.5       # eval latency at batch 1
+TARGET_ROLLING_S = 3.0        # every window of a 1,500-frame clip
+
+
+def side(rs):
+    if not rs:
+        return None
+    rs = sorted(rs, key=lambda r: r["round"])
+    seconds = [r["seconds"] for r in rs]
+    cpu = [r["cpu_seconds"] for r in rs]
+    med = statistics.median(seconds)
+    samples = rs[0]["samples"]
+    return {"seconds_median": med, "seconds_per_round": seconds,
+            "cpu_seconds_median": statistics.median(cpu), "cpu_seconds_per_round": cpu,
+            "iterations_per_round": [r["iterations"] for r in rs],
+            "samples_per_s": samples / med, "ms": 1000 * med}
+
+
+def rows(records):
+    keys = sorted({(r["threads"], r["preset"], r["arch"], r["kind"]) for r in records
+                   if r["kind"] in KINDS},
+                  key=lambda k: (k[0], k[1], k[2], KINDS.index(k[3])))
+    out = []
+    for threads, preset, arch, kind in keys:
+        pick = lambda impl: [r for r in records if r["impl"] == impl and r["threads"] == threads
+                             and r["preset"] == preset and r["arch"] == arch and r["kind"] == kind]
+        m, p = side(pick("mocast")), side(pick("pytorch"))
+        row = {"threads": threads, "preset": preset, "arch": arch, "measure": kind,
+               "batch": pick("mocast")[0]["batch"] if m else None,
+               "samples": (pick("mocast") or pick("pytorch"))[0]["samples"],
+               "mocast": m, "pytorch": p,
+               # > 1 means mocast is faster (PyTorch time / mocast time).
+               "speedup": p["seconds_median"] / m["seconds_median"] if m and p else None,
+               # The same on process CPU time (all threads): what the work costs, without the
+               # waits for a core that a loaded machine adds to the wall time.
+               "speedup_cpu": p["cpu_seconds_median"] / m["cpu_seconds_median"] if m and p else None}
+        out.append(row)
+    return out
+
+
+def targets(table):
+    def get(kind, threads=None):
+        return [r for r in table if r["measure"] == kind and (threads is None or r["threads"] == threads)]
+    train = get("train_b16") + get("train_b256")
+    lat = get("eval_b1")
+    rolling = get("rolling_1500")
+    return {
+        "training_speedup_vs_pytorch": TARGET_TRAIN_RATIO,
+        "training_met": all(r["speedup"] is not None and r["speedup"] >= TARGET_TRAIN_RATIO
+                            for r in train) if train else None,
+        "training_below": [f"{r['threads']}t {r['preset']} {r['arch']} {r['measure']}"
+                           for r in train if r["speedup"] is None or r["speedup"] < TARGET_TRAIN_RATIO],
+        "latency_b1_ms": TARGET_LATENCY_MS,
+        "latency_met": all(r["mocast"]["ms"] <= TARGET_LATENCY_MS for r in lat if r["mocast"]) if lat else None,
+        "latency_above": [f"{r['threads']}t {r['preset']} {r['arch']}: {r['mocast']['ms']:.2f} ms"
+                          for r in lat if r["mocast"] and r["mocast"]["ms"] > TARGET_LATENCY_MS],
+        "rolling_s": TARGET_ROLLING_S,
+        # "both models": the two architectures' rolling times added, per preset and thread count.
+        "rolling_both_models_s": {f"{t}t {pr}": sum(r["mocast"]["seconds_median"] for r in rolling
+                                                    if r["threads"] == t and r["preset"] == pr and r["mocast"])
+                                  for t, pr in sorted({(r["threads"], r["preset"]) for r in rolling})},
+    }
+
+
+def fmt(v, spec):
+    return "-" if v is None else format(v, spec)
+
+
+def print_table(result):
+    line = "-" * 100
+    print(f"\nGCN speed, mocast (LibTorch C++) vs PyTorch {result['method']['pytorch']} (python3-torch); "
+          f"medians of {result['method']['rounds']} interleaved rounds; speedup = PyTorch time / mocast time, wall clock; (CPU) = the same on process CPU time")
+    print(line)
+    print(f"{'thr':>3} {'preset':<14} {'arch':<6} {'measure':<13} {'mocast':>16} {'PyTorch':>16} "
+          f"{'speedup':>8} {'(CPU)':>7}  unit")
+    print(line)
+    for r in result["rows"]:
+        unit = "samples/s" if r["measure"].startswith(("train", "eval_b256")) else "ms"
+        if r["measure"] == "rolling_1500":
+            unit = "s (all windows)"
+        def value(s):
+            if s is None:
+                return None
+            if unit == "samples/s":
+                return s["samples_per_s"]
+            return s["ms"] if unit == "ms" else s["seconds_median"]
+        print(f"{r['threads']:>3} {r['preset']:<14} {r['arch']:<6} {r['measure']:<13} "
+              f"{fmt(value(r['mocast']), '16.2f')} {fmt(value(r['pytorch']), '16.2f')} "
+              f"{fmt(r['speedup'], '7.2f')}x {fmt(r['speedup_cpu'], '6.2f')}x  {unit}")
+    t = result["targets"]
+    print(f"\ntargets: training >= {TARGET_TRAIN_RATIO:.0f}x PyTorch: {verdict(t['training_met'])}; "
+          f"latency at batch 1 <= {TARGET_LATENCY_MS} ms: {verdict(t['latency_met'])}")
+    for k, v in t["rolling_both_models_s"].items():
+        print(f"  rolling prediction, both models, {k}: {v:.2f} s (target <= {TARGET_ROLLING_S:.0f} s: "
+              f"{verdict(v <= TARGET_ROLLING_S)})")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("raw")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--rounds", type=int)
+    ap.add_argument("--min-seconds", type=float)
+    ap.add_argument("--cxx")
+    ap.add_argument("--load-before", type=lambda s: [float(x) for x in s.split()])
+    args = ap.parse_args()
+
+    records, errors = read_lines(args.raw)
+    versions = [r for r in records if r["kind"] == "versions"]
+    records = [r for r in records if r["kind"] != "versions"]
+    table = rows(records)
+    machine = machine_info(args)
+    machine.pop("node", None)
+    result = {
+        "area": "model",
+        "machine": machine,
+        "method": {
+            "rounds": args.rounds,
+            "min_seconds_per_sample": args.min_seconds,
+            "pytorch": versions[0]["torch"] if versions else None,
+            "models": "hidden 256, 12 stages, dropout 0.5; Dense-GCN bottleneck, C0 256, growth 128 "
+                      "(mocast's defaults, the committed configs); untrained (seed 1)",
+            "data": "a synthetic smooth 1,500-frame node trajectory (the same formula both sides); "
+                    "training windows start every 7 frames",
+            "training": "the trainer's step: DCT -> net (train mode, dropout) -> IDCT -> LTD loss, "
+                        "Adam 5e-4, gradient-norm clip 1; samples/s = batch / median step time",
+            "eval": "mocast: GcnPredictor::predictNodes (NoGradGuard); PyTorch: pad -> DCT -> "
+                    "model.eval() -> IDCT under torch.no_grad(); latency = one call at batch 1",
+            "rolling_1500": "every window start of the 1,500-frame clip, observed frames in, future "
+                            "out, in batches of 256, one timed pass per round",
+            "threads": "at::set_num_threads(T) + set_num_interop_threads(1) in bench_model; "
+                       "torch.set_num_threads(T) + set_num_interop_threads(1) in the peer",
+            "interleaving": "each round runs bench_model and model_peer.py back to back per thread "
+                            "count, alternating which goes first",
+            "timing": "one untimed call (none before batch-256 training steps), then calls until "
+                      "min_seconds pass (at least 5/1 training steps at batch 16/256, 20/1 eval "
+                      "calls at batch 1/256)",
+        },
+        "rows": table,
+        "targets": targets(table),
+        "errors": errors,
+    }
+    print_table(result)
+    tmp = args.out + ".tmp"
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(tmp, "w") as f:
+        json.dump(result, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, args.out)
+    print(f"\nwrote {args.out}")
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
