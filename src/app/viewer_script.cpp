@@ -1,6 +1,7 @@
 // Scripted viewer input (see viewer_script.h).
 #include "app/viewer_script.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -48,6 +49,9 @@ int keyCode(const std::string& k) {
 }  // namespace
 
 void ViewerScript::step(Viewer& viewer) {
+  stepTimes_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  if (stepTimes_.size() == 2)
+    firstFrameUnix_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   if (waitFrames_ > 0) {
     --waitFrames_;
     return;
@@ -156,6 +160,8 @@ void ViewerScript::injectInput(Viewer& viewer) {
 
 int ViewerScript::report(Viewer& viewer, const std::string& path) {
   int glErrors = render::glErrorCount();
+  std::vector<double> frameMs;
+  for (size_t i = 1; i < stepTimes_.size(); ++i) frameMs.push_back(1000.0 * (stepTimes_[i] - stepTimes_[i - 1]));
   nlohmann::json r = {{"script", path_},
                       {"steps", steps_.size()},
                       {"steps_run", next_},
@@ -169,7 +175,9 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
                         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
                         {"horizon", viewer.session().horizon()},
                         {"camera_yaw", viewer.camera_.yawDegrees},
-                        {"camera_distance", viewer.camera_.distance}}}};
+                        {"camera_distance", viewer.camera_.distance}}},
+                      {"timing", {{"frames", stepTimes_.size()}, {"frame_ms", frameMs},
+                                  {"first_frame_unix_s", firstFrameUnix_}}}};
   if (!path.empty()) {
     std::ofstream out(path);
     out << r.dump(2) << "\n";
