@@ -9,3 +9,7 @@ if(MOCAST_WITH_TORCH)
   add_executable(bench_model model_bench.cpp)
   target_link_libraries(bench_model PRIVATE mocast_model)
 endif()
+
+# bench_render draws through the app's offscreen path (OSMesa), the same as `mocast render`.
+add_executable(bench_render render_bench.cpp)
+target_link_libraries(bench_render PRIVATE mocast_app_core)
