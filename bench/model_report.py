@@ -66,10 +66,15 @@ def targets(table):
                             for r in train) if train else None,
         "training_below": [f"{r['threads']}t {r['preset']} {r['arch']} {r['measure']}"
                            for r in train if r["speedup"] is None or r["speedup"] < TARGET_TRAIN_RATIO],
+        # The same two judged on process CPU time, which the machine's load does not inflate.
+        "training_met_cpu": all(r["speedup_cpu"] is not None and r["speedup_cpu"] >= TARGET_TRAIN_RATIO
+                                for r in train) if train else None,
         "latency_b1_ms": TARGET_LATENCY_MS,
         "latency_met": all(r["mocast"]["ms"] <= TARGET_LATENCY_MS for r in lat if r["mocast"]) if lat else None,
         "latency_above": [f"{r['threads']}t {r['preset']} {r['arch']}: {r['mocast']['ms']:.2f} ms"
                           for r in lat if r["mocast"] and r["mocast"]["ms"] > TARGET_LATENCY_MS],
+        "latency_met_cpu": all(1000 * r["mocast"]["cpu_seconds_median"] <= TARGET_LATENCY_MS
+                               for r in lat if r["mocast"]) if lat else None,
         "rolling_s": TARGET_ROLLING_S,
         # "both models": the two architectures' rolling times added, per preset and thread count.
         "rolling_both_models_s": {f"{t}t {pr}": sum(r["mocast"]["seconds_median"] for r in rolling
@@ -79,7 +84,8 @@ def targets(table):
 
 
 def fmt(v, spec):
-    return "-" if v is None else format(v, spec)
+    width = int(spec.split(".")[0] or 0)
+    return "-".rjust(width) if v is None else format(v, spec)
 
 
 def print_table(result):
@@ -104,8 +110,10 @@ def print_table(result):
               f"{fmt(value(r['mocast']), '16.2f')} {fmt(value(r['pytorch']), '16.2f')} "
               f"{fmt(r['speedup'], '7.2f')}x {fmt(r['speedup_cpu'], '6.2f')}x  {unit}")
     t = result["targets"]
-    print(f"\ntargets: training >= {TARGET_TRAIN_RATIO:.0f}x PyTorch: {verdict(t['training_met'])}; "
-          f"latency at batch 1 <= {TARGET_LATENCY_MS} ms: {verdict(t['latency_met'])}")
+    print(f"\ntargets: training >= {TARGET_TRAIN_RATIO:.0f}x PyTorch: {verdict(t['training_met'])} "
+          f"(on CPU time: {verdict(t['training_met_cpu'])}); latency at batch 1 <= "
+          f"{TARGET_LATENCY_MS} ms: {verdict(t['latency_met'])} (on CPU time: "
+          f"{verdict(t['latency_met_cpu'])})")
     for k, v in t["rolling_both_models_s"].items():
         print(f"  rolling prediction, both models, {k}: {v:.2f} s (target <= {TARGET_ROLLING_S:.0f} s: "
               f"{verdict(v <= TARGET_ROLLING_S)})")
