@@ -2,7 +2,8 @@
 # The window-side measurements of scripts/bench render (issue 4 §5): `mocast view --hidden`
 # under one Xvfb server, driven by viewer scripts written here, reading the script report's
 # timing block: GUI frame time while playing, start-up to the first frame, and the peak
-# resident memory (the child's rusage) with a long clip and 3 models. One JSON line per run.
+# resident memory (the child's rusage) with a long clip and 3 models, and both again with 3
+# zero-velocity tracks for comparison. One JSON line per measurement.
 #   render_gui.py --mocast BIN --clip FILE --model DIR... --round N --work DIR [--frames N]
 import argparse
 import json
@@ -101,6 +102,18 @@ def main():
              frames=len(frame_ms), width=SIZE[0], height=SIZE[1], tracks=r["state"]["tracks"],
              problems=problems)
         emit(args, "resident_memory", max_rss_mb=rss, models=models, tracks=r["state"]["tracks"])
+
+        # The same run with 3 zero-velocity tracks: separates what the GCN path (LibTorch plugin,
+        # its threads and batches) adds from what the viewer itself uses, in frame time and RSS.
+        zv_steps = [{"open": "zero-velocity"}] * 3 + steps[len(models):]
+        r, _, zv_rss, err = run_view(args, env, [args.clip], zv_steps, "gui_zero_velocity")
+        if err:
+            emit(args, "gui_frame_zero_velocity", error=err)
+            return 1
+        zv_ms = r["timing"]["frame_ms"][-args.frames:]
+        emit(args, "gui_frame_zero_velocity", ms_median=statistics.median(zv_ms),
+             ms_mean=statistics.fmean(zv_ms), frames=len(zv_ms), tracks=r["state"]["tracks"])
+        emit(args, "resident_memory_zero_velocity", max_rss_mb=zv_rss, tracks=r["state"]["tracks"])
         return 1 if problems else 0
     finally:
         xvfb.terminate()

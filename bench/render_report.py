@@ -51,7 +51,10 @@ def main():
     gui = [r for r in records if r["kind"] == "gui_frame"]
     start = [r for r in records if r["kind"] == "cold_start"]
     mem = [r for r in records if r["kind"] == "resident_memory"]
+    gui_zv = [r for r in records if r["kind"] == "gui_frame_zero_velocity"]
+    mem_zv = [r for r in records if r["kind"] == "resident_memory_zero_velocity"]
     gui_ms, start_s, rss = med(gui, "ms_median"), med(start, "seconds"), med(mem, "max_rss_mb")
+    gui_zv_ms, rss_zv = med(gui_zv, "ms_median"), med(mem_zv, "max_rss_mb")
     small = [o for o in offscreen if o["size"] == "640x480"]
     fps640 = min((o["fps"] for o in small), default=None)
 
@@ -72,6 +75,8 @@ def main():
                           "frame (the script report's first_frame_unix_s); Xvfb already running, "
                           "the file cache warm after the first round",
             "resident_memory": "peak RSS (rusage ru_maxrss of the child) of the GUI run",
+            "zero_velocity_rows": "the GUI run again with 3 zero-velocity tracks instead of the "
+                                  "two GCNs + zero-velocity (no LibTorch plugin loaded)",
             "clip": args.clip, "clip_frames_session_rate": args.clip_frames,
             "models": args.models,
             "peer": "none: issue 4 §5 names targets only; the viewers viewer.md §1 compares with "
@@ -80,6 +85,9 @@ def main():
         "offscreen": offscreen,
         "gui_frame": {"ms_median": gui_ms, "ms_median_per_round": [r.get("ms_median") for r in gui],
                       "ms_p90_median": med(gui, "ms_p90"), "runs": gui},
+        "gui_frame_zero_velocity": {"ms_median": gui_zv_ms, "ms_median_per_round": [r.get("ms_median") for r in gui_zv]},
+        "resident_memory_zero_velocity": {"max_rss_mb_median": rss_zv,
+                                          "max_rss_mb_per_round": [r.get("max_rss_mb") for r in mem_zv]},
         "cold_start": {"seconds_median": start_s, "seconds_per_round": [r.get("seconds") for r in start]},
         "resident_memory": {"max_rss_mb_median": rss, "max_rss_mb_per_round": [r.get("max_rss_mb") for r in mem]},
         "targets": {
@@ -98,12 +106,14 @@ def main():
     print(line)
     for o in offscreen:
         print(f"{'offscreen ' + o['kind'][10:] + ' ' + o['size']:<44} "
-              f"{o['fps']:>8.1f} fps ({o['ms_median']:.1f} ms)"
+              f"{o['fps']:>8.1f} fps ({o['ms_median']:.1f} ms, {o['cpu_ms_mean_median']:.1f} ms CPU)"
               + (f"   >= {TARGET_OFFSCREEN_FPS:.0f} fps" if o["size"] == "640x480" else ""))
-    fmt = lambda v, s: "-" if v is None else format(v, s)
+    fmt = lambda v, s: "-".rjust(int(s.split(".")[0])) if v is None else format(v, s)
     print(f"{'GUI frame (Xvfb, 1280x720, 3 models)':<44} {fmt(gui_ms, '11.2f')} ms {'<= 8 ms':>16}")
+    print(f"{'  same, 3 zero-velocity tracks':<44} {fmt(gui_zv_ms, '11.2f')} ms")
     print(f"{'start to first frame (mocast view CLIP)':<44} {fmt(start_s, '12.3f')} s {'<= 1.5 s':>16}")
     print(f"{'peak resident memory (long clip, 3 models)':<44} {fmt(rss, '11.1f')} MB {'<= 400 MB':>16}")
+    print(f"{'  same, 3 zero-velocity tracks':<44} {fmt(rss_zv, '11.1f')} MB")
     t = result["targets"]
     print(f"\ntargets: offscreen {verdict(t['offscreen_met'])}; GUI frame {verdict(t['gui_met'])}; "
           f"start {verdict(t['cold_start_met'])}; memory {verdict(t['memory_met'])}")
