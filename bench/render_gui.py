@@ -2,8 +2,8 @@
 # The window-side measurements of scripts/bench render (issue 4 §5): `mocast view --hidden`
 # under one Xvfb server, driven by viewer scripts written here, reading the script report's
 # timing block: GUI frame time while playing, start-up to the first frame, and the peak
-# resident memory (the child's rusage) with a long clip and 3 models, and both again with 3
-# zero-velocity tracks for comparison. One JSON line per measurement.
+# resident memory (the child's rusage) with a long clip and 3 models, and both again with
+# zero-velocity alone for comparison. One JSON line per measurement.
 #   render_gui.py --mocast BIN --clip FILE --model DIR... --round N --work DIR [--frames N]
 import argparse
 import json
@@ -103,9 +103,11 @@ def main():
              problems=problems)
         emit(args, "resident_memory", max_rss_mb=rss, models=models, tracks=r["state"]["tracks"])
 
-        # The same run with 3 zero-velocity tracks: separates what the GCN path (LibTorch plugin,
-        # its threads and batches) adds from what the viewer itself uses, in frame time and RSS.
-        zv_steps = [{"open": "zero-velocity"}] * 3 + steps[len(models):]
+        # The same run with zero-velocity alone (the viewer holds one such track, so 2 skeletons):
+        # separates what the GCN path (LibTorch plugin, its threads and batches) adds from what
+        # the viewer itself uses, in frame time and RSS.
+        zv_steps = [{"open": "zero-velocity"}] + steps[len(models):-1] + [
+            {"expect": {"playing": True, "tracks": 1}}]
         r, _, zv_rss, err = run_view(args, env, [args.clip], zv_steps, "gui_zero_velocity")
         if err:
             emit(args, "gui_frame_zero_velocity", error=err)

@@ -75,8 +75,9 @@ def main():
                           "frame (the script report's first_frame_unix_s); Xvfb already running, "
                           "the file cache warm after the first round",
             "resident_memory": "peak RSS (rusage ru_maxrss of the child) of the GUI run",
-            "zero_velocity_rows": "the GUI run again with 3 zero-velocity tracks instead of the "
-                                  "two GCNs + zero-velocity (no LibTorch plugin loaded)",
+            "zero_velocity_rows": "the GUI run again with zero-velocity alone (the viewer holds "
+                                  "one such track: 2 skeletons) instead of the two GCNs + "
+                                  "zero-velocity; no LibTorch plugin loaded",
             "clip": args.clip, "clip_frames_session_rate": args.clip_frames,
             "models": args.models,
             "peer": "none: issue 4 §5 names targets only; the viewers viewer.md §1 compares with "
@@ -110,10 +111,10 @@ def main():
               + (f"   >= {TARGET_OFFSCREEN_FPS:.0f} fps" if o["size"] == "640x480" else ""))
     fmt = lambda v, s: "-".rjust(int(s.split(".")[0])) if v is None else format(v, s)
     print(f"{'GUI frame (Xvfb, 1280x720, 3 models)':<44} {fmt(gui_ms, '11.2f')} ms {'<= 8 ms':>16}")
-    print(f"{'  same, 3 zero-velocity tracks':<44} {fmt(gui_zv_ms, '11.2f')} ms")
+    print(f"{'  same, zero-velocity alone (2 skeletons)':<44} {fmt(gui_zv_ms, '11.2f')} ms")
     print(f"{'start to first frame (mocast view CLIP)':<44} {fmt(start_s, '12.3f')} s {'<= 1.5 s':>16}")
     print(f"{'peak resident memory (long clip, 3 models)':<44} {fmt(rss, '11.1f')} MB {'<= 400 MB':>16}")
-    print(f"{'  same, 3 zero-velocity tracks':<44} {fmt(rss_zv, '11.1f')} MB")
+    print(f"{'  same, zero-velocity alone (2 skeletons)':<44} {fmt(rss_zv, '11.1f')} MB")
     t = result["targets"]
     print(f"\ntargets: offscreen {verdict(t['offscreen_met'])}; GUI frame {verdict(t['gui_met'])}; "
           f"start {verdict(t['cold_start_met'])}; memory {verdict(t['memory_met'])}")
