@@ -1,6 +1,7 @@
 // Scripted viewer input (see viewer_script.h).
 #include "app/viewer_script.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -87,6 +88,9 @@ int keyCode(const std::string& k) {
 }  // namespace
 
 void ViewerScript::step(Viewer& viewer) {
+  stepTimes_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  if (stepTimes_.size() == 2)
+    firstFrameUnix_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   if (waitFrames_ > 0) {
     --waitFrames_;
     return;
@@ -218,6 +222,8 @@ void ViewerScript::injectInput(Viewer& viewer) {
 
 int ViewerScript::report(Viewer& viewer, const std::string& path) {
   int glErrors = render::glErrorCount();
+  std::vector<double> frameMs;
+  for (size_t i = 1; i < stepTimes_.size(); ++i) frameMs.push_back(1000.0 * (stepTimes_[i] - stepTimes_[i - 1]));
   nlohmann::json r = {
       {"script", path_},
       {"steps", steps_.size()},
@@ -234,7 +240,8 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"camera_yaw", viewer.camera_.yawDegrees},
         {"camera_distance", viewer.camera_.distance}}},
       {"export", exportJson(viewer.lastExport())},
-      {"exports", exports_}};
+      {"exports", exports_},
+      {"timing", {{"frames", stepTimes_.size()}, {"frame_ms", frameMs}, {"first_frame_unix_s", firstFrameUnix_}}}};
   if (!path.empty()) {
     std::ofstream out(path);
     out << r.dump(2) << "\n";
