@@ -1,7 +1,9 @@
 // `mocast eval --checkpoint DIR [--checkpoint DIR ...] [--zero-velocity] --data DIR
 // [--protocol ltd8|hri256] [--json] [--list-windows]`: MPJPE per action at 80/160/320/400 ms
 // (+560/1000 ms for 25-frame models), LearnTrajDep's way, beside the published numbers in
-// configs/published/*.json, naming the actions the data cannot cover.
+// configs/published/*.json, naming the actions the data cannot cover. A folder of BVH files is
+// scored on the test files its checkpoint was trained beside (meta.json training.bvh).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,9 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli.h"
+#include "app/joint_maps.h"
 #include "app/model_plugin.h"
 #include "app/predictors.h"
 #include "app/resources.h"
+#include "model/bvh_collection.h"
+#include "model/checkpoint_meta.h"
 #include "model/evaluate.h"
 #include "model/protocol.h"
 #include "motion/file_io.h"
@@ -42,8 +47,40 @@ Result<model::Dataset> datasetOfFolder(const std::string& dir) {
     return makeError(dir, 0, 0, "data folder not found", "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
   if (fs::is_directory(dir + "/S5", ec) || fs::is_directory(dir + "/S1", ec)) return model::Dataset::H36m;
   if (fs::is_directory(dir + "/test", ec)) return model::Dataset::Cmu;
-  return makeError(dir, 0, 0, "not an H3.6M (S1/, S5/ ...) or CMU (train/, test/) data folder",
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bvh") return model::Dataset::Bvh;
+  return makeError(dir, 0, 0,
+                   "not an H3.6M (S1/, S5/ ...), CMU (train/, test/) or BVH (*.bvh) data folder",
                    "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
+}
+
+// A BVH folder's test set: the test files and map the first BVH-trained checkpoint records when
+// the folder holds them all, else every file through the detected map.
+Result<model::TestSet> bvhTestSet(const std::string& folder,
+                                  const std::vector<std::string>& checkpoints,
+                                  const motion::JointSet& set, int inputN) {
+  auto listed = model::listBvhFolder(folder);
+  if (!listed) return listed.error();
+  std::vector<std::string> files = *listed;
+  std::string map;
+  for (const std::string& c : checkpoints) {
+    auto meta = model::readMeta(c);
+    if (!meta || !meta->training.contains("bvh")) continue;
+    const auto& b = meta->training["bvh"];
+    auto test = b.value("test_files", std::vector<std::string>{});
+    bool all = !test.empty();
+    for (const auto& f : test)
+      all = all && std::find(listed->begin(), listed->end(), f) != listed->end();
+    if (all)
+      files = test, map = b.value("joint_map", std::string());
+    else
+      std::fprintf(stderr, "note: %s's test files are not all in %s; evaluating every file\n",
+                   c.c_str(), folder.c_str());
+    break;
+  }
+  auto maps = shippedJointMaps();
+  if (!maps) return maps.error();
+  return model::buildBvhTestSet(folder, files, set, *maps, map, inputN);
 }
 
 struct PublishedRow {
@@ -123,8 +160,13 @@ int runEval(EvalOptions& o) {
   std::string datasetName = model::datasetName(*dataset);
   model::Protocol protocol = o.protocol == "ltd8" ? model::Protocol::Ltd8 : model::Protocol::Hri256;
 
+  if (*dataset == model::Dataset::Bvh && protocol != model::Protocol::Ltd8)
+    return reportError(usageError("the hri256 protocol is defined for H3.6M only",
+                                  "use --protocol ltd8 for BVH folders"));
   if (o.listWindows) {
-    auto set = model::buildTestSet(*dataset, o.data, protocol, o.inputN, 0);
+    auto set = *dataset == model::Dataset::Bvh
+                   ? bvhTestSet(o.data, o.checkpoints, motion::h36m22(), o.inputN)
+                   : model::buildTestSet(*dataset, o.data, protocol, o.inputN, 0);
     if (!set) return reportError(set.error());
     nlohmann::json windows = nlohmann::json::array();
     for (const auto& w : set->windows)
@@ -158,7 +200,10 @@ int runEval(EvalOptions& o) {
   int inputN = -1;
   for (auto& p : *predictors) {
     const auto& info = p->info();
-    std::string expected = *dataset == model::Dataset::H36m ? "h36m-22" : "cmu-25";
+    std::string expected = *dataset == model::Dataset::H36m  ? "h36m-22"
+                           : *dataset == model::Dataset::Cmu ? "cmu-25"
+                           : models.empty() ? info.jointSet.name  // BVH: any set, one for all
+                                            : models.front()->info().jointSet.name;
     if (info.jointSet.name != expected)
       return reportError(makeError(info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
                                    "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
@@ -171,7 +216,9 @@ int runEval(EvalOptions& o) {
     inputN = info.spec.inputN;
     models.push_back(p.get());
   }
-  auto set = model::buildTestSet(*dataset, o.data, protocol, inputN, 0);
+  auto set = *dataset == model::Dataset::Bvh
+                 ? bvhTestSet(o.data, o.checkpoints, models.front()->info().jointSet, inputN)
+                 : model::buildTestSet(*dataset, o.data, protocol, inputN, 0);
   if (!set) return reportError(set.error());
   model::EvalTable table = model::evaluate(models, *set);
   auto published = publishedRows(datasetName, o.protocol, table.horizonsMs, set->actions);

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/cli.h"
+#include "app/joint_maps.h"
 #include "app/model_plugin.h"
 
 namespace mocast::app {
@@ -43,6 +44,7 @@ CommandRun setupTrainCommand(CLI::App& parent) {
     auto api = modelApi();
     if (!api) return reportError(api.error());
     o->request.commandLine = recordedCommandLine();
+    o->request.jointMapsDir = jointMapsDir();
     return (*api)->train(o->request);
   };
 }

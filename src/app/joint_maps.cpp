@@ -7,13 +7,14 @@
 
 namespace mocast::app {
 
-Result<std::vector<motion::JointMap>> shippedJointMaps() {
+std::string jointMapsDir() {
   // MOCAST_JOINTMAPS points at another folder of maps (a user's own, or a test's source tree).
-  static const Result<std::vector<motion::JointMap>> maps = [] {
-    const char* env = std::getenv("MOCAST_JOINTMAPS");
-    return motion::loadJointMaps(env && *env ? std::string(env)
-                                             : resourcePath("configs/jointmaps"));
-  }();
+  const char* env = std::getenv("MOCAST_JOINTMAPS");
+  return env && *env ? std::string(env) : resourcePath("configs/jointmaps");
+}
+
+Result<std::vector<motion::JointMap>> shippedJointMaps() {
+  static const Result<std::vector<motion::JointMap>> maps = motion::loadJointMaps(jointMapsDir());
   return maps;
 }
 

@@ -2,6 +2,7 @@
 // once, and the one place the app binds a BVH clip to a model's joint set through them.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -10,6 +11,8 @@
 
 namespace mocast::app {
 
+// The folder they come from (the model plugin reads it too, for BVH-collection training).
+std::string jointMapsDir();
 Result<std::vector<motion::JointMap>> shippedJointMaps();
 
 // The detected map (or the one named `forced`) for `clip` and `set`.

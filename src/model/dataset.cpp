@@ -11,7 +11,9 @@ namespace mocast::model {
 
 namespace fs = std::filesystem;
 
-std::string datasetName(Dataset d) { return d == Dataset::H36m ? "h36m" : "cmu"; }
+std::string datasetName(Dataset d) {
+  return d == Dataset::H36m ? "h36m" : d == Dataset::Cmu ? "cmu" : "bvh";
+}
 
 const std::vector<std::string>& h36mActions() {
   static const std::vector<std::string> a = {

@@ -12,7 +12,7 @@
 
 namespace mocast::model {
 
-enum class Dataset { H36m, Cmu };
+enum class Dataset { H36m, Cmu, Bvh };  // Bvh: a folder of BVH files (bvh_collection.h)
 std::string datasetName(Dataset d);
 
 const std::vector<std::string>& h36mActions();  // LTD's order: walking, eating, smoking, ...

@@ -20,6 +20,7 @@ struct TrainRequest {
   std::string resumeDir;     // continue from this checkpoint folder
   std::string commandLine;   // recorded in meta.json
   bool json = false;         // one JSON line per epoch on stdout
+  std::string jointMapsDir;  // the joint maps a BVH-collection config's map is found among
 };
 
 struct ImportRequest {

@@ -24,8 +24,11 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
       "lr_gamma", "max_norm", "batch_size", "epochs", "seed", "threads", "train_subjects",
       "validation_subjects", "test_subject", "holdout_fraction", "max_train_windows",
       "validation_stride", "half_weights", "comment"};
+  static const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files",
+                                                 "validation_files", "test_files"};
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!kKeys.count(it.key())) return bad(it.key(), "is not a known setting");
+    if (!kKeys.count(it.key()) && !kBvhKeys.count(it.key()))
+      return bad(it.key(), "is not a known setting");
   TrainConfig c;
   c.source = j;
   try {
@@ -37,14 +40,31 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     std::string dataset = j.value("dataset", std::string("h36m"));
     if (dataset == "h36m") c.dataset = Dataset::H36m;
     else if (dataset == "cmu") c.dataset = Dataset::Cmu;
-    else return bad("dataset", "must be h36m or cmu");
-    c.spec.jointSet = c.dataset == Dataset::H36m ? "h36m-22" : "cmu-25";
+    else if (dataset == "bvh")
+      c.dataset = Dataset::Bvh;
+    else
+      return bad("dataset", "must be h36m, cmu or bvh");
+    const bool bvh = c.dataset == Dataset::Bvh;
+    for (const std::string& key : kBvhKeys)
+      if (!bvh && j.contains(key)) return bad(key, "is for \"dataset\": \"bvh\" only");
+    c.spec.jointSet = bvh                          ? j.value("joint_set", std::string("h36m-22"))
+                      : c.dataset == Dataset::H36m ? "h36m-22"
+                                                   : "cmu-25";
+    if (!motion::findJointSet(c.spec.jointSet))
+      return bad("joint_set", "must be h36m-22 or cmu-25");
     if (j.contains("preset")) {
-      std::string presetDataset;
+      std::string presetDataset, set = c.spec.jointSet;
       if (!applyPreset(j["preset"].get<std::string>(), c.spec, &presetDataset))
         return bad("preset", "must be h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
-      if (presetDataset != dataset) return bad("preset", "is for " + presetDataset + ", not " + dataset);
+      if (bvh && c.spec.jointSet != set)
+        return bad("preset", "is for " + c.spec.jointSet + ", not " + set);
+      if (!bvh && presetDataset != dataset)
+        return bad("preset", "is for " + presetDataset + ", not " + dataset);
     }
+    c.jointMap = j.value("joint_map", c.jointMap);
+    c.trainFiles = j.value("train_files", c.trainFiles);
+    c.validationFiles = j.value("validation_files", c.validationFiles);
+    c.testFiles = j.value("test_files", c.testFiles);
     c.spec.nodeCount = motion::findJointSet(c.spec.jointSet)->nodeCount();
     c.spec.inputN = j.value("input_n", c.spec.inputN);
     c.spec.outputN = j.value("output_n", c.spec.outputN);
@@ -89,6 +109,19 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
   if (c.lr <= 0) return bad("lr", "must be positive");
   if (c.holdoutFraction < 0 || c.holdoutFraction >= 1) return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");
+  if (c.dataset == Dataset::Bvh) {
+    if (c.trainFiles.empty())
+      return bad("train_files", "must name at least one .bvh file in data_dir");
+    if (c.testFiles.empty())
+      return bad("test_files", "must name at least one .bvh file in data_dir");
+    std::set<std::string> train(c.trainFiles.begin(), c.trainFiles.end());
+    for (const auto& f : c.testFiles)
+      if (train.count(f))
+        return bad("test_files", "names " + f + ", which is also a training file");
+    for (const auto& f : c.validationFiles)
+      if (train.count(f))
+        return bad("validation_files", "names " + f + ", which is also a training file");
+  }
   return c;
 }
 

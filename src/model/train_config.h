@@ -17,8 +17,14 @@ namespace mocast::model {
 struct TrainConfig {
   std::string name;                 // "name": also the checkpoint's name; contains the arch
   ModelSpec spec;                   // "arch", "preset" or "input_n"/"output_n"/"dct_n", "hidden", ...
-  Dataset dataset = Dataset::H36m;  // "dataset": "h36m" | "cmu"
+  Dataset dataset = Dataset::H36m;  // "dataset": "h36m" | "cmu" | "bvh"
   std::string dataDir;              // "data_dir", relative to the config file's folder
+  // BVH collections ("dataset": "bvh"): data_dir is a folder of .bvh files sharing a skeleton,
+  // "joint_set" a shipped set reached through a joint map, splits are file names in data_dir.
+  std::string jointMap;                      // "joint_map": a map name; "" picks the best one
+  std::vector<std::string> trainFiles;       // "train_files"
+  std::vector<std::string> validationFiles;  // "validation_files": none = holdout_fraction
+  std::vector<std::string> testFiles;        // "test_files"
   double lr = 5e-4;                 // "lr"
   int lrDecayEvery = 2;             // "lr_decay_every" (epochs)
   double lrGamma = 0.96;            // "lr_gamma"

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -20,6 +21,7 @@
 
 #include <torch/torch.h>
 
+#include "model/bvh_collection.h"
 #include "model/evaluate.h"
 #include "model/gcn_predictor.h"
 #include "model/protocol.h"
@@ -63,9 +65,33 @@ struct TrainData {
   std::string validationKind;  // "S11", "holdout 10% of each training file", "none"
   int trainFiles = 0, validationFiles = 0;
   std::vector<std::string> notes;
+  std::string mapUsed;  // BVH collections: the joint map every file went through
 };
 
-Result<TrainData> loadTrainData(const TrainConfig& c) {
+// Training (and validation) sequences of a BVH collection, through one joint map.
+Status loadBvhFiles(const TrainConfig& c, const std::vector<motion::JointMap>& maps,
+                    const motion::JointSet& set, TrainData& d) {
+  auto listed = listBvhFolder(c.dataDir);
+  if (!listed) return listed.error();
+  for (const auto* split : {&c.trainFiles, &c.validationFiles, &c.testFiles})
+    for (const std::string& name : *split)
+      if (std::find(listed->begin(), listed->end(), name) == listed->end())
+        return makeError((fs::path(c.dataDir) / name).string(), 0, 0,
+                         "a split names this file, which is not in data_dir",
+                         "splits name .bvh files of data_dir, e.g. " + listed->front());
+  auto train = loadBvhSplit(c.dataDir, c.trainFiles, set, maps, c.jointMap, &d.mapUsed);
+  if (!train) return train.error();
+  for (const auto& p : train->sequences) d.sequences.push_back(toNodes(p, set));
+  if (!c.validationFiles.empty()) {
+    auto validation = loadBvhSplit(c.dataDir, c.validationFiles, set, maps, d.mapUsed);
+    if (!validation) return validation.error();
+    for (const auto& p : validation->sequences) d.sequences.push_back(toNodes(p, set));
+  }
+  d.trainFiles = int(c.trainFiles.size());
+  return okStatus();
+}
+
+Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::JointMap>& maps) {
   TrainData d;
   const motion::JointSet set = *motion::findJointSet(c.spec.jointSet);
   const int T = c.spec.seqLen();
@@ -84,10 +110,10 @@ Result<TrainData> loadTrainData(const TrainConfig& c) {
       if (l.files.empty()) d.notes.push_back("validation subject S" + std::to_string(subject) + " is not in the data folder");
       validationFiles.files.insert(validationFiles.files.end(), l.files.begin(), l.files.end());
     }
-  } else {
+  } else if (c.dataset == Dataset::Cmu) {
     trainFiles = listCmu(c.dataDir, "train");
   }
-  if (trainFiles.files.empty())
+  if (c.dataset != Dataset::Bvh && trainFiles.files.empty())
     return makeError(c.dataDir, 0, 0, "no training files found",
                      c.dataset == Dataset::H36m ? "data_dir must hold S1/, S6/, ... with <action>_<n>.txt"
                                                 : "data_dir must hold train/<action>/<action>_<n>.txt");
@@ -99,9 +125,14 @@ Result<TrainData> loadTrainData(const TrainConfig& c) {
     }
     return okStatus();
   };
-  MOCAST_TRY(loadAll(trainFiles));
-  d.trainFiles = int(trainFiles.files.size());
-  bool holdout = c.dataset == Dataset::H36m && validationFiles.files.empty() && c.holdoutFraction > 0;
+  if (c.dataset == Dataset::Bvh) {
+    MOCAST_TRY(loadBvhFiles(c, maps, set, d));
+  } else {
+    MOCAST_TRY(loadAll(trainFiles));
+    d.trainFiles = int(trainFiles.files.size());
+  }
+  const bool namedValidation = !validationFiles.files.empty() || !c.validationFiles.empty();
+  bool holdout = c.dataset != Dataset::Cmu && !namedValidation && c.holdoutFraction > 0;
   for (int i = 0; i < d.trainFiles; ++i) {
     int frames = d.sequences[i].frames;
     int cut = holdout ? int(frames * (1.0 - c.holdoutFraction)) : frames;
@@ -113,13 +144,18 @@ Result<TrainData> loadTrainData(const TrainConfig& c) {
     std::snprintf(buf, sizeof buf, "the last %.0f%% of each training file", c.holdoutFraction * 100);
     d.validationKind = buf;
     d.validationFiles = d.trainFiles;
-  } else if (!validationFiles.files.empty()) {
-    MOCAST_TRY(loadAll(validationFiles));
-    d.validationFiles = int(validationFiles.files.size());
+  } else if (namedValidation) {
+    if (c.dataset != Dataset::Bvh) MOCAST_TRY(loadAll(validationFiles));
+    d.validationFiles = int(d.sequences.size()) - d.trainFiles;
     for (int i = d.trainFiles; i < int(d.sequences.size()); ++i)
       addWindows(i, 0, d.sequences[i].frames, d.validation, c.validationStride);
-    d.validationKind = "subjects";
-    for (int s : c.validationSubjects) d.validationKind += " S" + std::to_string(s);
+    if (c.dataset == Dataset::Bvh) {
+      d.validationKind = "files";
+      for (const std::string& f : c.validationFiles) d.validationKind += " " + f;
+    } else {
+      d.validationKind = "subjects";
+      for (int s : c.validationSubjects) d.validationKind += " S" + std::to_string(s);
+    }
   } else {
     d.validationKind = "none (the test protocol is reported instead)";
   }
@@ -259,12 +295,25 @@ int runTraining(const TrainRequest& request) {
   const motion::JointSet set = *motion::findJointSet(config.spec.jointSet);
 
   std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config.dataset).c_str(), config.dataDir.c_str());
-  auto data = loadTrainData(config);
+  std::vector<motion::JointMap> maps;
+  if (config.dataset == Dataset::Bvh) {
+    auto loaded = motion::loadJointMaps(request.jointMapsDir.empty() ? "configs/jointmaps"
+                                                                     : request.jointMapsDir);
+    if (!loaded) return std::fprintf(stderr, "%s\n", loaded.error().format().c_str()), 2;
+    maps = std::move(*loaded);
+  }
+  auto data = loadTrainData(config, maps);
   if (!data) return std::fprintf(stderr, "%s\n", data.error().format().c_str()), 2;
   for (const std::string& note : data->notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  if (!data->mapUsed.empty()) std::fprintf(stderr, "joint map: %s\n", data->mapUsed.c_str());
   auto testSet = config.dataset == Dataset::H36m
-                     ? buildTestSet(Dataset::H36m, config.dataDir, Protocol::Ltd8, config.spec.inputN, config.spec.outputN, config.testSubject)
-                     : buildTestSet(Dataset::Cmu, config.dataDir, Protocol::Ltd8, config.spec.inputN, config.spec.outputN);
+                     ? buildTestSet(Dataset::H36m, config.dataDir, Protocol::Ltd8,
+                                    config.spec.inputN, config.spec.outputN, config.testSubject)
+                 : config.dataset == Dataset::Cmu
+                     ? buildTestSet(Dataset::Cmu, config.dataDir, Protocol::Ltd8,
+                                    config.spec.inputN, config.spec.outputN)
+                     : buildBvhTestSet(config.dataDir, config.testFiles, set, maps, data->mapUsed,
+                                       config.spec.inputN);
   if (!testSet) return std::fprintf(stderr, "%s\n", testSet.error().format().c_str()), 2;
 
   auto net = makeNet(config.spec);
@@ -310,7 +359,8 @@ int runTraining(const TrainRequest& request) {
   info.name = config.name;
   info.spec = config.spec;
   info.jointSet = set;
-  info.fps = 25.0;
+  // BVH collections are sampled at the rate prediction feeds the set's models (MappedMotion).
+  info.fps = config.dataset == Dataset::Bvh ? motion::trainingFramesHz(set) : 25.0;
   double lastEpochSeconds = 0;
   int status = 0;
   for (int epoch = firstEpoch; epoch < config.epochs; ++epoch) {
@@ -403,6 +453,12 @@ int runTraining(const TrainRequest& request) {
     meta.skeletonJoints = set.skeletonJoints;
     if (config.dataset == Dataset::Cmu)
       meta.fpsConvention = "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
+    if (config.dataset == Dataset::Bvh) {
+      meta.skeleton = set.skeleton == motion::Format::H36m ? "h36m" : "cmu";
+      meta.fps = info.fps;
+      meta.fpsConvention =
+          "BVH clips through joint map " + data->mapUsed + ", resampled to the set's training rate";
+    }
     meta.training = {{"command", request.commandLine},
                      {"config", config.source},
                      {"config_dir", fs::absolute(fs::path(request.configPath.empty() ? "." : request.configPath).parent_path()).string()},
@@ -420,6 +476,12 @@ int runTraining(const TrainRequest& request) {
                      {"final_validation_mpjpe_mm", record["validation_mm"]},
                      {"final_test_mpjpe_mm", test},
                      {"history", history}};
+    if (config.dataset == Dataset::Bvh)
+      meta.training["bvh"] = {{"folder", fs::absolute(config.dataDir).lexically_normal().string()},
+                              {"joint_map", data->mapUsed},
+                              {"train_files", config.trainFiles},
+                              {"validation_files", config.validationFiles},
+                              {"test_files", config.testFiles}};
     if (!resumeDir.empty() && request.configPath.empty() && resumeState.contains("config_dir"))
       meta.training["config_dir"] = resumeState["config_dir"];
     meta.evaluation = tableToJson(table);

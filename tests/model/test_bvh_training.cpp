@@ -1,0 +1,97 @@
+// Training on a BVH collection (issue 6 §3), through the built `mocast`: a tiny run on the Bandai
+// clips (configs/train/bandai-ltd-h36m-22-tiny.json) lowers the validation error from the first
+// epoch to the last, records the collection in meta.json, and `mocast eval` scores the checkpoint
+// on the test file. A test of the path, not of accuracy; then the user errors of such configs.
+#include <cmath>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "model_test_util.h"
+
+namespace mocast::model {
+namespace {
+
+using namespace mocast::testing;
+
+std::string tinyConfig() {
+  return sourceDir() + "/configs/train/bandai-ltd-h36m-22-tiny.json";
+}
+
+ProcessResult train(const std::string& config, const std::string& out) {
+  return runProcess(shellQuote(mocastBinary()) + " train --config " + shellQuote(config) +
+                    " --out " + shellQuote(out) + " --json");
+}
+
+TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
+  const std::string out = scratchDir("bvh-train-tiny") + "/ckpt";
+  ProcessResult r = train(tinyConfig(), out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<nlohmann::json> epochs;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) epochs.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(epochs.size(), 3u) << r.out;
+  const double first = epochs.front()["validation_mm"], last = epochs.back()["validation_mm"];
+  EXPECT_TRUE(std::isfinite(first) && std::isfinite(last));
+  EXPECT_LT(last, first) << "validation MPJPE did not fall over " << epochs.size() << " epochs\n"
+                         << r.err;
+
+  nlohmann::json meta = nlohmann::json::parse(readText(out + "/meta.json"));
+  EXPECT_EQ(meta["dataset"], "bvh");
+  EXPECT_EQ(meta["joint_set"], "h36m-22");
+  const auto& bvh = meta["training"]["bvh"];
+  EXPECT_EQ(bvh["joint_map"], "bandai-h36m-22");
+  EXPECT_EQ(bvh["test_files"], nlohmann::json({"bandai1_kick_normal_001.bvh"}));
+  EXPECT_EQ(bvh["train_files"].size(), 3u);
+  EXPECT_NE(bvh["folder"].get<std::string>().find("bvh"), std::string::npos);
+
+  // The checkpoint loads and is scored on the recorded test file (8 windows, as for CMU).
+  ProcessResult e =
+      runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(out) + " --data " +
+                 shellQuote(sharedData() + "/bvh") + " --zero-velocity --json");
+  ASSERT_EQ(e.status, 0) << e.err;
+  nlohmann::json table = nlohmann::json::parse(e.out);
+  EXPECT_EQ(table["dataset"], "bvh");
+  EXPECT_EQ(table["actions"], nlohmann::json({"bandai1_kick_normal_001"}));
+  int averages = 0;
+  for (const auto& row : table["rows"]) {
+    if (row["action"] != "average") continue;
+    ++averages;
+    EXPECT_EQ(row["windows"], 8);
+    for (const auto& v : row["mpjpe_mm"])
+      EXPECT_TRUE(v.is_number() && v.get<double>() > 0) << row.dump();
+  }
+  EXPECT_EQ(averages, 2);  // the trained model and zero-velocity
+}
+
+// A config like the tiny one with `change` applied, written to a scratch file.
+std::string variant(const std::string& name, const nlohmann::json& change) {
+  nlohmann::json j = nlohmann::json::parse(readText(tinyConfig()));
+  j["data_dir"] = sharedData() + "/bvh";
+  j.merge_patch(change);
+  std::string path = scratchDir("bvh-config-" + name) + "/config.json";
+  writeText(path, j.dump(2));
+  return path;
+}
+
+TEST(BvhTraining, UserErrorsAreReportedWithAHint) {
+  const std::string out = scratchDir("bvh-train-errors") + "/ckpt";
+  expectCliError(train(variant("folder", {{"data_dir", "/nonexistent/bvh"}}), out),
+                 "/nonexistent/bvh", "folder");
+  expectCliError(train(variant("absent", {{"train_files", {"no_such.bvh"}}}), out), "no_such.bvh",
+                 "not in data_dir");
+  expectCliError(
+      train(variant("mixed",
+                    {{"train_files",
+                      {"bandai1_run_happy_001.bvh", "cmu_01_01_playground_forward_jumps.bvh"}}}),
+            out),
+      "cmu_01_01", "skeleton differs");
+  expectCliError(train(variant("map", {{"joint_map", "cgspeed-h36m-22"}}), out), "bandai1_",
+                 "no joint map covers");
+  expectCliError(train(variant("overlap", {{"test_files", {"bandai1_run_happy_001.bvh"}}}), out),
+                 "config.json", "also a training file");
+}
+
+}  // namespace
+}  // namespace mocast::model
