@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
-#include "model/protocol.h"
 #include "motion/load.h"
 #include "motion/mapped_motion.h"
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/dataset.h"
+#include "model/protocol.h"
 #include "motion/joint_map.h"
 
 namespace mocast::model {
