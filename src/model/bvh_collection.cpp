@@ -65,7 +65,14 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
           "a collection's files must share one skeleton (same joint names and tree); split the "
           "folder");
     auto binding = motion::chooseJointMap(maps, clip->skeleton, set, chosen, path);
-    if (!binding) return binding.error();
+    if (!binding) {
+      // A collection names its map in the config, not with --map.
+      Error e = binding.error();
+      e.hint =
+          "name a map that covers this skeleton in the config's \"joint_map\" (or leave it out to "
+          "detect one), or write one in configs/jointmaps";
+      return e;
+    }
     chosen = binding->map.name;  // every file goes through the first file's map
     // The conversion prediction uses, with its defaults (bone scaling on, the set's rate).
     auto mapped = motion::MappedMotion::make(*clip, std::move(*binding), motion::MappingOptions{});
