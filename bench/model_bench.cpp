@@ -49,13 +49,17 @@ torch::Tensor windows(const std::vector<float>& clip, int nodes, int batch, int 
   auto t = torch::empty({batch, len, nodes});
   const int starts = kClipFrames - len + 1;
   for (int b = 0; b < batch; ++b)
-    std::memcpy(t[b].data_ptr<float>(), &clip[size_t((7 * b) % starts) * nodes], sizeof(float) * len * nodes);
+    std::memcpy(t[b].data_ptr<float>(), &clip[size_t((7 * b) % starts) * nodes],
+                sizeof(float) * len * nodes);
   return t;
 }
 
 // The trainer's loss (trainer.cpp): mean L2 distance per joint over batch × frames.
 torch::Tensor trajectoryLoss(const torch::Tensor& predicted, const torch::Tensor& target) {
-  return (predicted - target).reshape({predicted.size(0), predicted.size(1), -1, 3}).norm(2, 3).mean();
+  return (predicted - target)
+      .reshape({predicted.size(0), predicted.size(1), -1, 3})
+      .norm(2, 3)
+      .mean();
 }
 
 // One untimed call (unless `warmUp` is false: a batch-256 training step takes long enough on its
@@ -72,7 +76,8 @@ double processCpuSeconds() {
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
-Timing timeIt(const std::function<void()>& f, double minSeconds, int minIterations, bool warmUp = true) {
+Timing timeIt(const std::function<void()>& f, double minSeconds, int minIterations,
+              bool warmUp = true) {
   if (warmUp) f();
   Timing t;
   const double cpuStart = processCpuSeconds();
@@ -90,18 +95,22 @@ Timing timeIt(const std::function<void()>& f, double minSeconds, int minIteratio
 
 void emit(const Options& o, const std::string& arch, const std::string& preset, const char* kind,
           int batch, const Timing& t, double samples) {
-  std::printf("{\"impl\": \"mocast\", \"round\": %d, \"threads\": %d, \"arch\": \"%s\", \"preset\": \"%s\", "
-              "\"kind\": \"%s\", \"batch\": %d, \"seconds\": %.9g, \"cpu_seconds\": %.9g, \"iterations\": %d, "
-              "\"samples\": %.0f}\n",
-              o.round, o.threads, arch.c_str(), preset.c_str(), kind, batch, t.seconds, t.cpuSeconds,
-              t.iterations, samples);
+  std::printf(
+      "{\"impl\": \"mocast\", \"round\": %d, \"threads\": %d, \"arch\": \"%s\", \"preset\": "
+      "\"%s\", "
+      "\"kind\": \"%s\", \"batch\": %d, \"seconds\": %.9g, \"cpu_seconds\": %.9g, \"iterations\": "
+      "%d, "
+      "\"samples\": %.0f}\n",
+      o.round, o.threads, arch.c_str(), preset.c_str(), kind, batch, t.seconds, t.cpuSeconds,
+      t.iterations, samples);
   std::fflush(stdout);
 }
 
 void benchOne(const Options& o, const std::string& arch, const std::string& preset) {
   ModelSpec spec;
   spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
-  applyPreset(preset, spec);  // hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128: defaults
+  applyPreset(preset,
+              spec);  // hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128: defaults
   torch::manual_seed(1);
   std::shared_ptr<GcnNet> net = makeNet(spec);
   const int n = spec.nodeCount, T = spec.seqLen(), inN = spec.inputN, outN = spec.outputN;
@@ -114,14 +123,16 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
     auto target = windows(clip, n, batch, T);
     auto observed = target.slice(1, 0, inN);
     net->train();
-    Timing t = timeIt([&] {
-      auto out = net->forward(toCoefficients(padObserved(observed, outN), dct));
-      auto loss = trajectoryLoss(toTrajectories(out, dct), target);
-      optimizer.zero_grad();
-      loss.backward();
-      torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
-      optimizer.step();
-    }, o.minSeconds, batch == 256 ? 1 : 5, batch == 16);
+    Timing t = timeIt(
+        [&] {
+          auto out = net->forward(toCoefficients(padObserved(observed, outN), dct));
+          auto loss = trajectoryLoss(toTrajectories(out, dct), target);
+          optimizer.zero_grad();
+          loss.backward();
+          torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+          optimizer.step();
+        },
+        o.minSeconds, batch == 256 ? 1 : 5, batch == 16);
     emit(o, arch, preset, batch == 16 ? "train_b16" : "train_b256", batch, t, batch);
   }
 
@@ -143,10 +154,13 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   std::vector<float> observed(size_t(starts) * inN * n), future(size_t(kRollingBatch) * outN * n);
   for (int s = 0; s < starts; ++s)
     std::memcpy(&observed[size_t(s) * inN * n], &clip[size_t(s) * n], sizeof(float) * inN * n);
-  Timing t = timeIt([&] {
-    for (int s = 0; s < starts; s += kRollingBatch)
-      predictor.predictNodes(&observed[size_t(s) * inN * n], std::min(kRollingBatch, starts - s), future.data());
-  }, 0.0, 1, false);  // eval_b256 warmed the same path up
+  Timing t = timeIt(
+      [&] {
+        for (int s = 0; s < starts; s += kRollingBatch)
+          predictor.predictNodes(&observed[size_t(s) * inN * n],
+                                 std::min(kRollingBatch, starts - s), future.data());
+      },
+      0.0, 1, false);  // eval_b256 warmed the same path up
   emit(o, arch, preset, "rolling_1500", kRollingBatch, t, starts);
 }
 
@@ -157,15 +171,26 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= argc) { std::fprintf(stderr, "bench_model: %s needs a value\n", a.c_str()); std::exit(2); }
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_model: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
       return argv[++i];
     };
-    if (a == "--threads") o.threads = std::atoi(value().c_str());
-    else if (a == "--round") o.round = std::atoi(value().c_str());
-    else if (a == "--min-seconds") o.minSeconds = std::atof(value().c_str());
-    else if (a == "--arch") o.archs.push_back(value());
-    else if (a == "--preset") o.presets.push_back(value());
-    else { std::fprintf(stderr, "bench_model: unknown option %s\n", a.c_str()); return 2; }
+    if (a == "--threads")
+      o.threads = std::atoi(value().c_str());
+    else if (a == "--round")
+      o.round = std::atoi(value().c_str());
+    else if (a == "--min-seconds")
+      o.minSeconds = std::atof(value().c_str());
+    else if (a == "--arch")
+      o.archs.push_back(value());
+    else if (a == "--preset")
+      o.presets.push_back(value());
+    else {
+      std::fprintf(stderr, "bench_model: unknown option %s\n", a.c_str());
+      return 2;
+    }
   }
   if (o.archs.empty()) o.archs = {"ltd", "dense"};
   if (o.presets.empty()) o.presets = {"cmu-3d-10-25", "h36m-3d-10-10"};
@@ -174,7 +199,10 @@ int main(int argc, char** argv) {
   at::set_num_interop_threads(1);
   for (const auto& preset : o.presets) {
     ModelSpec probe;
-    if (!applyPreset(preset, probe)) { std::fprintf(stderr, "bench_model: unknown preset %s\n", preset.c_str()); return 2; }
+    if (!applyPreset(preset, probe)) {
+      std::fprintf(stderr, "bench_model: unknown preset %s\n", preset.c_str());
+      return 2;
+    }
     for (const auto& arch : o.archs) benchOne(o, arch, preset);
   }
   return 0;

@@ -43,12 +43,14 @@ volatile long long gSink = 0;
 std::string jsonString(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
     else if (static_cast<unsigned char>(c) < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       out += buf;
-    } else out += c;
+    } else
+      out += c;
   }
   return out + "\"";
 }
@@ -115,17 +117,17 @@ void printError(const Options& o, std::string_view kind, std::string_view file,
 
 void printParse(const Options& o, std::string_view kind, const std::string& file, size_t bytes,
                 int frames, const Timing& t) {
-  std::printf("{\"impl\":\"mocast\",\"round\":%d,\"kind\":\"%.*s\",\"file\":%s,\"bytes\":%zu,"
-              "\"frames\":%d,\"iterations\":%lld,\"seconds\":%.9g,\"cpu_seconds\":%.9g,"
-              "\"system_seconds\":%.9g,\"page_faults\":%.6g}\n",
-              o.round, int(kind.size()), kind.data(), jsonString(file).c_str(), bytes, frames,
-              t.iterations, t.secondsPerIteration, t.cpuSecondsPerIteration,
-              t.systemSecondsPerIteration, t.pageFaultsPerIteration);
+  std::printf(
+      "{\"impl\":\"mocast\",\"round\":%d,\"kind\":\"%.*s\",\"file\":%s,\"bytes\":%zu,"
+      "\"frames\":%d,\"iterations\":%lld,\"seconds\":%.9g,\"cpu_seconds\":%.9g,"
+      "\"system_seconds\":%.9g,\"page_faults\":%.6g}\n",
+      o.round, int(kind.size()), kind.data(), jsonString(file).c_str(), bytes, frames, t.iterations,
+      t.secondsPerIteration, t.cpuSecondsPerIteration, t.systemSecondsPerIteration,
+      t.pageFaultsPerIteration);
 }
 
 // Parse throughput of one file held in memory. Returns false when the file fails to read/parse.
-bool benchParse(const Options& o, std::string_view kind, const std::string& file,
-                double minSeconds,
+bool benchParse(const Options& o, std::string_view kind, const std::string& file, double minSeconds,
                 const std::function<mocast::Result<Clip>(std::string_view)>& parse) {
   auto text = mocast::readWholeFile(file);
   if (!text) return printError(o, kind, file, text.error().format()), false;
@@ -135,8 +137,10 @@ bool benchParse(const Options& o, std::string_view kind, const std::string& file
   int frames = 0;
   Timing t = timeBatch(minSeconds, [&] {
     auto clip = parse(view);
-    if (!clip) parsed = false, failure = clip.error().format();
-    else frames = clip->frameCount, gSink = gSink + frames;
+    if (!clip)
+      parsed = false, failure = clip.error().format();
+    else
+      frames = clip->frameCount, gSink = gSink + frames;
   });
   if (!parsed) return printError(o, kind, file, failure), false;
   printParse(o, kind, file, text->size(), frames, t);
@@ -150,10 +154,11 @@ bool benchFk(const Options& o, const std::string& file, mocast::Result<Clip> cli
     mocast::motion::Positions p = mocast::motion::forwardKinematics(*clip);
     gSink = gSink + static_cast<long long>(p.xyz.back());
   });
-  std::printf("{\"impl\":\"mocast\",\"round\":%d,\"kind\":\"fk\",\"file\":%s,\"frames\":%d,"
-              "\"joints\":%d,\"iterations\":%lld,\"seconds\":%.9g,\"cpu_seconds\":%.9g}\n",
-              o.round, jsonString(file).c_str(), clip->frameCount, clip->skeleton.jointCount(),
-              t.iterations, t.secondsPerIteration, t.cpuSecondsPerIteration);
+  std::printf(
+      "{\"impl\":\"mocast\",\"round\":%d,\"kind\":\"fk\",\"file\":%s,\"frames\":%d,"
+      "\"joints\":%d,\"iterations\":%lld,\"seconds\":%.9g,\"cpu_seconds\":%.9g}\n",
+      o.round, jsonString(file).c_str(), clip->frameCount, clip->skeleton.jointCount(),
+      t.iterations, t.secondsPerIteration, t.cpuSecondsPerIteration);
   return true;
 }
 
@@ -174,14 +179,22 @@ int main(int argc, char** argv) {
     if (a == "-h" || a == "--help") return usage(nullptr);
     if (i + 1 >= argc) return usage(("missing value after " + std::string(a)).c_str());
     const char* v = argv[++i];
-    if (a == "--round") o.round = std::atoi(v);
-    else if (a == "--min-seconds") o.minSeconds = std::atof(v);
-    else if (a == "--bvh") o.bvhFiles.push_back(v);
-    else if (a == "--big-bvh") o.bigBvhFiles.push_back(v);
-    else if (a == "--expmap") o.expmapFiles.push_back(v);
-    else if (a == "--fk-expmap") o.fkExpmapFiles.push_back(v);
-    else if (a == "--fk-bvh") o.fkBvhFiles.push_back(v);
-    else return usage(("unknown option " + std::string(a)).c_str());
+    if (a == "--round")
+      o.round = std::atoi(v);
+    else if (a == "--min-seconds")
+      o.minSeconds = std::atof(v);
+    else if (a == "--bvh")
+      o.bvhFiles.push_back(v);
+    else if (a == "--big-bvh")
+      o.bigBvhFiles.push_back(v);
+    else if (a == "--expmap")
+      o.expmapFiles.push_back(v);
+    else if (a == "--fk-expmap")
+      o.fkExpmapFiles.push_back(v);
+    else if (a == "--fk-bvh")
+      o.fkBvhFiles.push_back(v);
+    else
+      return usage(("unknown option " + std::string(a)).c_str());
   }
 
   bool ok = true;

@@ -2,7 +2,8 @@
 // truth + two models (3 skeletons) and the floor, drawn as `mocast render` draws them. Prints one
 // JSON object per size and kind on stdout; scripts/bench render runs it in rounds.
 //   bench_render --clip FILE [--dataset cmu|h36m] [--model NAME]... [--size WxH]... [--frames N]
-//                [--round N]   (--model: a checkpoint folder or zero-velocity; default two zero-velocity)
+//                [--round N]   (--model: a checkpoint folder or zero-velocity; default two
+//                zero-velocity)
 // Kinds: "scene" (3D scene, 4x MSAA resolve, read back) and "frame" (+ legend and caption).
 #include <algorithm>
 #include <chrono>
@@ -44,29 +45,55 @@ int main(int argc, char** argv) {
   int frames = 120, round = 0;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (i + 1 >= argc) { std::fprintf(stderr, "bench_render: %s needs a value\n", a.c_str()); return 2; }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "bench_render: %s needs a value\n", a.c_str());
+      return 2;
+    }
     std::string v = argv[++i];
-    if (a == "--clip") clip = v;
-    else if (a == "--model") models.push_back(v);
-    else if (a == "--dataset") dataset = v;
-    else if (a == "--frames") frames = std::atoi(v.c_str());
-    else if (a == "--round") round = std::atoi(v.c_str());
+    if (a == "--clip")
+      clip = v;
+    else if (a == "--model")
+      models.push_back(v);
+    else if (a == "--dataset")
+      dataset = v;
+    else if (a == "--frames")
+      frames = std::atoi(v.c_str());
+    else if (a == "--round")
+      round = std::atoi(v.c_str());
     else if (a == "--size") {
       int w = 0, h = 0;
-      if (std::sscanf(v.c_str(), "%dx%d", &w, &h) != 2) { std::fprintf(stderr, "bench_render: bad size %s\n", v.c_str()); return 2; }
+      if (std::sscanf(v.c_str(), "%dx%d", &w, &h) != 2) {
+        std::fprintf(stderr, "bench_render: bad size %s\n", v.c_str());
+        return 2;
+      }
       sizes.push_back({w, h});
-    } else { std::fprintf(stderr, "bench_render: unknown option %s\n", a.c_str()); return 2; }
+    } else {
+      std::fprintf(stderr, "bench_render: unknown option %s\n", a.c_str());
+      return 2;
+    }
   }
-  if (clip.empty()) { std::fprintf(stderr, "bench_render: --clip is required\n"); return 2; }
+  if (clip.empty()) {
+    std::fprintf(stderr, "bench_render: --clip is required\n");
+    return 2;
+  }
   if (sizes.empty()) sizes = {{640, 480}, {1280, 720}};
   if (models.empty()) models = {app::kZeroVelocity, app::kZeroVelocity};
 
   app::Session session;
-  if (auto s = session.openClip(clip); !s) { std::fprintf(stderr, "%s\n", s.error().format().c_str()); return 1; }
+  if (auto s = session.openClip(clip); !s) {
+    std::fprintf(stderr, "%s\n", s.error().format().c_str());
+    return 1;
+  }
   for (const std::string& m : models) {
     auto p = app::openPredictor(m, dataset);
-    if (!p) { std::fprintf(stderr, "%s\n", p.error().format().c_str()); return 1; }
-    if (auto s = session.addTrack(std::move(*p), m); !s) { std::fprintf(stderr, "%s\n", s.error().format().c_str()); return 1; }
+    if (!p) {
+      std::fprintf(stderr, "%s\n", p.error().format().c_str());
+      return 1;
+    }
+    if (auto s = session.addTrack(std::move(*p), m); !s) {
+      std::fprintf(stderr, "%s\n", s.error().format().c_str());
+      return 1;
+    }
   }
   session.computeAll();  // forecasts are not part of a frame's cost here
 
@@ -75,7 +102,10 @@ int main(int argc, char** argv) {
   const int outN = session.outputN(), lastStart = session.lastStart();
   for (auto [w, h] : sizes) {
     auto target = app::OffscreenFrames::create(w, h);
-    if (!target) { std::fprintf(stderr, "%s\n", target.error().format().c_str()); return 1; }
+    if (!target) {
+      std::fprintf(stderr, "%s\n", target.error().format().c_str());
+      return 1;
+    }
     for (const char* kind : {"scene", "frame"}) {
       app::OverlayOptions overlay;
       overlay.legend = overlay.caption = std::string(kind) == "frame";
@@ -90,16 +120,22 @@ int main(int argc, char** argv) {
         auto start = Clock::now();
         render::Image img = (*target)->render(session, settings, 1 + kk % outN, overlay);
         double t = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        if (img.rgba.empty()) { std::fprintf(stderr, "bench_render: empty frame\n"); return 1; }
+        if (img.rgba.empty()) {
+          std::fprintf(stderr, "bench_render: empty frame\n");
+          return 1;
+        }
         if (k >= 0) ms.push_back(t);
       }
       const double cpuMs = 1000.0 * (processCpuSeconds() - cpu0) / frames;
       double mean = 0;
       for (double t : ms) mean += t;
       mean /= double(ms.size());
-      std::printf("{\"impl\": \"mocast\", \"round\": %d, \"kind\": \"offscreen_%s\", \"width\": %d, \"height\": %d, "
-                  "\"frames\": %d, \"skeletons\": %zu, \"ms_median\": %.4f, \"ms_mean\": %.4f, \"cpu_ms_mean\": %.4f}\n",
-                  round, kind, w, h, frames, 1 + models.size(), median(ms), mean, cpuMs);
+      std::printf(
+          "{\"impl\": \"mocast\", \"round\": %d, \"kind\": \"offscreen_%s\", \"width\": %d, "
+          "\"height\": %d, "
+          "\"frames\": %d, \"skeletons\": %zu, \"ms_median\": %.4f, \"ms_mean\": %.4f, "
+          "\"cpu_ms_mean\": %.4f}\n",
+          round, kind, w, h, frames, 1 + models.size(), median(ms), mean, cpuMs);
       std::fflush(stdout);
     }
   }

@@ -25,8 +25,12 @@ inline std::string sharedData() {
   return dir;
 }
 
-inline std::string sourceDir() { return envOr("MOCAST_SOURCE_DIR", MOCAST_DEFAULT_SOURCE_DIR); }
-inline std::string buildDir() { return envOr("MOCAST_BUILD_DIR", MOCAST_DEFAULT_BUILD_DIR); }
+inline std::string sourceDir() {
+  return envOr("MOCAST_SOURCE_DIR", MOCAST_DEFAULT_SOURCE_DIR);
+}
+inline std::string buildDir() {
+  return envOr("MOCAST_BUILD_DIR", MOCAST_DEFAULT_BUILD_DIR);
+}
 
 // A fresh empty folder under the build tree for one test's outputs.
 inline std::string scratchDir(const std::string& name) {

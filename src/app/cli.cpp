@@ -48,8 +48,9 @@ Error usageError(std::string what, std::string hint) {
 
 int runCli(int argc, char** argv) {
   recordCommandLine(argc, argv);
-  CLI::App app{"mocast: see, measure and export human motion predictions (LearnTraj GCN, Dense-GCN)",
-               "mocast"};
+  CLI::App app{
+      "mocast: see, measure and export human motion predictions (LearnTraj GCN, Dense-GCN)",
+      "mocast"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", "mocast 0.1.0");
   std::vector<std::pair<CLI::App*, CommandRun>> runs;

@@ -11,14 +11,18 @@ void ClipOptions::addTo(CLI::App* cmd, bool mapping) {
   cmd->add_option("--source-fps", sourceFps, "override the clip's stated frame rate");
   cmd->add_option("--non-root-positions", nonRootPositions,
                   "BVH position channels on non-root joints: replace (default) or add to OFFSET");
-  cmd->add_option("--skip-frames", skipFrames, "drop this many frames at the start (e.g. a T-pose)");
+  cmd->add_option("--skip-frames", skipFrames,
+                  "drop this many frames at the start (e.g. a T-pose)");
   if (!mapping) return;
-  mapOption = cmd->add_option("--map", map, "BVH clips: the joint map to use (configs/jointmaps); default: detected")
-                  ->expected(0, 1);
+  mapOption =
+      cmd->add_option("--map", map,
+                      "BVH clips: the joint map to use (configs/jointmaps); default: detected")
+          ->expected(0, 1);
   cmd->add_flag("--no-bone-scale", noBoneScale,
                 "BVH clips: feed the clip's own bone lengths instead of the model's");
-  cmd->add_option("--model-fps", modelFps,
-                  "BVH clips: the real rate of the model's frames (default 25 for h36m-22, 60 for cmu-25)");
+  cmd->add_option(
+      "--model-fps", modelFps,
+      "BVH clips: the real rate of the model's frames (default 25 for h36m-22, 60 for cmu-25)");
 }
 
 Result<motion::MappingOptions> ClipOptions::toMappingOptions() const {
@@ -49,9 +53,13 @@ Result<motion::LoadOptions> ClipOptions::toLoadOptions() const {
   if (sourceFps < 0 || sourceFps > 10000)
     return usageError("--source-fps must be between 0 and 10000", "e.g. --source-fps 120");
   o.fps = sourceFps;
-  if (nonRootPositions == "replace") o.nonRootPositions = motion::NonRootPositions::Replace;
-  else if (nonRootPositions == "add") o.nonRootPositions = motion::NonRootPositions::Add;
-  else return usageError("--non-root-positions must be replace or add", "e.g. --non-root-positions add");
+  if (nonRootPositions == "replace")
+    o.nonRootPositions = motion::NonRootPositions::Replace;
+  else if (nonRootPositions == "add")
+    o.nonRootPositions = motion::NonRootPositions::Add;
+  else
+    return usageError("--non-root-positions must be replace or add",
+                      "e.g. --non-root-positions add");
   if (skipFrames < 0) return usageError("--skip-frames must be 0 or more", "e.g. --skip-frames 1");
   o.skipFrames = skipFrames;
   return o;

@@ -14,14 +14,14 @@
 namespace mocast::app {
 
 struct ClipOptions {
-  std::string units;           // --units mm|cm|m|in|ft|cmu
-  std::string up;              // --up y|z
-  double sourceFps = 0;        // --source-fps N
+  std::string units;                         // --units mm|cm|m|in|ft|cmu
+  std::string up;                            // --up y|z
+  double sourceFps = 0;                      // --source-fps N
   std::string nonRootPositions = "replace";  // --non-root-positions replace|add
-  int skipFrames = 0;          // --skip-frames N
-  std::string map;             // --map [NAME]: a joint map by name; bare --map asks for the mapping
-  bool noBoneScale = false;    // --no-bone-scale
-  double modelFps = 0;         // --model-fps N
+  int skipFrames = 0;                        // --skip-frames N
+  std::string map;           // --map [NAME]: a joint map by name; bare --map asks for the mapping
+  bool noBoneScale = false;  // --no-bone-scale
+  double modelFps = 0;       // --model-fps N
   CLI::Option* mapOption = nullptr;
 
   // `mapping`: also the options for BVH clips fed to models (--map, --no-bone-scale, --model-fps).

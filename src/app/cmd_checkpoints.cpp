@@ -23,10 +23,12 @@ struct PackOptions {
 
 CommandRun setupImportCommand(CLI::App& parent) {
   auto o = std::make_shared<model::ImportRequest>();
-  CLI::App* cmd = parent.add_subcommand("import-pytorch", "Turn PyTorch weights into a mocast checkpoint");
+  CLI::App* cmd =
+      parent.add_subcommand("import-pytorch", "Turn PyTorch weights into a mocast checkpoint");
   cmd->add_option("FILE", o->file, "a torch.save file (.pt, .pth, .pth.tar)")->required();
   cmd->add_option("--arch", o->arch, "ltd or dense")->required();
-  cmd->add_option("--preset", o->preset, "h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25")->required();
+  cmd->add_option("--preset", o->preset, "h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25")
+      ->required();
   cmd->add_option("--out", o->outDir, "checkpoint folder to write")->required();
   cmd->add_option("--name", o->name, "model name for meta.json (default <arch>-<preset>-imported)");
   cmd->add_flag("--half", o->half, "store the weights as float16");
@@ -43,9 +45,11 @@ CommandRun setupImportCommand(CLI::App& parent) {
 
 CommandRun setupPackCommand(CLI::App& parent) {
   auto o = std::make_shared<PackOptions>();
-  CLI::App* cmd = parent.add_subcommand("pack-checkpoint", "Copy a checkpoint's meta.json and weights (optionally float16)");
+  CLI::App* cmd = parent.add_subcommand(
+      "pack-checkpoint", "Copy a checkpoint's meta.json and weights (optionally float16)");
   cmd->add_option("CHECKPOINT", o->in, "checkpoint folder, e.g. runs/ltd-cmu-3d-10-25")->required();
-  cmd->add_option("--out", o->out, "folder to write, e.g. assets/checkpoints/ltd-cmu-3d-10-25")->required();
+  cmd->add_option("--out", o->out, "folder to write, e.g. assets/checkpoints/ltd-cmu-3d-10-25")
+      ->required();
   cmd->add_flag("--half", o->half, "store the weights as float16 (half the size)");
   return [o] {
     auto api = modelApi();

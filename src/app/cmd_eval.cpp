@@ -44,8 +44,10 @@ struct EvalOptions {
 Result<model::Dataset> datasetOfFolder(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    return makeError(dir, 0, 0, "data folder not found", "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
-  if (fs::is_directory(dir + "/S5", ec) || fs::is_directory(dir + "/S1", ec)) return model::Dataset::H36m;
+    return makeError(dir, 0, 0, "data folder not found",
+                     "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
+  if (fs::is_directory(dir + "/S5", ec) || fs::is_directory(dir + "/S1", ec))
+    return model::Dataset::H36m;
   if (fs::is_directory(dir + "/test", ec)) return model::Dataset::Cmu;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.path().extension() == ".bvh") return model::Dataset::Bvh;
@@ -132,29 +134,35 @@ std::vector<PublishedRow> publishedRows(const std::string& dataset, const std::s
                                ? std::optional<double>(sum[h] / count[h])
                                : std::nullopt);
     rows.push_back(same);
-    if (d.contains("average")) rows.push_back({name, "average (as published, all actions)", align(d["average"])});
+    if (d.contains("average"))
+      rows.push_back({name, "average (as published, all actions)", align(d["average"])});
   }
   return rows;
 }
 
 nlohmann::json valuesJson(const std::vector<std::optional<double>>& v) {
   nlohmann::json a = nlohmann::json::array();
-  for (const auto& x : v) a.push_back(x ? nlohmann::json(std::round(*x * 1000) / 1000) : nlohmann::json(nullptr));
+  for (const auto& x : v)
+    a.push_back(x ? nlohmann::json(std::round(*x * 1000) / 1000) : nlohmann::json(nullptr));
   return a;
 }
 
-void printRow(const std::string& action, const std::string& model, const std::vector<std::optional<double>>& v) {
+void printRow(const std::string& action, const std::string& model,
+              const std::vector<std::optional<double>>& v) {
   std::printf("%-24s %-36s", action.c_str(), model.c_str());
   for (const auto& x : v) {
-    if (x) std::printf(" %7.1f", *x);
-    else std::printf(" %7s", "-");
+    if (x)
+      std::printf(" %7.1f", *x);
+    else
+      std::printf(" %7s", "-");
   }
   std::printf("\n");
 }
 
 int runEval(EvalOptions& o) {
   if (o.protocol != "ltd8" && o.protocol != "hri256")
-    return reportError(usageError("--protocol must be ltd8 or hri256", "ltd8: LearnTrajDep's 8 windows per action; hri256: 256"));
+    return reportError(usageError("--protocol must be ltd8 or hri256",
+                                  "ltd8: LearnTrajDep's 8 windows per action; hri256: 256"));
   auto dataset = datasetOfFolder(o.data);
   if (!dataset) return reportError(dataset.error());
   std::string datasetName = model::datasetName(*dataset);
@@ -170,14 +178,22 @@ int runEval(EvalOptions& o) {
     if (!set) return reportError(set.error());
     nlohmann::json windows = nlohmann::json::array();
     for (const auto& w : set->windows)
-      windows.push_back({{"action", w.action}, {"subaction", w.subaction}, {"file", w.file}, {"first_frame", w.firstFrame}});
+      windows.push_back({{"action", w.action},
+                         {"subaction", w.subaction},
+                         {"file", w.file},
+                         {"first_frame", w.firstFrame}});
     if (o.json) {
-      std::cout << nlohmann::json{{"protocol", o.protocol}, {"dataset", datasetName}, {"input_n", o.inputN},
-                                  {"windows", windows}, {"incomplete_actions", set->incomplete}}.dump(1)
+      std::cout << nlohmann::json{{"protocol", o.protocol},
+                                  {"dataset", datasetName},
+                                  {"input_n", o.inputN},
+                                  {"windows", windows},
+                                  {"incomplete_actions", set->incomplete}}
+                       .dump(1)
                 << "\n";
     } else {
       for (const auto& w : set->windows)
-        std::printf("%-18s %d %6d  %s\n", w.action.c_str(), w.subaction, w.firstFrame, w.file.c_str());
+        std::printf("%-18s %d %6d  %s\n", w.action.c_str(), w.subaction, w.firstFrame,
+                    w.file.c_str());
       if (!set->incomplete.empty()) {
         std::printf("incomplete (not evaluated):");
         for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
@@ -187,8 +203,10 @@ int runEval(EvalOptions& o) {
     return 0;
   }
   if (o.checkpoints.empty() && !o.zeroVelocity)
-    return reportError(usageError("eval needs at least one --checkpoint or --zero-velocity",
-                                  "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 --zero-velocity --data ../shared/data/cmu"));
+    return reportError(
+        usageError("eval needs at least one --checkpoint or --zero-velocity",
+                   "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 "
+                   "--zero-velocity --data ../shared/data/cmu"));
   if (o.threads > 0 && !o.checkpoints.empty()) {
     auto api = modelApi();
     if (!api) return reportError(api.error());
@@ -206,11 +224,13 @@ int runEval(EvalOptions& o) {
                                             : models.front()->info().jointSet.name;
     if (info.jointSet.name != expected)
       return reportError(makeError(info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
-                                   "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+                                   "checkpoint expects " +
+                                       std::to_string(info.jointSet.nodeCount()) + " nodes (" +
                                        info.jointSet.name + "); this data gives " + expected,
                                    "evaluate it on the dataset it was trained on"));
     if (inputN >= 0 && info.spec.inputN != inputN)
-      return reportError(usageError("models observe different numbers of frames (" + std::to_string(inputN) + " and " +
+      return reportError(usageError("models observe different numbers of frames (" +
+                                        std::to_string(inputN) + " and " +
                                         std::to_string(info.spec.inputN) + ")",
                                     "evaluate models with the same input_n together"));
     inputN = info.spec.inputN;
@@ -222,27 +242,41 @@ int runEval(EvalOptions& o) {
   if (!set) return reportError(set.error());
   model::EvalTable table = model::evaluate(models, *set);
   auto published = publishedRows(datasetName, o.protocol, table.horizonsMs, set->actions);
-  std::string note = "MPJPE in mm averaged over all " + std::to_string(models.front()->info().jointSet.skeletonJoints) +
-                     " skeleton joints (LearnTrajDep's convention); " + std::to_string(set->windows.size()) +
-                     " test windows";
+  std::string note = "MPJPE in mm averaged over all " +
+                     std::to_string(models.front()->info().jointSet.skeletonJoints) +
+                     " skeleton joints (LearnTrajDep's convention); " +
+                     std::to_string(set->windows.size()) + " test windows";
   if (o.json) {
     nlohmann::json rows = nlohmann::json::array(), pub = nlohmann::json::array();
     for (const auto& r : table.rows)
-      rows.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}, {"windows", r.windows}});
-    for (const auto& r : published) pub.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}});
-    std::cout << nlohmann::json{{"protocol", o.protocol}, {"dataset", datasetName}, {"horizons_ms", table.horizonsMs},
-                                {"rows", rows}, {"published", pub}, {"actions", set->actions},
-                                {"incomplete_actions", set->incomplete}, {"missing_files", set->missingFiles},
-                                {"note", note}}.dump(1)
+      rows.push_back({{"model", r.model},
+                      {"action", r.action},
+                      {"mpjpe_mm", valuesJson(r.mpjpe)},
+                      {"windows", r.windows}});
+    for (const auto& r : published)
+      pub.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}});
+    std::cout << nlohmann::json{{"protocol", o.protocol},
+                                {"dataset", datasetName},
+                                {"horizons_ms", table.horizonsMs},
+                                {"rows", rows},
+                                {"published", pub},
+                                {"actions", set->actions},
+                                {"incomplete_actions", set->incomplete},
+                                {"missing_files", set->missingFiles},
+                                {"note", note}}
+                     .dump(1)
               << "\n";
     return 0;
   }
-  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), datasetName.c_str(), o.data.c_str(), note.c_str());
+  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), datasetName.c_str(),
+              o.data.c_str(), note.c_str());
   if (!set->incomplete.empty()) {
     std::printf("not evaluated, files missing from the data:");
     for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
-    std::printf("\n(averages below cover the %zu evaluated actions; compare them with the published 'same actions' rows)\n",
-                set->actions.size());
+    std::printf(
+        "\n(averages below cover the %zu evaluated actions; compare them with the published 'same "
+        "actions' rows)\n",
+        set->actions.size());
   }
   std::printf("\n%-24s %-36s", "action", "model");
   for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
@@ -253,7 +287,8 @@ int runEval(EvalOptions& o) {
     for (const auto& r : table.rows)
       if (r.action == action) printRow(action, r.model, r.mpjpe);
     for (const auto& r : published)
-      if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0)) printRow(r.action, r.model, r.mpjpe);
+      if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0))
+        printRow(r.action, r.model, r.mpjpe);
     std::printf("\n");
   }
   return 0;
@@ -263,14 +298,22 @@ int runEval(EvalOptions& o) {
 
 CommandRun setupEvalCommand(CLI::App& parent) {
   auto o = std::make_shared<EvalOptions>();
-  CLI::App* cmd = parent.add_subcommand("eval", "Evaluate models on the H3.6M or CMU test protocol");
-  cmd->add_option("--checkpoint", o->checkpoints, "a checkpoint folder (repeat for several models)");
+  CLI::App* cmd =
+      parent.add_subcommand("eval", "Evaluate models on the H3.6M or CMU test protocol");
+  cmd->add_option("--checkpoint", o->checkpoints,
+                  "a checkpoint folder (repeat for several models)");
   cmd->add_flag("--zero-velocity", o->zeroVelocity, "add the zero-velocity baseline");
-  cmd->add_option("--data", o->data, "dataset folder: ../shared/data/h36m (S5 is the test subject) or ../shared/data/cmu")->required();
-  cmd->add_option("--protocol", o->protocol, "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");
-  cmd->add_flag("--json", o->json, "print {protocol, horizons_ms, rows: [{model, action, mpjpe_mm}], ...}");
+  cmd->add_option(
+         "--data", o->data,
+         "dataset folder: ../shared/data/h36m (S5 is the test subject) or ../shared/data/cmu")
+      ->required();
+  cmd->add_option("--protocol", o->protocol,
+                  "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");
+  cmd->add_flag("--json", o->json,
+                "print {protocol, horizons_ms, rows: [{model, action, mpjpe_mm}], ...}");
   cmd->add_flag("--list-windows", o->listWindows, "print the test windows instead of evaluating");
-  cmd->add_option("--input-n", o->inputN, "observed frames, for --list-windows without a checkpoint (default 10)");
+  cmd->add_option("--input-n", o->inputN,
+                  "observed frames, for --list-windows without a checkpoint (default 10)");
   cmd->add_option("--threads", o->threads, "LibTorch threads");
   return [o] { return runEval(*o); };
 }

@@ -106,7 +106,8 @@ std::string roleOf(const motion::JointSet& set, int j) {
 }
 
 // The binding of `clip` to `set`, or the error saying what no map covers.
-Result<motion::MapBinding> mappingFor(const motion::Clip& clip, const motion::JointSet& set, const std::string& forced) {
+Result<motion::MapBinding> mappingFor(const motion::Clip& clip, const motion::JointSet& set,
+                                      const std::string& forced) {
   return bindClip(clip, set, forced);
 }
 
@@ -114,7 +115,11 @@ nlohmann::json mappingJson(const motion::Clip& clip, const motion::MapBinding& b
   nlohmann::json targets = nlohmann::json::object();
   for (int j : motion::requiredTargets(b.set))
     targets[motion::datasetJointName(b.set, j)] = placeText(clip.skeleton, b.place[size_t(j)]);
-  return {{"map", b.map.name}, {"covered", b.covered}, {"required", b.required}, {"targets", targets}, {"unmapped", b.unmapped}};
+  return {{"map", b.map.name},
+          {"covered", b.covered},
+          {"required", b.required},
+          {"targets", targets},
+          {"unmapped", b.unmapped}};
 }
 
 void printMapping(const motion::Clip& clip, const motion::MapBinding& b) {
@@ -125,17 +130,18 @@ void printMapping(const motion::Clip& clip, const motion::MapBinding& b) {
         motion::MapBinding o = motion::bindJointMap(m, clip.skeleton);
         others += (others.empty() ? "" : ", ") + m.name + " " + std::to_string(o.covered);
       }
-  std::printf("\njoint map for %s: %s, covers %d of the %d joints the model needs\n", b.set.name.c_str(),
-              b.map.name.c_str(), b.covered, b.required);
-  if (!others.empty()) std::printf("  picked as the best cover; the others cover %s\n", others.c_str());
+  std::printf("\njoint map for %s: %s, covers %d of the %d joints the model needs\n",
+              b.set.name.c_str(), b.map.name.c_str(), b.covered, b.required);
+  if (!others.empty())
+    std::printf("  picked as the best cover; the others cover %s\n", others.c_str());
   std::printf("  %-22s %-36s %s\n", "model joint", "source", "role");
   for (int j : motion::requiredTargets(b.set))
     std::printf("  %-22s %-36s %s\n", motion::datasetJointName(b.set, j).c_str(),
                 placeText(clip.skeleton, b.place[size_t(j)]).c_str(), roleOf(b.set, j).c_str());
   std::string unmapped;
   for (const std::string& n : b.unmapped) unmapped += (unmapped.empty() ? "" : ", ") + n;
-  std::printf("  source joints not mapped (%zu; they follow their nearest mapped parent): %s\n", b.unmapped.size(),
-              unmapped.empty() ? "none" : unmapped.c_str());
+  std::printf("  source joints not mapped (%zu; they follow their nearest mapped parent): %s\n",
+              b.unmapped.size(), unmapped.empty() ? "none" : unmapped.c_str());
 }
 
 int runInfo(const InfoOptions& o) {
@@ -144,9 +150,12 @@ int runInfo(const InfoOptions& o) {
   auto clip = motion::loadClip(o.file, *load);
   if (!clip) return reportError(clip.error());
   if (!o.clip.mapGiven() || clip->format != motion::Format::Bvh) {
-    if (o.json) std::cout << infoJson(*clip).dump(2) << "\n";
-    else printInfo(*clip);
-    if (o.clip.mapGiven() && !o.json) std::printf("\n%s is a dataset clip: no joint map is needed\n", o.file.c_str());
+    if (o.json)
+      std::cout << infoJson(*clip).dump(2) << "\n";
+    else
+      printInfo(*clip);
+    if (o.clip.mapGiven() && !o.json)
+      std::printf("\n%s is a dataset clip: no joint map is needed\n", o.file.c_str());
     return 0;
   }
   // --map NAME names one map (of one joint set); a bare --map shows the detected map of each set.
@@ -157,7 +166,8 @@ int runInfo(const InfoOptions& o) {
       auto maps = shippedJointMaps();
       if (!maps) return reportError(maps.error());
       bool ofThisSet = false;
-      for (const motion::JointMap& m : *maps) ofThisSet |= m.name == o.clip.map && m.jointSet == name;
+      for (const motion::JointMap& m : *maps)
+        ofThisSet |= m.name == o.clip.map && m.jointSet == name;
       if (!ofThisSet) continue;
     }
     auto b = mappingFor(*clip, set, o.clip.map);
@@ -165,7 +175,8 @@ int runInfo(const InfoOptions& o) {
     bindings.push_back(std::move(*b));
   }
   if (bindings.empty())
-    return reportError(usageError("no joint map named '" + o.clip.map + "'", "see configs/jointmaps for the names"));
+    return reportError(usageError("no joint map named '" + o.clip.map + "'",
+                                  "see configs/jointmaps for the names"));
   if (o.json) {
     nlohmann::json j = infoJson(*clip), maps = nlohmann::json::object();
     for (const motion::MapBinding& b : bindings) maps[b.set.name] = mappingJson(*clip, b);
@@ -182,7 +193,8 @@ int runInfo(const InfoOptions& o) {
 
 CommandRun setupInfoCommand(CLI::App& parent) {
   auto o = std::make_shared<InfoOptions>();
-  CLI::App* cmd = parent.add_subcommand("info", "Describe a clip: format, joints, frames, rate, units");
+  CLI::App* cmd =
+      parent.add_subcommand("info", "Describe a clip: format, joints, frames, rate, units");
   cmd->add_option("FILE", o->file, "a BVH, H3.6M or CMU exp-map clip")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   o->clip.addTo(cmd, true);

@@ -28,7 +28,9 @@ struct PositionsOptions {
   ClipOptions clip;
 };
 
-double round4(float v) { return std::round(double(v) * 1e4) / 1e4; }
+double round4(float v) {
+  return std::round(double(v) * 1e4) / 1e4;
+}
 
 int runPositions(const PositionsOptions& o) {
   auto load = o.clip.toLoadOptions();
@@ -47,12 +49,13 @@ int runPositions(const PositionsOptions& o) {
   if (o.fps > 0) {
     bool native = std::fabs(o.fps - clip->fps) < 1e-6;
     bool dataset = clip->datasetStep > 1 && std::fabs(o.fps - clip->datasetFps) < 1e-6;
-    if (dataset) fk.datasetRate = true;
+    if (dataset)
+      fk.datasetRate = true;
     else if (!native)
-      return reportError(usageError(
-          "--fps " + std::to_string(int(o.fps)) + " is not this clip's rate (" +
-              std::to_string(clip->fps) + (clip->datasetStep > 1 ? " or the dataset's 25" : "") + ")",
-          "leave --fps out for the clip's own rate"));
+      return reportError(usageError("--fps " + std::to_string(int(o.fps)) +
+                                        " is not this clip's rate (" + std::to_string(clip->fps) +
+                                        (clip->datasetStep > 1 ? " or the dataset's 25" : "") + ")",
+                                    "leave --fps out for the clip's own rate"));
   }
   motion::Positions p = motion::forwardKinematics(*clip, fk);
   if (o.json) {
@@ -67,10 +70,8 @@ int runPositions(const PositionsOptions& o) {
       }
       positions.push_back(std::move(frame));
     }
-    nlohmann::json out = {{"fps", p.fps},
-                          {"frames", frames},
-                          {"joint_names", names},
-                          {"positions_mm", positions}};
+    nlohmann::json out = {
+        {"fps", p.fps}, {"frames", frames}, {"joint_names", names}, {"positions_mm", positions}};
     std::cout << out.dump() << "\n";
     return 0;
   }

@@ -28,7 +28,8 @@ int runRender(const RenderOptions& o) {
   auto size = o.view.parsedSize();
   if (!size) return reportError(size.error());
   if (o.horizon != 0 && !o.frames.empty())
-    return reportError(usageError("--horizon and --frames exclude each other", "use --horizon K for one image, --frames A:B for several"));
+    return reportError(usageError("--horizon and --frames exclude each other",
+                                  "use --horizon K for one image, --frames A:B for several"));
   Session session;
   Status opened = o.view.openSession(session);
   if (!opened.ok()) return reportError(opened.error());
@@ -40,15 +41,19 @@ int runRender(const RenderOptions& o) {
     last = range->end < 0 ? session.outputN() + 1 : range->end;
   }
   if (first < 1 || first > session.outputN() || last <= first || last > session.outputN() + 1)
-    return reportError(usageError("horizon steps must lie in 1.." + std::to_string(session.outputN()),
-                                  "e.g. --horizon 10, or --frames 1:" + std::to_string(session.outputN() + 1)));
+    return reportError(
+        usageError("horizon steps must lie in 1.." + std::to_string(session.outputN()),
+                   "e.g. --horizon 10, or --frames 1:" + std::to_string(session.outputN() + 1)));
   bool sequence = !o.frames.empty();
   if (sequence) {
     std::error_code ec;
     fs::create_directories(o.out, ec);
-    if (ec) return reportError(makeError(o.out, 0, 0, "cannot create the output folder: " + ec.message(), "check the path"));
+    if (ec)
+      return reportError(makeError(o.out, 0, 0, "cannot create the output folder: " + ec.message(),
+                                   "check the path"));
   } else if (fs::path(o.out).extension() != ".png") {
-    return reportError(usageError("--out must name a .png file (or a folder with --frames)", "e.g. --out frame.png"));
+    return reportError(usageError("--out must name a .png file (or a folder with --frames)",
+                                  "e.g. --out frame.png"));
   }
   auto frames = OffscreenFrames::create(size->first, size->second);
   if (!frames) return reportError(frames.error());
@@ -70,10 +75,13 @@ int runRender(const RenderOptions& o) {
 
 CommandRun setupRenderCommand(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd = parent.add_subcommand("render", "Draw the viewer's scene offscreen to PNG (no display needed)");
+  CLI::App* cmd = parent.add_subcommand(
+      "render", "Draw the viewer's scene offscreen to PNG (no display needed)");
   o->view.addTo(cmd, true);
-  cmd->add_option("--horizon", o->horizon, "forecast step to draw, 1..output_n (default: the last)");
-  cmd->add_option("--frames", o->frames, "forecast steps A:B (END exclusive) to draw into the --out folder");
+  cmd->add_option("--horizon", o->horizon,
+                  "forecast step to draw, 1..output_n (default: the last)");
+  cmd->add_option("--frames", o->frames,
+                  "forecast steps A:B (END exclusive) to draw into the --out folder");
   cmd->add_option("--out", o->out, "a .png file, or a folder with --frames")->required();
   return [o] { return runRender(*o); };
 }

@@ -27,20 +27,26 @@ std::string& recordedCommandLine() {
   return line;
 }
 
-void recordCommandLine(int argc, char** argv) { recordedCommandLine() = joinArgs(argc, argv); }
+void recordCommandLine(int argc, char** argv) {
+  recordedCommandLine() = joinArgs(argc, argv);
+}
 
 CommandRun setupTrainCommand(CLI::App& parent) {
   auto o = std::make_shared<TrainOptions>();
-  CLI::App* cmd = parent.add_subcommand("train", "Train a LearnTraj GCN or Dense-GCN from a config");
-  cmd->add_option("--config", o->request.configPath, "training config, e.g. configs/train/cmu-dense-3d-10-25.json");
+  CLI::App* cmd =
+      parent.add_subcommand("train", "Train a LearnTraj GCN or Dense-GCN from a config");
+  cmd->add_option("--config", o->request.configPath,
+                  "training config, e.g. configs/train/cmu-dense-3d-10-25.json");
   cmd->add_option("--out", o->request.outDir, "checkpoint folder (default runs/<name>)");
-  cmd->add_option("--epochs", o->request.epochs, "train up to this many epochs (overrides the config)");
+  cmd->add_option("--epochs", o->request.epochs,
+                  "train up to this many epochs (overrides the config)");
   cmd->add_option("--resume", o->request.resumeDir, "continue from this checkpoint folder");
   cmd->add_option("--threads", o->request.threads, "LibTorch threads (overrides the config)");
   cmd->add_flag("--json", o->request.json, "print one JSON object per epoch on stdout");
   return [o] {
     if (o->request.configPath.empty() && o->request.resumeDir.empty())
-      return reportError(usageError("train needs --config or --resume", "mocast train --config configs/train/NAME.json"));
+      return reportError(usageError("train needs --config or --resume",
+                                    "mocast train --config configs/train/NAME.json"));
     auto api = modelApi();
     if (!api) return reportError(api.error());
     o->request.commandLine = recordedCommandLine();

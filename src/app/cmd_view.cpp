@@ -40,10 +40,12 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
     clip = demo->clip;
     checkpoints = demo->checkpoints;
   } else {
-    for (const std::string& f : files) (fs::is_directory(f) ? checkpoints.push_back(f) : void(clip = f));
+    for (const std::string& f : files)
+      (fs::is_directory(f) ? checkpoints.push_back(f) : void(clip = f));
   }
   if (clip.empty()) return reportError(usageError("no clip to show", "name a clip file"));
-  if (Status s = session.openClip(clip, options.load, options.mapping); !s.ok()) return reportError(s.error());
+  if (Status s = session.openClip(clip, options.load, options.mapping); !s.ok())
+    return reportError(s.error());
   std::string hint = datasetHint(session.clip().format);
   auto models = openPredictors(checkpoints, true, hint);
   if (!models) return reportError(models.error());
@@ -65,12 +67,18 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
   for (int step = 1; step <= session.outputN(); ++step) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%03d.png", step);
-    if (Status s = render::savePng((*frames)->render(session, settings, step), (fs::path(outDir) / name).string()); !s.ok())
+    if (Status s = render::savePng((*frames)->render(session, settings, step),
+                                   (fs::path(outDir) / name).string());
+        !s.ok())
       return reportError(s.error());
   }
-  std::printf("no display: rendered the demo forecast (%zu models, %d frames of %s) to %s/frame_001.png ...\n",
-              session.tracks().size(), session.outputN(), fs::path(clip).filename().c_str(), outDir.c_str());
-  std::printf("open them with an image viewer, or run `mocast view` where a display is available.\n");
+  std::printf(
+      "no display: rendered the demo forecast (%zu models, %d frames of %s) to %s/frame_001.png "
+      "...\n",
+      session.tracks().size(), session.outputN(), fs::path(clip).filename().c_str(),
+      outDir.c_str());
+  std::printf(
+      "open them with an image viewer, or run `mocast view` where a display is available.\n");
   return 0;
 }
 
@@ -78,13 +86,18 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
 
 CommandRun setupViewCommand(CLI::App& parent) {
   auto o = std::make_shared<ViewCommandOptions>();
-  CLI::App* cmd = parent.add_subcommand("view", "Open the 3D viewer (the built-in demo when no file is given)");
-  cmd->add_option("FILES", o->viewer.files, "clips (.bvh, .txt) and checkpoint folders; 'zero-velocity' adds the baseline");
-  cmd->add_option("--script", o->viewer.script, "run a scripted input sequence (tests/gui/*.json) and exit");
-  cmd->add_option("--script-report", o->viewer.scriptReport, "write the script's result as JSON here");
+  CLI::App* cmd =
+      parent.add_subcommand("view", "Open the 3D viewer (the built-in demo when no file is given)");
+  cmd->add_option("FILES", o->viewer.files,
+                  "clips (.bvh, .txt) and checkpoint folders; 'zero-velocity' adds the baseline");
+  cmd->add_option("--script", o->viewer.script,
+                  "run a scripted input sequence (tests/gui/*.json) and exit");
+  cmd->add_option("--script-report", o->viewer.scriptReport,
+                  "write the script's result as JSON here");
   cmd->add_flag("--hidden", o->viewer.hidden, "no visible window (for tests)");
   cmd->add_flag("--no-save", o->viewer.noSave, "do not save settings on exit");
-  cmd->add_option("--offscreen-out", o->offscreenOut, "where the no-display demo writes its images (default mocast-demo)");
+  cmd->add_option("--offscreen-out", o->offscreenOut,
+                  "where the no-display demo writes its images (default mocast-demo)");
   cmd->preparse_callback([o](size_t) { o->settings.load(); });
   o->settings.addFlags(cmd);
   o->clip.addTo(cmd, true);
@@ -96,7 +109,8 @@ CommandRun setupViewCommand(CLI::App& parent) {
     o->viewer.load = *load;
     o->viewer.mapping = *mapping;
     if (o->settings.layout != "overlay" && o->settings.layout != "side-by-side")
-      return reportError(usageError("--layout must be overlay or side-by-side", "e.g. --layout side-by-side"));
+      return reportError(
+          usageError("--layout must be overlay or side-by-side", "e.g. --layout side-by-side"));
     if (!render::WindowContext::displayAvailable()) {
       if (!o->viewer.script.empty())
         return reportError(usageError("--script needs a display", "run it under xvfb-run -a"));
@@ -110,11 +124,13 @@ CommandRun setupViewCommand(CLI::App& parent) {
 CommandRun setupDemoClipCommand(CLI::App& parent) {
   auto out = std::make_shared<std::string>();
   auto seconds = std::make_shared<double>(20.0);
-  CLI::App* cmd = parent.add_subcommand("demo-clip", "Write mocast's own demo walk (CMU exp-map text, 120 Hz)");
+  CLI::App* cmd =
+      parent.add_subcommand("demo-clip", "Write mocast's own demo walk (CMU exp-map text, 120 Hz)");
   cmd->add_option("--out", *out, "file to write, e.g. demo-walk.txt")->required();
   cmd->add_option("--seconds", *seconds, "length in seconds (default 20)");
   return [out, seconds] {
-    if (*seconds <= 0 || *seconds > 3600) return reportError(usageError("--seconds must be in (0, 3600]", "e.g. --seconds 20"));
+    if (*seconds <= 0 || *seconds > 3600)
+      return reportError(usageError("--seconds must be in (0, 3600]", "e.g. --seconds 20"));
     if (Status s = writeDemoClip(*out, *seconds); !s.ok()) return reportError(s.error());
     std::printf("wrote %s\n", out->c_str());
     return 0;

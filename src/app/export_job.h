@@ -27,7 +27,7 @@ struct ExportRequest {
   int width = 640, height = 480;
   double fps = 0;  // frames per second of GIF / PNG output; 0 = the session rate
   ExportRange range = ExportRange::Window;
-  int horizon = 0;  // step shown with range Clip; 0 = the last
+  int horizon = 0;      // step shown with range Clip; 0 = the last
   bool dither = false;  // GIF only: Floyd–Steinberg error diffusion
   ViewSettings view;
   OverlayOptions overlay;

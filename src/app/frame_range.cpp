@@ -11,8 +11,10 @@ namespace mocast::app {
 Result<motion::FrameRange> parseFrameRange(const std::string& text, const std::string& flag) {
   std::vector<std::string> parts{""};
   for (char c : text) {
-    if (c == ':') parts.emplace_back();
-    else parts.back() += c;
+    if (c == ':')
+      parts.emplace_back();
+    else
+      parts.back() += c;
   }
   auto bad = [&] {
     return usageError(flag + " '" + text + "' is not START:END:STEP",
@@ -27,7 +29,8 @@ Result<motion::FrameRange> parseFrameRange(const std::string& text, const std::s
     auto [p, ec] = std::from_chars(b, e, values[i]);
     if (ec != std::errc() || p != e || values[i] < 0) return bad();
   }
-  if (values[2] < 1) return usageError(flag + " STEP must be at least 1", "e.g. " + flag + " 0:100:2");
+  if (values[2] < 1)
+    return usageError(flag + " STEP must be at least 1", "e.g. " + flag + " 0:100:2");
   return motion::FrameRange{values[0], values[1], values[2]};
 }
 

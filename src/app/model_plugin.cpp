@@ -30,15 +30,17 @@ Result<model::ModelApi*> modelApi() {
     void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       failure = ::dlerror();
-    } else if (auto entry = reinterpret_cast<model::ModelApi* (*)()>(::dlsym(handle, "mocast_model_api_v1"))) {
+    } else if (auto entry = reinterpret_cast<model::ModelApi* (*)()>(
+                   ::dlsym(handle, "mocast_model_api_v1"))) {
       api = entry();
       return api;
     } else {
       failure = "the library has no mocast_model_api_v1";
     }
   }
-  return makeError(path, 0, 0, "cannot load the model plugin: " + failure,
-                   "build it with scripts/setup (it needs libtorch-dev), or set MOCAST_MODEL_PLUGIN");
+  return makeError(
+      path, 0, 0, "cannot load the model plugin: " + failure,
+      "build it with scripts/setup (it needs libtorch-dev), or set MOCAST_MODEL_PLUGIN");
 }
 
 }  // namespace mocast::app

@@ -23,7 +23,8 @@ class OffscreenFrames {
  public:
   static Result<std::unique_ptr<OffscreenFrames>> create(int width, int height);
   // The frame at horizon step `step` of the session's current window.
-  render::Image render(Session& session, const ViewSettings& settings, int step, const OverlayOptions& overlay = {});
+  render::Image render(Session& session, const ViewSettings& settings, int step,
+                       const OverlayOptions& overlay = {});
   int width() const { return context_->width(); }
   int height() const { return context_->height(); }
 

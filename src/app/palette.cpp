@@ -36,12 +36,14 @@ const Palette& palette() {
     std::string path = resourcePath("configs/palette.json");
     auto text = readWholeFile(path, 1 << 20);
     if (!text) {
-      std::fprintf(stderr, "%s:0:0: warning: palette not found; using built-in colours\n", path.c_str());
+      std::fprintf(stderr, "%s:0:0: warning: palette not found; using built-in colours\n",
+                   path.c_str());
       return out;
     }
     nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     if (j.is_discarded()) {
-      std::fprintf(stderr, "%s:0:0: warning: palette is not valid JSON; using built-in colours\n", path.c_str());
+      std::fprintf(stderr, "%s:0:0: warning: palette is not valid JSON; using built-in colours\n",
+                   path.c_str());
       return out;
     }
     glm::vec4 c;
@@ -72,7 +74,8 @@ const Palette& palette() {
     }
     if (j.contains("heat")) {
       const auto& h = j["heat"];
-      if (h.contains("max_mm") && h["max_mm"].is_number()) out.heat.maxMm = h["max_mm"].get<float>();
+      if (h.contains("max_mm") && h["max_mm"].is_number())
+        out.heat.maxMm = h["max_mm"].get<float>();
       if (h.contains("stops") && h["stops"].is_array() && h["stops"].size() >= 2) {
         out.heat.stops.clear();
         for (const auto& s : h["stops"]) {

@@ -24,7 +24,8 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   const bool active = ImGui::IsItemActive();
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  ImVec2 p0(origin.x + left, origin.y + 4), p1(origin.x + width - 6, origin.y + spec.height - bottom);
+  ImVec2 p0(origin.x + left, origin.y + 4),
+      p1(origin.x + width - 6, origin.y + spec.height - bottom);
   dl->AddRectFilled(p0, p1, IM_COL32(30, 32, 36, 255), 3.0f);
   int n = 0;
   float yMax = 1.0f;
@@ -37,7 +38,8 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   auto xAt = [&](float i) { return n <= 1 ? p0.x : p0.x + (p1.x - p0.x) * i / float(n - 1); };
   auto yAt = [&](float v) { return p1.y - (p1.y - p0.y) * std::clamp(v / yMax, 0.0f, 1.0f); };
   if (spec.band && n > 1) {
-    float a = xAt(float(std::max(0, spec.band->first))), b = xAt(float(std::min(n - 1, spec.band->second)));
+    float a = xAt(float(std::max(0, spec.band->first))),
+          b = xAt(float(std::min(n - 1, spec.band->second)));
     dl->AddRectFilled(ImVec2(a, p0.y), ImVec2(b, p1.y), IM_COL32(86, 180, 233, 40));
   }
   for (int k = 1; k <= 3; ++k) {
@@ -58,7 +60,8 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
         continue;
       }
       ImVec2 pt(xAt(float(i)), yAt(v));
-      if (drawing) dl->AddLine(prev, pt, color(s.color), 1.8f);
+      if (drawing)
+        dl->AddLine(prev, pt, color(s.color), 1.8f);
       else if (i + 1 >= int(s.values.size()) || !std::isfinite(s.values[size_t(i + 1)]))
         dl->AddCircleFilled(pt, 2.0f, color(s.color));
       prev = pt;
@@ -72,7 +75,8 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
     float label = i < int(spec.xLabels.size()) ? spec.xLabels[size_t(i)] : float(i);
     std::snprintf(buf, sizeof buf, "%.0f%s", label, spec.xUnit);
     float tw = ImGui::CalcTextSize(buf).x;
-    dl->AddText(ImVec2(std::clamp(xAt(float(i)) - tw / 2, p0.x, p1.x - tw), p1.y + 2), IM_COL32(170, 170, 170, 255), buf);
+    dl->AddText(ImVec2(std::clamp(xAt(float(i)) - tw / 2, p0.x, p1.x - tw), p1.y + 2),
+                IM_COL32(170, 170, 170, 255), buf);
   }
   if (spec.cursor && n > 0) {
     float x = xAt(float(std::clamp(*spec.cursor, 0, n - 1)));
@@ -81,13 +85,15 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   std::optional<int> clicked;
   if (hovered && n > 0) {
     float mx = ImGui::GetIO().MousePos.x;
-    int i = std::clamp(int(std::lround((mx - p0.x) / std::max(p1.x - p0.x, 1.0f) * float(n - 1))), 0, n - 1);
+    int i = std::clamp(int(std::lround((mx - p0.x) / std::max(p1.x - p0.x, 1.0f) * float(n - 1))),
+                       0, n - 1);
     ImGui::BeginTooltip();
     float label = i < int(spec.xLabels.size()) ? spec.xLabels[size_t(i)] : float(i);
     ImGui::Text("%.0f%s", label, spec.xUnit);
     for (const PlotSeries& s : series)
       if (i < int(s.values.size()) && std::isfinite(s.values[size_t(i)]))
-        ImGui::TextColored(ImVec4(s.color.r, s.color.g, s.color.b, 1), "%s: %.1f %s", s.label.c_str(), s.values[size_t(i)], spec.yUnit);
+        ImGui::TextColored(ImVec4(s.color.r, s.color.g, s.color.b, 1), "%s: %.1f %s",
+                           s.label.c_str(), s.values[size_t(i)], spec.yUnit);
     ImGui::EndTooltip();
     if (active) clicked = i;
   }
@@ -95,7 +101,8 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   return clicked;
 }
 
-void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors, float maxValue) {
+void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors,
+              float maxValue) {
   ImGui::PushID(id);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float labelWidth = 130.0f, rowH = 14.0f;
@@ -113,7 +120,8 @@ void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<gl
       if (!std::isfinite(v)) continue;
       float y0 = o.y + 2.0f + 5.0f * float(s);
       float x1 = barLeft + (barRight - barLeft) * std::clamp(v / maxValue, 0.0f, 1.0f);
-      dl->AddRectFilled(ImVec2(barLeft, y0), ImVec2(std::max(x1, barLeft + 1), y0 + 4.0f), color(colors[s % colors.size()]));
+      dl->AddRectFilled(ImVec2(barLeft, y0), ImVec2(std::max(x1, barLeft + 1), y0 + 4.0f),
+                        color(colors[s % colors.size()]));
       if (s == 0) {
         char buf[16];
         std::snprintf(buf, sizeof buf, "%.0f", v);

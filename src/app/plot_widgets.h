@@ -20,10 +20,10 @@ struct PlotSeries {
 struct LinePlotSpec {
   const char* id;
   float height = 120.0f;
-  std::vector<float> xLabels;      // one label value per x index (e.g. ms); empty = indices
+  std::vector<float> xLabels;  // one label value per x index (e.g. ms); empty = indices
   const char* xUnit = "";
   const char* yUnit = "mm";
-  std::optional<int> cursor;       // x index of the vertical cursor
+  std::optional<int> cursor;                // x index of the vertical cursor
   std::optional<std::pair<int, int>> band;  // shaded x range
 };
 
@@ -32,10 +32,11 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
 
 struct Bar {
   std::string label;
-  std::vector<float> values;   // one per series (models)
+  std::vector<float> values;  // one per series (models)
 };
 
 // Grouped horizontal bars, one row per entry; returns nothing (display only).
-void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors, float maxValue);
+void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors,
+              float maxValue);
 
 }  // namespace mocast::app

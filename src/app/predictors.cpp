@@ -7,7 +7,9 @@
 
 namespace mocast::app {
 
-std::string datasetHint(motion::Format format) { return format == motion::Format::H36m ? "h36m" : "cmu"; }
+std::string datasetHint(motion::Format format) {
+  return format == motion::Format::H36m ? "h36m" : "cmu";
+}
 
 Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
                                                         const std::string& datasetHint,
@@ -19,7 +21,8 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
     }
     if (datasetHint == "cmu") return model::makeZeroVelocity(motion::cmu25(), 10, 25);
     if (datasetHint == "h36m") return model::makeZeroVelocity(motion::h36m22(), 10, 10);
-    return usageError("zero-velocity needs to know the dataset", "add a --checkpoint, or name the data folder");
+    return usageError("zero-velocity needs to know the dataset",
+                      "add a --checkpoint, or name the data folder");
   }
   auto api = modelApi();
   if (!api) return api.error();
@@ -27,7 +30,8 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
 }
 
 Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
-    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint) {
+    const std::vector<std::string>& checkpoints, bool zeroVelocity,
+    const std::string& datasetHint) {
   std::vector<std::unique_ptr<model::Predictor>> out;
   for (const std::string& c : checkpoints) {
     auto p = openPredictor(c, datasetHint, out.empty() ? nullptr : out.front().get());

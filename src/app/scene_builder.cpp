@@ -17,7 +17,8 @@ render::Figure figureFrom(const Session& session, const float* frame, const glm:
   render::Figure f;
   int joints = session.truth().joints;
   f.joints.resize(size_t(joints));
-  for (int j = 0; j < joints; ++j) f.joints[size_t(j)] = glm::vec3(frame[3 * j], frame[3 * j + 1], frame[3 * j + 2]);
+  for (int j = 0; j < joints; ++j)
+    f.joints[size_t(j)] = glm::vec3(frame[3 * j], frame[3 * j + 1], frame[3 * j + 2]);
   f.parents = session.parents();
   f.color = color;
   return f;
@@ -34,7 +35,8 @@ void frameCamera(const Session& session, render::OrbitCamera& camera) {
   for (int f = 0; f < p.frames; f += stride) {
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (int j = 0; j < p.joints; ++j)
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p.at(f, j)[a]), hi[a] = std::max(hi[a], p.at(f, j)[a]);
+      for (int a = 0; a < 3; ++a)
+        lo[a] = std::min(lo[a], p.at(f, j)[a]), hi[a] = std::max(hi[a], p.at(f, j)[a]);
     largest = glm::max(largest, hi - lo);
     if (f == 0) firstLo = lo, firstHi = hi;
   }
@@ -43,7 +45,8 @@ void frameCamera(const Session& session, render::OrbitCamera& camera) {
   camera.frame(center - largest * 0.5f, center + largest * 0.5f);
 }
 
-render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width, int height) {
+render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width,
+                         int height) {
   const Palette& pal = palette();
   render::Scene scene;
   scene.background = pal.background;
@@ -82,7 +85,8 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
       for (size_t j = 0; j < f.joints.size(); ++j) {
         const float* p = forecast->predicted.at(step - 1, int(j));
         const float* q = truthFrame + 3 * j;
-        float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+        float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                            (p[2] - q[2]) * (p[2] - q[2]));
         f.jointColors[j] = glm::vec4(pal.heat.at(e), 1.0f);
       }
     }
@@ -131,16 +135,17 @@ std::string captionText(const Session& session, int step) {
   char buf[256];
   double ms = step * session.labelledFrameMs();
   if (step <= 0) {  // an observed frame (exports of the whole window)
-    std::snprintf(buf, sizeof buf, "%s  start %d  observed %.0f ms", file.c_str(), session.predictionStart(),
-                  (step - 1) * session.labelledFrameMs());
+    std::snprintf(buf, sizeof buf, "%s  start %d  observed %.0f ms", file.c_str(),
+                  session.predictionStart(), (step - 1) * session.labelledFrameMs());
     return buf;
   }
   if (std::fabs(session.realFrameMs() - session.labelledFrameMs()) > 0.5)
-    std::snprintf(buf, sizeof buf, "%s  start %d  +%.0f ms (%d/%d; %.0f ms real)", file.c_str(), session.predictionStart(),
-                  ms, step, session.outputN(), step * session.realFrameMs());
+    std::snprintf(buf, sizeof buf, "%s  start %d  +%.0f ms (%d/%d; %.0f ms real)", file.c_str(),
+                  session.predictionStart(), ms, step, session.outputN(),
+                  step * session.realFrameMs());
   else
-    std::snprintf(buf, sizeof buf, "%s  start %d  +%.0f ms (%d/%d)", file.c_str(), session.predictionStart(), ms, step,
-                  session.outputN());
+    std::snprintf(buf, sizeof buf, "%s  start %d  +%.0f ms (%d/%d)", file.c_str(),
+                  session.predictionStart(), ms, step, session.outputN());
   return buf;
 }
 

@@ -15,10 +15,10 @@ enum class Layout { Overlay, SideBySide };
 
 struct ViewSettings {
   Layout layout = Layout::Overlay;
-  bool heat = false;             // tint each model's joints by their error
+  bool heat = false;  // tint each model's joints by their error
   bool showGroundTruth = true;
   bool showFloor = true;
-  render::OrbitCamera camera;    // shared by every viewport (linked cameras)
+  render::OrbitCamera camera;  // shared by every viewport (linked cameras)
 };
 
 // Frames the camera on the whole clip's ground truth.
@@ -26,7 +26,8 @@ void frameCamera(const Session& session, render::OrbitCamera& camera);
 
 // The scene at horizon step `step` (1..outputN) of the current window, for a target of
 // width × height pixels. Steps 1-inputN..0 are the observed frames, drawn without the models.
-render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width, int height);
+render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width,
+                         int height);
 
 // Legend entries for the visible sequences.
 render::Legend buildLegend(const Session& session, const ViewSettings& settings);

@@ -74,15 +74,20 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
   } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
     if (!set || set->name != info.jointSet.name)
-      return makeError(source, 0, 0,
-                       "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
-                           info.jointSet.name + "); this clip gives " +
-                           (set ? set->name : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) + " joints"),
-                       "open a clip of the model's dataset, or a model trained on this clip's skeleton");
+      return makeError(
+          source, 0, 0,
+          "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+              info.jointSet.name + "); this clip gives " +
+              (set ? set->name
+                   : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) +
+                         " joints"),
+          "open a clip of the model's dataset, or a model trained on this clip's skeleton");
   }
-  if (clip_ && !tracks_.empty() && info.spec.inputN != tracks_.front().predictor->info().spec.inputN)
+  if (clip_ && !tracks_.empty() &&
+      info.spec.inputN != tracks_.front().predictor->info().spec.inputN)
     return makeError(source, 0, 0,
-                     "this model observes " + std::to_string(info.spec.inputN) + " frames, the others " +
+                     "this model observes " + std::to_string(info.spec.inputN) +
+                         " frames, the others " +
                          std::to_string(tracks_.front().predictor->info().spec.inputN),
                      "compare models with the same input length");
   Track t;
@@ -158,12 +163,17 @@ int Session::outputN() const {
   return n;
 }
 
-void Session::setWindowStart(int s) { windowStart_ = std::clamp(s, 0, lastStart()); }
-void Session::setHorizon(int h) { horizon_ = std::clamp(h, 1, outputN()); }
+void Session::setWindowStart(int s) {
+  windowStart_ = std::clamp(s, 0, lastStart());
+}
+void Session::setHorizon(int h) {
+  horizon_ = std::clamp(h, 1, outputN());
+}
 
 void Session::resetCache() {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  cache_.assign(tracks_.size(), std::vector<std::shared_ptr<const Forecast>>(size_t(std::max(0, lastStart() + 1))));
+  cache_.assign(tracks_.size(),
+                std::vector<std::shared_ptr<const Forecast>>(size_t(std::max(0, lastStart() + 1))));
 }
 
 std::shared_ptr<const Forecast> Session::cachedForecast(size_t track, int start) const {
@@ -190,7 +200,8 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts) {
   for (int b = 0; b < batch; ++b)
     for (int t = 0; t < inN; ++t)
       for (size_t k = 0; k < set.used.size(); ++k)
-        std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k], truth_.at(starts[b] + t, set.used[k]), 3 * sizeof(float));
+        std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
+                    truth_.at(starts[b] + t, set.used[k]), 3 * sizeof(float));
   {
     std::lock_guard<std::mutex> lock(*predictorMutex_[track]);
     p.predictNodes(in.data(), batch, out.data());
@@ -216,7 +227,8 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts) {
   std::lock_guard<std::mutex> lock(cacheMutex_);
   if (track >= cache_.size()) return;
   for (int b = 0; b < batch; ++b)
-    if (size_t(starts[b]) < cache_[track].size()) cache_[track][size_t(starts[b])] = made[size_t(b)];
+    if (size_t(starts[b]) < cache_[track].size())
+      cache_[track][size_t(starts[b])] = made[size_t(b)];
 }
 
 std::vector<float> Session::rollingError(size_t track) const {
@@ -236,7 +248,8 @@ std::vector<float> Session::rollingError(size_t track) const {
   return out;
 }
 
-void Session::computeAll(const std::atomic<bool>* cancel, const std::function<void(int, int)>& progress) {
+void Session::computeAll(const std::atomic<bool>* cancel,
+                         const std::function<void(int, int)>& progress) {
   const int starts = lastStart() + 1;
   const int total = starts * int(tracks_.size());
   int done = 0;
@@ -245,7 +258,8 @@ void Session::computeAll(const std::atomic<bool>* cancel, const std::function<vo
     std::vector<int> order(size_t(std::max(starts, 0)));
     for (int s = 0; s < starts; ++s) order[size_t(s)] = s;
     int here = windowStart_;
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(a - here) < std::abs(b - here); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return std::abs(a - here) < std::abs(b - here); });
     std::vector<int> batch;
     for (size_t i = 0; i <= order.size(); ++i) {
       if (i < order.size() && !cachedForecast(t, order[i])) batch.push_back(order[i]);

@@ -17,7 +17,7 @@ struct ViewOptions {
   std::string clip;
   std::vector<std::string> checkpoints;
   bool zeroVelocity = false;
-  int start = -1;            // first observed frame of the window (session rate)
+  int start = -1;  // first observed frame of the window (session rate)
   std::string size = "640x480";
   bool overlay = false, sideBySide = false;
   bool heat = false;

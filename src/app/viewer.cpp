@@ -50,7 +50,8 @@ Viewer::~Viewer() {
 int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   options_ = std::move(options);
   settings_ = std::move(settings);
-  auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight, "mocast", !options_.hidden);
+  auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
+                                              "mocast", !options_.hidden);
   if (!window) {
     std::fprintf(stderr, "%s\n", window.error().format().c_str());
     return 2;
@@ -127,7 +128,8 @@ void Viewer::message(const std::string& text) {
 void Viewer::openPath(const std::string& path) {
   std::error_code ec;
   if (path == kZeroVelocity) return addZeroVelocity();
-  if (fs::is_directory(path, ec) && (fs::exists(fs::path(path) / "meta.json", ec) || fs::exists(path + ".previous", ec))) {
+  if (fs::is_directory(path, ec) &&
+      (fs::exists(fs::path(path) / "meta.json", ec) || fs::exists(path + ".previous", ec))) {
     settings_.addRecent(path);
     return loadCheckpointAsync(path);
   }
@@ -164,12 +166,15 @@ void Viewer::addZeroVelocity() {
   for (const Track& t : session_.tracks())
     if (t.source == kZeroVelocity) return;
   std::string hint = datasetHint(session_.clip().format);
-  const model::Predictor* like = session_.tracks().empty() ? nullptr : session_.tracks().front().predictor.get();
+  const model::Predictor* like =
+      session_.tracks().empty() ? nullptr : session_.tracks().front().predictor.get();
   auto p = openPredictor(kZeroVelocity, hint, like);
   if (!p) return message(p.error().format());
   stopForecasts();
-  if (Status s = session_.addTrack(std::move(*p), kZeroVelocity); !s.ok()) message(s.error().format());
-  else session_.tracks().back().color = palette().zeroVelocity;
+  if (Status s = session_.addTrack(std::move(*p), kZeroVelocity); !s.ok())
+    message(s.error().format());
+  else
+    session_.tracks().back().color = palette().zeroVelocity;
   restartForecasts();
 }
 
@@ -183,15 +188,19 @@ void Viewer::loadCheckpointAsync(const std::string& path) {
       l.error = api.error().format();
     } else {
       auto p = (*api)->loadPredictor(path);
-      if (p) l.predictor = std::move(*p);
-      else l.error = p.error().format();
+      if (p)
+        l.predictor = std::move(*p);
+      else
+        l.error = p.error().format();
     }
     std::lock_guard<std::mutex> lock(loadMutex_);
     loaded_.push_back(std::move(l));
   });
 }
 
-int Viewer::pendingModels() const { return loading_; }
+int Viewer::pendingModels() const {
+  return loading_;
+}
 
 void Viewer::adoptLoadedModels() {
   std::deque<Loaded> ready;
@@ -305,8 +314,10 @@ void Viewer::saveScreenshot() {
     path = name;
   }
   Status s = render::savePng(img, path);
-  if (s.ok()) status_ = "screenshot: " + path;
-  else message(s.error().format());
+  if (s.ok())
+    status_ = "screenshot: " + path;
+  else
+    message(s.error().format());
 }
 
 // [SECTION] input --------------------------------------------------------------------------------
@@ -326,19 +337,31 @@ void Viewer::handleMouse(double) {
   ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureMouse) return;
   const float scale = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1.0f;
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) camera_.orbit(io.MouseDelta.x * 0.4f, io.MouseDelta.y * 0.4f);
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+    camera_.orbit(io.MouseDelta.x * 0.4f, io.MouseDelta.y * 0.4f);
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
+      ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
     camera_.pan(io.MouseDelta.x * scale, io.MouseDelta.y * scale, float(sceneH_));
     settings_.followRoot = false;
   }
   if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
 }
 
-void Viewer::stepHorizon(int delta) { session_.setHorizon(session_.horizon() + delta); }
-void Viewer::stepStart(int delta) { session_.setWindowStart(session_.windowStart() + delta); }
-void Viewer::goToStart(bool last) { session_.setWindowStart(last ? session_.lastStart() : 0); }
-void Viewer::setLayout(Layout l) { settings_.layout = l == Layout::SideBySide ? "side-by-side" : "overlay"; }
-void Viewer::changeSpeed(float factor) { settings_.speed = std::clamp(settings_.speed * factor, 0.0625f, 8.0f); }
+void Viewer::stepHorizon(int delta) {
+  session_.setHorizon(session_.horizon() + delta);
+}
+void Viewer::stepStart(int delta) {
+  session_.setWindowStart(session_.windowStart() + delta);
+}
+void Viewer::goToStart(bool last) {
+  session_.setWindowStart(last ? session_.lastStart() : 0);
+}
+void Viewer::setLayout(Layout l) {
+  settings_.layout = l == Layout::SideBySide ? "side-by-side" : "overlay";
+}
+void Viewer::changeSpeed(float factor) {
+  settings_.speed = std::clamp(settings_.speed * factor, 0.0625f, 8.0f);
+}
 
 void Viewer::resetCamera() {
   frameCamera(session_, camera_);

@@ -75,7 +75,9 @@ class Viewer {
   const ViewerSettings& settings() const { return settings_; }
   bool playing() const { return playing_; }
   bool helpShown() const { return showHelp_; }
-  Layout layout() const { return settings_.layout == "side-by-side" ? Layout::SideBySide : Layout::Overlay; }
+  Layout layout() const {
+    return settings_.layout == "side-by-side" ? Layout::SideBySide : Layout::Overlay;
+  }
   int pendingModels() const;
   ExportForm& exportForm() { return exportForm_; }
   const ExportRunner& exporter() const { return exporter_; }
@@ -117,7 +119,8 @@ class Viewer {
   bool screenshotRequested_ = false;
   std::vector<std::string> messages_;
   std::string status_;
-  int sceneX_ = 0, sceneY_ = 0, sceneW_ = 1, sceneH_ = 1;  // 3D area in framebuffer pixels (GL origin)
+  int sceneX_ = 0, sceneY_ = 0, sceneW_ = 1,
+      sceneH_ = 1;  // 3D area in framebuffer pixels (GL origin)
 
   // Checkpoints loading in the background.
   struct Loaded {

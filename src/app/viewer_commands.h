@@ -11,15 +11,15 @@ namespace mocast::app {
 class Viewer;
 
 struct Shortcut {
-  int key = 0;        // GLFW key code, 0 = none
+  int key = 0;  // GLFW key code, 0 = none
   bool shift = false;
   bool ctrl = false;
   std::string text() const;  // "Shift+Right", "Space", ...
 };
 
 struct ViewerCommand {
-  const char* id;        // stable name for scripts and settings, e.g. "toggle-heat"
-  const char* menu;      // "File", "View", "Playback", "Help"
+  const char* id;    // stable name for scripts and settings, e.g. "toggle-heat"
+  const char* menu;  // "File", "View", "Playback", "Help"
   const char* label;
   Shortcut shortcut;
   const char* help;

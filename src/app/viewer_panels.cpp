@@ -29,17 +29,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr ImGuiWindowFlags kPanelFlags =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_NoSavedSettings;
 
-ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
+ImVec4 toImVec4(const glm::vec4& c) {
+  return ImVec4(c.r, c.g, c.b, c.a);
+}
 
-std::string baseName(const std::string& path) { return fs::path(path).filename().string(); }
+std::string baseName(const std::string& path) {
+  return fs::path(path).filename().string();
+}
 
 }  // namespace
 
 struct ViewerPanels {
-  // [SECTION] menu bar -----------------------------------------------------------------------------
+  // [SECTION] menu bar
+  // -----------------------------------------------------------------------------
   static float menuBar(Viewer& v) {
     float height = 0;
     if (ImGui::BeginMainMenuBar()) {
@@ -69,9 +75,10 @@ struct ViewerPanels {
     return height;
   }
 
-  // [SECTION] timeline -----------------------------------------------------------------------------
-  // A clip scrubber: the whole clip, the observed band before the prediction start and the
-  // predicted span after it; dragging sets the prediction start.
+  // [SECTION] timeline
+  // ----------------------------------------------------------------------------- A clip scrubber:
+  // the whole clip, the observed band before the prediction start and the predicted span after it;
+  // dragging sets the prediction start.
   static void clipScrubber(Viewer& v) {
     Session& s = v.session();
     const int frames = std::max(1, s.frameCount());
@@ -82,13 +89,17 @@ struct ViewerPanels {
     auto xAt = [&](float f) { return o.x + width * f / float(frames); };
     dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), IM_COL32(38, 40, 45, 255), 3.0f);
     const int p = s.predictionStart();
-    dl->AddRectFilled(ImVec2(xAt(float(p - s.inputN())), o.y), ImVec2(xAt(float(p)), o.y + height), IM_COL32(86, 180, 233, 90));
-    dl->AddRectFilled(ImVec2(xAt(float(p)), o.y), ImVec2(xAt(float(p + s.outputN())), o.y + height), IM_COL32(230, 159, 0, 70));
+    dl->AddRectFilled(ImVec2(xAt(float(p - s.inputN())), o.y), ImVec2(xAt(float(p)), o.y + height),
+                      IM_COL32(86, 180, 233, 90));
+    dl->AddRectFilled(ImVec2(xAt(float(p)), o.y), ImVec2(xAt(float(p + s.outputN())), o.y + height),
+                      IM_COL32(230, 159, 0, 70));
     float head = xAt(float(p + s.horizon() - 1) + 0.5f);
-    dl->AddLine(ImVec2(head, o.y - 2), ImVec2(head, o.y + height + 2), IM_COL32(255, 255, 255, 220), 2.0f);
+    dl->AddLine(ImVec2(head, o.y - 2), ImVec2(head, o.y + height + 2), IM_COL32(255, 255, 255, 220),
+                2.0f);
     for (int t = 0; t <= 10; ++t) {
       float x = o.x + width * t / 10.0f;
-      dl->AddLine(ImVec2(x, o.y + height - 5), ImVec2(x, o.y + height), IM_COL32(200, 200, 200, 120));
+      dl->AddLine(ImVec2(x, o.y + height - 5), ImVec2(x, o.y + height),
+                  IM_COL32(200, 200, 200, 120));
     }
     if (ImGui::IsItemActive()) {
       float f = (ImGui::GetIO().MousePos.x - o.x) / std::max(width, 1.0f) * float(frames);
@@ -109,7 +120,8 @@ struct ViewerPanels {
     ImGui::Checkbox("advance", &v.settings().advance);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
-    ImGui::SliderFloat("speed", &v.settings().speed, 0.0625f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("speed", &v.settings().speed, 0.0625f, 8.0f, "%.2fx",
+                       ImGuiSliderFlags_Logarithmic);
     ImGui::SameLine();
     int start = s.predictionStart();
     ImGui::SetNextItemWidth(170);
@@ -127,7 +139,8 @@ struct ViewerPanels {
     clipScrubber(v);
   }
 
-  // [SECTION] plots --------------------------------------------------------------------------------
+  // [SECTION] plots
+  // --------------------------------------------------------------------------------
   static void plots(Viewer& v) {
     Session& s = v.session();
     const float columnWidth = (ImGui::GetContentRegionAvail().x - 16) / 3.0f;
@@ -159,15 +172,18 @@ struct ViewerPanels {
         for (const auto& f : forecasts) {
           const float* p = f->predicted.at(std::min(s.horizon(), f->predicted.frames) - 1, j);
           const float* q = truth + 3 * j;
-          float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+          float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                              (p[2] - q[2]) * (p[2] - q[2]));
           b.values.push_back(e);
           maxValue = std::max(maxValue, e);
         }
-        if (b.values.empty() || *std::max_element(b.values.begin(), b.values.end()) < 1e-3f) continue;  // constant joints
+        if (b.values.empty() || *std::max_element(b.values.begin(), b.values.end()) < 1e-3f)
+          continue;  // constant joints
         bars.push_back(std::move(b));
       }
       if (v.settings().sortJointBars)
-        std::stable_sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) { return a.values[0] > b.values[0]; });
+        std::stable_sort(bars.begin(), bars.end(),
+                         [](const Bar& a, const Bar& b) { return a.values[0] > b.values[0]; });
       barChart("bars", bars, colors, maxValue);
     } else {
       ImGui::TextDisabled(v.pendingModels() ? "loading models..." : "no model: open a checkpoint");
@@ -189,7 +205,8 @@ struct ViewerPanels {
     // Rolling-forecast error over the whole clip, with the current start.
     ImGui::BeginChild("rolling-plot", ImVec2(0, 0), true);
     if (v.forecastTotal_ > 0 && v.forecastDone_ < v.forecastTotal_)
-      ImGui::Text("error over the clip (mean over the horizon)  computing %d/%d", v.forecastDone_.load(), v.forecastTotal_.load());
+      ImGui::Text("error over the clip (mean over the horizon)  computing %d/%d",
+                  v.forecastDone_.load(), v.forecastTotal_.load());
     else
       ImGui::Text("error over the clip (mean over the horizon)");
     LinePlotSpec rs;
@@ -202,7 +219,8 @@ struct ViewerPanels {
     ImGui::EndChild();
   }
 
-  // [SECTION] side panel ---------------------------------------------------------------------------
+  // [SECTION] side panel
+  // ---------------------------------------------------------------------------
   static void sequences(Viewer& v) {
     Session& s = v.session();
     ImGui::TextUnformatted("Sequences");
@@ -218,7 +236,8 @@ struct ViewerPanels {
       ImGui::PushID(int(t));
       ImGui::Checkbox("##visible", &track.visible);
       ImGui::SameLine();
-      ImGui::ColorEdit4("##color", &track.color.r, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoLabel);
+      ImGui::ColorEdit4("##color", &track.color.r,
+                        ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoLabel);
       ImGui::SameLine();
       ImGui::TextUnformatted(track.name.c_str());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", track.source.c_str());
@@ -248,19 +267,25 @@ struct ViewerPanels {
     }
     const motion::Clip& c = s.clip();
     ImGui::TextWrapped("%s", baseName(c.path).c_str());
-    ImGui::Text("format %s, %d joints", std::string(motion::formatName(c.format)).c_str(), c.skeleton.jointCount());
+    ImGui::Text("format %s, %d joints", std::string(motion::formatName(c.format)).c_str(),
+                c.skeleton.jointCount());
     ImGui::Text("%d frames at %g fps%s", c.frameCount, c.fps, c.fpsEstimated ? " (estimated)" : "");
     if (c.datasetStep > 1)
-      ImGui::TextWrapped("models see every %d frames, labelled %g Hz (LearnTrajDep); 1 step = %.1f ms real", c.datasetStep,
-                         c.datasetFps, s.realFrameMs());
-    ImGui::TextWrapped("units: %s (%s)", std::string(motion::unitsName(c.units.units)).c_str(), c.units.reason.c_str());
+      ImGui::TextWrapped(
+          "models see every %d frames, labelled %g Hz (LearnTrajDep); 1 step = %.1f ms real",
+          c.datasetStep, c.datasetFps, s.realFrameMs());
+    ImGui::TextWrapped("units: %s (%s)", std::string(motion::unitsName(c.units.units)).c_str(),
+                       c.units.reason.c_str());
     ImGui::Text("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
     if (const motion::MappedMotion* m = s.mapped()) {
       const motion::MapBinding& b = m->binding();
-      ImGui::TextWrapped("joint map: %s, %d of %d %s joints; models see it at %g Hz, %s", b.map.name.c_str(), b.covered,
-                         b.required, b.set.name.c_str(), m->modelFps(),
-                         m->scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
-      if (!b.unmapped.empty() && ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)", b.unmapped.size())) {
+      ImGui::TextWrapped(
+          "joint map: %s, %d of %d %s joints; models see it at %g Hz, %s", b.map.name.c_str(),
+          b.covered, b.required, b.set.name.c_str(), m->modelFps(),
+          m->scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
+      if (!b.unmapped.empty() &&
+          ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)",
+                          b.unmapped.size())) {
         std::string names;
         for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
         ImGui::TextWrapped("%s", names.c_str());
@@ -277,10 +302,11 @@ struct ViewerPanels {
       const auto& info = t.predictor->info();
       ImGui::Spacing();
       ImGui::TextColored(toImVec4(t.color), "%s", t.name.c_str());
-      ImGui::Text("%s, %d -> %d frames, %s", model::archName(info.spec.arch).c_str(), info.spec.inputN, info.spec.outputN,
-                  info.jointSet.name.c_str());
+      ImGui::Text("%s, %d -> %d frames, %s", model::archName(info.spec.arch).c_str(),
+                  info.spec.inputN, info.spec.outputN, info.jointSet.name.c_str());
       if (info.spec.arch != model::Arch::ZeroVelocity)
-        ImGui::Text("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6, info.spec.dctN);
+        ImGui::Text("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
+                    info.spec.dctN);
       auto rolling = s.rollingError(&t - &s.tracks()[0]);
       double sum = 0;
       int n = 0;
@@ -299,13 +325,16 @@ struct ViewerPanels {
     if (ImGui::SmallButton("clear")) v.messages_.clear();
   }
 
-  // [SECTION] dialogs and overlays -----------------------------------------------------------------
+  // [SECTION] dialogs and overlays
+  // -----------------------------------------------------------------
   static void openDialog(Viewer& v) {
     if (v.showOpenDialog_) ImGui::OpenPopup("Open");
     v.showOpenDialog_ = false;
     ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
     if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
-      ImGui::TextWrapped("A clip (.bvh, H3.6M or CMU .txt) or a checkpoint folder (with meta.json). You can also drop files on the window.");
+      ImGui::TextWrapped(
+          "A clip (.bvh, H3.6M or CMU .txt) or a checkpoint folder (with meta.json). You can also "
+          "drop files on the window.");
       ImGui::SetNextItemWidth(-1);
       if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
       bool go = ImGui::InputText("##path", &v.openBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
@@ -331,9 +360,11 @@ struct ViewerPanels {
   static void help(Viewer& v) {
     if (!v.showHelp_) return;
     ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.92f);
-    ImGui::Begin("Shortcuts (H to close)", &v.showHelp_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::Begin("Shortcuts (H to close)", &v.showHelp_,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
     if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg)) {
       for (const ViewerCommand& c : viewerCommands()) {
         ImGui::TableNextRow();
@@ -347,7 +378,9 @@ struct ViewerPanels {
       ImGui::EndTable();
     }
     ImGui::Separator();
-    ImGui::TextUnformatted("Mouse: left-drag orbits, right-drag pans, wheel zooms. Click a plot to move the playhead.");
+    ImGui::TextUnformatted(
+        "Mouse: left-drag orbits, right-drag pans, wheel zooms. Click a plot to move the "
+        "playhead.");
     ImGui::End();
   }
 
@@ -357,17 +390,20 @@ struct ViewerPanels {
     float top = io.DisplaySize.y - float(v.sceneY_ + v.sceneH_);
     ViewSettings vs = v.viewSettings();
     render::drawLegend(dl, buildLegend(v.session_, vs), float(v.sceneX_), top);
-    render::drawCaption(dl, captionText(v.session_, v.session_.horizon()), float(v.sceneX_), top, float(v.sceneW_),
-                        float(v.sceneH_));
+    render::drawCaption(dl, captionText(v.session_, v.session_.horizon()), float(v.sceneX_), top,
+                        float(v.sceneW_), float(v.sceneH_));
     if (v.layout() == Layout::SideBySide) {
       std::vector<const Track*> visible;
       for (const Track& t : v.session_.tracks())
         if (t.visible) visible.push_back(&t);
       for (size_t i = 0; i < visible.size() && visible.size() > 1; ++i) {
         float x = float(v.sceneX_) + float(v.sceneW_) * float(i) / float(visible.size());
-        dl->AddText(ImVec2(x + 10, top + float(v.sceneH_) - 50), ImGui::ColorConvertFloat4ToU32(toImVec4(visible[i]->color)),
+        dl->AddText(ImVec2(x + 10, top + float(v.sceneH_) - 50),
+                    ImGui::ColorConvertFloat4ToU32(toImVec4(visible[i]->color)),
                     visible[i]->name.c_str());
-        if (i > 0) dl->AddLine(ImVec2(x, top), ImVec2(x, top + float(v.sceneH_)), IM_COL32(0, 0, 0, 200), 2.0f);
+        if (i > 0)
+          dl->AddLine(ImVec2(x, top), ImVec2(x, top + float(v.sceneH_)), IM_COL32(0, 0, 0, 200),
+                      2.0f);
       }
     }
   }
@@ -379,7 +415,8 @@ void Viewer::drawPanels() {
   ImGuiIO& io = ImGui::GetIO();
   const float scale = settings_.uiScale;
   const float menuHeight = ViewerPanels::menuBar(*this);
-  const float sideWidth = 330.0f * scale, bottomHeight = std::min(310.0f * scale, io.DisplaySize.y * 0.45f);
+  const float sideWidth = 330.0f * scale,
+              bottomHeight = std::min(310.0f * scale, io.DisplaySize.y * 0.45f);
   const ImVec2 size = io.DisplaySize;
 
   ImGui::SetNextWindowPos(ImVec2(0, size.y - bottomHeight));
@@ -389,7 +426,8 @@ void Viewer::drawPanels() {
     ViewerPanels::timeline(*this);
     ViewerPanels::plots(*this);
   } else {
-    ImGui::TextDisabled("Open a clip: File > Open (Ctrl+O), drop a file on the window, or File > Open the demo.");
+    ImGui::TextDisabled(
+        "Open a clip: File > Open (Ctrl+O), drop a file on the window, or File > Open the demo.");
   }
   ImGui::End();
 

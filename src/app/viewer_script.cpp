@@ -88,9 +88,11 @@ int keyCode(const std::string& k) {
 }  // namespace
 
 void ViewerScript::step(Viewer& viewer) {
-  stepTimes_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  stepTimes_.push_back(
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
   if (stepTimes_.size() == 2)
-    firstFrameUnix_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    firstFrameUnix_ =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   if (waitFrames_ > 0) {
     --waitFrames_;
     return;
@@ -118,8 +120,10 @@ void ViewerScript::step(Viewer& viewer) {
     ++next_;
     if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());
     if (s.contains("command")) {
-      if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>())) c->run(viewer);
-      else failures_.push_back(where + ": unknown command " + s["command"].dump());
+      if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>()))
+        c->run(viewer);
+      else
+        failures_.push_back(where + ": unknown command " + s["command"].dump());
     }
     if (s.contains("export")) {
       if (std::string error = fillExportForm(viewer, s["export"]); !error.empty())
@@ -132,8 +136,10 @@ void ViewerScript::step(Viewer& viewer) {
     if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
     if (s.contains("toggle_track")) {
       size_t i = s["toggle_track"].get<size_t>();
-      if (i < viewer.session().tracks().size()) viewer.session().tracks()[i].visible = !viewer.session().tracks()[i].visible;
-      else failures_.push_back(where + ": no track " + std::to_string(i));
+      if (i < viewer.session().tracks().size())
+        viewer.session().tracks()[i].visible = !viewer.session().tracks()[i].visible;
+      else
+        failures_.push_back(where + ": no track " + std::to_string(i));
     }
     if (s.contains("screenshot")) viewer.requestScreenshot(s["screenshot"].get<std::string>());
     if (s.contains("expect")) {
@@ -141,14 +147,16 @@ void ViewerScript::step(Viewer& viewer) {
       auto fail = [&](const std::string& what) { failures_.push_back(where + ": " + what); };
       if (e.contains("layout") && e["layout"].get<std::string>() != viewer.settings().layout)
         fail("layout is " + viewer.settings().layout);
-      if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat) fail("heat differs");
+      if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat)
+        fail("heat differs");
       if (e.contains("tracks") && e["tracks"].get<size_t>() != viewer.session().tracks().size())
         fail("tracks: " + std::to_string(viewer.session().tracks().size()));
       if (e.contains("horizon") && e["horizon"].get<int>() != viewer.session().horizon())
         fail("horizon is " + std::to_string(viewer.session().horizon()));
       if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
         fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
-      if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing()) fail("playing differs");
+      if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing())
+        fail("playing differs");
       if (e.contains("export_dialog") &&
           e["export_dialog"].get<bool>() != viewer.exportDialogShown())
         fail("the Export dialog is not as expected");
@@ -223,7 +231,8 @@ void ViewerScript::injectInput(Viewer& viewer) {
 int ViewerScript::report(Viewer& viewer, const std::string& path) {
   int glErrors = render::glErrorCount();
   std::vector<double> frameMs;
-  for (size_t i = 1; i < stepTimes_.size(); ++i) frameMs.push_back(1000.0 * (stepTimes_[i] - stepTimes_[i - 1]));
+  for (size_t i = 1; i < stepTimes_.size(); ++i)
+    frameMs.push_back(1000.0 * (stepTimes_[i] - stepTimes_[i - 1]));
   nlohmann::json r = {
       {"script", path_},
       {"steps", steps_.size()},
@@ -241,7 +250,10 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"camera_distance", viewer.camera_.distance}}},
       {"export", exportJson(viewer.lastExport())},
       {"exports", exports_},
-      {"timing", {{"frames", stepTimes_.size()}, {"frame_ms", frameMs}, {"first_frame_unix_s", firstFrameUnix_}}}};
+      {"timing",
+       {{"frames", stepTimes_.size()},
+        {"frame_ms", frameMs},
+        {"first_frame_unix_s", firstFrameUnix_}}}};
   if (!path.empty()) {
     std::ofstream out(path);
     out << r.dump(2) << "\n";

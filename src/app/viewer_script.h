@@ -1,7 +1,8 @@
 // Scripted input for the viewer (`mocast view --script tests/gui/NAME.json`): a list of steps run
 // one per frame through the same paths as a user's input (commands, injected key presses and
 // mouse drags, scrubbing), with screenshots. At the end it writes a JSON report (GL errors, final
-// state, frame timing) and the viewer exits with status 0 only if every step worked and no GL error occurred.
+// state, frame timing) and the viewer exits with status 0 only if every step worked and no GL error
+// occurred.
 //
 // Steps: {"open": PATH}, {"wait_models": true}, {"wait_forecasts": true}, {"frames": N},
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},

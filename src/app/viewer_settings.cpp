@@ -14,14 +14,18 @@ namespace mocast::app {
 namespace fs = std::filesystem;
 
 std::string ViewerSettings::configPath() {
-  if (const char* d = std::getenv("MOCAST_CONFIG_DIR"); d && *d) return std::string(d) + "/viewer.json";
-  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return std::string(x) + "/mocast/viewer.json";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.config/mocast/viewer.json";
+  if (const char* d = std::getenv("MOCAST_CONFIG_DIR"); d && *d)
+    return std::string(d) + "/viewer.json";
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+    return std::string(x) + "/mocast/viewer.json";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::string(h) + "/.config/mocast/viewer.json";
   return "mocast-viewer.json";
 }
 
 void ViewerSettings::addFlags(CLI::App* cmd) {
-#define MOCAST_FLAG(type, name, key, flag, def, help) cmd->add_option(flag, name, help)->capture_default_str();
+#define MOCAST_FLAG(type, name, key, flag, def, help) \
+  cmd->add_option(flag, name, help)->capture_default_str();
   MOCAST_VIEWER_SETTINGS(MOCAST_FLAG)
 #undef MOCAST_FLAG
 }
@@ -31,10 +35,10 @@ void ViewerSettings::load() {
   if (!text) return;
   nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
   if (!j.is_object()) return;
-#define MOCAST_LOAD(type, name, key, flag, def, help)      \
-  if (j.contains(key)) try {                               \
-      name = j[key].get<type>();                           \
-    } catch (const nlohmann::json::exception&) {           \
+#define MOCAST_LOAD(type, name, key, flag, def, help) \
+  if (j.contains(key)) try {                          \
+      name = j[key].get<type>();                      \
+    } catch (const nlohmann::json::exception&) {      \
     }
   MOCAST_VIEWER_SETTINGS(MOCAST_LOAD)
 #undef MOCAST_LOAD
@@ -57,7 +61,8 @@ bool ViewerSettings::save() const {
 
 void ViewerSettings::addRecent(const std::string& path) {
   std::string absolute = fs::absolute(path).lexically_normal().string();
-  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute), recentFiles.end());
+  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute),
+                    recentFiles.end());
   recentFiles.insert(recentFiles.begin(), absolute);
   if (recentFiles.size() > 12) recentFiles.resize(12);
 }

@@ -46,11 +46,13 @@ struct Reader {
   const nlohmann::json& j;
   const std::string& path;
   Error bad(const std::string& key, const std::string& want) const {
-    return makeError(path, 0, 0, "meta.json: '" + key + "' " + want,
-                     "meta.json is written by mocast train/import-pytorch; re-create the checkpoint");
+    return makeError(
+        path, 0, 0, "meta.json: '" + key + "' " + want,
+        "meta.json is written by mocast train/import-pytorch; re-create the checkpoint");
   }
   template <class T>
-  Status get(const nlohmann::json& obj, const std::string& key, T& out, const std::string& want) const {
+  Status get(const nlohmann::json& obj, const std::string& key, T& out,
+             const std::string& want) const {
     auto it = obj.find(key);
     if (it == obj.end()) return bad(key, "is missing");
     try {
@@ -69,20 +71,26 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   if (!j.is_object()) return r.bad("(top level)", "must be an object");
   std::string magic;
   MOCAST_TRY(r.get(j, "magic", magic, "must be a string"));
-  if (magic != kCheckpointMagic) return r.bad("magic", "is '" + magic + "', not '" + kCheckpointMagic + "'");
+  if (magic != kCheckpointMagic)
+    return r.bad("magic", "is '" + magic + "', not '" + kCheckpointMagic + "'");
   int version = 0;
   MOCAST_TRY(r.get(j, "format_version", version, "must be an integer"));
   if (version != kCheckpointVersion)
-    return makeError(path, 0, 0, "meta.json format_version " + std::to_string(version) + " is not supported (this mocast reads " +
-                                     std::to_string(kCheckpointVersion) + ")",
+    return makeError(path, 0, 0,
+                     "meta.json format_version " + std::to_string(version) +
+                         " is not supported (this mocast reads " +
+                         std::to_string(kCheckpointVersion) + ")",
                      "use the mocast version that wrote this checkpoint, or re-train");
   CheckpointMeta m;
   std::string arch;
   MOCAST_TRY(r.get(j, "name", m.name, "must be a string"));
   MOCAST_TRY(r.get(j, "arch", arch, "must be a string"));
-  if (arch == "ltd") m.spec.arch = Arch::Ltd;
-  else if (arch == "dense") m.spec.arch = Arch::Dense;
-  else return r.bad("arch", "is '" + arch + "'; expected ltd or dense");
+  if (arch == "ltd")
+    m.spec.arch = Arch::Ltd;
+  else if (arch == "dense")
+    m.spec.arch = Arch::Dense;
+  else
+    return r.bad("arch", "is '" + arch + "'; expected ltd or dense");
   MOCAST_TRY(r.get(j, "node_n", m.spec.nodeCount, "must be an integer"));
   MOCAST_TRY(r.get(j, "dct_n", m.spec.dctN, "must be an integer"));
   MOCAST_TRY(r.get(j, "input_n", m.spec.inputN, "must be an integer"));
@@ -97,14 +105,19 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   if (m.spec.arch == Arch::Dense) {
     std::string first;
     MOCAST_TRY(r.get(h, "first_layer", first, "must be a string"));
-    if (first == "keep") m.spec.firstLayer = DenseFirstLayer::Keep;
-    else if (first == "bottleneck") m.spec.firstLayer = DenseFirstLayer::Bottleneck;
-    else return r.bad("hyper.first_layer", "must be keep or bottleneck");
+    if (first == "keep")
+      m.spec.firstLayer = DenseFirstLayer::Keep;
+    else if (first == "bottleneck")
+      m.spec.firstLayer = DenseFirstLayer::Bottleneck;
+    else
+      return r.bad("hyper.first_layer", "must be keep or bottleneck");
     MOCAST_TRY(r.get(h, "growth", m.spec.growth, "must be an integer"));
     MOCAST_TRY(r.get(h, "leaky_slope", m.spec.leakySlope, "must be a number"));
   }
   auto limits = [&](const std::string& key, int v, int lo, int hi) -> Status {
-    if (v < lo || v > hi) return r.bad(key, "is " + std::to_string(v) + "; expected " + std::to_string(lo) + " to " + std::to_string(hi));
+    if (v < lo || v > hi)
+      return r.bad(key, "is " + std::to_string(v) + "; expected " + std::to_string(lo) + " to " +
+                            std::to_string(hi));
     return okStatus();
   };
   MOCAST_TRY(limits("input_n", m.spec.inputN, 1, 1000));
@@ -115,8 +128,8 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   if (m.spec.arch == Arch::Dense) MOCAST_TRY(limits("hyper.growth", m.spec.growth, 1, 8192));
   if (auto set = motion::findJointSet(m.spec.jointSet)) {
     if (set->nodeCount() != m.spec.nodeCount)
-      return r.bad("node_n", "is " + std::to_string(m.spec.nodeCount) + " but joint set " + set->name + " has " +
-                                 std::to_string(set->nodeCount()) + " nodes");
+      return r.bad("node_n", "is " + std::to_string(m.spec.nodeCount) + " but joint set " +
+                                 set->name + " has " + std::to_string(set->nodeCount()) + " nodes");
     m.skeleton = set->skeleton == motion::Format::H36m ? "h36m" : "cmu";
     m.skeletonJoints = set->skeletonJoints;
   } else {
@@ -124,8 +137,10 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   }
   if (j.contains("units") && j["units"].is_string()) m.units = j["units"];
   if (j.contains("fps") && j["fps"].is_number()) m.fps = j["fps"];
-  if (j.contains("fps_convention") && j["fps_convention"].is_string()) m.fpsConvention = j["fps_convention"];
-  if (j.contains("parameters") && j["parameters"].is_number_integer()) m.parameters = j["parameters"];
+  if (j.contains("fps_convention") && j["fps_convention"].is_string())
+    m.fpsConvention = j["fps_convention"];
+  if (j.contains("parameters") && j["parameters"].is_number_integer())
+    m.parameters = j["parameters"];
   if (j.contains("weights") && j["weights"].is_object()) {
     const auto& w = j["weights"];
     if (w.contains("file") && w["file"].is_string()) m.weightsFile = w["file"];
@@ -150,8 +165,9 @@ Result<CheckpointMeta> readMeta(const std::string& checkpointDir) {
   std::string dir = resolveCheckpointFolder(checkpointDir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    return makeError(checkpointDir, 0, 0, "checkpoint folder not found",
-                     "a checkpoint is a folder with meta.json and weights.pt (see assets/checkpoints/)");
+    return makeError(
+        checkpointDir, 0, 0, "checkpoint folder not found",
+        "a checkpoint is a folder with meta.json and weights.pt (see assets/checkpoints/)");
   std::string path = dir + "/meta.json";
   auto text = readWholeFile(path, 64 << 20);
   if (!text) return text.error();
@@ -159,19 +175,23 @@ Result<CheckpointMeta> readMeta(const std::string& checkpointDir) {
   try {
     j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::parse_error& e) {
-    return makeError(path, 0, int(e.byte), "meta.json is not valid JSON", "re-create the checkpoint");
+    return makeError(path, 0, int(e.byte), "meta.json is not valid JSON",
+                     "re-create the checkpoint");
   }
   return metaFromJson(j, path);
 }
 
-Status writeCheckpointFolder(const std::string& dir, const std::map<std::string, std::string>& files) {
+Status writeCheckpointFolder(const std::string& dir,
+                             const std::map<std::string, std::string>& files) {
   fs::path target(dir);
   std::error_code ec;
   if (target.has_parent_path() && !fs::is_directory(target.parent_path(), ec))
     fs::create_directories(target.parent_path(), ec);
   std::string staging = temporaryPathFor(dir);
   fs::create_directories(staging, ec);
-  if (ec) return makeError(dir, 0, 0, "cannot create " + staging + ": " + ec.message(), "check that the folder is writable");
+  if (ec)
+    return makeError(dir, 0, 0, "cannot create " + staging + ": " + ec.message(),
+                     "check that the folder is writable");
   for (const auto& [name, bytes] : files) {
     std::ofstream out(staging + "/" + name, std::ios::binary);
     out.write(bytes.data(), std::streamsize(bytes.size()));
@@ -191,7 +211,9 @@ Status writeCheckpointFolder(const std::string& dir, const std::map<std::string,
     return makeError(dir, 0, 0, "cannot replace the checkpoint folder", "check permissions");
   }
   fs::rename(staging, dir, ec);
-  if (ec) return makeError(dir, 0, 0, "cannot move the new checkpoint into place: " + ec.message(), "check permissions");
+  if (ec)
+    return makeError(dir, 0, 0, "cannot move the new checkpoint into place: " + ec.message(),
+                     "check permissions");
   fs::remove_all(previous, ec);
   return okStatus();
 }

@@ -17,14 +17,15 @@ inline constexpr const char* kCheckpointMagic = "mocast-checkpoint";
 inline constexpr int kCheckpointVersion = 1;
 
 struct CheckpointMeta {
-  std::string name;              // e.g. "ltd-cmu-3d-10-25"; contains the architecture
+  std::string name;  // e.g. "ltd-cmu-3d-10-25"; contains the architecture
   ModelSpec spec;
-  std::string dataset = "h36m";  // "h36m", "cmu", or "bvh:<collection>"
-  std::string skeleton = "h36m"; // the skeleton the joint set indexes
+  std::string dataset = "h36m";   // "h36m", "cmu", or "bvh:<collection>"
+  std::string skeleton = "h36m";  // the skeleton the joint set indexes
   int skeletonJoints = 32;
   std::string units = "mm";
   double fps = 25.0;
-  std::string fpsConvention = "every second frame of the 50 Hz files, labelled 40 ms apart (LearnTrajDep)";
+  std::string fpsConvention =
+      "every second frame of the 50 Hz files, labelled 40 ms apart (LearnTrajDep)";
   long long parameters = 0;
   std::string weightsFile = "weights.pt";
   std::string weightsDtype = "float32";
@@ -39,7 +40,8 @@ Result<CheckpointMeta> readMeta(const std::string& checkpointDir);
 
 // Writes `files` (name → bytes) as the folder `dir`, atomically: a sibling temporary folder is
 // filled and then swapped in, so an interrupted write leaves the previous checkpoint intact.
-Status writeCheckpointFolder(const std::string& dir, const std::map<std::string, std::string>& files);
+Status writeCheckpointFolder(const std::string& dir,
+                             const std::map<std::string, std::string>& files);
 
 // Where a checkpoint folder really is: `dir`, or the previous copy kept by an interrupted swap.
 std::string resolveCheckpointFolder(const std::string& dir);

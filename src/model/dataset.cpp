@@ -17,9 +17,9 @@ std::string datasetName(Dataset d) {
 
 const std::vector<std::string>& h36mActions() {
   static const std::vector<std::string> a = {
-      "walking", "eating",  "smoking",  "discussion", "directions",  "greeting",    "phoning",
-      "posing",  "purchases", "sitting", "sittingdown", "takingphoto", "waiting", "walkingdog",
-      "walkingtogether"};
+      "walking",     "eating",      "smoking", "discussion", "directions",
+      "greeting",    "phoning",     "posing",  "purchases",  "sitting",
+      "sittingdown", "takingphoto", "waiting", "walkingdog", "walkingtogether"};
   return a;
 }
 
@@ -36,9 +36,12 @@ FileListing listH36m(const std::string& dataDir, const std::vector<int>& subject
   for (int s : subjects)
     for (const std::string& a : actions)
       for (int sub = 1; sub <= 2; ++sub) {
-        std::string path = dataDir + "/S" + std::to_string(s) + "/" + a + "_" + std::to_string(sub) + ".txt";
-        if (fs::is_regular_file(path)) out.files.push_back({path, a, s, sub});
-        else out.missing.push_back(path);
+        std::string path =
+            dataDir + "/S" + std::to_string(s) + "/" + a + "_" + std::to_string(sub) + ".txt";
+        if (fs::is_regular_file(path))
+          out.files.push_back({path, a, s, sub});
+        else
+          out.missing.push_back(path);
       }
   return out;
 }
@@ -59,10 +62,12 @@ FileListing listCmu(const std::string& dataDir, const std::string& split,
       std::string prefix = a + "_";
       if (name.rfind(prefix, 0) != 0 || e.path().extension() != ".txt") continue;
       std::string k = name.substr(prefix.size(), name.size() - prefix.size() - 4);
-      if (!k.empty() && k.find_first_not_of("0123456789") == std::string::npos) ks.push_back(std::stoi(k));
+      if (!k.empty() && k.find_first_not_of("0123456789") == std::string::npos)
+        ks.push_back(std::stoi(k));
     }
     std::sort(ks.begin(), ks.end());
-    for (int k : ks) out.files.push_back({folder + "/" + a + "_" + std::to_string(k) + ".txt", a, 0, k});
+    for (int k : ks)
+      out.files.push_back({folder + "/" + a + "_" + std::to_string(k) + ".txt", a, 0, k});
   }
   return out;
 }
@@ -71,7 +76,8 @@ Result<motion::Positions> loadDatasetSequence(const std::string& path) {
   auto clip = motion::loadClip(path);
   if (!clip) return clip.error();
   if (clip->format == motion::Format::Bvh)
-    return makeError(path, 0, 0, "expected an H3.6M or CMU exp-map file", "dataset folders hold .txt exp-map clips");
+    return makeError(path, 0, 0, "expected an H3.6M or CMU exp-map file",
+                     "dataset folders hold .txt exp-map clips");
   motion::FkOptions fk;
   fk.zeroRoot = true;
   fk.datasetRate = true;

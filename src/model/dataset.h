@@ -21,8 +21,8 @@ const std::vector<std::string>& cmuActions();   // basketball, basketball_signal
 struct SequenceFile {
   std::string path;
   std::string action;
-  int subject = 0;     // H3.6M subject (S1 → 1); 0 for CMU
-  int subaction = 0;   // H3.6M 1|2; CMU file number k
+  int subject = 0;    // H3.6M subject (S1 → 1); 0 for CMU
+  int subaction = 0;  // H3.6M 1|2; CMU file number k
 };
 
 struct FileListing {

@@ -19,7 +19,8 @@ std::vector<double> dctForward(const std::vector<double>& series, int n, int wid
   std::vector<double> out(size_t(keep) * width, 0.0);
   for (int k = 0; k < keep; ++k)
     for (int i = 0; i < n; ++i)
-      for (int c = 0; c < width; ++c) out[size_t(k) * width + c] += d[size_t(k) * n + i] * series[size_t(i) * width + c];
+      for (int c = 0; c < width; ++c)
+        out[size_t(k) * width + c] += d[size_t(k) * n + i] * series[size_t(i) * width + c];
   return out;
 }
 
@@ -28,7 +29,8 @@ std::vector<double> dctInverse(const std::vector<double>& coeffs, int n, int wid
   std::vector<double> out(size_t(n) * width, 0.0);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < keep; ++k)
-      for (int c = 0; c < width; ++c) out[size_t(i) * width + c] += d[size_t(k) * n + i] * coeffs[size_t(k) * width + c];
+      for (int c = 0; c < width; ++c)
+        out[size_t(i) * width + c] += d[size_t(k) * n + i] * coeffs[size_t(k) * width + c];
   return out;
 }
 

@@ -35,8 +35,8 @@ std::vector<std::vector<float>> windowErrors(Predictor& predictor, const TestSet
       const motion::Positions& seq = set.split.sequences[w.sequence];
       for (int t = 0; t < inN; ++t)
         for (size_t k = 0; k < js.used.size(); ++k)
-          std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k], seq.at(w.firstFrame + t, js.used[k]),
-                      3 * sizeof(float));
+          std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
+                      seq.at(w.firstFrame + t, js.used[k]), 3 * sizeof(float));
     }
     predictor.predictNodes(in.data(), batch, fut.data());
     std::vector<float> frame(size_t(joints) * 3);
@@ -101,9 +101,11 @@ EvalTable evaluate(const std::vector<Predictor*>& predictors, const TestSet& set
         }
       table.rows.push_back(row);
     }
-    EvalRow average{p->info().name, "average", std::vector<std::optional<double>>(frames.size()), 0};
+    EvalRow average{p->info().name, "average", std::vector<std::optional<double>>(frames.size()),
+                    0};
     for (size_t h = 0; h < frames.size(); ++h)
-      if (frames[h] < outN && !set.actions.empty()) average.mpjpe[h] = avgSum[h] / set.actions.size();
+      if (frames[h] < outN && !set.actions.empty())
+        average.mpjpe[h] = avgSum[h] / set.actions.size();
     for (const TestWindow& w : set.windows) (void)w, ++average.windows;
     table.rows.push_back(average);
   }

@@ -18,7 +18,7 @@ std::vector<int> horizonMs(int outputN);
 
 struct EvalRow {
   std::string model;
-  std::string action;                       // or "average"
+  std::string action;                        // or "average"
   std::vector<std::optional<double>> mpjpe;  // one per horizon; empty where the model stops short
   int windows = 0;
 };

@@ -136,7 +136,9 @@ void forwardTrainNode(const float* x, float* y, Shape s, std::int64_t n, const f
     }
     if (mask.active)
       for (std::int64_t f = 0; f < F; ++f)
-        out[f] = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold) ? out[f] * mask.scale : 0.0f;
+        out[f] = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold)
+                     ? out[f] * mask.scale
+                     : 0.0f;
   }
 }
 
@@ -154,7 +156,8 @@ void forwardEvalNode(const float* x, float* y, Shape s, std::int64_t n, const fl
   for (std::int64_t b = 0; b < B; ++b) {
     const float* row = x + (n * B + b) * F;
     float* out = y + (n * B + b) * F;
-    for (std::int64_t f = 0; f < F; ++f) out[f] = activate(row[f] * scale[f] + shift[f], st.activation, slope);
+    for (std::int64_t f = 0; f < F; ++f)
+      out[f] = activate(row[f] * scale[f] + shift[f], st.activation, slope);
   }
 }
 
@@ -174,7 +177,9 @@ void backwardNode(const float* x, const float* y, const float* gy, float* gx, Sh
       float a = y[o + f] * unscale;  // activation output where kept
       float d = st.activation == Activation::Tanh ? 1.0f - a * a : (a > 0.0f ? 1.0f : slope);
       float g = gy[o + f] * d;
-      if (mask.active) g = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold) ? g * mask.scale : 0.0f;
+      if (mask.active)
+        g = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold) ? g * mask.scale
+                                                                             : 0.0f;
       float xhat = (x[o + f] - mu[f]) * is[f];
       gx[o + f] = g;
       sumG[f] += g;
@@ -214,10 +219,11 @@ class BnActFunction : public torch::autograd::Function<BnActFunction> {
     auto mean = torch::empty({s.n * s.f}, x.options());
     auto invstd = torch::empty({s.n * s.f}, x.options());
     DropoutMask mask = DropoutMask::make(dropout, std::uint64_t(seed));
-    const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(), *pb = beta.data_ptr<float>(),
-                *pbias = bias.data_ptr<float>();
-    float *py = y.data_ptr<float>(), *prm = runningMean.data_ptr<float>(), *prv = runningVar.data_ptr<float>(),
-          *pm = mean.data_ptr<float>(), *pi = invstd.data_ptr<float>();
+    const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(),
+                *pb = beta.data_ptr<float>(), *pbias = bias.data_ptr<float>();
+    float *py = y.data_ptr<float>(), *prm = runningMean.data_ptr<float>(),
+          *prv = runningVar.data_ptr<float>(), *pm = mean.data_ptr<float>(),
+          *pi = invstd.data_ptr<float>();
     at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
       for (std::int64_t n = lo; n < hi; ++n)
         forwardTrainNode(px, py, s, n, pg, pb, pbias, prm, prv, pm, pi, st, mask);
@@ -245,20 +251,35 @@ class BnActFunction : public torch::autograd::Function<BnActFunction> {
     auto gGamma = torch::empty_like(gamma);
     auto gBeta = torch::empty_like(gamma);
     const float *px = x.data_ptr<float>(), *py = y.data_ptr<float>(), *pgy = gy.data_ptr<float>(),
-                *pg = gamma.data_ptr<float>(), *pm = mean.data_ptr<float>(), *pi = invstd.data_ptr<float>();
-    float *pgx = gx.data_ptr<float>(), *pgg = gGamma.data_ptr<float>(), *pgb = gBeta.data_ptr<float>();
+                *pg = gamma.data_ptr<float>(), *pm = mean.data_ptr<float>(),
+                *pi = invstd.data_ptr<float>();
+    float *pgx = gx.data_ptr<float>(), *pgg = gGamma.data_ptr<float>(),
+          *pgb = gBeta.data_ptr<float>();
     at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
-      for (std::int64_t n = lo; n < hi; ++n) backwardNode(px, py, pgy, pgx, s, n, pg, pm, pi, pgg, pgb, st, mask);
+      for (std::int64_t n = lo; n < hi; ++n)
+        backwardNode(px, py, pgy, pgx, s, n, pg, pm, pi, pgg, pgb, st, mask);
     });
-    // The conv bias cancels in training-mode BN, so its gradient is exactly zero: leave it undefined.
-    return {gx, gGamma, gBeta, torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor(),
-            torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor()};
+    // The conv bias cancels in training-mode BN, so its gradient is exactly zero: leave it
+    // undefined.
+    return {gx,
+            gGamma,
+            gBeta,
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor(),
+            torch::Tensor()};
   }
 };
 
 }  // namespace
 
-torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& att) {
+torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
+                        const torch::Tensor& att) {
   const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
   torch::Tensor support = x.reshape({n * b, fin}).mm(weight);
   return att.mm(support.view({n, b * fout})).view({n, b, fout});
@@ -281,12 +302,13 @@ torch::Tensor batchNormActDropout(const torch::Tensor& xIn, const torch::Tensor&
   torch::NoGradGuard guard;
   Shape s{x.size(0), x.size(1), x.size(2)};
   auto y = torch::empty_like(x);
-  const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(), *pb = beta.data_ptr<float>(),
-              *pbias = bias.data_ptr<float>(), *prm = runningMean.data_ptr<float>(),
-              *prv = runningVar.data_ptr<float>();
+  const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(),
+              *pb = beta.data_ptr<float>(), *pbias = bias.data_ptr<float>(),
+              *prm = runningMean.data_ptr<float>(), *prv = runningVar.data_ptr<float>();
   float* py = y.data_ptr<float>();
   at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t n = lo; n < hi; ++n) forwardEvalNode(px, py, s, n, pg, pb, pbias, prm, prv, st);
+    for (std::int64_t n = lo; n < hi; ++n)
+      forwardEvalNode(px, py, s, n, pg, pb, pbias, prm, prv, st);
   });
   return y;
 }

@@ -18,16 +18,17 @@ enum class Activation { Tanh, LeakyRelu };
 
 struct BnActSettings {
   Activation activation = Activation::Tanh;
-  double slope = 0.01;     // LeakyReLU negative slope
-  double dropout = 0.0;    // drop probability (training only)
-  double momentum = 0.1;   // running statistics, as PyTorch's BatchNorm1d
+  double slope = 0.01;    // LeakyReLU negative slope
+  double dropout = 0.0;   // drop probability (training only)
+  double momentum = 0.1;  // running statistics, as PyTorch's BatchNorm1d
   double eps = 1e-5;
   bool training = false;
   std::uint64_t seed = 0;  // dropout mask seed (training only)
 };
 
 // x: [N, B, Fin], weight: [Fin, Fout], att: [N, N] → [N, B, Fout] (no bias).
-torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& att);
+torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
+                        const torch::Tensor& att);
 
 // x: [N, B, F] (a graphConv output), bias: [F] (the graph conv's bias), gamma/beta/running*: [N·F].
 // In training, running statistics are updated in place and `batchesTracked` is incremented.

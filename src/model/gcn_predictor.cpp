@@ -27,15 +27,18 @@ Status applyStateDict(GcnNet& net, const StateDict& weights, const std::string& 
     const TensorData* t = weights.find(name);
     if (!t) {
       if (optional) return okStatus();
-      return makeError(path, 0, 0, "weights lack '" + name + "' (" + std::to_string(weights.tensors.size()) +
-                                       " tensors in the file, layout " + weights.layout + ")",
+      return makeError(path, 0, 0,
+                       "weights lack '" + name + "' (" + std::to_string(weights.tensors.size()) +
+                           " tensors in the file, layout " + weights.layout + ")",
                        hint);
     }
     used.insert(name);
     std::vector<int64_t> want(target.sizes().begin(), target.sizes().end());
     if (t->shape != want)
-      return makeError(path, 0, 0, "'" + name + "' has shape " + shapeText(t->shape) + ", expected " + shapeText(want),
-                       hint);
+      return makeError(
+          path, 0, 0,
+          "'" + name + "' has shape " + shapeText(t->shape) + ", expected " + shapeText(want),
+          hint);
     for (double v : t->values)
       if (!std::isfinite(v))
         return makeError(path, 0, 0, "'" + name + "' holds NaN or infinite values",
@@ -47,7 +50,8 @@ Status applyStateDict(GcnNet& net, const StateDict& weights, const std::string& 
   };
   for (auto& p : net.named_parameters()) MOCAST_TRY(copyInto(p.key(), p.value(), false));
   for (auto& b : net.named_buffers()) {
-    bool optional = b.key().size() > 20 && b.key().rfind("num_batches_tracked") == b.key().size() - 19;
+    bool optional =
+        b.key().size() > 20 && b.key().rfind("num_batches_tracked") == b.key().size() - 19;
     MOCAST_TRY(copyInto(b.key(), b.value(), optional));
   }
   std::vector<std::string> extra;
@@ -55,8 +59,8 @@ Status applyStateDict(GcnNet& net, const StateDict& weights, const std::string& 
     if (!used.count(t.name)) extra.push_back(t.name);
   if (!extra.empty())
     return makeError(path, 0, 0,
-                     "weights hold " + std::to_string(extra.size()) + " tensors this architecture does not have, e.g. '" +
-                         extra[0] + "'",
+                     "weights hold " + std::to_string(extra.size()) +
+                         " tensors this architecture does not have, e.g. '" + extra[0] + "'",
                      hint);
   return okStatus();
 }
@@ -88,7 +92,7 @@ DctBasis DctBasis::make(int seqLen, int dctN) {
   std::vector<double> d = dctMatrix(seqLen);
   auto full = torch::from_blob(d.data(), {seqLen, seqLen}, torch::kFloat64).clone();
   DctBasis b;
-  auto rows = full.slice(0, 0, dctN);                  // [dct, T]
+  auto rows = full.slice(0, 0, dctN);                     // [dct, T]
   b.forward = rows.t().contiguous().to(torch::kFloat32);  // [T, dct]
   b.inverse = rows.contiguous().to(torch::kFloat32);      // IDCT = D^T, so [dct, T]
   return b;
@@ -96,7 +100,9 @@ DctBasis DctBasis::make(int seqLen, int dctN) {
 
 torch::Tensor padObserved(const torch::Tensor& observed, int outputN) {
   int64_t inN = observed.size(1);
-  auto last = observed.select(1, inN - 1).unsqueeze(1).expand({observed.size(0), outputN, observed.size(2)});
+  auto last = observed.select(1, inN - 1)
+                  .unsqueeze(1)
+                  .expand({observed.size(0), outputN, observed.size(2)});
   return torch::cat({observed, last}, 1);
 }
 
@@ -111,7 +117,9 @@ torch::Tensor toTrajectories(const torch::Tensor& coefficients, const DctBasis& 
 }
 
 GcnPredictor::GcnPredictor(std::shared_ptr<GcnNet> net, PredictorInfo info)
-    : net_(std::move(net)), info_(std::move(info)), dct_(DctBasis::make(info_.spec.seqLen(), info_.spec.dctN)) {
+    : net_(std::move(net)),
+      info_(std::move(info)),
+      dct_(DctBasis::make(info_.spec.seqLen(), info_.spec.dctN)) {
   net_->eval();
 }
 

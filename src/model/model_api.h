@@ -24,11 +24,11 @@ struct TrainRequest {
 };
 
 struct ImportRequest {
-  std::string arch;          // "ltd" | "dense"
-  std::string preset;        // h36m-3d-10-10 | h36m-3d-10-25 | cmu-3d-10-25
+  std::string arch;    // "ltd" | "dense"
+  std::string preset;  // h36m-3d-10-10 | h36m-3d-10-25 | cmu-3d-10-25
   std::string file;
   std::string outDir;
-  std::string name;          // default: <arch>-<preset>-imported
+  std::string name;  // default: <arch>-<preset>-imported
   bool half = false;
   std::string commandLine;
 };

@@ -5,20 +5,26 @@ namespace mocast::model {
 
 std::string archName(Arch a) {
   switch (a) {
-    case Arch::Ltd: return "ltd";
-    case Arch::Dense: return "dense";
-    case Arch::ZeroVelocity: return "zero-velocity";
+    case Arch::Ltd:
+      return "ltd";
+    case Arch::Dense:
+      return "dense";
+    case Arch::ZeroVelocity:
+      return "zero-velocity";
   }
   return "?";
 }
 
 bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* dataset) {
   if (preset == "h36m-3d-10-10") {
-    spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 10, spec.dctN = 15;
+    spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 10,
+    spec.dctN = 15;
   } else if (preset == "h36m-3d-10-25") {
-    spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 25, spec.dctN = 30;
+    spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 25,
+    spec.dctN = 30;
   } else if (preset == "cmu-3d-10-25") {
-    spec.jointSet = "cmu-25", spec.nodeCount = 75, spec.inputN = 10, spec.outputN = 25, spec.dctN = 30;
+    spec.jointSet = "cmu-25", spec.nodeCount = 75, spec.inputN = 10, spec.outputN = 25,
+    spec.dctN = 30;
   } else {
     return false;
   }
@@ -27,8 +33,12 @@ bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* datase
 }
 
 namespace {
-long long graphConv(long long in, long long out, long long n) { return in * out + n * n + out; }
-long long batchNorm(long long n, long long width) { return 2 * n * width; }
+long long graphConv(long long in, long long out, long long n) {
+  return in * out + n * n + out;
+}
+long long batchNorm(long long n, long long width) {
+  return 2 * n * width;
+}
 }  // namespace
 
 long long parameterCount(const ModelSpec& s) {

@@ -19,8 +19,8 @@ struct ModelSpec {
   int inputN = 10;
   int outputN = 10;
   int dctN = 15;
-  int hidden = 256;    // LTD hidden width, and Dense-GCN's C0
-  int numStage = 12;   // GC blocks
+  int hidden = 256;   // LTD hidden width, and Dense-GCN's C0
+  int numStage = 12;  // GC blocks
   double dropout = 0.5;
   // Dense-GCN only (models.md §8, §10)
   DenseFirstLayer firstLayer = DenseFirstLayer::Bottleneck;

@@ -53,17 +53,20 @@ std::string shellQuoted(const std::string& s) {
 Result<std::string> convertLegacyFile(const std::string& file) {
   const std::string python = "/usr/bin/python3";
   std::string tool = findConvertTool();
-  std::string hint = "install python3-torch and run: " + python + " tools/convert_legacy_checkpoint.py " + file +
+  std::string hint = "install python3-torch and run: " + python +
+                     " tools/convert_legacy_checkpoint.py " + file +
                      " converted.pt, then import converted.pt";
   if (tool.empty() || !fs::exists(python))
-    return makeError(file, 0, 0, "legacy (pre-1.6) PyTorch checkpoint, and " +
-                                     std::string(tool.empty() ? "tools/convert_legacy_checkpoint.py was not found"
-                                                              : python + " is not installed"),
-                     hint);
+    return makeError(
+        file, 0, 0,
+        "legacy (pre-1.6) PyTorch checkpoint, and " +
+            std::string(tool.empty() ? "tools/convert_legacy_checkpoint.py was not found"
+                                     : python + " is not installed"),
+        hint);
   std::string tmp = temporaryPathFor((fs::temp_directory_path() / "mocast-legacy.pt").string());
   std::string log = tmp + ".log";
-  std::string command = python + " " + shellQuoted(tool) + " " + shellQuoted(file) + " " + shellQuoted(tmp) +
-                        " >" + shellQuoted(log) + " 2>&1";
+  std::string command = python + " " + shellQuoted(tool) + " " + shellQuoted(file) + " " +
+                        shellQuoted(tmp) + " >" + shellQuoted(log) + " 2>&1";
   int status = std::system(command.c_str());
   auto output = readWholeFile(log, 1 << 20);
   std::remove(log.c_str());
@@ -73,10 +76,11 @@ Result<std::string> convertLegacyFile(const std::string& file) {
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     size_t lastLine = why.find_last_of('\n');
     if (lastLine != std::string::npos) why = why.substr(lastLine + 1);
-    return makeError(file, 0, 0,
-                     "legacy (pre-1.6) PyTorch checkpoint that " + tool + " could not convert" +
-                         (why.empty() ? std::string() : ": " + why),
-                     "the file is damaged or holds no state dict; check that torch.load(FILE) works in Python");
+    return makeError(
+        file, 0, 0,
+        "legacy (pre-1.6) PyTorch checkpoint that " + tool + " could not convert" +
+            (why.empty() ? std::string() : ": " + why),
+        "the file is damaged or holds no state dict; check that torch.load(FILE) works in Python");
   }
   auto converted = readWholeFile(tmp, size_t(2) << 30);
   std::remove(tmp.c_str());
@@ -86,9 +90,12 @@ Result<std::string> convertLegacyFile(const std::string& file) {
 Status importPytorchFile(const ImportRequest& r) {
   ModelSpec spec;
   std::string dataset;
-  if (r.arch == "ltd") spec.arch = Arch::Ltd;
-  else if (r.arch == "dense") spec.arch = Arch::Dense;
-  else return makeError("command-line", 1, 0, "--arch must be ltd or dense", "e.g. --arch ltd");
+  if (r.arch == "ltd")
+    spec.arch = Arch::Ltd;
+  else if (r.arch == "dense")
+    spec.arch = Arch::Dense;
+  else
+    return makeError("command-line", 1, 0, "--arch must be ltd or dense", "e.g. --arch ltd");
   if (!applyPreset(r.preset, spec, &dataset))
     return makeError("command-line", 1, 0, "unknown --preset '" + r.preset + "'",
                      "use h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
@@ -114,7 +121,8 @@ Status importPytorchFile(const ImportRequest& r) {
   auto set = motion::findJointSet(spec.jointSet);
   meta.skeleton = dataset;
   meta.skeletonJoints = set->skeletonJoints;
-  meta.training = {{"command", r.commandLine}, {"imported_from", source}, {"layout", weights->layout}};
+  meta.training = {
+      {"command", r.commandLine}, {"imported_from", source}, {"layout", weights->layout}};
   return saveCheckpoint(r.outDir, *net, meta, r.half);
 }
 
@@ -149,7 +157,9 @@ class TorchModelApi final : public ModelApi {
     return runTraining(request);
   }
   Status importPytorch(const ImportRequest& request) override { return importPytorchFile(request); }
-  Status packCheckpoint(const std::string& in, const std::string& out, bool half) override { return pack(in, out, half); }
+  Status packCheckpoint(const std::string& in, const std::string& out, bool half) override {
+    return pack(in, out, half);
+  }
   void setThreads(int threads) override { at::set_num_threads(threads); }
 };
 

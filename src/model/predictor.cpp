@@ -10,7 +10,8 @@ namespace mocast::model {
 void scatterNodes(const motion::JointSet& set, const float* nodes, float* frame) {
   for (size_t k = 0; k < set.used.size(); ++k)
     std::memcpy(frame + 3 * set.used[k], nodes + 3 * k, 3 * sizeof(float));
-  for (auto [ignored, twin] : set.twins) std::memcpy(frame + 3 * ignored, frame + 3 * twin, 3 * sizeof(float));
+  for (auto [ignored, twin] : set.twins)
+    std::memcpy(frame + 3 * ignored, frame + 3 * twin, 3 * sizeof(float));
 }
 
 std::vector<motion::Positions> forecastMany(Predictor& predictor,
@@ -28,8 +29,8 @@ std::vector<motion::Positions> forecastMany(Predictor& predictor,
       assert(w.frames >= inN && w.joints == set.skeletonJoints && "window has the wrong shape");
       for (int t = 0; t < inN; ++t)
         for (size_t k = 0; k < set.used.size(); ++k)
-          std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k], w.at(w.frames - inN + t, set.used[k]),
-                      3 * sizeof(float));
+          std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
+                      w.at(w.frames - inN + t, set.used[k]), 3 * sizeof(float));
     }
     predictor.predictNodes(in.data(), batch, fut.data());
     for (int b = 0; b < batch; ++b) {
@@ -70,7 +71,8 @@ class ZeroVelocity final : public Predictor {
     const int n = info_.spec.nodeCount, inN = info_.spec.inputN, outN = info_.spec.outputN;
     for (int b = 0; b < batch; ++b) {
       const float* last = observed + (size_t(b) * inN + inN - 1) * n;
-      for (int t = 0; t < outN; ++t) std::memcpy(future + (size_t(b) * outN + t) * n, last, n * sizeof(float));
+      for (int t = 0; t < outN; ++t)
+        std::memcpy(future + (size_t(b) * outN + t) * n, last, n * sizeof(float));
     }
   }
 

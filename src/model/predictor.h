@@ -14,11 +14,11 @@
 namespace mocast::model {
 
 struct PredictorInfo {
-  std::string name;       // meta.json name, e.g. "ltd-cmu-3d-10-25", or "zero-velocity"
+  std::string name;  // meta.json name, e.g. "ltd-cmu-3d-10-25", or "zero-velocity"
   ModelSpec spec;
   motion::JointSet jointSet;
-  double fps = 25.0;      // the rate the model's frames are at (dataset convention)
-  std::string checkpoint; // folder it was loaded from ("" for built-ins)
+  double fps = 25.0;       // the rate the model's frames are at (dataset convention)
+  std::string checkpoint;  // folder it was loaded from ("" for built-ins)
 };
 
 class Predictor {

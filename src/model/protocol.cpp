@@ -11,7 +11,9 @@ namespace {
 constexpr std::uint32_t kSeed = 1234567890;
 }
 
-std::string protocolName(Protocol p) { return p == Protocol::Ltd8 ? "ltd8" : "hri256"; }
+std::string protocolName(Protocol p) {
+  return p == Protocol::Ltd8 ? "ltd8" : "hri256";
+}
 
 std::vector<int> h36mWindowStarts(int frames1, int frames2, int draws, int inputN) {
   NumpyRandomState rng(kSeed);
@@ -40,7 +42,8 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
     FileListing all = listH36m(dataDir, {subject});
     set.missingFiles = all.missing;
     std::map<std::string, std::map<int, size_t>> byAction;
-    for (size_t i = 0; i < all.files.size(); ++i) byAction[all.files[i].action][all.files[i].subaction] = i;
+    for (size_t i = 0; i < all.files.size(); ++i)
+      byAction[all.files[i].action][all.files[i].subaction] = i;
     FileListing used;
     for (const std::string& a : h36mActions()) {
       auto it = byAction.find(a);
@@ -65,7 +68,8 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
       std::vector<int> starts = h36mWindowStarts(n1, n2, draws, inputN);
       for (size_t k = 0; k < starts.size(); ++k) {
         int seq = k < size_t(draws) ? s1 : s2;
-        set.windows.push_back({set.actions[a], seq == s1 ? 1 : 2, used.files[seq].path, starts[k], seq});
+        set.windows.push_back(
+            {set.actions[a], seq == s1 ? 1 : 2, used.files[seq].path, starts[k], seq});
       }
     }
   } else {
@@ -88,7 +92,8 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
         return makeError(test.files[i].path, 0, 0, "sequence too short for the CMU protocol",
                          "the CMU protocol needs more than 75 frames at 25 Hz");
       for (int s : cmuWindowStarts(n, inputN))
-        set.windows.push_back({test.files[i].action, test.files[i].subaction, test.files[i].path, s, int(i)});
+        set.windows.push_back(
+            {test.files[i].action, test.files[i].subaction, test.files[i].path, s, int(i)});
     }
   }
   (void)outputN;

@@ -15,10 +15,10 @@ std::string protocolName(Protocol p);
 
 struct TestWindow {
   std::string action;
-  int subaction = 0;     // H3.6M 1|2, CMU file number
+  int subaction = 0;  // H3.6M 1|2, CMU file number
   std::string file;
-  int firstFrame = 0;    // first observed frame, at 25 Hz
-  int sequence = 0;      // index into TestSet::sequences
+  int firstFrame = 0;  // first observed frame, at 25 Hz
+  int sequence = 0;    // index into TestSet::sequences
 };
 
 struct TestSet {
@@ -28,7 +28,7 @@ struct TestSet {
   std::vector<std::string> incomplete;  // actions left out because files are missing
   std::vector<std::string> missingFiles;
   std::vector<TestWindow> windows;
-  LoadedSplit split;                    // the test sequences
+  LoadedSplit split;  // the test sequences
 };
 
 // The numpy index draws, exposed for tests: first frames of the windows of one H3.6M action.

@@ -19,16 +19,26 @@ namespace mocast::model {
 
 std::string dtypeName(DType d) {
   switch (d) {
-    case DType::Float32: return "float32";
-    case DType::Float16: return "float16";
-    case DType::Float64: return "float64";
-    case DType::BFloat16: return "bfloat16";
-    case DType::Int64: return "int64";
-    case DType::Int32: return "int32";
-    case DType::Int16: return "int16";
-    case DType::Int8: return "int8";
-    case DType::UInt8: return "uint8";
-    case DType::Bool: return "bool";
+    case DType::Float32:
+      return "float32";
+    case DType::Float16:
+      return "float16";
+    case DType::Float64:
+      return "float64";
+    case DType::BFloat16:
+      return "bfloat16";
+    case DType::Int64:
+      return "int64";
+    case DType::Int32:
+      return "int32";
+    case DType::Int16:
+      return "int16";
+    case DType::Int8:
+      return "int8";
+    case DType::UInt8:
+      return "uint8";
+    case DType::Bool:
+      return "bool";
   }
   return "?";
 }
@@ -46,7 +56,8 @@ const TensorData* StateDict::find(std::string_view name) const {
 }
 
 CheckpointFileKind sniffCheckpointFile(std::string_view bytes) {
-  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "PK\x03\x04", 4) == 0) return CheckpointFileKind::Zip;
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "PK\x03\x04", 4) == 0)
+    return CheckpointFileKind::Zip;
   // Legacy torch.save: a pickle (0x80 PROTO) whose first object is the magic number
   // 0x1950a86a20f9469cfc6c, written as LONG1 (0x8a) of 10 bytes.
   if (bytes.size() >= 4 && uint8_t(bytes[0]) == 0x80 && uint8_t(bytes[2]) == 0x8a)
@@ -101,8 +112,9 @@ class ZipArchive {
     return data;
   }
   static Error fail(const std::string& path, std::string what) {
-    return makeError(path, 0, 0, std::move(what),
-                     "expected a PyTorch checkpoint written by torch.save (PyTorch >= 1.6) or mocast");
+    return makeError(
+        path, 0, 0, std::move(what),
+        "expected a PyTorch checkpoint written by torch.save (PyTorch >= 1.6) or mocast");
   }
 
  private:
@@ -115,7 +127,21 @@ struct PyObj;
 using PyRef = std::shared_ptr<PyObj>;
 
 struct PyObj {
-  enum class Kind { None, Bool, Int, Float, Str, Bytes, Tuple, List, Dict, Global, Storage, Tensor, Opaque };
+  enum class Kind {
+    None,
+    Bool,
+    Int,
+    Float,
+    Str,
+    Bytes,
+    Tuple,
+    List,
+    Dict,
+    Global,
+    Storage,
+    Tensor,
+    Opaque
+  };
   Kind kind = Kind::None;
   std::int64_t i = 0;
   double f = 0;
@@ -153,10 +179,18 @@ bool storageDType(const std::string& global, DType& out) {
 
 size_t dtypeSize(DType d) {
   switch (d) {
-    case DType::Float64: case DType::Int64: return 8;
-    case DType::Float32: case DType::Int32: return 4;
-    case DType::Float16: case DType::BFloat16: case DType::Int16: return 2;
-    default: return 1;
+    case DType::Float64:
+    case DType::Int64:
+      return 8;
+    case DType::Float32:
+    case DType::Int32:
+      return 4;
+    case DType::Float16:
+    case DType::BFloat16:
+    case DType::Int16:
+      return 2;
+    default:
+      return 1;
   }
 }
 
@@ -181,8 +215,10 @@ class Unpickler {
 
  private:
   Error fail(const std::string& what) const {
-    return makeError(path_, 0, 0, "malformed checkpoint pickle: " + what + " (at byte " + std::to_string(p_) + ")",
-                     "the file is damaged or is not a PyTorch state dict; re-save it with torch.save");
+    return makeError(
+        path_, 0, 0,
+        "malformed checkpoint pickle: " + what + " (at byte " + std::to_string(p_) + ")",
+        "the file is damaged or is not a PyTorch state dict; re-save it with torch.save");
   }
   bool need(size_t n) const { return d_.size() - p_ >= n; }
   std::uint64_t readLE(size_t n) {
@@ -192,7 +228,8 @@ class Unpickler {
     return v;
   }
   Result<PyRef> pop() {
-    if (stack_.empty() || (!marks_.empty() && stack_.size() <= marks_.back())) return fail("stack underflow");
+    if (stack_.empty() || (!marks_.empty() && stack_.size() <= marks_.back()))
+      return fail("stack underflow");
     PyRef v = stack_.back();
     stack_.pop_back();
     return v;
@@ -251,17 +288,17 @@ class Unpickler {
 
   Status reduce(const PyRef& callable, const PyRef& args) {
     std::string name = callable && callable->kind == PyObj::Kind::Global ? callable->s : "";
-    const std::vector<PyRef>* a =
-        args && args->kind == PyObj::Kind::Tuple ? &args->items : nullptr;
+    const std::vector<PyRef>* a = args && args->kind == PyObj::Kind::Tuple ? &args->items : nullptr;
     if (name == "collections.OrderedDict") {
       PyRef d = make(PyObj::Kind::Dict);
       d->ordered = true;
       return push(d);
     }
-    if ((name == "torch._utils._rebuild_tensor_v2" || name == "torch._utils._rebuild_tensor") && a &&
-        a->size() >= 4) {
+    if ((name == "torch._utils._rebuild_tensor_v2" || name == "torch._utils._rebuild_tensor") &&
+        a && a->size() >= 4) {
       const PyRef& storage = (*a)[0];
-      if (!storage || storage->kind != PyObj::Kind::Storage || !(*a)[1] || (*a)[1]->kind != PyObj::Kind::Int)
+      if (!storage || storage->kind != PyObj::Kind::Storage || !(*a)[1] ||
+          (*a)[1]->kind != PyObj::Kind::Int)
         return fail("tensor without a storage");
       bool ok1, ok2;
       PyRef t = make(PyObj::Kind::Tensor);
@@ -269,12 +306,14 @@ class Unpickler {
       t->offset = (*a)[1]->i;
       t->shape = ints((*a)[2], ok1);
       t->stride = ints((*a)[3], ok2);
-      if (!ok1 || !ok2 || t->shape.size() != t->stride.size()) return fail("tensor with a bad shape");
+      if (!ok1 || !ok2 || t->shape.size() != t->stride.size())
+        return fail("tensor with a bad shape");
       return push(t);
     }
     // Wrappers whose first argument is the value itself: parameters, and LibTorch's typed
     // containers (torch::pickle_save writes a Dict[str, Tensor] as restore_type_tag(dict, type)).
-    if ((name == "torch._utils._rebuild_parameter" || name == "torch._utils._rebuild_parameter_with_state" ||
+    if ((name == "torch._utils._rebuild_parameter" ||
+         name == "torch._utils._rebuild_parameter_with_state" ||
          name == "torch.jit._pickle.restore_type_tag") &&
         a && !a->empty())
       return push((*a)[0]);
@@ -286,25 +325,53 @@ class Unpickler {
   Status step(std::uint8_t op) {
     using K = PyObj::Kind;
     switch (op) {
-      case 0x80: if (!need(1)) return fail("truncated PROTO"); ++p_; return okStatus();
-      case 0x95: if (!need(8)) return fail("truncated FRAME"); p_ += 8; return okStatus();
-      case '}': return push(make(K::Dict));
-      case ']': return push(make(K::List));
-      case ')': return push(make(K::Tuple));
-      case '(': marks_.push_back(stack_.size()); return okStatus();
-      case 'q': if (!need(1)) return fail("truncated BINPUT"); return memoPut(readLE(1));
-      case 'r': if (!need(4)) return fail("truncated LONG_BINPUT"); return memoPut(readLE(4));
-      case 0x94: return memoPut(memo_.size());
-      case 'h': if (!need(1)) return fail("truncated BINGET"); return memoGet(readLE(1));
-      case 'j': if (!need(4)) return fail("truncated LONG_BINGET"); return memoGet(readLE(4));
-      case 'X': return string(4, K::Str);
-      case 0x8c: return string(1, K::Str);
-      case 0x8d: return string(8, K::Str);
-      case 'U': return string(1, K::Bytes);
-      case 'T': return string(4, K::Bytes);
-      case 'C': return string(1, K::Bytes);
-      case 'B': return string(4, K::Bytes);
-      case 0x8e: return string(8, K::Bytes);
+      case 0x80:
+        if (!need(1)) return fail("truncated PROTO");
+        ++p_;
+        return okStatus();
+      case 0x95:
+        if (!need(8)) return fail("truncated FRAME");
+        p_ += 8;
+        return okStatus();
+      case '}':
+        return push(make(K::Dict));
+      case ']':
+        return push(make(K::List));
+      case ')':
+        return push(make(K::Tuple));
+      case '(':
+        marks_.push_back(stack_.size());
+        return okStatus();
+      case 'q':
+        if (!need(1)) return fail("truncated BINPUT");
+        return memoPut(readLE(1));
+      case 'r':
+        if (!need(4)) return fail("truncated LONG_BINPUT");
+        return memoPut(readLE(4));
+      case 0x94:
+        return memoPut(memo_.size());
+      case 'h':
+        if (!need(1)) return fail("truncated BINGET");
+        return memoGet(readLE(1));
+      case 'j':
+        if (!need(4)) return fail("truncated LONG_BINGET");
+        return memoGet(readLE(4));
+      case 'X':
+        return string(4, K::Str);
+      case 0x8c:
+        return string(1, K::Str);
+      case 0x8d:
+        return string(8, K::Str);
+      case 'U':
+        return string(1, K::Bytes);
+      case 'T':
+        return string(4, K::Bytes);
+      case 'C':
+        return string(1, K::Bytes);
+      case 'B':
+        return string(4, K::Bytes);
+      case 0x8e:
+        return string(8, K::Bytes);
       case 'c': {
         auto module = line();
         if (!module) return module.error();
@@ -332,21 +399,41 @@ class Unpickler {
             !t->items[4] || t->items[4]->kind != K::Int)
           return fail("unsupported persistent id");
         PyRef s = make(K::Storage);
-        if (!storageDType(t->items[1]->s, s->dtype)) return fail("unsupported storage type " + t->items[1]->s);
+        if (!storageDType(t->items[1]->s, s->dtype))
+          return fail("unsupported storage type " + t->items[1]->s);
         s->s = t->items[2]->s;
         s->numel = t->items[4]->i;
         if (s->numel < 0) return fail("negative storage size");
         return push(s);
       }
-      case 'K': { if (!need(1)) return fail("truncated BININT1"); PyRef v = make(K::Int); v->i = std::int64_t(readLE(1)); return push(v); }
-      case 'M': { if (!need(2)) return fail("truncated BININT2"); PyRef v = make(K::Int); v->i = std::int64_t(readLE(2)); return push(v); }
-      case 'J': { if (!need(4)) return fail("truncated BININT"); PyRef v = make(K::Int); v->i = std::int32_t(std::uint32_t(readLE(4))); return push(v); }
+      case 'K': {
+        if (!need(1)) return fail("truncated BININT1");
+        PyRef v = make(K::Int);
+        v->i = std::int64_t(readLE(1));
+        return push(v);
+      }
+      case 'M': {
+        if (!need(2)) return fail("truncated BININT2");
+        PyRef v = make(K::Int);
+        v->i = std::int64_t(readLE(2));
+        return push(v);
+      }
+      case 'J': {
+        if (!need(4)) return fail("truncated BININT");
+        PyRef v = make(K::Int);
+        v->i = std::int32_t(std::uint32_t(readLE(4)));
+        return push(v);
+      }
       case 0x8a: {
         if (!need(1)) return fail("truncated LONG1");
         size_t n = size_t(readLE(1));
         if (!need(n)) return fail("truncated LONG1");
         PyRef v = make(K::Int);
-        if (n > 8) { p_ += n; v->kind = K::Opaque; return push(v); }  // too big for int64: unused
+        if (n > 8) {
+          p_ += n;
+          v->kind = K::Opaque;
+          return push(v);
+        }  // too big for int64: unused
         std::uint64_t u = n ? readLE(n) : 0;
         if (n > 0 && n < 8 && (u >> (8 * n - 1)) & 1) u |= ~std::uint64_t(0) << (8 * n);
         v->i = std::int64_t(u);
@@ -356,9 +443,12 @@ class Unpickler {
         auto s = line();
         if (!s) return s.error();
         PyRef v = make(K::Int);
-        if (*s == "01") v->kind = K::Bool, v->i = 1;
-        else if (*s == "00") v->kind = K::Bool, v->i = 0;
-        else v->i = std::strtoll(s->c_str(), nullptr, 10);
+        if (*s == "01")
+          v->kind = K::Bool, v->i = 1;
+        else if (*s == "00")
+          v->kind = K::Bool, v->i = 0;
+        else
+          v->i = std::strtoll(s->c_str(), nullptr, 10);
         return push(v);
       }
       case 'G': {
@@ -370,10 +460,20 @@ class Unpickler {
         std::memcpy(&v->f, &bits, 8);
         return push(v);
       }
-      case 0x88: { PyRef v = make(K::Bool); v->i = 1; return push(v); }
-      case 0x89: { PyRef v = make(K::Bool); v->i = 0; return push(v); }
-      case 'N': return push(make(K::None));
-      case 't': case 'l': {
+      case 0x88: {
+        PyRef v = make(K::Bool);
+        v->i = 1;
+        return push(v);
+      }
+      case 0x89: {
+        PyRef v = make(K::Bool);
+        v->i = 0;
+        return push(v);
+      }
+      case 'N':
+        return push(make(K::None));
+      case 't':
+      case 'l': {
         auto items = popToMark();
         if (!items) return items.error();
         PyRef v = make(op == 't' ? K::Tuple : K::List);
@@ -385,10 +485,13 @@ class Unpickler {
         if (!items) return items.error();
         if (items->size() % 2) return fail("odd DICT");
         PyRef v = make(K::Dict);
-        for (size_t k = 0; k < items->size(); k += 2) v->entries.push_back({(*items)[k], (*items)[k + 1]});
+        for (size_t k = 0; k < items->size(); k += 2)
+          v->entries.push_back({(*items)[k], (*items)[k + 1]});
         return push(v);
       }
-      case 0x85: case 0x86: case 0x87: {
+      case 0x85:
+      case 0x86:
+      case 0x87: {
         size_t n = size_t(op - 0x84);
         PyRef v = make(K::Tuple);
         v->items.resize(n);
@@ -429,7 +532,8 @@ class Unpickler {
         if (stack_.empty()) return fail("SETITEMS on an empty stack");
         PyRef target = stack_.back();
         if (target->kind != K::Dict) return okStatus();  // e.g. an opaque object's state
-        for (size_t k = 0; k < items->size(); k += 2) target->entries.push_back({(*items)[k], (*items)[k + 1]});
+        for (size_t k = 0; k < items->size(); k += 2)
+          target->entries.push_back({(*items)[k], (*items)[k + 1]});
         return okStatus();
       }
       case 'R': {
@@ -454,10 +558,22 @@ class Unpickler {
         if (stack_.empty()) return fail("BUILD on an empty stack");
         return okStatus();
       }
-      case '0': { auto x = pop(); if (!x) return x.error(); return okStatus(); }
-      case '1': { auto x = popToMark(); if (!x) return x.error(); return okStatus(); }
-      case '2': if (stack_.empty()) return fail("DUP on an empty stack"); return push(stack_.back());
-      case '.': done_ = true; return okStatus();
+      case '0': {
+        auto x = pop();
+        if (!x) return x.error();
+        return okStatus();
+      }
+      case '1': {
+        auto x = popToMark();
+        if (!x) return x.error();
+        return okStatus();
+      }
+      case '2':
+        if (stack_.empty()) return fail("DUP on an empty stack");
+        return push(stack_.back());
+      case '.':
+        done_ = true;
+        return okStatus();
       default: {
         char buf[8];
         std::snprintf(buf, sizeof buf, "0x%02x", op);
@@ -481,7 +597,8 @@ float halfToFloat(std::uint16_t h) {
   std::uint32_t sign = std::uint32_t(h >> 15) << 31, exp = (h >> 10) & 0x1f, man = h & 0x3ff;
   std::uint32_t bits;
   if (exp == 0) {
-    if (man == 0) bits = sign;
+    if (man == 0)
+      bits = sign;
     else {  // subnormal
       float v = std::ldexp(float(man), -24);
       return sign ? -v : v;
@@ -498,15 +615,49 @@ float halfToFloat(std::uint16_t h) {
 
 double readElement(const char* p, DType d) {
   switch (d) {
-    case DType::Float32: { float v; std::memcpy(&v, p, 4); return v; }
-    case DType::Float64: { double v; std::memcpy(&v, p, 8); return v; }
-    case DType::Float16: { std::uint16_t v; std::memcpy(&v, p, 2); return halfToFloat(v); }
-    case DType::BFloat16: { std::uint16_t v; std::memcpy(&v, p, 2); std::uint32_t b = std::uint32_t(v) << 16; float f; std::memcpy(&f, &b, 4); return f; }
-    case DType::Int64: { std::int64_t v; std::memcpy(&v, p, 8); return double(v); }
-    case DType::Int32: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-    case DType::Int16: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-    case DType::Int8: return double(std::int8_t(*p));
-    case DType::UInt8: case DType::Bool: return double(std::uint8_t(*p));
+    case DType::Float32: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case DType::Float64: {
+      double v;
+      std::memcpy(&v, p, 8);
+      return v;
+    }
+    case DType::Float16: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return halfToFloat(v);
+    }
+    case DType::BFloat16: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      std::uint32_t b = std::uint32_t(v) << 16;
+      float f;
+      std::memcpy(&f, &b, 4);
+      return f;
+    }
+    case DType::Int64: {
+      std::int64_t v;
+      std::memcpy(&v, p, 8);
+      return double(v);
+    }
+    case DType::Int32: {
+      std::int32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case DType::Int16: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    case DType::Int8:
+      return double(std::int8_t(*p));
+    case DType::UInt8:
+    case DType::Bool:
+      return double(std::uint8_t(*p));
   }
   return 0;
 }
@@ -515,13 +666,15 @@ double readElement(const char* p, DType d) {
 
 Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& path) {
   switch (sniffCheckpointFile(bytes)) {
-    case CheckpointFileKind::Zip: break;
+    case CheckpointFileKind::Zip:
+      break;
     case CheckpointFileKind::LegacyPickle:
       return makeError(path, 0, 0, "legacy (pre-1.6) PyTorch checkpoint format",
-                       "convert it first: /usr/bin/python3 tools/convert_legacy_checkpoint.py " + path +
-                           " converted.pt");
+                       "convert it first: /usr/bin/python3 tools/convert_legacy_checkpoint.py " +
+                           path + " converted.pt");
     case CheckpointFileKind::Unknown:
-      return makeError(path, 0, 0, bytes.empty() ? "checkpoint file is empty" : "not a PyTorch checkpoint",
+      return makeError(path, 0, 0,
+                       bytes.empty() ? "checkpoint file is empty" : "not a PyTorch checkpoint",
                        "expected a zip file written by torch.save (PyTorch >= 1.6) or by mocast");
   }
   ZipArchive zip;
@@ -529,7 +682,8 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
   std::string prefix;
   for (const std::string& n : zip.names()) {
     size_t slash = n.find('/');
-    if (slash != std::string::npos && n.substr(slash + 1) == "data.pkl") prefix = n.substr(0, slash + 1);
+    if (slash != std::string::npos && n.substr(slash + 1) == "data.pkl")
+      prefix = n.substr(0, slash + 1);
   }
   if (prefix.empty()) return ZipArchive::fail(path, "the archive has no data.pkl");
   auto pkl = zip.read(prefix + "data.pkl", path, size_t(256) << 20);
@@ -561,14 +715,17 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
     td.shape = t.shape;
     std::int64_t numel = 1;
     for (auto s : t.shape) {
-      if (s < 0 || s > (std::int64_t(1) << 31)) return ZipArchive::fail(path, "tensor " + td.name + " has a bad shape");
+      if (s < 0 || s > (std::int64_t(1) << 31))
+        return ZipArchive::fail(path, "tensor " + td.name + " has a bad shape");
       numel *= s;
-      if (numel > (std::int64_t(1) << 31)) return ZipArchive::fail(path, "tensor " + td.name + " is too large");
+      if (numel > (std::int64_t(1) << 31))
+        return ZipArchive::fail(path, "tensor " + td.name + " is too large");
     }
     // Largest element index reached through the strides must stay inside the storage.
     std::int64_t maxIndex = t.offset;
     for (size_t d = 0; d < t.shape.size(); ++d) {
-      if (t.stride[d] < 0) return ZipArchive::fail(path, "tensor " + td.name + " has a negative stride");
+      if (t.stride[d] < 0)
+        return ZipArchive::fail(path, "tensor " + td.name + " has a negative stride");
       if (t.shape[d] > 0) maxIndex += (t.shape[d] - 1) * t.stride[d];
     }
     if (t.offset < 0 || (numel > 0 && maxIndex >= t.storage->numel))

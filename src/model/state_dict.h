@@ -19,16 +19,16 @@ std::string dtypeName(DType d);
 
 struct TensorData {
   std::string name;
-  DType storedAs = DType::Float32;   // dtype in the file
+  DType storedAs = DType::Float32;  // dtype in the file
   std::vector<std::int64_t> shape;
-  std::vector<double> values;        // contiguous, row-major, converted to double
+  std::vector<double> values;  // contiguous, row-major, converted to double
 
   std::int64_t numel() const;
 };
 
 struct StateDict {
-  std::vector<TensorData> tensors;   // in file order
-  std::string layout;                // "dict", "OrderedDict", or "checkpoint[state_dict]"
+  std::vector<TensorData> tensors;  // in file order
+  std::string layout;               // "dict", "OrderedDict", or "checkpoint[state_dict]"
   const TensorData* find(std::string_view name) const;
 };
 

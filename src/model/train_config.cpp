@@ -15,15 +15,40 @@ namespace fs = std::filesystem;
 Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::string& path,
                                         const std::string& baseDir) {
   auto bad = [&](const std::string& key, const std::string& what) {
-    return makeError(path, 0, 0, "config '" + key + "' " + what, "see configs/train/*.json for examples");
+    return makeError(path, 0, 0, "config '" + key + "' " + what,
+                     "see configs/train/*.json for examples");
   };
   if (!j.is_object()) return bad("(top level)", "must be a JSON object");
-  static const std::set<std::string> kKeys = {
-      "name", "arch", "preset", "dataset", "data_dir", "input_n", "output_n", "dct_n", "hidden",
-      "num_stage", "dropout", "first_layer", "growth", "leaky_slope", "lr", "lr_decay_every",
-      "lr_gamma", "max_norm", "batch_size", "epochs", "seed", "threads", "train_subjects",
-      "validation_subjects", "test_subject", "holdout_fraction", "max_train_windows",
-      "validation_stride", "half_weights", "comment"};
+  static const std::set<std::string> kKeys = {"name",
+                                              "arch",
+                                              "preset",
+                                              "dataset",
+                                              "data_dir",
+                                              "input_n",
+                                              "output_n",
+                                              "dct_n",
+                                              "hidden",
+                                              "num_stage",
+                                              "dropout",
+                                              "first_layer",
+                                              "growth",
+                                              "leaky_slope",
+                                              "lr",
+                                              "lr_decay_every",
+                                              "lr_gamma",
+                                              "max_norm",
+                                              "batch_size",
+                                              "epochs",
+                                              "seed",
+                                              "threads",
+                                              "train_subjects",
+                                              "validation_subjects",
+                                              "test_subject",
+                                              "holdout_fraction",
+                                              "max_train_windows",
+                                              "validation_stride",
+                                              "half_weights",
+                                              "comment"};
   static const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files",
                                                  "validation_files", "test_files"};
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -34,12 +59,17 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
   try {
     c.name = j.value("name", std::string());
     std::string arch = j.value("arch", std::string("ltd"));
-    if (arch == "ltd") c.spec.arch = Arch::Ltd;
-    else if (arch == "dense") c.spec.arch = Arch::Dense;
-    else return bad("arch", "must be ltd or dense");
+    if (arch == "ltd")
+      c.spec.arch = Arch::Ltd;
+    else if (arch == "dense")
+      c.spec.arch = Arch::Dense;
+    else
+      return bad("arch", "must be ltd or dense");
     std::string dataset = j.value("dataset", std::string("h36m"));
-    if (dataset == "h36m") c.dataset = Dataset::H36m;
-    else if (dataset == "cmu") c.dataset = Dataset::Cmu;
+    if (dataset == "h36m")
+      c.dataset = Dataset::H36m;
+    else if (dataset == "cmu")
+      c.dataset = Dataset::Cmu;
     else if (dataset == "bvh")
       c.dataset = Dataset::Bvh;
     else
@@ -73,9 +103,12 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     c.spec.numStage = j.value("num_stage", c.spec.numStage);
     c.spec.dropout = j.value("dropout", c.spec.dropout);
     std::string first = j.value("first_layer", std::string("bottleneck"));
-    if (first == "keep") c.spec.firstLayer = DenseFirstLayer::Keep;
-    else if (first == "bottleneck") c.spec.firstLayer = DenseFirstLayer::Bottleneck;
-    else return bad("first_layer", "must be keep or bottleneck");
+    if (first == "keep")
+      c.spec.firstLayer = DenseFirstLayer::Keep;
+    else if (first == "bottleneck")
+      c.spec.firstLayer = DenseFirstLayer::Bottleneck;
+    else
+      return bad("first_layer", "must be keep or bottleneck");
     c.spec.growth = j.value("growth", c.spec.growth);
     c.spec.leakySlope = j.value("leaky_slope", c.spec.leakySlope);
     c.lr = j.value("lr", c.lr);
@@ -95,19 +128,23 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     c.halfWeights = j.value("half_weights", c.halfWeights);
     std::string dataDir = j.value("data_dir", std::string());
     if (dataDir.empty()) return bad("data_dir", "is missing");
-    c.dataDir = fs::path(dataDir).is_absolute() ? dataDir : (fs::path(baseDir) / dataDir).lexically_normal().string();
+    c.dataDir = fs::path(dataDir).is_absolute()
+                    ? dataDir
+                    : (fs::path(baseDir) / dataDir).lexically_normal().string();
   } catch (const nlohmann::json::exception& e) {
     return makeError(path, 0, 0, std::string("config has a value of the wrong type: ") + e.what(),
                      "numbers are numbers, names are strings; see configs/train/*.json");
   }
   if (c.name.empty()) return bad("name", "is missing");
-  if (c.spec.dctN < 1 || c.spec.dctN > c.spec.seqLen()) return bad("dct_n", "must be 1 to input_n + output_n");
+  if (c.spec.dctN < 1 || c.spec.dctN > c.spec.seqLen())
+    return bad("dct_n", "must be 1 to input_n + output_n");
   if (c.spec.inputN < 1 || c.spec.outputN < 1) return bad("input_n/output_n", "must be at least 1");
   if (c.batchSize < 2) return bad("batch_size", "must be at least 2 (BatchNorm needs two samples)");
   if (c.epochs < 1) return bad("epochs", "must be at least 1");
   if (c.threads < 1 || c.threads > 256) return bad("threads", "must be 1 to 256");
   if (c.lr <= 0) return bad("lr", "must be positive");
-  if (c.holdoutFraction < 0 || c.holdoutFraction >= 1) return bad("holdout_fraction", "must be in [0, 1)");
+  if (c.holdoutFraction < 0 || c.holdoutFraction >= 1)
+    return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");
   if (c.dataset == Dataset::Bvh) {
     if (c.trainFiles.empty())

@@ -15,33 +15,33 @@
 namespace mocast::model {
 
 struct TrainConfig {
-  std::string name;                 // "name": also the checkpoint's name; contains the arch
-  ModelSpec spec;                   // "arch", "preset" or "input_n"/"output_n"/"dct_n", "hidden", ...
+  std::string name;  // "name": also the checkpoint's name; contains the arch
+  ModelSpec spec;    // "arch", "preset" or "input_n"/"output_n"/"dct_n", "hidden", ...
   Dataset dataset = Dataset::H36m;  // "dataset": "h36m" | "cmu" | "bvh"
   std::string dataDir;              // "data_dir", relative to the config file's folder
   // BVH collections ("dataset": "bvh"): data_dir is a folder of .bvh files sharing a skeleton,
   // "joint_set" a shipped set reached through a joint map, splits are file names in data_dir.
-  std::string jointMap;                      // "joint_map": a map name; "" picks the best one
-  std::vector<std::string> trainFiles;       // "train_files"
-  std::vector<std::string> validationFiles;  // "validation_files": none = holdout_fraction
-  std::vector<std::string> testFiles;        // "test_files"
-  double lr = 5e-4;                 // "lr"
-  int lrDecayEvery = 2;             // "lr_decay_every" (epochs)
-  double lrGamma = 0.96;            // "lr_gamma"
-  double maxNorm = 1.0;             // "max_norm": gradient clip
-  int batchSize = 16;               // "batch_size"
-  int epochs = 50;                  // "epochs"
-  std::uint64_t seed = 1;           // "seed"
-  int threads = 2;                  // "threads": LibTorch intra-op threads
+  std::string jointMap;                           // "joint_map": a map name; "" picks the best one
+  std::vector<std::string> trainFiles;            // "train_files"
+  std::vector<std::string> validationFiles;       // "validation_files": none = holdout_fraction
+  std::vector<std::string> testFiles;             // "test_files"
+  double lr = 5e-4;                               // "lr"
+  int lrDecayEvery = 2;                           // "lr_decay_every" (epochs)
+  double lrGamma = 0.96;                          // "lr_gamma"
+  double maxNorm = 1.0;                           // "max_norm": gradient clip
+  int batchSize = 16;                             // "batch_size"
+  int epochs = 50;                                // "epochs"
+  std::uint64_t seed = 1;                         // "seed"
+  int threads = 2;                                // "threads": LibTorch intra-op threads
   std::vector<int> trainSubjects{1, 6, 7, 8, 9};  // "train_subjects" (H3.6M)
   std::vector<int> validationSubjects{11};        // "validation_subjects" (H3.6M)
   int testSubject = 5;                            // "test_subject" (H3.6M)
-  double holdoutFraction = 0.1;     // "holdout_fraction": validation from the end of each training
-                                    // file when no validation subject is present
-  int maxTrainWindows = 0;          // "max_train_windows": 0 = all windows each epoch
-  int validationStride = 1;         // "validation_stride": take every k-th validation window
-  bool halfWeights = false;         // "half_weights": store the final weights as float16
-  nlohmann::json source;            // the config as read
+  double holdoutFraction = 0.1;  // "holdout_fraction": validation from the end of each training
+                                 // file when no validation subject is present
+  int maxTrainWindows = 0;       // "max_train_windows": 0 = all windows each epoch
+  int validationStride = 1;      // "validation_stride": take every k-th validation window
+  bool halfWeights = false;      // "half_weights": store the final weights as float16
+  nlohmann::json source;         // the config as read
 };
 
 // Reads a config file; relative data_dir is resolved against the file's folder.

@@ -102,12 +102,15 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
   if (c.dataset == Dataset::H36m) {
     for (int subject : c.trainSubjects) {
       FileListing l = listH36m(c.dataDir, {subject});
-      if (l.files.empty()) d.notes.push_back("S" + std::to_string(subject) + " is not in the data folder");
+      if (l.files.empty())
+        d.notes.push_back("S" + std::to_string(subject) + " is not in the data folder");
       trainFiles.files.insert(trainFiles.files.end(), l.files.begin(), l.files.end());
     }
     for (int subject : c.validationSubjects) {
       FileListing l = listH36m(c.dataDir, {subject});
-      if (l.files.empty()) d.notes.push_back("validation subject S" + std::to_string(subject) + " is not in the data folder");
+      if (l.files.empty())
+        d.notes.push_back("validation subject S" + std::to_string(subject) +
+                          " is not in the data folder");
       validationFiles.files.insert(validationFiles.files.end(), l.files.begin(), l.files.end());
     }
   } else if (c.dataset == Dataset::Cmu) {
@@ -115,8 +118,9 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
   }
   if (c.dataset != Dataset::Bvh && trainFiles.files.empty())
     return makeError(c.dataDir, 0, 0, "no training files found",
-                     c.dataset == Dataset::H36m ? "data_dir must hold S1/, S6/, ... with <action>_<n>.txt"
-                                                : "data_dir must hold train/<action>/<action>_<n>.txt");
+                     c.dataset == Dataset::H36m
+                         ? "data_dir must hold S1/, S6/, ... with <action>_<n>.txt"
+                         : "data_dir must hold train/<action>/<action>_<n>.txt");
   auto loadAll = [&](const FileListing& l) -> Status {
     for (const SequenceFile& f : l.files) {
       auto p = loadDatasetSequence(f.path);
@@ -141,7 +145,8 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
   }
   if (holdout) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "the last %.0f%% of each training file", c.holdoutFraction * 100);
+    std::snprintf(buf, sizeof buf, "the last %.0f%% of each training file",
+                  c.holdoutFraction * 100);
     d.validationKind = buf;
     d.validationFiles = d.trainFiles;
   } else if (namedValidation) {
@@ -162,8 +167,8 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
   return d;
 }
 
-void fillBatch(const TrainData& d, const std::vector<Window>& windows, size_t from, int batch, int T,
-               int n, float* out) {
+void fillBatch(const TrainData& d, const std::vector<Window>& windows, size_t from, int batch,
+               int T, int n, float* out) {
   for (int b = 0; b < batch; ++b) {
     const Window& w = windows[from + b];
     const float* src = &d.sequences[w.sequence].nodes[size_t(w.start) * n];
@@ -180,21 +185,29 @@ torch::Tensor trajectoryLoss(const torch::Tensor& predicted, const torch::Tensor
 // [SECTION] progress and interruption -----------------------------------------------------------
 
 std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) { gInterrupted = true; }
+extern "C" void onInterrupt(int) {
+  gInterrupted = true;
+}
 
 std::string clock(double seconds) {
   int s = int(seconds + 0.5);
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%d:%02d", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%d:%02d", s / 60, s % 60);
   return buf;
 }
 
 class ProgressBar {
  public:
   ProgressBar(int epoch, int epochs, int total, double secondsPerEpochSoFar)
-      : epoch_(epoch), epochs_(epochs), total_(total), previousEpochSeconds_(secondsPerEpochSoFar),
-        tty_(isatty(2)), start_(std::chrono::steady_clock::now()) {}
+      : epoch_(epoch),
+        epochs_(epochs),
+        total_(total),
+        previousEpochSeconds_(secondsPerEpochSoFar),
+        tty_(isatty(2)),
+        start_(std::chrono::steady_clock::now()) {}
 
   void update(int done, double loss) {
     auto now = std::chrono::steady_clock::now();
@@ -205,13 +218,15 @@ class ProgressBar {
     last_ = now;
     double rate = done / std::max(elapsed, 1e-9);
     double epochEta = (total_ - done) / std::max(rate, 1e-9);
-    double perEpoch = previousEpochSeconds_ > 0 ? previousEpochSeconds_ : total_ / std::max(rate, 1e-9);
+    double perEpoch =
+        previousEpochSeconds_ > 0 ? previousEpochSeconds_ : total_ / std::max(rate, 1e-9);
     double totalEta = epochEta + perEpoch * (epochs_ - epoch_ - 1);
     const int width = 24;
     int filled = total_ ? int(double(done) / total_ * width) : width;
     std::string bar(size_t(filled), '#');
     bar += std::string(size_t(width - filled), '.');
-    std::fprintf(stderr, "%sepoch %d/%d [%s] %d/%d batches  loss %.2f mm  %.1f batch/s  ETA %s (all %s)%s",
+    std::fprintf(stderr,
+                 "%sepoch %d/%d [%s] %d/%d batches  loss %.2f mm  %.1f batch/s  ETA %s (all %s)%s",
                  tty_ ? "\r" : "", epoch_ + 1, epochs_, bar.c_str(), done, total_, loss, rate,
                  clock(epochEta).c_str(), clock(totalEta).c_str(), tty_ ? "\033[K" : "\n");
     if (finalUpdate && tty_) std::fprintf(stderr, "\n");
@@ -240,10 +255,14 @@ nlohmann::json tableToJson(const EvalTable& t) {
   nlohmann::json rows = nlohmann::json::array();
   for (const EvalRow& r : t.rows) {
     nlohmann::json values = nlohmann::json::array();
-    for (const auto& v : r.mpjpe) values.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
-    rows.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", values}, {"windows", r.windows}});
+    for (const auto& v : r.mpjpe)
+      values.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
+    rows.push_back(
+        {{"model", r.model}, {"action", r.action}, {"mpjpe_mm", values}, {"windows", r.windows}});
   }
-  return {{"protocol", protocolName(t.protocol)}, {"horizons_ms", t.horizonsMs}, {"rows", rows},
+  return {{"protocol", protocolName(t.protocol)},
+          {"horizons_ms", t.horizonsMs},
+          {"rows", rows},
           {"incomplete_actions", t.incomplete}};
 }
 
@@ -255,7 +274,8 @@ int runTraining(const TrainRequest& request) {
   // Configuration: the file, or the one recorded in the checkpoint being resumed.
   TrainConfig config;
   nlohmann::json resumeState;
-  std::string resumeDir = request.resumeDir.empty() ? "" : resolveCheckpointFolder(request.resumeDir);
+  std::string resumeDir =
+      request.resumeDir.empty() ? "" : resolveCheckpointFolder(request.resumeDir);
   if (!request.configPath.empty()) {
     auto c = readTrainConfig(request.configPath);
     if (!c) return std::fprintf(stderr, "%s\n", c.error().format().c_str()), 2;
@@ -264,7 +284,9 @@ int runTraining(const TrainRequest& request) {
     auto meta = readMeta(resumeDir);
     if (!meta) return std::fprintf(stderr, "%s\n", meta.error().format().c_str()), 2;
     if (!meta->training.contains("config") || !meta->training.contains("config_dir")) {
-      std::fprintf(stderr, "%s/meta.json:0:0: error: this checkpoint records no training config\nhint: pass --config too\n",
+      std::fprintf(stderr,
+                   "%s/meta.json:0:0: error: this checkpoint records no training config\nhint: "
+                   "pass --config too\n",
                    resumeDir.c_str());
       return 2;
     }
@@ -273,19 +295,26 @@ int runTraining(const TrainRequest& request) {
     if (!c) return std::fprintf(stderr, "%s\n", c.error().format().c_str()), 2;
     config = std::move(*c);
   } else {
-    std::fprintf(stderr, "command-line:1:0: error: mocast train needs --config or --resume\nhint: mocast train --config configs/train/NAME.json\n");
+    std::fprintf(stderr,
+                 "command-line:1:0: error: mocast train needs --config or --resume\nhint: mocast "
+                 "train --config configs/train/NAME.json\n");
     return 2;
   }
   if (request.epochs > 0) config.epochs = request.epochs;
   if (request.threads > 0) config.threads = request.threads;
-  std::string outDir = !request.outDir.empty() ? request.outDir : !resumeDir.empty() ? request.resumeDir : "runs/" + config.name;
+  std::string outDir = !request.outDir.empty() ? request.outDir
+                       : !resumeDir.empty()    ? request.resumeDir
+                                               : "runs/" + config.name;
   if (!resumeDir.empty()) {
     auto text = readWholeFile(resumeDir + "/train_state.json", 64 << 20);
     if (!text) return std::fprintf(stderr, "%s\n", text.error().format().c_str()), 2;
     try {
       resumeState = nlohmann::json::parse(*text);
     } catch (const std::exception&) {
-      std::fprintf(stderr, "%s/train_state.json:0:0: error: not valid JSON\nhint: resume from an intact checkpoint\n", resumeDir.c_str());
+      std::fprintf(stderr,
+                   "%s/train_state.json:0:0: error: not valid JSON\nhint: resume from an intact "
+                   "checkpoint\n",
+                   resumeDir.c_str());
       return 2;
     }
   }
@@ -294,7 +323,8 @@ int runTraining(const TrainRequest& request) {
   at::set_num_threads(config.threads);
   const motion::JointSet set = *motion::findJointSet(config.spec.jointSet);
 
-  std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config.dataset).c_str(), config.dataDir.c_str());
+  std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config.dataset).c_str(),
+               config.dataDir.c_str());
   std::vector<motion::JointMap> maps;
   if (config.dataset == Dataset::Bvh) {
     auto loaded = motion::loadJointMaps(request.jointMapsDir.empty() ? "configs/jointmaps"
@@ -338,19 +368,25 @@ int runTraining(const TrainRequest& request) {
       wallBefore = resumeState.value("wall_time_s", 0.0);
       history = resumeState.value("history", nlohmann::json::array());
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s:0:0: error: cannot resume: %s\nhint: resume from a folder written by mocast train\n",
-                   resumeDir.c_str(), e.what());
+      std::fprintf(
+          stderr,
+          "%s:0:0: error: cannot resume: %s\nhint: resume from a folder written by mocast train\n",
+          resumeDir.c_str(), e.what());
       return 2;
     }
-    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    for (auto& group : optimizer.param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     std::fprintf(stderr, "resuming after epoch %d (lr %.6g)\n", firstEpoch, lr);
   }
 
   const int T = config.spec.seqLen(), n = set.nodeCount(), B = config.batchSize;
   const DctBasis dct = DctBasis::make(T, config.spec.dctN);
-  std::fprintf(stderr, "%s: %s, %lld parameters, %zu training windows from %d files, validation: %s (%zu windows), %d threads\n",
-               config.name.c_str(), archName(config.spec.arch).c_str(), parameterCount(config.spec), data->train.size(),
-               data->trainFiles, data->validationKind.c_str(), data->validation.size(), config.threads);
+  std::fprintf(stderr,
+               "%s: %s, %lld parameters, %zu training windows from %d files, validation: %s (%zu "
+               "windows), %d threads\n",
+               config.name.c_str(), archName(config.spec.arch).c_str(), parameterCount(config.spec),
+               data->train.size(), data->trainFiles, data->validationKind.c_str(),
+               data->validation.size(), config.threads);
 
   auto previousHandler = std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
@@ -367,12 +403,14 @@ int runTraining(const TrainRequest& request) {
     auto epochStart = std::chrono::steady_clock::now();
     if ((epoch + 1) % config.lrDecayEvery == 0) {  // LTD: decay at the start of every 2nd epoch
       lr *= config.lrGamma;
-      for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+      for (auto& group : optimizer.param_groups())
+        static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     }
     std::vector<Window> order = data->train;
     std::mt19937_64 shuffleRng(config.seed * 1000003ull + std::uint64_t(epoch));
     std::shuffle(order.begin(), order.end(), shuffleRng);
-    if (config.maxTrainWindows > 0 && int(order.size()) > config.maxTrainWindows) order.resize(size_t(config.maxTrainWindows));
+    if (config.maxTrainWindows > 0 && int(order.size()) > config.maxTrainWindows)
+      order.resize(size_t(config.maxTrainWindows));
     int batches = int(order.size() / size_t(B)) + (order.size() % size_t(B) > 1 ? 1 : 0);
     net->train();
     ProgressBar bar(epoch, config.epochs, batches, lastEpochSeconds);
@@ -397,8 +435,11 @@ int runTraining(const TrainRequest& request) {
       bar.update(k + 1, lossSum / std::max(lossCount, 1));
     }
     if (gInterrupted) {
-      std::fprintf(stderr, "\ninterrupted: epoch %d was not finished; the checkpoint in %s holds %d complete epochs.\n"
-                   "hint: continue with mocast train --resume %s\n", epoch + 1, outDir.c_str(), epoch, outDir.c_str());
+      std::fprintf(stderr,
+                   "\ninterrupted: epoch %d was not finished; the checkpoint in %s holds %d "
+                   "complete epochs.\n"
+                   "hint: continue with mocast train --resume %s\n",
+                   epoch + 1, outDir.c_str(), epoch, outDir.c_str());
       status = 130;
       break;
     }
@@ -413,7 +454,8 @@ int runTraining(const TrainRequest& request) {
         int batch = int(std::min<size_t>(256, data->validation.size() - from));
         fillBatch(*data, data->validation, from, batch, T, n, vbuf.data());
         auto target = torch::from_blob(vbuf.data(), {batch, T, n}, torch::kFloat32);
-        auto out = net->forward(toCoefficients(padObserved(target.slice(1, 0, config.spec.inputN), config.spec.outputN), dct));
+        auto out = net->forward(toCoefficients(
+            padObserved(target.slice(1, 0, config.spec.inputN), config.spec.outputN), dct));
         valSum += trajectoryLoss(toTrajectories(out, dct), target).item<double>() * batch;
         valCount += size_t(batch);
       }
@@ -422,7 +464,8 @@ int runTraining(const TrainRequest& request) {
     EvalTable table = evaluate({&predictor}, *testSet);
     net->train();
     const EvalRow& average = table.rows.back();
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - epochStart).count();
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - epochStart).count();
     lastEpochSeconds = seconds;
     wallBefore += seconds;
     nlohmann::json test = nlohmann::json::array();
@@ -433,16 +476,20 @@ int runTraining(const TrainRequest& request) {
       std::snprintf(buf, sizeof buf, "%s%.1f", testText.empty() ? "" : "/", v ? *v : 0.0);
       testText += buf;
     }
-    nlohmann::json record = {{"epoch", epoch + 1}, {"lr", lr}, {"train_loss_mm", lossSum / std::max(lossCount, 1)},
-                             {"validation_mm", valCount ? nlohmann::json(valSum / valCount) : nlohmann::json(nullptr)},
-                             {"test_mpjpe_mm", test}, {"seconds", seconds}};
+    nlohmann::json record = {
+        {"epoch", epoch + 1},
+        {"lr", lr},
+        {"train_loss_mm", lossSum / std::max(lossCount, 1)},
+        {"validation_mm", valCount ? nlohmann::json(valSum / valCount) : nlohmann::json(nullptr)},
+        {"test_mpjpe_mm", test},
+        {"seconds", seconds}};
     history.push_back(record);
     std::string horizons;
     for (int ms : table.horizonsMs) horizons += (horizons.empty() ? "" : "/") + std::to_string(ms);
-    std::fprintf(stderr, "epoch %d/%d  lr %.6f  train %.2f mm  val %s  test %s mm (%s ms)  %s\n", epoch + 1,
-                 config.epochs, lr, lossSum / std::max(lossCount, 1),
-                 valCount ? (std::to_string(valSum / valCount).substr(0, 6) + " mm").c_str() : "-", testText.c_str(),
-                 horizons.c_str(), clock(seconds).c_str());
+    std::fprintf(stderr, "epoch %d/%d  lr %.6f  train %.2f mm  val %s  test %s mm (%s ms)  %s\n",
+                 epoch + 1, config.epochs, lr, lossSum / std::max(lossCount, 1),
+                 valCount ? (std::to_string(valSum / valCount).substr(0, 6) + " mm").c_str() : "-",
+                 testText.c_str(), horizons.c_str(), clock(seconds).c_str());
     if (request.json) std::printf("%s\n", record.dump().c_str()), std::fflush(stdout);
 
     CheckpointMeta meta;
@@ -452,30 +499,34 @@ int runTraining(const TrainRequest& request) {
     meta.skeleton = meta.dataset;
     meta.skeletonJoints = set.skeletonJoints;
     if (config.dataset == Dataset::Cmu)
-      meta.fpsConvention = "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
+      meta.fpsConvention =
+          "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
     if (config.dataset == Dataset::Bvh) {
       meta.skeleton = set.skeleton == motion::Format::H36m ? "h36m" : "cmu";
       meta.fps = info.fps;
       meta.fpsConvention =
           "BVH clips through joint map " + data->mapUsed + ", resampled to the set's training rate";
     }
-    meta.training = {{"command", request.commandLine},
-                     {"config", config.source},
-                     {"config_dir", fs::absolute(fs::path(request.configPath.empty() ? "." : request.configPath).parent_path()).string()},
-                     {"epochs", epoch + 1},
-                     {"wall_time_s", wallBefore},
-                     {"threads", config.threads},
-                     {"seed", config.seed},
-                     {"batch_size", config.batchSize},
-                     {"git_revision", gitRevision()},
-                     {"train_files", data->trainFiles},
-                     {"train_windows", data->train.size()},
-                     {"validation", data->validationKind},
-                     {"validation_windows", data->validation.size()},
-                     {"notes", data->notes},
-                     {"final_validation_mpjpe_mm", record["validation_mm"]},
-                     {"final_test_mpjpe_mm", test},
-                     {"history", history}};
+    meta.training = {
+        {"command", request.commandLine},
+        {"config", config.source},
+        {"config_dir",
+         fs::absolute(fs::path(request.configPath.empty() ? "." : request.configPath).parent_path())
+             .string()},
+        {"epochs", epoch + 1},
+        {"wall_time_s", wallBefore},
+        {"threads", config.threads},
+        {"seed", config.seed},
+        {"batch_size", config.batchSize},
+        {"git_revision", gitRevision()},
+        {"train_files", data->trainFiles},
+        {"train_windows", data->train.size()},
+        {"validation", data->validationKind},
+        {"validation_windows", data->validation.size()},
+        {"notes", data->notes},
+        {"final_validation_mpjpe_mm", record["validation_mm"]},
+        {"final_test_mpjpe_mm", test},
+        {"history", history}};
     if (config.dataset == Dataset::Bvh)
       meta.training["bvh"] = {{"folder", fs::absolute(config.dataDir).lexically_normal().string()},
                               {"joint_map", data->mapUsed},
@@ -491,11 +542,15 @@ int runTraining(const TrainRequest& request) {
       optimizer.save(archive);
       archive.save_to(optimizerBytes);
     }
-    nlohmann::json state = {{"epochs_done", epoch + 1}, {"lr", lr}, {"dropout_seed", net->seeds.step},
-                            {"wall_time_s", wallBefore}, {"history", history},
+    nlohmann::json state = {{"epochs_done", epoch + 1},
+                            {"lr", lr},
+                            {"dropout_seed", net->seeds.step},
+                            {"wall_time_s", wallBefore},
+                            {"history", history},
                             {"config_dir", meta.training["config_dir"]}};
-    Status saved = saveCheckpoint(outDir, *net, meta, false,
-                                  {{"optimizer.pt", optimizerBytes.str()}, {"train_state.json", state.dump(2)}});
+    Status saved = saveCheckpoint(
+        outDir, *net, meta, false,
+        {{"optimizer.pt", optimizerBytes.str()}, {"train_state.json", state.dump(2)}});
     if (!saved.ok()) {
       std::fprintf(stderr, "%s\n", saved.error().format().c_str());
       status = 2;

@@ -97,8 +97,7 @@ class BvhParser {
 
   void warnTrailing(std::string_view keyword) {
     std::string_view rest = trim(sc_.restOfLine());
-    if (!rest.empty())
-      warn("ignored " + quoted(rest) + " after " + std::string(keyword));
+    if (!rest.empty()) warn("ignored " + quoted(rest) + " after " + std::string(keyword));
   }
 
   Status expectNumbers(double* out, int n, std::string_view what) {
@@ -116,10 +115,12 @@ class BvhParser {
   Status number(double& out, std::string_view what) {
     const char* at = sc_.pos();
     switch (sc_.number(out)) {
-      case TextScanner::NumberStatus::Ok: break;
+      case TextScanner::NumberStatus::Ok:
+        break;
       case TextScanner::NumberStatus::NotANumber: {
         std::string_view bad = sc_.token();
-        return sc_.errorAt(at, "expected a number in " + std::string(what) + ", found " + quoted(bad),
+        return sc_.errorAt(at,
+                           "expected a number in " + std::string(what) + ", found " + quoted(bad),
                            "values are decimal numbers such as -12.5 or 1.2e-06");
       }
       case TextScanner::NumberStatus::NotFinite:
@@ -139,16 +140,15 @@ class BvhParser {
 
   Status parseHierarchy() {
     sc_.skipWhitespace();
-    if (sc_.atEnd())
-      return makeError(sc_.path(), 1, 1, "file is empty", kBvhHint);
+    if (sc_.atEnd()) return makeError(sc_.path(), 1, 1, "file is empty", kBvhHint);
     const char* at = sc_.pos();
     std::string_view kw = sc_.token();
     if (!iequals(kw, "HIERARCHY"))
       return sc_.errorAt(at, "expected HIERARCHY, found " + quoted(kw), kBvhHint);
     warnTrailing("HIERARCHY");
 
-    std::vector<int> stack;     // open joints
-    int pending = -1;           // declared joint waiting for its '{'
+    std::vector<int> stack;  // open joints
+    int pending = -1;        // declared joint waiting for its '{'
     std::vector<bool> hasOffset;
     std::vector<bool> hasChannels;
     bool sawRoot = false;
@@ -163,9 +163,10 @@ class BvhParser {
       std::string_view tok = sc_.token();
 
       if (pending >= 0 && tok != "{")
-        return sc_.errorAt(at, "expected '{' after joint " + quoted(joint(pending).name) +
-                                   ", found " + quoted(tok),
-                           "every ROOT, JOINT and End Site is followed by a { ... } block");
+        return sc_.errorAt(
+            at,
+            "expected '{' after joint " + quoted(joint(pending).name) + ", found " + quoted(tok),
+            "every ROOT, JOINT and End Site is followed by a { ... } block");
 
       if (iequals(tok, "ROOT") || iequals(tok, "JOINT")) {
         bool isRoot = iequals(tok, "ROOT");
@@ -173,9 +174,9 @@ class BvhParser {
           return sc_.errorAt(at, "ROOT inside another joint",
                              "close the previous ROOT with '}' first, or use JOINT");
         if (!isRoot && stack.empty())
-          return sc_.errorAt(at, sawRoot ? "JOINT after the ROOT block was closed"
-                                         : "JOINT before any ROOT",
-                             "a JOINT must be inside a ROOT's { } block; check the braces");
+          return sc_.errorAt(
+              at, sawRoot ? "JOINT after the ROOT block was closed" : "JOINT before any ROOT",
+              "a JOINT must be inside a ROOT's { } block; check the braces");
         if (!stack.empty() && joint(stack.back()).endSite)
           return sc_.errorAt(at, "joint inside an End Site", "End Site blocks hold only an OFFSET");
         if (int(stack.size()) >= kMaxDepth)
@@ -222,12 +223,14 @@ class BvhParser {
         if (braceOnLine) stack.push_back(pending), pending = -1;
       } else if (tok == "{") {
         if (pending < 0)
-          return sc_.errorAt(at, "'{' without a joint", "a { block must follow ROOT, JOINT or End Site");
+          return sc_.errorAt(at, "'{' without a joint",
+                             "a { block must follow ROOT, JOINT or End Site");
         stack.push_back(pending);
         pending = -1;
       } else if (tok == "}") {
         if (stack.empty())
-          return sc_.errorAt(at, "unmatched '}'", "remove it, or add the joint it was meant to close");
+          return sc_.errorAt(at, "unmatched '}'",
+                             "remove it, or add the joint it was meant to close");
         int j = stack.back();
         if (!hasOffset[j])
           return sc_.errorAt(at, "joint " + quoted(joint(j).name) + " has no OFFSET",
@@ -243,17 +246,16 @@ class BvhParser {
         double v[3];
         MOCAST_TRY(expectNumbers(v, 3, "OFFSET"));
         sc_.skipBlanks();
-        if (!sc_.atEol())
-          return sc_.error("OFFSET has more than 3 values", "write OFFSET x y z");
+        if (!sc_.atEol()) return sc_.error("OFFSET has more than 3 values", "write OFFSET x y z");
         joint(j).offset = glm::dvec3(v[0], v[1], v[2]);
         hasOffset[j] = true;
       } else if (iequals(tok, "CHANNELS")) {
         MOCAST_TRY(parseChannels(at, stack, hasChannels));
       } else if (iequals(tok, "MOTION")) {
         if (!stack.empty())
-          return sc_.errorAt(at, "MOTION before joint " + quoted(joint(stack.back()).name) +
-                                     " is closed",
-                             "a '}' is missing above this line");
+          return sc_.errorAt(
+              at, "MOTION before joint " + quoted(joint(stack.back()).name) + " is closed",
+              "a '}' is missing above this line");
         if (!sawRoot) return sc_.errorAt(at, "MOTION before any ROOT", kBvhHint);
         warnTrailing("MOTION");
         break;
@@ -293,13 +295,15 @@ class BvhParser {
       const char* nameAt = sc_.pos();
       std::string_view name = sc_.token();
       if (name.empty())
-        return sc_.errorAt(nameAt, "CHANNELS lists " + std::to_string(i) + " names but declares " +
-                                       std::to_string(int(count)),
+        return sc_.errorAt(nameAt,
+                           "CHANNELS lists " + std::to_string(i) + " names but declares " +
+                               std::to_string(int(count)),
                            "make the count match the channel names");
       Channel c;
       if (!parseChannelName(name, c))
-        return sc_.errorAt(nameAt, "unknown channel " + quoted(name),
-                           "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation");
+        return sc_.errorAt(
+            nameAt, "unknown channel " + quoted(name),
+            "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation");
       if (std::find(channels.begin(), channels.end(), c) != channels.end())
         return sc_.errorAt(nameAt, "channel " + quoted(name) + " appears twice",
                            "each channel may appear once per joint");
@@ -334,7 +338,8 @@ class BvhParser {
     const char* at = sc_.pos();
     std::string_view tok = sc_.token();
     if (tok.empty())
-      return sc_.errorAt(at, "file ends after MOTION", "the MOTION section needs Frames: and Frame Time:");
+      return sc_.errorAt(at, "file ends after MOTION",
+                         "the MOTION section needs Frames: and Frame Time:");
     if (!keywordWithColon(tok, "Frames"))
       return sc_.errorAt(at, "expected 'Frames:' after MOTION, found " + quoted(tok),
                          "write 'Frames: N' on the line after MOTION");
@@ -486,7 +491,8 @@ class BvhParser {
 }  // namespace
 
 double snapFrameRate(double fps) {
-  static constexpr double kCommon[] = {23.976, 24, 25, 29.97, 30, 50, 59.94, 60, 100, 119.88, 120, 240};
+  static constexpr double kCommon[] = {23.976, 24, 25,  29.97,  30,  50,
+                                       59.94,  60, 100, 119.88, 120, 240};
   // The nearest within 0.1%: 0.041667 s (24 fps written with 6 decimals) is 23.9998 fps, which
   // is within 0.1% of 23.976 too.
   double best = fps, gap = 1e300;

@@ -12,7 +12,8 @@
 namespace mocast::motion {
 
 // Parses BVH text. `path` is only used in messages.
-Result<Clip> parseBvh(std::string_view path, std::string_view text, const LoadOptions& options = {});
+Result<Clip> parseBvh(std::string_view path, std::string_view text,
+                      const LoadOptions& options = {});
 
 // Reads and parses a BVH file.
 Result<Clip> loadBvh(const std::string& path, const LoadOptions& options = {});

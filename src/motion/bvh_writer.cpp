@@ -83,7 +83,11 @@ Result<std::string> formatBvh(const Clip& clip) {
   out += "HIERARCHY\n";
   std::vector<int> order;  // joints with channels, in the order their CHANNELS lines are written
 
-  struct Item { int joint; int depth; bool close; };
+  struct Item {
+    int joint;
+    int depth;
+    bool close;
+  };
   std::vector<Item> stack;
   auto roots = s.roots();
   for (int r = int(roots.size()) - 1; r >= 0; --r) stack.push_back({roots[r], 0, false});
@@ -119,7 +123,8 @@ Result<std::string> formatBvh(const Clip& clip) {
     }
     stack.push_back({item.joint, item.depth, true});
     const auto& kids = children[item.joint];
-    for (int k = int(kids.size()) - 1; k >= 0; --k) stack.push_back({kids[k], item.depth + 1, false});
+    for (int k = int(kids.size()) - 1; k >= 0; --k)
+      stack.push_back({kids[k], item.depth + 1, false});
   }
   out += "MOTION\nFrames: " + std::to_string(clip.frameCount) + "\nFrame Time: ";
   char dt[32];
@@ -158,7 +163,8 @@ Clip toEulerClip(const Clip& clip) {
       if (isPosition(c)) channels.push_back(c);
     bool rotates = false;
     for (Channel c : j.channels) rotates = rotates || !isPosition(c);
-    if (rotates) channels.insert(channels.end(), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation});
+    if (rotates)
+      channels.insert(channels.end(), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation});
     j.channels = std::move(channels);
     j.firstChannel = column;
     column += int(j.channels.size());

@@ -25,8 +25,8 @@ struct Clip {
   Format format = Format::Bvh;
   Skeleton skeleton;
 
-  double fps = 0.0;        // the clip's own rate (frames per second)
-  double frameTime = 0.0;  // as stated by the file (BVH), or 1 / fps
+  double fps = 0.0;           // the clip's own rate (frames per second)
+  double frameTime = 0.0;     // as stated by the file (BVH), or 1 / fps
   bool fpsEstimated = false;  // true when the file does not state its rate (CMU exp-map)
 
   // The dataset convention (models.md §3): H3.6M and CMU models see every `datasetStep`-th frame
@@ -42,7 +42,9 @@ struct Clip {
 
   std::vector<Warning> warnings;
 
-  const float* row(int frame) const { return values.data() + size_t(frame) * skeleton.channelCount; }
+  const float* row(int frame) const {
+    return values.data() + size_t(frame) * skeleton.channelCount;
+  }
   float* row(int frame) { return values.data() + size_t(frame) * skeleton.channelCount; }
   double durationSeconds() const { return fps > 0 ? frameCount / fps : 0.0; }
 };

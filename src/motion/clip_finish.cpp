@@ -7,9 +7,12 @@ namespace mocast::motion {
 
 std::string_view formatName(Format f) {
   switch (f) {
-    case Format::Bvh: return "bvh";
-    case Format::H36m: return "h36m";
-    case Format::Cmu: return "cmu";
+    case Format::Bvh:
+      return "bvh";
+    case Format::H36m:
+      return "h36m";
+    case Format::Cmu:
+      return "cmu";
   }
   return "?";
 }

@@ -21,8 +21,8 @@ Skeleton build(const JointRow* rows, int count, double scale) {
     std::vector<Channel> channels;
     if (i == 0) channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition};
     channels.insert(channels.end(), {Channel::ExpmapX, Channel::ExpmapY, Channel::ExpmapZ});
-    s.addJoint(rows[i].name, rows[i].parent,
-               glm::dvec3(rows[i].x, rows[i].y, rows[i].z) * scale, std::move(channels));
+    s.addJoint(rows[i].name, rows[i].parent, glm::dvec3(rows[i].x, rows[i].y, rows[i].z) * scale,
+               std::move(channels));
   }
   return s;
 }
@@ -105,7 +105,9 @@ constexpr JointRow kCmu[38] = {
 
 }  // namespace
 
-Skeleton h36mSkeleton() { return build(kH36m, 32, 1.0); }
+Skeleton h36mSkeleton() {
+  return build(kH36m, 32, 1.0);
+}
 Skeleton cmuSkeleton() {
   Skeleton s = build(kCmu, 38, 70.0);
   s.rootTranslationScale = 70.0;

@@ -20,7 +20,9 @@ constexpr int kH36mValues = 99;
 constexpr int kCmuValues = 117;
 const char* kHint = "H3.6M rows have 99 and CMU rows 117 comma-separated numbers";
 
-bool isSeparator(char c) { return c == ',' || TextScanner::isBlank(c); }
+bool isSeparator(char c) {
+  return c == ',' || TextScanner::isBlank(c);
+}
 
 // Counts the values on the first non-empty line (for format detection).
 int firstRowValueCount(std::string_view text) {
@@ -38,8 +40,8 @@ int firstRowValueCount(std::string_view text) {
 
 }  // namespace
 
-Result<Clip> parseExpmap(std::string_view path, std::string_view text,
-                         std::optional<Format> format, const LoadOptions& options) {
+Result<Clip> parseExpmap(std::string_view path, std::string_view text, std::optional<Format> format,
+                         const LoadOptions& options) {
   TextScanner sc(path, text);
   if (const void* nul = text.empty() ? nullptr : std::memchr(text.data(), '\0', text.size()))
     return makeError(std::string(path), sc.lineOf(static_cast<const char*>(nul)), 0,
@@ -50,12 +52,14 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text,
 
   if (!format) {
     int n = firstRowValueCount(text);
-    if (n == kH36mValues) format = Format::H36m;
-    else if (n == kCmuValues) format = Format::Cmu;
+    if (n == kH36mValues)
+      format = Format::H36m;
+    else if (n == kCmuValues)
+      format = Format::Cmu;
     else
-      return sc.error("first row has " + std::to_string(n) +
-                          " values; cannot tell H3.6M (99) from CMU (117)",
-                      kHint);
+      return sc.error(
+          "first row has " + std::to_string(n) + " values; cannot tell H3.6M (99) from CMU (117)",
+          kHint);
   }
   Clip clip;
   clip.path = std::string(path);
@@ -83,8 +87,7 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text,
       sc.skipBlanks();
       if (got > 0) {
         if (sc.atEol()) break;
-        if (*sc.pos() != ',')
-          return sc.error("expected ',' between values", kHint);
+        if (*sc.pos() != ',') return sc.error("expected ',' between values", kHint);
         sc.advance(sc.pos() + 1);
         sc.skipBlanks();
       }
@@ -92,7 +95,8 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text,
       const char* at = sc.pos();
       double v;
       switch (sc.number(v)) {
-        case TextScanner::NumberStatus::Ok: break;
+        case TextScanner::NumberStatus::Ok:
+          break;
         case TextScanner::NumberStatus::NotANumber: {
           std::string_view bad = sc.token();
           bad = bad.substr(0, std::min(bad.find(','), size_t(30)));
@@ -117,10 +121,10 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text,
                                               " of " + std::to_string(channels) + " values)"});
         break;
       }
-      return makeError(std::string(path), rowLine, col,
-                       "row has " + std::to_string(got) + " values, expected " +
-                           std::to_string(channels),
-                       kHint);
+      return makeError(
+          std::string(path), rowLine, col,
+          "row has " + std::to_string(got) + " values, expected " + std::to_string(channels),
+          kHint);
     }
     sc.skipBlanks();
     if (!sc.atEol())

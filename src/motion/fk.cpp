@@ -32,7 +32,8 @@ glm::dmat3 expmapRotation(double rx, double ry, double rz) {
   double K[3][3] = {{0, -z, y}, {z, 0, -x}, {-y, x, 0}};
   double K2[3][3];
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) K2[r][c] = K[r][0] * K[0][c] + K[r][1] * K[1][c] + K[r][2] * K[2][c];
+    for (int c = 0; c < 3; ++c)
+      K2[r][c] = K[r][0] * K[0][c] + K[r][1] * K[1][c] + K[r][2] * K[2][c];
   double s = std::sin(theta), omc = 1.0 - std::cos(theta);
   glm::dmat3 m;
   for (int r = 0; r < 3; ++r)
@@ -60,8 +61,10 @@ glm::dmat3 localRotation(const Joint& joint, const float* row) {
   for (size_t k = 0; k < joint.channels.size(); ++k) {
     Channel c = joint.channels[k];
     double v = row[joint.firstChannel + int(k)];
-    if (isEuler(c)) m = m * axisRotation(channelAxis(c), v);
-    else if (isExpmap(c)) expmap[channelAxis(c)] = v, hasExpmap = true;
+    if (isEuler(c))
+      m = m * axisRotation(channelAxis(c), v);
+    else if (isExpmap(c))
+      expmap[channelAxis(c)] = v, hasExpmap = true;
   }
   if (hasExpmap) m = m * expmapRotation(expmap[0], expmap[1], expmap[2]);
   return m;
@@ -84,8 +87,10 @@ void poseFrame(const Skeleton& skeleton, const float* row, bool zeroRoot,
         double v = row[j.firstChannel + int(k)];
         if (isRoot) v *= skeleton.rootTranslationScale;
         int axis = channelAxis(c);
-        if (isRoot || nonRootPositions == NonRootPositions::Replace) offset[axis] = v;
-        else offset[axis] += v;
+        if (isRoot || nonRootPositions == NonRootPositions::Replace)
+          offset[axis] = v;
+        else
+          offset[axis] += v;
       }
       local = localRotation(j, row);
     } else {

@@ -40,9 +40,9 @@ bool JointSet::isConstant(int joint) const {
 }
 
 const JointSet& h36m22() {
-  static const JointSet s = makeSet("h36m-22", Format::H36m, 32,
-                                    {0, 1, 6, 11, 16, 20, 23, 24, 28, 31},
-                                    {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}});
+  static const JointSet s =
+      makeSet("h36m-22", Format::H36m, 32, {0, 1, 6, 11, 16, 20, 23, 24, 28, 31},
+              {{16, 13}, {20, 19}, {23, 22}, {24, 13}, {28, 27}, {31, 30}});
   return s;
 }
 
@@ -59,9 +59,13 @@ std::optional<JointSet> findJointSet(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<std::string> jointSetNames() { return {"h36m-22", "cmu-25"}; }
+std::vector<std::string> jointSetNames() {
+  return {"h36m-22", "cmu-25"};
+}
 
-double trainingFramesHz(const JointSet& set) { return set.skeleton == Format::Cmu ? 60.0 : 25.0; }
+double trainingFramesHz(const JointSet& set) {
+  return set.skeleton == Format::Cmu ? 60.0 : 25.0;
+}
 
 std::optional<JointSet> jointSetFor(Format f) {
   if (f == Format::H36m) return h36m22();

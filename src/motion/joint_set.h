@@ -14,11 +14,11 @@
 namespace mocast::motion {
 
 struct JointSet {
-  std::string name;                       // "h36m-22", "cmu-25"
-  Format skeleton = Format::H36m;         // the dataset skeleton the indices refer to
-  int skeletonJoints = 0;                 // 32 or 38
-  std::vector<int> used;                  // ascending joint indices the model predicts
-  std::vector<std::pair<int, int>> twins; // (ignored joint, joint whose position it copies)
+  std::string name;                        // "h36m-22", "cmu-25"
+  Format skeleton = Format::H36m;          // the dataset skeleton the indices refer to
+  int skeletonJoints = 0;                  // 32 or 38
+  std::vector<int> used;                   // ascending joint indices the model predicts
+  std::vector<std::pair<int, int>> twins;  // (ignored joint, joint whose position it copies)
 
   int nodeCount() const { return 3 * int(used.size()); }
   // Flat coordinate indices 3j+axis of the used joints (LTD's dim_used).

@@ -16,7 +16,8 @@ std::string lowerExtension(const std::string& path) {
   size_t slash = path.find_last_of('/');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 }  // namespace
@@ -32,7 +33,8 @@ Result<Clip> loadClip(const std::string& path, const LoadOptions& options) {
   size_t first = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   if (first != std::string_view::npos && head.size() - first >= 9) {
     std::string word(head.substr(first, 9));
-    std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::toupper(c); });
+    std::transform(word.begin(), word.end(), word.begin(),
+                   [](unsigned char c) { return std::toupper(c); });
     if (word == "HIERARCHY") return parseBvh(path, *text, options);
   }
   if (first != std::string_view::npos &&

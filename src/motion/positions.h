@@ -10,9 +10,9 @@ namespace mocast::motion {
 struct Positions {
   int frames = 0;
   int joints = 0;
-  double fps = 0.0;              // rate of these frames
-  std::vector<int> frameIndex;   // source frame index of each frame (at this rate)
-  std::vector<float> xyz;        // frames × joints × 3, mm
+  double fps = 0.0;             // rate of these frames
+  std::vector<int> frameIndex;  // source frame index of each frame (at this rate)
+  std::vector<float> xyz;       // frames × joints × 3, mm
 
   float* at(int f, int j) { return xyz.data() + (size_t(f) * joints + j) * 3; }
   const float* at(int f, int j) const { return xyz.data() + (size_t(f) * joints + j) * 3; }

@@ -61,13 +61,15 @@ class [[nodiscard]] Result {
 // Result<void>: success or an Error.
 struct Ok {};
 using Status = Result<Ok>;
-inline Status okStatus() { return Ok{}; }
+inline Status okStatus() {
+  return Ok{};
+}
 
 }  // namespace mocast
 
 // Propagate an error from an expression returning Result<...>/Status.
-#define MOCAST_TRY(expr)                              \
-  do {                                                \
-    auto&& mocast_try_result_ = (expr);               \
+#define MOCAST_TRY(expr)                                             \
+  do {                                                               \
+    auto&& mocast_try_result_ = (expr);                              \
     if (!mocast_try_result_.ok()) return mocast_try_result_.error(); \
   } while (0)

@@ -5,15 +5,24 @@ namespace mocast::motion {
 
 std::string_view channelName(Channel c) {
   switch (c) {
-    case Channel::Xposition: return "Xposition";
-    case Channel::Yposition: return "Yposition";
-    case Channel::Zposition: return "Zposition";
-    case Channel::Xrotation: return "Xrotation";
-    case Channel::Yrotation: return "Yrotation";
-    case Channel::Zrotation: return "Zrotation";
-    case Channel::ExpmapX: return "Xexpmap";
-    case Channel::ExpmapY: return "Yexpmap";
-    case Channel::ExpmapZ: return "Zexpmap";
+    case Channel::Xposition:
+      return "Xposition";
+    case Channel::Yposition:
+      return "Yposition";
+    case Channel::Zposition:
+      return "Zposition";
+    case Channel::Xrotation:
+      return "Xrotation";
+    case Channel::Yrotation:
+      return "Yrotation";
+    case Channel::Zrotation:
+      return "Zrotation";
+    case Channel::ExpmapX:
+      return "Xexpmap";
+    case Channel::ExpmapY:
+      return "Yexpmap";
+    case Channel::ExpmapZ:
+      return "Zexpmap";
   }
   return "?";
 }

@@ -25,10 +25,18 @@ enum class Channel : std::uint8_t {
 };
 
 std::string_view channelName(Channel c);
-inline bool isPosition(Channel c) { return c <= Channel::Zposition; }
-inline bool isEuler(Channel c) { return c >= Channel::Xrotation && c <= Channel::Zrotation; }
-inline bool isExpmap(Channel c) { return c >= Channel::ExpmapX; }
-inline int channelAxis(Channel c) { return static_cast<int>(c) % 3; }
+inline bool isPosition(Channel c) {
+  return c <= Channel::Zposition;
+}
+inline bool isEuler(Channel c) {
+  return c >= Channel::Xrotation && c <= Channel::Zrotation;
+}
+inline bool isExpmap(Channel c) {
+  return c >= Channel::ExpmapX;
+}
+inline int channelAxis(Channel c) {
+  return static_cast<int>(c) % 3;
+}
 
 struct Joint {
   std::string name;               // raw name from the file (End Sites: "<Parent>_End")

@@ -19,9 +19,15 @@ namespace mocast::motion {
 
 namespace {
 
-glm::dmat3 rotX(double deg) { return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(deg), glm::dvec3(1, 0, 0))); }
-glm::dmat3 rotY(double deg) { return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(deg), glm::dvec3(0, 1, 0))); }
-glm::dmat3 rotZ(double deg) { return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(deg), glm::dvec3(0, 0, 1))); }
+glm::dmat3 rotX(double deg) {
+  return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(deg), glm::dvec3(1, 0, 0)));
+}
+glm::dmat3 rotY(double deg) {
+  return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(deg), glm::dvec3(0, 1, 0)));
+}
+glm::dmat3 rotZ(double deg) {
+  return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(deg), glm::dvec3(0, 0, 1)));
+}
 
 // Axis-angle vector of a rotation matrix (column convention).
 glm::dvec3 logMap(const glm::dmat3& m) {
@@ -63,13 +69,15 @@ Clip syntheticWalk(const WalkSettings& s) {
     double phase = 2.0 * M_PI * t / s.stridePeriod;
     if (f % int(s.fps * s.stridePeriod) == 0) ampTarget = 1.0 + 0.15 * jitter(rng);
     amp += (ampTarget - amp) * 0.01;
-    auto hip = [&](double p) { return -amp * (22.0 * std::sin(p) + 4.0); };           // flexion is negative
-    auto knee = [&](double p) { return amp * (8.0 + 50.0 * std::pow(std::max(0.0, std::sin(p - 1.1)), 1.5)); };
+    auto hip = [&](double p) { return -amp * (22.0 * std::sin(p) + 4.0); };  // flexion is negative
+    auto knee = [&](double p) {
+      return amp * (8.0 + 50.0 * std::pow(std::max(0.0, std::sin(p - 1.1)), 1.5));
+    };
     auto ankle = [&](double p) { return 8.0 * std::sin(p + 0.7); };
     float* row = clip.row(f);
     row[0] = 0.0f;
-    row[1] = float(17.0 + 0.25 * std::cos(2.0 * phase));   // root height bob (raw CMU units)
-    row[2] = float(s.speedMmPerS * t / 70.0);               // travel along +z (raw CMU units)
+    row[1] = float(17.0 + 0.25 * std::cos(2.0 * phase));  // root height bob (raw CMU units)
+    row[2] = float(s.speedMmPerS * t / 70.0);             // travel along +z (raw CMU units)
     put(clip, f, 0, rotY(4.0 * std::sin(phase)) * rotZ(2.5 * std::sin(phase)));
     put(clip, f, 2, rotX(hip(phase)));
     put(clip, f, 3, rotX(knee(phase)));
@@ -107,6 +115,8 @@ std::string formatExpmap(const Clip& clip) {
   return out;
 }
 
-Status saveExpmap(const Clip& clip, const std::string& path) { return writeFileAtomic(path, formatExpmap(clip)); }
+Status saveExpmap(const Clip& clip, const std::string& path) {
+  return writeFileAtomic(path, formatExpmap(clip));
+}
 
 }  // namespace mocast::motion

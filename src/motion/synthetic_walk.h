@@ -14,7 +14,7 @@ struct WalkSettings {
   double fps = 120.0;
   double stridePeriod = 1.1;  // seconds per gait cycle
   double speedMmPerS = 1300.0;
-  unsigned seed = 7;          // variation between cycles
+  unsigned seed = 7;  // variation between cycles
 };
 
 Clip syntheticWalk(const WalkSettings& settings = {});

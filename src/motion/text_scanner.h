@@ -17,7 +17,10 @@ namespace mocast::motion {
 class TextScanner {
  public:
   TextScanner(std::string_view path, std::string_view text)
-      : path_(path), begin_(text.data()), p_(text.data()), end_(text.data() + text.size()),
+      : path_(path),
+        begin_(text.data()),
+        p_(text.data()),
+        end_(text.data() + text.size()),
         lineStart_(text.data()) {}
 
   bool atEnd() const { return p_ >= end_; }

@@ -85,12 +85,18 @@ double boneSpan(const Skeleton& s, const std::vector<glm::dvec3>& offsets) {
 
 std::string_view unitsName(Units u) {
   switch (u) {
-    case Units::Millimetre: return "mm";
-    case Units::Centimetre: return "cm";
-    case Units::Metre: return "m";
-    case Units::Inch: return "in";
-    case Units::Foot: return "ft";
-    case Units::CmuUnit: return "cmu";
+    case Units::Millimetre:
+      return "mm";
+    case Units::Centimetre:
+      return "cm";
+    case Units::Metre:
+      return "m";
+    case Units::Inch:
+      return "in";
+    case Units::Foot:
+      return "ft";
+    case Units::CmuUnit:
+      return "cmu";
   }
   return "?";
 }
@@ -103,17 +109,25 @@ std::optional<Units> parseUnits(std::string_view s) {
 
 double millimetresPer(Units u) {
   switch (u) {
-    case Units::Millimetre: return 1.0;
-    case Units::Centimetre: return 10.0;
-    case Units::Metre: return 1000.0;
-    case Units::Inch: return 25.4;
-    case Units::Foot: return 304.8;
-    case Units::CmuUnit: return 25.4 / 0.45;
+    case Units::Millimetre:
+      return 1.0;
+    case Units::Centimetre:
+      return 10.0;
+    case Units::Metre:
+      return 1000.0;
+    case Units::Inch:
+      return 25.4;
+    case Units::Foot:
+      return 304.8;
+    case Units::CmuUnit:
+      return 25.4 / 0.45;
   }
   return 1.0;
 }
 
-std::string_view upAxisName(UpAxis a) { return a == UpAxis::Y ? "y" : "z"; }
+std::string_view upAxisName(UpAxis a) {
+  return a == UpAxis::Y ? "y" : "z";
+}
 
 std::optional<UpAxis> parseUpAxis(std::string_view s) {
   if (s == "y" || s == "Y") return UpAxis::Y;
@@ -128,7 +142,8 @@ UpAxis detectUpAxis(const Clip& clip) {
     poseFrame(s, clip.row(0), false, NonRootPositions::Replace, p.data());
   } else {
     for (int i = 0; i < s.jointCount(); ++i)
-      p[i] = (s.joints[i].parent >= 0 ? p[s.joints[i].parent] : glm::dvec3(0.0)) + s.joints[i].offset;
+      p[i] =
+          (s.joints[i].parent >= 0 ? p[s.joints[i].parent] : glm::dvec3(0.0)) + s.joints[i].offset;
   }
   // Roots are left out: some files keep a static root on the floor far from the body.
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};

@@ -17,7 +17,10 @@ glm::vec3 HeatRamp::at(float errorMm) const {
 
 HeatRamp HeatRamp::defaultRamp() {
   // Cividis-like: dark blue → grey → yellow, readable for deuteranopes.
-  return {{{0.0f, 0.135f, 0.304f}, {0.29f, 0.33f, 0.42f}, {0.49f, 0.49f, 0.47f}, {0.74f, 0.68f, 0.44f},
+  return {{{0.0f, 0.135f, 0.304f},
+           {0.29f, 0.33f, 0.42f},
+           {0.49f, 0.49f, 0.47f},
+           {0.74f, 0.68f, 0.44f},
            {0.995f, 0.91f, 0.22f}},
           150.0f};
 }

@@ -7,7 +7,7 @@
 namespace mocast::render {
 
 struct EmbeddedShader {
-  const char* name;    // file name, e.g. "skeleton.vert.glsl"
+  const char* name;  // file name, e.g. "skeleton.vert.glsl"
   const char* source;
 };
 

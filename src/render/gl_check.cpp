@@ -22,6 +22,8 @@ bool checkGl(const char* where) {
   return clean;
 }
 
-int glErrorCount() { return gErrors; }
+int glErrorCount() {
+  return gErrors;
+}
 
 }  // namespace mocast::render

@@ -29,7 +29,8 @@ Status savePng(const Image& image, const std::string& path) {
   auto sink = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
   };
-  if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+  if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, 4, image.rgba.data(),
+                              image.width * 4))
     return makeError(path, 0, 0, "PNG encoding failed", "check the image size");
   return writeFileAtomic(path, bytes);
 }

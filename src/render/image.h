@@ -15,7 +15,9 @@ struct Image {
   std::vector<std::uint8_t> rgba;  // top row first
 
   std::uint8_t* pixel(int x, int y) { return rgba.data() + (size_t(y) * width + x) * 4; }
-  const std::uint8_t* pixel(int x, int y) const { return rgba.data() + (size_t(y) * width + x) * 4; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return rgba.data() + (size_t(y) * width + x) * 4;
+  }
   void flipVertically();
 };
 

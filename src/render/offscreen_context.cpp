@@ -16,10 +16,23 @@ OffscreenContext::~OffscreenContext() {
 
 Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create(int width, int height) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
-    return makeError("command-line", 1, 0, "image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range",
-                     "use a size from 16x16 to 8192x8192, e.g. --size 640x480");
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    return makeError(
+        "command-line", 1, 0,
+        "image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range",
+        "use a size from 16x16 to 8192x8192, e.g. --size 640x480");
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         8,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!ctx)
     return makeError("OSMesa", 0, 0, "cannot create an OpenGL 3.3 core context",
@@ -30,7 +43,8 @@ Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create(int width, in
   // glad's pointers are shared with the viewer's window, which may be drawing on another thread.
   std::lock_guard<UiGate> gate(uiGate());
   if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)))
-    return makeError("OSMesa", 0, 0, "cannot load OpenGL functions", "the Mesa installation looks broken");
+    return makeError("OSMesa", 0, 0, "cannot load OpenGL functions",
+                     "the Mesa installation looks broken");
   return c;
 }
 
@@ -42,8 +56,10 @@ Status OffscreenContext::resize(int width, int height) {
 }
 
 Status OffscreenContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
-    return makeError("OSMesa", 0, 0, "cannot make the context current", "the Mesa installation looks broken");
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE,
+                         width_, height_))
+    return makeError("OSMesa", 0, 0, "cannot make the context current",
+                     "the Mesa installation looks broken");
   return okStatus();
 }
 

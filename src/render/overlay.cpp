@@ -13,20 +13,24 @@
 namespace mocast::render {
 
 namespace {
-ImU32 toImColor(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+ImU32 toImColor(const glm::vec4& c) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a));
+}
 }  // namespace
 
 void drawLegend(ImDrawList* list, const Legend& legend, float x, float y) {
   const float pad = 8.0f, swatch = 12.0f, lineH = 18.0f;
   float width = 0;
-  for (const LegendEntry& e : legend.entries) width = std::max(width, ImGui::CalcTextSize(e.label.c_str()).x);
+  for (const LegendEntry& e : legend.entries)
+    width = std::max(width, ImGui::CalcTextSize(e.label.c_str()).x);
   if (legend.showHeat) width = std::max(width, 150.0f);
   float rows = float(legend.entries.size()) + (legend.showHeat ? 2.2f : 0.0f);
   ImVec2 a(x + pad, y + pad), b(x + pad * 3 + swatch + width, y + pad * 2 + rows * lineH);
   list->AddRectFilled(a, b, IM_COL32(20, 22, 26, 190), 4.0f);
   float cy = y + pad * 1.5f;
   for (const LegendEntry& e : legend.entries) {
-    list->AddRectFilled(ImVec2(x + pad * 2, cy + 2), ImVec2(x + pad * 2 + swatch, cy + 2 + swatch), toImColor(e.color), 2.0f);
+    list->AddRectFilled(ImVec2(x + pad * 2, cy + 2), ImVec2(x + pad * 2 + swatch, cy + 2 + swatch),
+                        toImColor(e.color), 2.0f);
     list->AddText(ImVec2(x + pad * 3 + swatch, cy), IM_COL32(235, 235, 235, 255), e.label.c_str());
     cy += lineH;
   }
@@ -38,7 +42,8 @@ void drawLegend(ImDrawList* list, const Legend& legend, float x, float y) {
     for (int i = 0; i < steps; ++i) {
       float t0 = float(i) / steps, t1 = float(i + 1) / steps;
       glm::vec3 c = legend.heat.at(legend.heat.maxMm * (t0 + t1) * 0.5f);
-      list->AddRectFilled(ImVec2(x0 + (x1 - x0) * t0, cy), ImVec2(x0 + (x1 - x0) * t1 + 0.5f, cy + 8),
+      list->AddRectFilled(ImVec2(x0 + (x1 - x0) * t0, cy),
+                          ImVec2(x0 + (x1 - x0) * t1 + 0.5f, cy + 8),
                           toImColor(glm::vec4(c, 1.0f)));
     }
     char hi[32];

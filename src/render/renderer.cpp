@@ -28,7 +28,8 @@ struct Instance {
   glm::vec4 color;
 };
 
-GLuint uploadMesh(const std::vector<Vertex>& v, const std::vector<unsigned>& idx, GLuint& vbo, GLuint& ibo) {
+GLuint uploadMesh(const std::vector<Vertex>& v, const std::vector<unsigned>& idx, GLuint& vbo,
+                  GLuint& ibo) {
   GLuint vao;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
@@ -36,12 +37,15 @@ GLuint uploadMesh(const std::vector<Vertex>& v, const std::vector<unsigned>& idx
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<void*>(offsetof(Vertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glGenBuffers(1, &ibo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(unsigned)), idx.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(unsigned)), idx.data(),
+               GL_STATIC_DRAW);
   return vao;
 }
 
@@ -50,16 +54,20 @@ void bindInstances(GLuint buffer) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
   const GLsizei stride = sizeof(Instance);
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, start)));
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Instance, start)));
   glVertexAttribDivisor(2, 1);
   glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, end)));
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Instance, end)));
   glVertexAttribDivisor(3, 1);
   glEnableVertexAttribArray(4);
-  glVertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, radius)));
+  glVertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Instance, radius)));
   glVertexAttribDivisor(4, 1);
   glEnableVertexAttribArray(5);
-  glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, color)));
+  glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Instance, color)));
   glVertexAttribDivisor(5, 1);
 }
 
@@ -143,7 +151,8 @@ Status Renderer::init(int samples) {
   MOCAST_TRY(shadowShader_.build("shadow"));
   glGenBuffers(1, &instanceBuffer_);
   buildMeshes();
-  if (!MOCAST_GL_CHECK()) return makeError("OpenGL", 0, 0, "renderer set-up failed", "see the GL errors above");
+  if (!MOCAST_GL_CHECK())
+    return makeError("OpenGL", 0, 0, "renderer set-up failed", "see the GL errors above");
   return okStatus();
 }
 
@@ -191,7 +200,8 @@ void Renderer::drawView(const Scene& scene, const View& view) {
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, vp.y, vp.width, vp.height);
   glClear(GL_DEPTH_BUFFER_BIT);
-  const glm::mat4 viewProj = view.camera.viewProjection(float(vp.width) / float(std::max(vp.height, 1)));
+  const glm::mat4 viewProj =
+      view.camera.viewProjection(float(vp.width) / float(std::max(vp.height, 1)));
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
 
@@ -214,11 +224,13 @@ void Renderer::drawView(const Scene& scene, const View& view) {
     for (const Figure& f : view.figures) {
       if (!f.castShadow) continue;
       for (size_t j = 0; j < f.joints.size(); ++j)
-        if (f.hidden.empty() || !f.hidden[j]) shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0)});
+        if (f.hidden.empty() || !f.hidden[j])
+          shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0)});
     }
     if (!shadows.empty()) {
       glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shadows.size() * sizeof(Instance)), shadows.data(), GL_STREAM_DRAW);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shadows.size() * sizeof(Instance)), shadows.data(),
+                   GL_STREAM_DRAW);
       shadowShader_.use();
       shadowShader_.set("uViewProj", viewProj);
       shadowShader_.set("uFloorY", scene.floorY);
@@ -229,7 +241,8 @@ void Renderer::drawView(const Scene& scene, const View& view) {
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
-      glDrawElementsInstanced(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr, GLsizei(shadows.size()));
+      glDrawElementsInstanced(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr,
+                              GLsizei(shadows.size()));
       glDepthMask(GL_TRUE);
       glDisable(GL_BLEND);
     }
@@ -237,7 +250,9 @@ void Renderer::drawView(const Scene& scene, const View& view) {
 
   std::vector<Instance> joints, bones;
   for (const Figure& f : view.figures) {
-    auto colorOf = [&](size_t j) { return f.jointColors.size() == f.joints.size() ? f.jointColors[j] : f.color; };
+    auto colorOf = [&](size_t j) {
+      return f.jointColors.size() == f.joints.size() ? f.jointColors[j] : f.color;
+    };
     for (size_t j = 0; j < f.joints.size(); ++j) {
       if (!f.hidden.empty() && f.hidden[j]) continue;
       joints.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j)});
@@ -256,10 +271,12 @@ void Renderer::drawView(const Scene& scene, const View& view) {
   auto draw = [&](const Mesh& mesh, const std::vector<Instance>& instances, int mode) {
     if (instances.empty()) return;
     glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(),
+                 GL_STREAM_DRAW);
     skeletonShader_.set("uMode", mode);
     glBindVertexArray(mesh.vao);
-    glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr, GLsizei(instances.size()));
+    glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr,
+                            GLsizei(instances.size()));
   };
   draw(sphere_, joints, 0);
   glDisable(GL_CULL_FACE);  // cylinders are open tubes

@@ -13,13 +13,13 @@
 namespace mocast::render {
 
 struct Figure {
-  std::vector<glm::vec3> joints;      // world positions, mm, Y up
-  std::vector<int> parents;           // -1 for roots
+  std::vector<glm::vec3> joints;  // world positions, mm, Y up
+  std::vector<int> parents;       // -1 for roots
   glm::vec4 color{0.6f, 0.6f, 0.6f, 1.0f};
-  std::vector<glm::vec4> jointColors; // empty, or one per joint (heat colouring)
-  std::vector<bool> hidden;           // empty, or one per joint: skip this joint and its bone
-  float boneRadius = 15.0f;           // mm
-  float jointRadius = 22.0f;          // mm
+  std::vector<glm::vec4> jointColors;  // empty, or one per joint (heat colouring)
+  std::vector<bool> hidden;            // empty, or one per joint: skip this joint and its bone
+  float boneRadius = 15.0f;            // mm
+  float jointRadius = 22.0f;           // mm
   bool castShadow = true;
 };
 
@@ -37,9 +37,9 @@ struct Scene {
   std::vector<View> views;  // one for the overlay layout, one per model side by side
   glm::vec3 background{0.16f, 0.17f, 0.19f};
   bool showFloor = true;
-  float floorY = 0.0f;      // mm
+  float floorY = 0.0f;  // mm
   glm::vec3 floorCenter{0.0f};
-  float floorCell = 500.0f; // checker size, mm
+  float floorCell = 500.0f;  // checker size, mm
   glm::vec3 floorColorA{0.30f, 0.31f, 0.33f};
   glm::vec3 floorColorB{0.36f, 0.37f, 0.39f};
 };

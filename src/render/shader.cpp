@@ -20,7 +20,8 @@ const char* findSource(const std::string& file) {
 
 Result<GLuint> compile(GLenum type, const std::string& file) {
   const char* source = findSource(file);
-  if (!source) return makeError(file, 0, 0, "shader not embedded", "add it to shaders/ and re-run cmake");
+  if (!source)
+    return makeError(file, 0, 0, "shader not embedded", "add it to shaders/ and re-run cmake");
   GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
@@ -73,7 +74,11 @@ void ShaderProgram::set(const char* name, const glm::mat4& m) const {
 void ShaderProgram::set(const char* name, const glm::vec3& v) const {
   glUniform3f(glGetUniformLocation(program_, name), v.x, v.y, v.z);
 }
-void ShaderProgram::set(const char* name, float v) const { glUniform1f(glGetUniformLocation(program_, name), v); }
-void ShaderProgram::set(const char* name, int v) const { glUniform1i(glGetUniformLocation(program_, name), v); }
+void ShaderProgram::set(const char* name, float v) const {
+  glUniform1f(glGetUniformLocation(program_, name), v);
+}
+void ShaderProgram::set(const char* name, int v) const {
+  glUniform1i(glGetUniformLocation(program_, name), v);
+}
 
 }  // namespace mocast::render

@@ -20,9 +20,12 @@ bool WindowContext::displayAvailable() {
   return (x && *x) || (w && *w);
 }
 
-Result<std::unique_ptr<WindowContext>> WindowContext::create(int width, int height, const std::string& title, bool visible) {
+Result<std::unique_ptr<WindowContext>> WindowContext::create(int width, int height,
+                                                             const std::string& title,
+                                                             bool visible) {
   if (!glfwInit())
-    return makeError("GLFW", 0, 0, "cannot open a window (no display?)", "run `mocast render` for offscreen output, or start an X server");
+    return makeError("GLFW", 0, 0, "cannot open a window (no display?)",
+                     "run `mocast render` for offscreen output, or start an X server");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -31,7 +34,8 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(int width, int heig
   std::unique_ptr<WindowContext> c(new WindowContext());
   c->window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!c->window_)
-    return makeError("GLFW", 0, 0, "cannot create an OpenGL 3.3 core window", "check the graphics driver (Mesa's llvmpipe works)");
+    return makeError("GLFW", 0, 0, "cannot create an OpenGL 3.3 core window",
+                     "check the graphics driver (Mesa's llvmpipe works)");
   glfwMakeContextCurrent(c->window_);
   glfwSwapInterval(1);
   if (!gladLoadGL(glfwGetProcAddress))
@@ -39,6 +43,8 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(int width, int heig
   return c;
 }
 
-void WindowContext::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+void WindowContext::framebufferSize(int& width, int& height) const {
+  glfwGetFramebufferSize(window_, &width, &height);
+}
 
 }  // namespace mocast::render

@@ -14,7 +14,8 @@ namespace mocast::render {
 class WindowContext {
  public:
   ~WindowContext();
-  static Result<std::unique_ptr<WindowContext>> create(int width, int height, const std::string& title, bool visible);
+  static Result<std::unique_ptr<WindowContext>> create(int width, int height,
+                                                       const std::string& title, bool visible);
   GLFWwindow* window() const { return window_; }
   void framebufferSize(int& width, int& height) const;
   // True when a display is available (DISPLAY or WAYLAND_DISPLAY set).

@@ -14,11 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include "bvh_fixtures.h"
+#include "cli_run.h"
 #include "motion/bvh_reader.h"
 #include "motion/expmap_reader.h"
 #include "motion/fk.h"
 #include "motion/load.h"
-#include "cli_run.h"
 #include "test_support.h"
 
 namespace mocast::testing {
@@ -331,13 +331,14 @@ TEST(CliErrors, HugeFramesClaimStaysSmall) {
   EXPECT_EQ(p["frames"], json({0, 1}));
 }
 
-
-// --- joint maps: info --map, predict on BVH clips -------------------------------------------------
+// --- joint maps: info --map, predict on BVH clips
+// -------------------------------------------------
 
 namespace mapped {
 
 TEST(CliJointMaps, InfoMapNamesTheDetectedMapOfEachSet) {
-  json j = parseJson(mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map --json"));
+  json j =
+      parseJson(mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map --json"));
   ASSERT_TRUE(j.contains("joint_maps"));
   EXPECT_EQ(j["joint_maps"]["h36m-22"]["map"], "bandai-h36m-22");
   EXPECT_EQ(j["joint_maps"]["cmu-25"]["map"], "bandai-cmu-25");
@@ -346,9 +347,11 @@ TEST(CliJointMaps, InfoMapNamesTheDetectedMapOfEachSet) {
     EXPECT_EQ(j["joint_maps"][set]["targets"]["LeftLeg"], "LowerLeg_L");
   }
   // One map by name: only its joint set is shown.
-  json one = parseJson(mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map bandai-cmu-25 --json"));
+  json one = parseJson(
+      mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map bandai-cmu-25 --json"));
   EXPECT_EQ(one["joint_maps"].size(), 1u);
-  CliRun text = mocast("info " + q(data("bvh/cmu_102_01_basketball_right_wide_turn.bvh")) + " --map");
+  CliRun text =
+      mocast("info " + q(data("bvh/cmu_102_01_basketball_right_wide_turn.bvh")) + " --map");
   EXPECT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("joint map for h36m-22: asf-h36m-22"), std::string::npos) << text.out;
 }
@@ -367,8 +370,8 @@ TEST(CliJointMaps, ClipNoMapCoversIsAUserErrorNamingTheJoints) {
   EXPECT_NE(r.err.find("missing LeftLeg"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("\nhint: "), std::string::npos) << r.err;
   // A map name that does not exist.
-  CliRun bad = mocast("predict --zero-velocity --clip " + q(data("bvh/bandai1_walk_normal_001.bvh")) +
-                      " --start 0 --map nosuchmap");
+  CliRun bad = mocast("predict --zero-velocity --clip " +
+                      q(data("bvh/bandai1_walk_normal_001.bvh")) + " --start 0 --map nosuchmap");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("no joint map 'nosuchmap' for cmu-25"), std::string::npos) << bad.err;
 }
@@ -392,7 +395,8 @@ TEST(CliJointMaps, PredictOnABvhClip) {
   for (size_t t = 0; t < frames.size(); ++t)
     for (int k = 0; k < truth.joints; ++k)
       for (int a = 0; a < 3; ++a)
-        EXPECT_NEAR(j["ground_truth_mm"][t][k][a].get<double>(), truth.at(frames[t].get<int>(), k)[a], 2e-3);
+        EXPECT_NEAR(j["ground_truth_mm"][t][k][a].get<double>(),
+                    truth.at(frames[t].get<int>(), k)[a], 2e-3);
   const auto& e = j["mpjpe_mm"];
   EXPECT_LT(e[0].get<double>(), e[e.size() - 1].get<double>());
   EXPECT_GT(e[e.size() - 1].get<double>(), 10.0);  // a walking figure moves within the horizon

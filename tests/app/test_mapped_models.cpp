@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 std::vector<std::string> cmuCheckpoints() {
   std::vector<std::string> out;
   // ctest sets MOCAST_HOME to this tree; MOCAST_TEST_CHECKPOINTS points elsewhere (another tree's).
-  fs::path dir = envOr("MOCAST_TEST_CHECKPOINTS", envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints");
+  fs::path dir =
+      envOr("MOCAST_TEST_CHECKPOINTS", envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints");
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     std::ifstream meta(e.path() / "meta.json");
@@ -67,8 +68,10 @@ double meanError(app::Session& s, size_t track, const std::vector<int>& starts) 
 
 TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
   std::vector<std::string> checkpoints = cmuCheckpoints();
-  ASSERT_EQ(checkpoints.size(), 2u) << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints under $MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
-                 << envOr("MOCAST_HOME", sourceDir()) << ")";
+  ASSERT_EQ(checkpoints.size(), 2u)
+      << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints under "
+         "$MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
+      << envOr("MOCAST_HOME", sourceDir()) << ")";
   setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
   // The maps of this tree, whatever MOCAST_HOME holds the checkpoints.
   setenv("MOCAST_JOINTMAPS", (sourceDir() + "/configs/jointmaps").c_str(), 0);

@@ -56,8 +56,8 @@ inline ProcessResult runProcess(const std::string& command, const std::string& c
   std::string base = (std::filesystem::path(buildDir()) / "test-scratch").string();
   std::filesystem::create_directories(base);
   std::string stem = base + "/proc-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  std::string full = (cwd.empty() ? "" : "cd " + shellQuote(cwd) + " && ") + "( " + command + " ) >" +
-                     shellQuote(stem + ".out") + " 2>" + shellQuote(stem + ".err");
+  std::string full = (cwd.empty() ? "" : "cd " + shellQuote(cwd) + " && ") + "( " + command +
+                     " ) >" + shellQuote(stem + ".out") + " 2>" + shellQuote(stem + ".err");
   int raw = std::system(full.c_str());
   ProcessResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : WIFSIGNALED(raw) ? 128 + WTERMSIG(raw) : -1;
@@ -75,7 +75,8 @@ inline std::string referenceScript(const std::string& name) {
 // `/usr/bin/python3 tests/reference/SCRIPT ARGS` → parsed JSON stdout (null on failure, with a
 // test failure that shows stderr).
 inline nlohmann::json runReferenceJson(const std::string& script, const std::string& args) {
-  ProcessResult r = runProcess(std::string(kPython) + " " + shellQuote(referenceScript(script)) + " " + args);
+  ProcessResult r =
+      runProcess(std::string(kPython) + " " + shellQuote(referenceScript(script)) + " " + args);
   if (r.status != 0) {
     ADD_FAILURE() << script << " " << args << " failed (" << r.status << "):\n" << r.err;
     return nullptr;
@@ -85,7 +86,9 @@ inline nlohmann::json runReferenceJson(const std::string& script, const std::str
   return j;
 }
 
-inline std::string mocastBinary() { return (std::filesystem::path(buildDir()) / "mocast").string(); }
+inline std::string mocastBinary() {
+  return (std::filesystem::path(buildDir()) / "mocast").string();
+}
 
 // Tensors of a torch.save'd dict by name, read with mocast's reader (values as double).
 inline std::map<std::string, model::TensorData> readTensors(const std::string& path) {
@@ -101,7 +104,8 @@ inline std::map<std::string, model::TensorData> readTensors(const std::string& p
 
 // The error contract of every CLI command: exit status 2, a `FILE:LINE:COL: error: WHAT` line
 // (FILE containing `fileFragment`, WHAT containing `whatFragment`) followed by a `hint:` line.
-inline void expectCliError(const ProcessResult& r, const std::string& fileFragment, const std::string& whatFragment) {
+inline void expectCliError(const ProcessResult& r, const std::string& fileFragment,
+                           const std::string& whatFragment) {
   EXPECT_EQ(r.status, 2) << "stderr:\n" << r.err << "\nstdout:\n" << r.out;
   std::istringstream lines(r.err);
   std::string line, errorLine, hintLine;
@@ -117,8 +121,10 @@ inline void expectCliError(const ProcessResult& r, const std::string& fileFragme
   size_t c2 = location.rfind(':'), c1 = c2 == std::string::npos ? c2 : location.rfind(':', c2 - 1);
   ASSERT_NE(c1, std::string::npos) << errorLine;
   EXPECT_NE(location.substr(0, c1).find(fileFragment), std::string::npos) << errorLine;
-  EXPECT_EQ(location.substr(c1 + 1, c2 - c1 - 1).find_first_not_of("0123456789"), std::string::npos) << errorLine;
-  EXPECT_EQ(location.substr(c2 + 1).find_first_not_of("0123456789"), std::string::npos) << errorLine;
+  EXPECT_EQ(location.substr(c1 + 1, c2 - c1 - 1).find_first_not_of("0123456789"), std::string::npos)
+      << errorLine;
+  EXPECT_EQ(location.substr(c2 + 1).find_first_not_of("0123456789"), std::string::npos)
+      << errorLine;
   EXPECT_NE(errorLine.find(whatFragment), std::string::npos) << errorLine;
   EXPECT_EQ(hintLine.rfind("hint: ", 0), 0u) << "no hint line after: " << errorLine;
   EXPECT_GT(hintLine.size(), 8u);

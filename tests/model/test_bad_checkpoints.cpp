@@ -15,7 +15,9 @@ namespace {
 using namespace mocast::testing;
 namespace fs = std::filesystem;
 
-std::string checkpointFile(const std::string& name) { return gcnFixtures() + "/checkpoints/" + name; }
+std::string checkpointFile(const std::string& name) {
+  return gcnFixtures() + "/checkpoints/" + name;
+}
 
 ModelSpec ltdH36m() {
   ModelSpec s;
@@ -30,7 +32,8 @@ void expectReferenceOutput(GcnNet& net) {
   net.eval();
   torch::NoGradGuard guard;
   torch::Tensor out = batchMajor(net.forward(nodeMajor(x)));
-  EXPECT_LE(maxAbsDiff(out, ref), 1e-5 * std::max(1.0, maxAbs(ref - x)) + 2 * float32Ulp(maxAbs(ref)));
+  EXPECT_LE(maxAbsDiff(out, ref),
+            1e-5 * std::max(1.0, maxAbs(ref - x)) + 2 * float32Ulp(maxAbs(ref)));
 }
 
 Status applyFile(const std::string& file, const ModelSpec& spec, std::string* layout = nullptr) {
@@ -55,16 +58,17 @@ TEST(BadCheckpoints, GoodFormsLoadThroughTheApi) {
 
 struct ApiCase {
   const char* file;
-  const char* what;   // expected in Error::what
-  const char* hint;   // expected in Error::hint
-  bool readFails;     // the reader already refuses it (else applyStateDict does)
+  const char* what;  // expected in Error::what
+  const char* hint;  // expected in Error::hint
+  bool readFails;    // the reader already refuses it (else applyStateDict does)
 };
 
 TEST(BadCheckpoints, BadFormsGiveClearApiErrors) {
   const ApiCase cases[] = {
       {"truncated.pt", "zip", "torch.save", true},
       {"legacy.pth.tar", "legacy (pre-1.6)", "tools/convert_legacy_checkpoint.py", true},
-      {"other_preset.pt", "'gc1.weight' has shape [30, 256], expected [15, 256]", "--preset", false},
+      {"other_preset.pt", "'gc1.weight' has shape [30, 256], expected [15, 256]", "--preset",
+       false},
       {"nan.pt", "'gcbs.3.gc1.weight' holds NaN", "earlier checkpoint", false},
       {"dense.pt", "weights lack 'gc1.weight'", "--arch", false},
   };
@@ -89,7 +93,8 @@ TEST(BadCheckpoints, BadFormsGiveClearApiErrors) {
   // Every truncation of a good file is refused without a crash (a zip's central directory is at
   // its end, so most cuts fail in libzip; a few leave a readable archive with missing records).
   std::string good = readText(checkpointFile("ordered_dict.pt"));
-  for (size_t cut : {size_t(0), size_t(3), size_t(100), good.size() / 3, good.size() - 22, good.size() - 1}) {
+  for (size_t cut :
+       {size_t(0), size_t(3), size_t(100), good.size() / 3, good.size() - 22, good.size() - 1}) {
     auto sd = readStateDictBytes(std::string_view(good).substr(0, cut), "cut.pt");
     EXPECT_FALSE(sd.ok()) << "cut at " << cut;
   }
@@ -97,15 +102,17 @@ TEST(BadCheckpoints, BadFormsGiveClearApiErrors) {
 
 std::string importCommand(const std::string& file, const std::string& arch, const std::string& out,
                           const std::string& preset = "h36m-3d-10-10") {
-  return shellQuote(mocastBinary()) + " import-pytorch " + shellQuote(file) + " --arch " + arch + " --preset " + preset +
-         " --out " + shellQuote(out);
+  return shellQuote(mocastBinary()) + " import-pytorch " + shellQuote(file) + " --arch " + arch +
+         " --preset " + preset + " --out " + shellQuote(out);
 }
 
 TEST(BadCheckpoints, ImportCommandAcceptsTheFormsPeopleHave) {
   const std::string root = scratchDir("import-good");
   // Run from a folder that is not the repository root: the legacy converter must still be found.
   const std::pair<const char*, const char*> files[] = {
-      {"ordered_dict.pt", "OrderedDict"}, {"ltd_layout.pth.tar", "checkpoint[state_dict]"}, {"legacy.pth.tar", "dict"}};
+      {"ordered_dict.pt", "OrderedDict"},
+      {"ltd_layout.pth.tar", "checkpoint[state_dict]"},
+      {"legacy.pth.tar", "dict"}};
   for (const auto& [file, layout] : files) {
     SCOPED_TRACE(file);
     const std::string out = root + "/" + file + ".ckpt";
@@ -115,7 +122,9 @@ TEST(BadCheckpoints, ImportCommandAcceptsTheFormsPeopleHave) {
     ASSERT_TRUE(meta.ok()) << meta.error().format();
     EXPECT_EQ(meta->parameters, 2545015);
     EXPECT_EQ(meta->training.value("layout", ""), layout);
-    bool converted = meta->training.value("imported_from", "").find("converted from the legacy format") != std::string::npos;
+    bool converted =
+        meta->training.value("imported_from", "").find("converted from the legacy format") !=
+        std::string::npos;
     EXPECT_EQ(converted, std::string(file) == "legacy.pth.tar");
     auto predictor = loadGcnPredictor(out);
     ASSERT_TRUE(predictor.ok()) << predictor.error().format();
@@ -126,7 +135,8 @@ TEST(BadCheckpoints, ImportCommandAcceptsTheFormsPeopleHave) {
 TEST(BadCheckpoints, LegacyConverterWritesAZipStateDictWithBatchCounters) {
   const std::string root = scratchDir("convert-legacy");
   const std::string out = root + "/converted.pt";
-  auto r = runProcess(std::string(kPython) + " " + shellQuote(sourceDir() + "/tools/convert_legacy_checkpoint.py") + " " +
+  auto r = runProcess(std::string(kPython) + " " +
+                      shellQuote(sourceDir() + "/tools/convert_legacy_checkpoint.py") + " " +
                       shellQuote(checkpointFile("legacy.pth.tar")) + " " + shellQuote(out));
   ASSERT_EQ(r.status, 0) << r.err;
   auto legacy = readText(checkpointFile("legacy.pth.tar"));
@@ -134,16 +144,19 @@ TEST(BadCheckpoints, LegacyConverterWritesAZipStateDictWithBatchCounters) {
   auto sd = readStateDict(out);
   ASSERT_TRUE(sd.ok()) << sd.error().format();
   EXPECT_EQ(sd->layout, "dict");
-  // The legacy file (as PyTorch 0.3.1 wrote it) has no num_batches_tracked; the converter adds them.
+  // The legacy file (as PyTorch 0.3.1 wrote it) has no num_batches_tracked; the converter adds
+  // them.
   const TensorData* tracked = sd->find("gcbs.11.bn2.num_batches_tracked");
   ASSERT_NE(tracked, nullptr);
   EXPECT_EQ(tracked->storedAs, DType::Int64);
   EXPECT_EQ(sd->find("gc7.weight")->storedAs, DType::Float32);
-  EXPECT_EQ(sd->tensors.size(), 2u * 3 + 12 * 2 * 3 + (1 + 24) * 5);  // gc1/gc7, 24 block convs, 25 BNs
+  EXPECT_EQ(sd->tensors.size(),
+            2u * 3 + 12 * 2 * 3 + (1 + 24) * 5);  // gc1/gc7, 24 block convs, 25 BNs
   // A file that is not a checkpoint at all: a clear message, status 1.
   const std::string junk = root + "/junk.pt";
   writeText(junk, "not a pickle");
-  auto bad = runProcess(std::string(kPython) + " " + shellQuote(sourceDir() + "/tools/convert_legacy_checkpoint.py") + " " +
+  auto bad = runProcess(std::string(kPython) + " " +
+                        shellQuote(sourceDir() + "/tools/convert_legacy_checkpoint.py") + " " +
                         shellQuote(junk) + " " + shellQuote(root + "/never.pt"));
   EXPECT_NE(bad.status, 0);
   EXPECT_FALSE(fs::exists(root + "/never.pt"));
@@ -172,7 +185,8 @@ TEST(BadCheckpoints, ImportCommandRefusesBadFilesCleanly) {
     const std::string out = root + "/" + c.file + ".ckpt";
     expectCliError(runProcess(importCommand(checkpointFile(c.file), c.arch, out)), c.file, c.what);
   }
-  auto wrongPreset = runProcess(importCommand(checkpointFile("ordered_dict.pt"), "ltd", root + "/x", "h36m-3d-10-11"));
+  auto wrongPreset = runProcess(
+      importCommand(checkpointFile("ordered_dict.pt"), "ltd", root + "/x", "h36m-3d-10-11"));
   expectCliError(wrongPreset, "command-line", "unknown --preset");
   auto wrongArch = runProcess(importCommand(checkpointFile("ordered_dict.pt"), "gru", root + "/y"));
   expectCliError(wrongArch, "command-line", "--arch must be ltd or dense");
@@ -185,20 +199,21 @@ TEST(BadCheckpoints, EvalCommandRefusesBadWeightsCleanly) {
   const std::string good = root + "/good";
   auto r = runProcess(importCommand(checkpointFile("ordered_dict.pt"), "ltd", good));
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* file : {"truncated.pt", "other_preset.pt", "nan.pt", "dense.pt", "legacy.pth.tar"}) {
+  for (const char* file :
+       {"truncated.pt", "other_preset.pt", "nan.pt", "dense.pt", "legacy.pth.tar"}) {
     SCOPED_TRACE(file);
     const std::string dir = root + "/" + file + ".ckpt";
     fs::create_directories(dir);
     fs::copy_file(good + "/meta.json", dir + "/meta.json");
     fs::create_symlink(checkpointFile(file), dir + "/weights.pt");
-    auto e = runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(dir) + " --data " +
-                        shellQuote(sharedData() + "/h36m"));
+    auto e = runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(dir) +
+                        " --data " + shellQuote(sharedData() + "/h36m"));
     expectCliError(e, std::string(file) + ".ckpt/weights.pt", "");
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
   }
   // And the good one evaluates.
-  auto ok = runProcess(shellQuote(mocastBinary()) + " eval --json --checkpoint " + shellQuote(good) + " --data " +
-                       shellQuote(sharedData() + "/h36m"));
+  auto ok = runProcess(shellQuote(mocastBinary()) + " eval --json --checkpoint " +
+                       shellQuote(good) + " --data " + shellQuote(sharedData() + "/h36m"));
   EXPECT_EQ(ok.status, 0) << ok.err;
 }
 

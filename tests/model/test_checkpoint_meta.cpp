@@ -15,10 +15,10 @@ namespace {
 namespace fs = std::filesystem;
 using testing::expectCliError;
 using testing::mocastBinary;
-using testing::shellQuote;
 using testing::runProcess;
 using testing::scratchDir;
 using testing::sharedData;
+using testing::shellQuote;
 using testing::writeText;
 
 CheckpointMeta cmuMeta(Arch arch) {
@@ -65,7 +65,8 @@ const BadMeta kBadMetas[] = {
     {"bad-magic", [](nlohmann::json& j) { j["magic"] = "pytorch-checkpoint"; }, "'magic'"},
     {"missing-field", [](nlohmann::json& j) { j.erase("dct_n"); }, "'dct_n' is missing"},
     {"wrong-node-n", [](nlohmann::json& j) { j["node_n"] = 66; }, "'node_n' is 66"},
-    {"unknown-joint-set", [](nlohmann::json& j) { j["joint_set"] = "cmu-31"; }, "'joint_set' is 'cmu-31'"},
+    {"unknown-joint-set", [](nlohmann::json& j) { j["joint_set"] = "cmu-31"; },
+     "'joint_set' is 'cmu-31'"},
     {"wrong-type", [](nlohmann::json& j) { j["input_n"] = "ten"; }, "'input_n' must be an integer"},
     {"newer-version", [](nlohmann::json& j) { j["format_version"] = 99; }, "format_version 99"},
 };
@@ -77,7 +78,8 @@ TEST(CheckpointMeta, EveryBrokenFieldIsNamedWithAHint) {
     auto m = metaFromJson(j, "ckpt/meta.json");
     ASSERT_FALSE(m.ok()) << bad.name;
     EXPECT_EQ(m.error().file, "ckpt/meta.json") << bad.name;
-    EXPECT_NE(m.error().what.find(bad.what), std::string::npos) << bad.name << ": " << m.error().what;
+    EXPECT_NE(m.error().what.find(bad.what), std::string::npos)
+        << bad.name << ": " << m.error().what;
     EXPECT_FALSE(m.error().hint.empty()) << bad.name;
   }
 }
@@ -118,13 +120,16 @@ TEST(CheckpointMeta, EvalCommandReportsBrokenMetaCleanly) {
     writeText(dir + "/weights.pt", "not reached");
   }
   std::vector<std::string> before = listing(root);
-  const std::string eval = shellQuote(mocastBinary()) + " eval --data " + shellQuote(sharedData() + "/cmu") + " --checkpoint ";
+  const std::string eval = shellQuote(mocastBinary()) + " eval --data " +
+                           shellQuote(sharedData() + "/cmu") + " --checkpoint ";
   for (const BadMeta& bad : kBadMetas) {
     SCOPED_TRACE(bad.name);
-    expectCliError(runProcess(eval + shellQuote(root + "/" + bad.name)), std::string(bad.name) + "/meta.json", bad.what);
+    expectCliError(runProcess(eval + shellQuote(root + "/" + bad.name)),
+                   std::string(bad.name) + "/meta.json", bad.what);
   }
   SCOPED_TRACE("missing folder");
-  expectCliError(runProcess(eval + shellQuote(root + "/absent")), "absent", "checkpoint folder not found");
+  expectCliError(runProcess(eval + shellQuote(root + "/absent")), "absent",
+                 "checkpoint folder not found");
   EXPECT_EQ(listing(root), before);
 }
 

@@ -56,7 +56,8 @@ TEST(CheckpointRoundTrip, SavedWeightsLoadInPyTorchWithTheSameOutput) {
       ASSERT_TRUE(loaded.ok()) << loaded.error().format();
       torch::NoGradGuard guard;
       s.mine = batchMajor((*loaded)->net().forward(nodeMajor(s.x)));
-      args += " " + shellQuote(s.dir) + " " + shellQuote(caseDir + "/expected.pt") + " " + shellQuote(s.dir + "/pytorch-output.pt");
+      args += " " + shellQuote(s.dir) + " " + shellQuote(caseDir + "/expected.pt") + " " +
+              shellQuote(s.dir + "/pytorch-output.pt");
       saved.push_back(std::move(s));
     }
   nlohmann::json report = runReferenceJson("gcn_reference.py", "run-checkpoint" + args);
@@ -66,13 +67,15 @@ TEST(CheckpointRoundTrip, SavedWeightsLoadInPyTorchWithTheSameOutput) {
     const auto& r = report[s.dir];
     std::set<std::string> keys(r["keys"].begin(), r["keys"].end());
     EXPECT_EQ(keys, s.pytorchNames);  // PyTorch's names, nothing more, nothing less
-    EXPECT_EQ(r["dtypes"], nlohmann::json(s.half ? std::vector<std::string>{"torch.float16", "torch.int64"}
-                                                : std::vector<std::string>{"torch.float32", "torch.int64"}));
+    EXPECT_EQ(r["dtypes"],
+              nlohmann::json(s.half ? std::vector<std::string>{"torch.float16", "torch.int64"}
+                                    : std::vector<std::string>{"torch.float32", "torch.int64"}));
     torch::Tensor theirs = tensorNamed(readTensors(s.dir + "/pytorch-output.pt"), "output");
     // As in test_gcn_reference.cpp: 1e-5 of the residual's scale + 2 float32 ulps of the output.
     double scale = std::max(1.0, maxAbs(theirs - s.x)), diff = maxAbsDiff(s.mine, theirs);
-    std::printf("[ measured ] %s%s: mocast vs torch.load of mocast's file: max diff %.3g = %.2f ulp\n",
-                s.caseName.c_str(), s.half ? " (float16)" : "", diff, diff / float32Ulp(maxAbs(theirs)));
+    std::printf(
+        "[ measured ] %s%s: mocast vs torch.load of mocast's file: max diff %.3g = %.2f ulp\n",
+        s.caseName.c_str(), s.half ? " (float16)" : "", diff, diff / float32Ulp(maxAbs(theirs)));
     EXPECT_LE(diff, 1e-5 * scale + 2 * float32Ulp(maxAbs(theirs)));
   }
 }
@@ -92,7 +95,8 @@ void trainBriefly(GcnNet& net, const ModelSpec& spec, int steps, int calibration
     adam.step();
   }
   torch::NoGradGuard guard;
-  for (int k = 0; k < calibrationForwards; ++k) ltdLoss(net, spec, dct, cmuTrainWindows(32, spec.seqLen(), 900 + unsigned(k)));
+  for (int k = 0; k < calibrationForwards; ++k)
+    ltdLoss(net, spec, dct, cmuTrainWindows(32, spec.seqLen(), 900 + unsigned(k)));
   net.eval();
 }
 
@@ -108,8 +112,10 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
     auto net = makeNet(spec);
     trainBriefly(*net, spec, 8, 24);
     const std::string full = root + "/" + archName(arch), half = full + "-half";
-    ASSERT_TRUE(saveCheckpoint(full, *net, metaFor(spec, archName(arch) + "-cmu-brief"), false).ok());
-    auto packed = runProcess(shellQuote(mocastBinary()) + " pack-checkpoint " + shellQuote(full) + " --out " + shellQuote(half) + " --half");
+    ASSERT_TRUE(
+        saveCheckpoint(full, *net, metaFor(spec, archName(arch) + "-cmu-brief"), false).ok());
+    auto packed = runProcess(shellQuote(mocastBinary()) + " pack-checkpoint " + shellQuote(full) +
+                             " --out " + shellQuote(half) + " --half");
     ASSERT_EQ(packed.status, 0) << packed.err;
     auto meta = readMeta(half);
     ASSERT_TRUE(meta.ok()) << meta.error().format();
@@ -126,11 +132,14 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
       for (size_t h = 0; h < ta.rows[r].mpjpe.size(); ++h)
         worstCell = std::max(worstCell, std::abs(*ta.rows[r].mpjpe[h] - *tb.rows[r].mpjpe[h]));
     for (size_t w = 0; w < ea.size(); ++w)
-      for (size_t t = 0; t < ea[w].size(); ++t) worstWindow = std::max(worstWindow, double(std::abs(ea[w][t] - eb[w][t])));
-    std::printf("[ measured ] %s CMU test, float16 vs float32: average MPJPE %.3f vs %.3f mm at 80 ms, %.3f vs %.3f "
-                "at 1000 ms; max change %.4f mm per table cell, %.4f mm per window\n",
-                archName(arch).c_str(), *tb.rows.back().mpjpe.front(), *ta.rows.back().mpjpe.front(),
-                *tb.rows.back().mpjpe.back(), *ta.rows.back().mpjpe.back(), worstCell, worstWindow);
+      for (size_t t = 0; t < ea[w].size(); ++t)
+        worstWindow = std::max(worstWindow, double(std::abs(ea[w][t] - eb[w][t])));
+    std::printf(
+        "[ measured ] %s CMU test, float16 vs float32: average MPJPE %.3f vs %.3f mm at 80 ms, "
+        "%.3f vs %.3f "
+        "at 1000 ms; max change %.4f mm per table cell, %.4f mm per window\n",
+        archName(arch).c_str(), *tb.rows.back().mpjpe.front(), *ta.rows.back().mpjpe.front(),
+        *tb.rows.back().mpjpe.back(), *ta.rows.back().mpjpe.back(), worstCell, worstWindow);
     EXPECT_LT(worstCell, 0.05);
     EXPECT_GT(worstWindow, 0.0);  // the packing really changed the weights
   }

@@ -39,7 +39,8 @@ TEST(Dct, BasisEqualsLtdGetDctMatrixAndItsInverseIsTheTranspose) {
       for (int i = 0; i < n; ++i) {
         maxDct = std::max(maxDct, std::abs(d[size_t(k) * n + i] - ref["dct"][k][i].get<double>()));
         // LTD decodes with inv(D); mocast with D^T.
-        maxIdct = std::max(maxIdct, std::abs(d[size_t(k) * n + i] - ref["idct"][i][k].get<double>()));
+        maxIdct =
+            std::max(maxIdct, std::abs(d[size_t(k) * n + i] - ref["idct"][i][k].get<double>()));
       }
     EXPECT_LT(maxDct, 1e-14) << "n = " << n;
     EXPECT_LT(maxIdct, 1e-12) << "n = " << n;
@@ -99,7 +100,8 @@ TEST(Dct, TruncatedRoundTripIsAProjection) {
   std::vector<double> back = dctInverse(coeffs, n, width, keep);
   std::vector<double> again = dctForward(back, n, width, keep);
   double worst = 0, residual = 0, energy = 0;
-  for (size_t i = 0; i < coeffs.size(); ++i) worst = std::max(worst, std::abs(again[i] - coeffs[i]));
+  for (size_t i = 0; i < coeffs.size(); ++i)
+    worst = std::max(worst, std::abs(again[i] - coeffs[i]));
   for (size_t i = 0; i < series.size(); ++i) {
     residual += (back[i] - series[i]) * (back[i] - series[i]);
     energy += series[i] * series[i];

@@ -14,10 +14,10 @@
 namespace mocast::model {
 namespace {
 
-using testing::shellQuote;
 using testing::runReferenceJson;
 using testing::scratchDir;
 using testing::sharedData;
+using testing::shellQuote;
 
 // Every coordinate keeps moving by its last observed step (the reference does the same).
 class ConstantVelocity final : public Predictor {
@@ -37,7 +37,8 @@ class ConstantVelocity final : public Predictor {
       const float* last = observed + (size_t(b) * inN + inN - 1) * n;
       const float* before = last - n;
       for (int t = 0; t < outN; ++t)
-        for (int k = 0; k < n; ++k) future[(size_t(b) * outN + t) * n + k] = last[k] + float(t + 1) * (last[k] - before[k]);
+        for (int k = 0; k < n; ++k)
+          future[(size_t(b) * outN + t) * n + k] = last[k] + float(t + 1) * (last[k] - before[k]);
     }
   }
 
@@ -45,7 +46,8 @@ class ConstantVelocity final : public Predictor {
   PredictorInfo info_;
 };
 
-// The folder with the synthetic dataset (h36m/S5/walking_{1,2}.txt, cmu/test/jumping/jumping_1.txt).
+// The folder with the synthetic dataset (h36m/S5/walking_{1,2}.txt,
+// cmu/test/jumping/jumping_1.txt).
 const std::string& fixtureDir() {
   static const std::string dir = [] {
     std::string d = scratchDir("eval-fixture");
@@ -59,8 +61,9 @@ const std::string& fixtureDir() {
 void expectScoresMatch(Dataset dataset, const std::string& dataDir, int outputN, double tolerance) {
   const motion::JointSet& set = dataset == Dataset::H36m ? motion::h36m22() : motion::cmu25();
   std::string name = datasetName(dataset);
-  nlohmann::json ref = runReferenceJson("protocol_reference.py",
-                                        "score " + shellQuote(dataDir) + " " + name + " " + std::to_string(outputN));
+  nlohmann::json ref =
+      runReferenceJson("protocol_reference.py",
+                       "score " + shellQuote(dataDir) + " " + name + " " + std::to_string(outputN));
   ASSERT_FALSE(ref.is_null());
   auto testSet = buildTestSet(dataset, dataDir, Protocol::Ltd8, 10, outputN);
   ASSERT_TRUE(testSet.ok()) << testSet.error().format();
@@ -77,14 +80,15 @@ void expectScoresMatch(Dataset dataset, const std::string& dataDir, int outputN,
     ASSERT_EQ(row.mpjpe.size(), expected.size()) << row.model << " " << row.action;
     for (size_t h = 0; h < expected.size(); ++h) {
       ASSERT_TRUE(row.mpjpe[h].has_value());
-      EXPECT_NEAR(*row.mpjpe[h], expected[h].get<double>(), tolerance) << row.model << " " << row.action << " h" << h;
+      EXPECT_NEAR(*row.mpjpe[h], expected[h].get<double>(), tolerance)
+          << row.model << " " << row.action << " h" << h;
       worst = std::max(worst, std::abs(*row.mpjpe[h] - expected[h].get<double>()));
     }
     // 8 windows per H3.6M action; 8 per CMU file, and every CMU action here has one file.
     if (row.action != "average") EXPECT_EQ(row.windows, 8) << row.action;
   }
-  std::printf("[ measured ] %s 10->%d: max |mocast - numpy| over %zu table cells = %.2e mm\n", name.c_str(), outputN,
-              table.rows.size() * frames.size(), worst);
+  std::printf("[ measured ] %s 10->%d: max |mocast - numpy| over %zu table cells = %.2e mm\n",
+              name.c_str(), outputN, table.rows.size() * frames.size(), worst);
   for (Predictor* p : std::vector<Predictor*>{zero.get(), &constant}) {
     auto errors = windowErrors(*p, *testSet);
     const auto& expected = ref[p->info().name]["per_window"];
@@ -92,7 +96,8 @@ void expectScoresMatch(Dataset dataset, const std::string& dataDir, int outputN,
     for (size_t w = 0; w < errors.size(); ++w) {
       ASSERT_EQ(errors[w].size(), size_t(outputN));
       for (int t = 0; t < outputN; ++t)
-        EXPECT_NEAR(errors[w][t], expected[w][t].get<double>(), tolerance) << p->info().name << " window " << w << " t " << t;
+        EXPECT_NEAR(errors[w][t], expected[w][t].get<double>(), tolerance)
+            << p->info().name << " window " << w << " t " << t;
     }
     // meanErrorPerFrame is the plain mean over windows.
     std::vector<double> mean = meanErrorPerFrame(*p, *testSet);
@@ -107,7 +112,9 @@ TEST(Evaluate, SyntheticH36mMatchesTheReference) {
   expectScoresMatch(Dataset::H36m, fixtureDir() + "/h36m", 25, 2e-3);
 }
 
-TEST(Evaluate, SyntheticCmuMatchesTheReference) { expectScoresMatch(Dataset::Cmu, fixtureDir() + "/cmu", 25, 2e-3); }
+TEST(Evaluate, SyntheticCmuMatchesTheReference) {
+  expectScoresMatch(Dataset::Cmu, fixtureDir() + "/cmu", 25, 2e-3);
+}
 
 TEST(Evaluate, ZeroVelocityOnTheRealCmuTestSetMatchesNumpy) {
   expectScoresMatch(Dataset::Cmu, sharedData() + "/cmu", 25, 2e-3);

@@ -16,8 +16,9 @@ struct Case {
 class FusedBnAct : public ::testing::TestWithParam<Case> {};
 
 // Reference: the PyTorch formulation, in [B, N·F] layout.
-torch::Tensor reference(const torch::Tensor& xNodeMajor, const torch::Tensor& bias, const torch::Tensor& gamma,
-                        const torch::Tensor& beta, torch::Tensor rm, torch::Tensor rv, const Case& c) {
+torch::Tensor reference(const torch::Tensor& xNodeMajor, const torch::Tensor& bias,
+                        const torch::Tensor& gamma, const torch::Tensor& beta, torch::Tensor rm,
+                        torch::Tensor rv, const Case& c) {
   auto x = (xNodeMajor + bias).permute({1, 0, 2}).reshape({xNodeMajor.size(1), -1});
   auto y = torch::batch_norm(x, gamma, beta, rm, rv, c.training, 0.1, 1e-5, false);
   y = c.activation == Activation::Tanh ? torch::tanh(y) : torch::leaky_relu(y, 0.01);
@@ -57,8 +58,10 @@ TEST_P(FusedBnAct, MatchesLibTorchForwardAndBackward) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, FusedBnAct,
-                         ::testing::Values(Case{Activation::Tanh, true}, Case{Activation::Tanh, false},
-                                           Case{Activation::LeakyRelu, true}, Case{Activation::LeakyRelu, false}));
+                         ::testing::Values(Case{Activation::Tanh, true},
+                                           Case{Activation::Tanh, false},
+                                           Case{Activation::LeakyRelu, true},
+                                           Case{Activation::LeakyRelu, false}));
 
 TEST(FusedDropout, DropsAboutHalfAndScalesTheRest) {
   const int64_t N = 4, B = 64, F = 128;

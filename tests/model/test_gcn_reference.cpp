@@ -46,14 +46,16 @@ std::shared_ptr<GcnNet> loadedNet(const ReferenceCase& c) {
 }
 
 TEST(GcnParameterCounts, EqualPyTorchNumelAndTheArithmetic) {
-  nlohmann::json counts = nlohmann::json::parse(readText(gcnFixtures() + "/counts.json"), nullptr, false);
+  nlohmann::json counts =
+      nlohmann::json::parse(readText(gcnFixtures() + "/counts.json"), nullptr, false);
   ASSERT_FALSE(counts.is_discarded());
   ASSERT_GE(counts.size(), 10u);
   for (const auto& [name, entry] : counts.items()) {
     ModelSpec spec = specFromJson(entry);
     long long pytorch = entry["learnable"];
     EXPECT_EQ(parameterCount(spec), pytorch) << name;
-    if (pytorch > 20'000'000) continue;  // the full-width keep reading: arithmetic only (51 M floats)
+    if (pytorch > 20'000'000)
+      continue;  // the full-width keep reading: arithmetic only (51 M floats)
     auto net = makeNet(spec);
     EXPECT_EQ(numelOfParameters(*net), pytorch) << name;
   }
@@ -93,9 +95,11 @@ TEST_P(GcnAgainstPyTorch, EvalForwardMatches) {
   // two ulps of the output's scale (the final + x rounding, in either implementation).
   double residualScale = std::max(1.0, maxAbs(ref - x)), outputScale = maxAbs(ref);
   double diff = maxAbsDiff(out, ref);
-  std::printf("[ measured ] %s eval forward: max |mocast - PyTorch| = %.3g = %.2f ulp of the output scale %.0f "
-              "(residual scale %.3g)\n",
-              GetParam().c_str(), diff, diff / float32Ulp(outputScale), outputScale, residualScale);
+  std::printf(
+      "[ measured ] %s eval forward: max |mocast - PyTorch| = %.3g = %.2f ulp of the output scale "
+      "%.0f "
+      "(residual scale %.3g)\n",
+      GetParam().c_str(), diff, diff / float32Ulp(outputScale), outputScale, residualScale);
   EXPECT_LE(diff, 1e-5 * residualScale + 2 * float32Ulp(outputScale));
 }
 
@@ -108,8 +112,9 @@ TEST_P(GcnAgainstPyTorch, PredictorPipelineMatchesLtdDct) {
   torch::Tensor future = torch::empty({batch, c.spec.outputN, c.spec.nodeCount});
   predictor.predictNodes(observed.data_ptr<float>(), batch, future.data_ptr<float>());
   double diff = maxAbsDiff(future, ref);
-  std::printf("[ measured ] %s predictNodes: max |mocast - PyTorch| = %.3g mm (positions up to %.0f mm)\n",
-              GetParam().c_str(), diff, maxAbs(ref));
+  std::printf(
+      "[ measured ] %s predictNodes: max |mocast - PyTorch| = %.3g mm (positions up to %.0f mm)\n",
+      GetParam().c_str(), diff, maxAbs(ref));
   EXPECT_LT(diff, 1e-3);  // mm: float32 DCT round trips of ~1000 mm trajectories
   // Not trivially equal to the observation: the net moves the future away from the last frame.
   torch::Tensor last = observed.select(1, c.spec.inputN - 1).unsqueeze(1);
@@ -158,15 +163,18 @@ TEST_P(GcnAgainstPyTorch, TrainModeForwardStatisticsAndGradientsMatch) {
     }
   for (const auto& bn : c.json["bn_names"])
     EXPECT_EQ(buffers.at(bn.get<std::string>() + ".num_batches_tracked").item<long>(),
-              (long)c.expected.at("after_train." + bn.get<std::string>() + ".num_batches_tracked").values.at(0));
-  std::printf("[ measured ] %s train mode: forward diff %.3g, loss %.6f vs %.6f, worst gradient rel. diff %.3g, "
-              "running stats rel. diff %.3g\n",
-              GetParam().c_str(), forwardDiff, loss.item<double>(), refLoss, worstRelative, worstStat);
+              (long)c.expected.at("after_train." + bn.get<std::string>() + ".num_batches_tracked")
+                  .values.at(0));
+  std::printf(
+      "[ measured ] %s train mode: forward diff %.3g, loss %.6f vs %.6f, worst gradient rel. diff "
+      "%.3g, "
+      "running stats rel. diff %.3g\n",
+      GetParam().c_str(), forwardDiff, loss.item<double>(), refLoss, worstRelative, worstStat);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, GcnAgainstPyTorch,
-                         ::testing::Values("ltd-h36m-10-10", "ltd-cmu-10-25", "dense-bottleneck-h36m-10-10",
-                                           "dense-keep-cmu-10-25"),
+                         ::testing::Values("ltd-h36m-10-10", "ltd-cmu-10-25",
+                                           "dense-bottleneck-h36m-10-10", "dense-keep-cmu-10-25"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& ch : n)

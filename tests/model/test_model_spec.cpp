@@ -58,7 +58,8 @@ TEST(ModelSpec, DenseBottleneckCountDerivedByHand) {
   // N = 66, dct 15, C0 = 256, g = 128, 12 blocks; block l (0-based) takes w_l = 256 + 128·l:
   //   gc_in 8452 + bn_in 33792
   //   block l: gc1 (w_l·128 + 4356 + 128) + bn1 16896 + gc2 (16384 + 4356 + 128) + bn2 16896
-  //     Σ w_l·128 = 128·(12·256 + 128·66) = 1474560;  constants 12·(4484 + 16896 + 20868 + 16896) = 709728
+  //     Σ w_l·128 = 128·(12·256 + 128·66) = 1474560;  constants 12·(4484 + 16896 + 20868 + 16896) =
+  //     709728
   //   gc_out (256 + 12·128 = 1792 → 15): 26880 + 4356 + 15 = 31251
   //   total 8452 + 33792 + 1474560 + 709728 + 31251 = 2257783 (models.md §8.2: ≈ 2.26 M)
   ModelSpec s = preset("h36m-3d-10-10", Arch::Dense);

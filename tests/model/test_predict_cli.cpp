@@ -16,11 +16,13 @@ using namespace mocast::testing;
 
 const int kStart = 100;  // first observed frame (25 Hz)
 
-std::string clipPath() { return sharedData() + "/cmu/test/basketball/basketball_1.txt"; }
+std::string clipPath() {
+  return sharedData() + "/cmu/test/basketball/basketball_1.txt";
+}
 
 nlohmann::json predictJson(const std::string& how) {
-  auto r = runProcess(shellQuote(mocastBinary()) + " predict " + how + " --clip " + shellQuote(clipPath()) + " --start " +
-                      std::to_string(kStart) + " --json");
+  auto r = runProcess(shellQuote(mocastBinary()) + " predict " + how + " --clip " +
+                      shellQuote(clipPath()) + " --start " + std::to_string(kStart) + " --json");
   EXPECT_EQ(r.status, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
   EXPECT_FALSE(j.is_discarded()) << r.out.substr(0, 500);
@@ -31,8 +33,10 @@ nlohmann::json predictJson(const std::string& how) {
 const nlohmann::json& referenceFk() {
   static const nlohmann::json fk = [] {
     std::string frames;
-    for (int f = kStart + 9; f < kStart + 35; ++f) frames += (frames.empty() ? "" : ",") + std::to_string(f);
-    return runReferenceJson("fk_h36m.py", shellQuote(clipPath()) + " --dataset cmu --frames " + frames)["positions_mm"];
+    for (int f = kStart + 9; f < kStart + 35; ++f)
+      frames += (frames.empty() ? "" : ",") + std::to_string(f);
+    return runReferenceJson(
+        "fk_h36m.py", shellQuote(clipPath()) + " --dataset cmu --frames " + frames)["positions_mm"];
   }();
   return fk;
 }
@@ -45,7 +49,8 @@ double distance(const nlohmann::json& a, const nlohmann::json& b) {
 
 // Shape, frames, ground truth against the FK reference, and mpjpe_mm against the arrays.
 void expectWellFormed(const nlohmann::json& j) {
-  ASSERT_TRUE(j.contains("predicted_mm") && j.contains("ground_truth_mm") && j.contains("mpjpe_mm"));
+  ASSERT_TRUE(j.contains("predicted_mm") && j.contains("ground_truth_mm") &&
+              j.contains("mpjpe_mm"));
   const auto& pred = j["predicted_mm"];
   const auto& truth = j["ground_truth_mm"];
   ASSERT_EQ(pred.size(), 25u);
@@ -77,11 +82,13 @@ TEST(PredictCommand, ZeroVelocityJson) {
   const motion::JointSet& set = motion::cmu25();
   const auto& last = referenceFk()[0];  // last observed frame
   for (int t = 0; t < 25; ++t) {
-    for (int k : set.used) EXPECT_LT(distance(j["predicted_mm"][t][k], last[k]), 5e-3) << t << " joint " << k;
+    for (int k : set.used)
+      EXPECT_LT(distance(j["predicted_mm"][t][k], last[k]), 5e-3) << t << " joint " << k;
     for (auto [ignored, twin] : set.twins)
       EXPECT_EQ(j["predicted_mm"][t][ignored], j["predicted_mm"][t][twin]) << ignored;
   }
-  EXPECT_GT(j["mpjpe_mm"][24].get<double>(), j["mpjpe_mm"][0].get<double>());  // real motion drifts away
+  EXPECT_GT(j["mpjpe_mm"][24].get<double>(),
+            j["mpjpe_mm"][0].get<double>());  // real motion drifts away
 }
 
 TEST(PredictCommand, GcnCheckpointJsonMatchesPyTorch) {
@@ -104,8 +111,9 @@ TEST(PredictCommand, GcnCheckpointJsonMatchesPyTorch) {
   ASSERT_FALSE(j.is_null());
   expectWellFormed(j);
   EXPECT_EQ(j["model"], "ltd-cmu-reference");
-  nlohmann::json ref = runReferenceJson("gcn_reference.py", "predict " + shellQuote(dir) + " " + shellQuote(clipPath()) + " " +
-                                                                std::to_string(kStart));
+  nlohmann::json ref = runReferenceJson(
+      "gcn_reference.py",
+      "predict " + shellQuote(dir) + " " + shellQuote(clipPath()) + " " + std::to_string(kStart));
   ASSERT_FALSE(ref.is_null());
   double worst = 0, moved = 0;
   for (int t = 0; t < 25; ++t)
@@ -119,8 +127,8 @@ TEST(PredictCommand, GcnCheckpointJsonMatchesPyTorch) {
 }
 
 TEST(PredictCommand, StartOutsideTheClipIsAUsageError) {
-  auto r = runProcess(shellQuote(mocastBinary()) + " predict --zero-velocity --clip " + shellQuote(clipPath()) +
-                      " --start 100000 --json");
+  auto r = runProcess(shellQuote(mocastBinary()) + " predict --zero-velocity --clip " +
+                      shellQuote(clipPath()) + " --start 100000 --json");
   expectCliError(r, "command-line", "outside the clip");
   EXPECT_TRUE(r.out.empty());
 }

@@ -12,24 +12,36 @@ namespace mocast::model {
 namespace {
 
 using testing::mocastBinary;
-using testing::shellQuote;
 using testing::runProcess;
 using testing::runReferenceJson;
 using testing::sharedData;
+using testing::shellQuote;
 
 // Windows of the real data, computed once by the reference.
 const nlohmann::json& referenceWindows() {
-  static const nlohmann::json j = runReferenceJson("protocol_reference.py", "windows " + shellQuote(sharedData()));
+  static const nlohmann::json j =
+      runReferenceJson("protocol_reference.py", "windows " + shellQuote(sharedData()));
   return j;
 }
 
 TEST(NumpyRandom, RandintEqualsNumpyForSeveralSeedsAndRanges) {
   // Ranges that are and are not powers of two, tiny, LTD's own, and the 32-bit limit.
-  const std::vector<std::string> cases = {
-      "1234567890:16:1350:64", "1234567890:16:1111:64", "1234567890:0:1024:64", "1234567890:0:1025:64",
-      "0:0:2:64",              "1:0:3:64",              "42:-5:7:64",           "7:100:101:8",
-      "2147483647:0:65536:64", "4294967295:0:1000000007:32", "99:0:2147483648:32", "5:0:4294967296:32",
-      "123:3:4:8",             "31337:0:255:64",        "31337:0:256:64",       "31337:0:257:64"};
+  const std::vector<std::string> cases = {"1234567890:16:1350:64",
+                                          "1234567890:16:1111:64",
+                                          "1234567890:0:1024:64",
+                                          "1234567890:0:1025:64",
+                                          "0:0:2:64",
+                                          "1:0:3:64",
+                                          "42:-5:7:64",
+                                          "7:100:101:8",
+                                          "2147483647:0:65536:64",
+                                          "4294967295:0:1000000007:32",
+                                          "99:0:2147483648:32",
+                                          "5:0:4294967296:32",
+                                          "123:3:4:8",
+                                          "31337:0:255:64",
+                                          "31337:0:256:64",
+                                          "31337:0:257:64"};
   std::string args;
   for (const auto& c : cases) args += " " + c;
   nlohmann::json ref = runReferenceJson("protocol_reference.py", "randint" + args);
@@ -72,7 +84,8 @@ TEST(TestWindows, BuildTestSetUsesTheRealFilesAndDrawOrder) {
   ASSERT_FALSE(ref.is_null());
   auto set = buildTestSet(Dataset::H36m, sharedData() + "/h36m", Protocol::Ltd8, 10, 10);
   ASSERT_TRUE(set.ok()) << set.error().format();
-  EXPECT_EQ(set->incomplete, (std::vector<std::string>{"discussion", "directions", "sittingdown", "waiting"}));
+  EXPECT_EQ(set->incomplete,
+            (std::vector<std::string>{"discussion", "directions", "sittingdown", "waiting"}));
   ASSERT_EQ(set->windows.size(), 8u * ref["h36m"].size());
   for (size_t a = 0; a < ref["h36m"].size(); ++a) {
     const auto& r = ref["h36m"][a];
@@ -93,7 +106,8 @@ TEST(TestWindows, BuildTestSetUsesTheRealFilesAndDrawOrder) {
   ASSERT_EQ(cmu->windows.size(), 48u);
   for (size_t f = 0; f < ref["cmu"].size(); ++f) {
     EXPECT_EQ(cmu->split.sequences[f].frames, ref["cmu"][f]["frames"].get<int>());
-    for (int k = 0; k < 8; ++k) EXPECT_EQ(cmu->windows[8 * f + k].firstFrame, ref["cmu"][f]["ltd8_in10"][k].get<int>());
+    for (int k = 0; k < 8; ++k)
+      EXPECT_EQ(cmu->windows[8 * f + k].firstFrame, ref["cmu"][f]["ltd8_in10"][k].get<int>());
   }
 }
 
@@ -107,7 +121,8 @@ std::vector<std::tuple<std::string, int, int>> listedWindows(const std::string& 
     ADD_FAILURE() << "no JSON from --list-windows: " << r.out.substr(0, 500);
     return out;
   }
-  for (const auto& w : j["windows"]) out.emplace_back(w["action"], w["subaction"], w["first_frame"]);
+  for (const auto& w : j["windows"])
+    out.emplace_back(w["action"], w["subaction"], w["first_frame"]);
   return out;
 }
 
@@ -115,15 +130,17 @@ TEST(TestWindows, ListWindowsCommandEqualsTheReference) {
   const nlohmann::json& ref = referenceWindows();
   ASSERT_FALSE(ref.is_null());
   for (const auto& [protocol, key, inputN] :
-       {std::tuple<std::string, std::string, int>{"ltd8", "ltd8_in10", 10}, {"hri256", "hri256_in50", 50}}) {
+       {std::tuple<std::string, std::string, int>{"ltd8", "ltd8_in10", 10},
+        {"hri256", "hri256_in50", 50}}) {
     std::vector<std::tuple<std::string, int, int>> expected;
     for (const auto& a : ref["h36m"]) {
       const auto& starts = a[key];
       const size_t half = starts.size() / 2;
-      for (size_t k = 0; k < starts.size(); ++k) expected.emplace_back(a["action"], k < half ? 1 : 2, starts[k]);
+      for (size_t k = 0; k < starts.size(); ++k)
+        expected.emplace_back(a["action"], k < half ? 1 : 2, starts[k]);
     }
-    EXPECT_EQ(listedWindows("--data " + shellQuote(sharedData() + "/h36m") + " --protocol " + protocol +
-                            " --input-n " + std::to_string(inputN)),
+    EXPECT_EQ(listedWindows("--data " + shellQuote(sharedData() + "/h36m") + " --protocol " +
+                            protocol + " --input-n " + std::to_string(inputN)),
               expected)
         << protocol;
   }

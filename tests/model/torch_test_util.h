@@ -10,8 +10,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <torch/torch.h>
+#include <nlohmann/json.hpp>
 
 #include "model/dataset.h"
 #include "model/gcn_modules.h"
@@ -25,8 +25,9 @@ namespace mocast::testing {
 inline const std::string& gcnFixtures() {
   static const std::string dir = [] {
     std::string d = scratchDir("gcn-reference");
-    ProcessResult r = runProcess(std::string(kPython) + " " + shellQuote(referenceScript("gcn_reference.py")) +
-                                 " fixtures " + shellQuote(d));
+    ProcessResult r =
+        runProcess(std::string(kPython) + " " + shellQuote(referenceScript("gcn_reference.py")) +
+                   " fixtures " + shellQuote(d));
     if (r.status != 0) ADD_FAILURE() << "gcn_reference.py fixtures failed:\n" << r.err;
     return d;
   }();
@@ -41,7 +42,8 @@ inline torch::Tensor toTensor(const model::TensorData& t) {
       .to(torch::kFloat32);
 }
 
-inline torch::Tensor tensorNamed(const std::map<std::string, model::TensorData>& m, const std::string& name) {
+inline torch::Tensor tensorNamed(const std::map<std::string, model::TensorData>& m,
+                                 const std::string& name) {
   auto it = m.find(name);
   if (it == m.end()) {
     ADD_FAILURE() << "no tensor '" << name << "'";
@@ -50,10 +52,16 @@ inline torch::Tensor tensorNamed(const std::map<std::string, model::TensorData>&
   return toTensor(it->second);
 }
 
-inline double maxAbs(const torch::Tensor& t) { return t.abs().max().item<double>(); }
+inline double maxAbs(const torch::Tensor& t) {
+  return t.abs().max().item<double>();
+}
 // One float32 unit in the last place at the magnitude `scale` (2^-23 relative).
-inline double float32Ulp(double scale) { return std::ldexp(1.0, std::ilogb(std::max(scale, 1e-30)) - 23); }
-inline double maxAbsDiff(const torch::Tensor& a, const torch::Tensor& b) { return maxAbs(a.to(torch::kFloat64) - b.to(torch::kFloat64)); }
+inline double float32Ulp(double scale) {
+  return std::ldexp(1.0, std::ilogb(std::max(scale, 1e-30)) - 23);
+}
+inline double maxAbsDiff(const torch::Tensor& a, const torch::Tensor& b) {
+  return maxAbs(a.to(torch::kFloat64) - b.to(torch::kFloat64));
+}
 
 // ModelSpec from the fields of a fixture's spec.json (or a counts.json entry).
 inline model::ModelSpec specFromJson(const nlohmann::json& j) {
@@ -68,7 +76,8 @@ inline model::ModelSpec specFromJson(const nlohmann::json& j) {
   s.outputN = j.value("output_n", s.dctN == 15 ? 10 : 25);
   s.jointSet = j.value("joint_set", s.nodeCount == 75 ? "cmu-25" : "h36m-22");
   if (s.arch == model::Arch::Dense) {
-    s.firstLayer = j.at("first_layer") == "keep" ? model::DenseFirstLayer::Keep : model::DenseFirstLayer::Bottleneck;
+    s.firstLayer = j.at("first_layer") == "keep" ? model::DenseFirstLayer::Keep
+                                                 : model::DenseFirstLayer::Bottleneck;
     s.growth = j.at("growth");
     s.leakySlope = j.at("leaky_slope");
   }
@@ -82,8 +91,12 @@ inline long long numelOfParameters(torch::nn::Module& net) {
 }
 
 // [B, N, F] (PyTorch's layout) ↔ [N, B, F] (mocast's node-major layout).
-inline torch::Tensor nodeMajor(const torch::Tensor& bnf) { return bnf.permute({1, 0, 2}).contiguous(); }
-inline torch::Tensor batchMajor(const torch::Tensor& nbf) { return nbf.permute({1, 0, 2}).contiguous(); }
+inline torch::Tensor nodeMajor(const torch::Tensor& bnf) {
+  return bnf.permute({1, 0, 2}).contiguous();
+}
+inline torch::Tensor batchMajor(const torch::Tensor& nbf) {
+  return nbf.permute({1, 0, 2}).contiguous();
+}
 
 inline model::PredictorInfo predictorInfo(const model::ModelSpec& spec, const std::string& name) {
   model::PredictorInfo info;
@@ -101,8 +114,10 @@ inline torch::Tensor cmuTrainWindows(int count, int seqLen, unsigned seed) {
     model::FileListing files = model::listCmu(sharedData() + "/cmu", "train");
     for (const auto& f : files.files) {
       auto p = model::loadDatasetSequence(f.path);
-      if (!p) ADD_FAILURE() << p.error().format();
-      else out.push_back(std::move(*p));
+      if (!p)
+        ADD_FAILURE() << p.error().format();
+      else
+        out.push_back(std::move(*p));
     }
     return out;
   }();
@@ -123,8 +138,8 @@ inline torch::Tensor cmuTrainWindows(int count, int seqLen, unsigned seed) {
 
 // LTD's training loss (models.md §4.3) of `net` on windows [B, T, N]: mean L2 over batch ×
 // frames × joints of IDCT(net(DCT(padded observation))) against the true window.
-inline torch::Tensor ltdLoss(model::GcnNet& net, const model::ModelSpec& spec, const model::DctBasis& dct,
-                             const torch::Tensor& windows) {
+inline torch::Tensor ltdLoss(model::GcnNet& net, const model::ModelSpec& spec,
+                             const model::DctBasis& dct, const torch::Tensor& windows) {
   auto observed = windows.slice(1, 0, spec.inputN);
   auto out = net.forward(model::toCoefficients(model::padObserved(observed, spec.outputN), dct));
   auto traj = model::toTrajectories(out, dct);

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 struct GoldenCase {
   const char* name;
-  const char* clip;      // under ../shared/data
+  const char* clip;  // under ../shared/data
   int zeroVelocityTracks;
   int predictionStart;
   int step;
@@ -31,7 +31,9 @@ struct GoldenCase {
   float yaw;
 };
 
-std::ostream& operator<<(std::ostream& os, const GoldenCase& c) { return os << c.name; }
+std::ostream& operator<<(std::ostream& os, const GoldenCase& c) {
+  return os << c.name;
+}
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
@@ -65,18 +67,24 @@ TEST_P(Golden, MatchesTheCommittedImage) {
     GTEST_SKIP() << "rewrote " << golden << ": look at it before committing";
   }
   auto expected = render::loadPng(golden);
-  ASSERT_TRUE(expected.ok()) << "missing golden " << golden << " (make it with MOCAST_UPDATE_GOLDEN=1)";
+  ASSERT_TRUE(expected.ok()) << "missing golden " << golden
+                             << " (make it with MOCAST_UPDATE_GOLDEN=1)";
   double share = render::differingPixelShare(image, *expected, 8);
   EXPECT_LE(share, 0.005) << c.name << ": " << share * 100 << "% of pixels differ; see " << actual;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, Golden,
-    ::testing::Values(GoldenCase{"h36m_walking_zero_velocity", "h36m/S5/walking_1.txt", 1, 400, 10, false, Layout::Overlay, 30},
-                      GoldenCase{"cmu_running_heat", "cmu/test/running/running_1.txt", 1, 60, 25, true, Layout::Overlay, 60},
-                      GoldenCase{"cmu_side_by_side", "cmu/test/jumping/jumping_1.txt", 2, 120, 12, true, Layout::SideBySide, 20},
-                      GoldenCase{"bvh_cgspeed", "bvh/cmu_01_01_playground_forward_jumps.bvh", 0, 300, 1, false, Layout::Overlay, 45},
-                      GoldenCase{"bvh_bandai", "bvh/bandai1_kick_normal_001.bvh", 0, 100, 1, false, Layout::Overlay, 90}),
+    ::testing::Values(GoldenCase{"h36m_walking_zero_velocity", "h36m/S5/walking_1.txt", 1, 400, 10,
+                                 false, Layout::Overlay, 30},
+                      GoldenCase{"cmu_running_heat", "cmu/test/running/running_1.txt", 1, 60, 25,
+                                 true, Layout::Overlay, 60},
+                      GoldenCase{"cmu_side_by_side", "cmu/test/jumping/jumping_1.txt", 2, 120, 12,
+                                 true, Layout::SideBySide, 20},
+                      GoldenCase{"bvh_cgspeed", "bvh/cmu_01_01_playground_forward_jumps.bvh", 0,
+                                 300, 1, false, Layout::Overlay, 45},
+                      GoldenCase{"bvh_bandai", "bvh/bandai1_kick_normal_001.bvh", 0, 100, 1, false,
+                                 Layout::Overlay, 90}),
     [](const ::testing::TestParamInfo<GoldenCase>& info) { return std::string(info.param.name); });
 
 TEST(Golden, TheSameSceneGivesTheSamePixels) {

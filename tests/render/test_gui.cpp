@@ -21,7 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // The share of pixels in a rectangle whose colour is close to `rgb`.
-double shareNear(const render::Image& img, int x0, int y0, int x1, int y1, int r, int g, int b, int tol) {
+double shareNear(const render::Image& img, int x0, int y0, int x1, int y1, int r, int g, int b,
+                 int tol) {
   size_t hit = 0, all = 0;
   for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
     for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x, ++all) {
@@ -33,7 +34,8 @@ double shareNear(const render::Image& img, int x0, int y0, int x1, int y1, int r
 
 TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   const char* display = std::getenv("DISPLAY");
-  ASSERT_TRUE(display && *display) << "the viewer test needs a display: run it under xvfb-run -a (scripts/test does)";
+  ASSERT_TRUE(display && *display)
+      << "the viewer test needs a display: run it under xvfb-run -a (scripts/test does)";
   std::string scratch = testing::scratchDir("gui-tour");
   std::string source = testing::sourceDir();
   std::ifstream in(source + "/tests/gui/viewer_tour.json");
@@ -43,9 +45,10 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   std::string scriptPath = scratch + "/tour.json";
   std::ofstream(scriptPath) << script;
   std::string report = scratch + "/report.json";
-  std::string command = "cd '" + source + "' && MOCAST_CONFIG_DIR='" + scratch + "' '" + testing::buildDir() +
-                        "/mocast' view --hidden --no-save --script '" + scriptPath + "' --script-report '" + report +
-                        "' > '" + scratch + "/log.txt' 2>&1";
+  std::string command = "cd '" + source + "' && MOCAST_CONFIG_DIR='" + scratch + "' '" +
+                        testing::buildDir() + "/mocast' view --hidden --no-save --script '" +
+                        scriptPath + "' --script-report '" + report + "' > '" + scratch +
+                        "/log.txt' 2>&1";
   int status = std::system(command.c_str());
   std::ifstream logIn(scratch + "/log.txt");
   std::stringstream log;
@@ -58,7 +61,8 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
   EXPECT_EQ(r["steps_run"], r["steps"]);
   EXPECT_EQ(r["state"]["tracks"], 2);
-  EXPECT_NE(r["state"]["camera_yaw"].get<double>(), 30.0) << "the drag should have orbited the camera";
+  EXPECT_NE(r["state"]["camera_yaw"].get<double>(), 30.0)
+      << "the drag should have orbited the camera";
 
   auto overlay = render::loadPng(scratch + "/overlay.png");
   auto heat = render::loadPng(scratch + "/heat.png");
