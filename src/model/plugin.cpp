@@ -137,8 +137,8 @@ Status pack(const std::string& inDir, const std::string& outDir, bool half) {
 
 // Training allocates and frees megabyte tensors every layer. glibc would hand each back to the
 // kernel and page-fault it in again on the next step (2.4x slower training, measured): keep freed
-// memory in the heap. Only for training: in the viewer, with a malloc arena per thread, the same
-// settings let idle arenas hold gigabytes (4.3 GB with two models, bench/results/render.json).
+// memory in the heap. Only for training: a viewer or an export has no such loop to speed up, and
+// should hand memory back.
 void keepFreedMemoryInTheHeap() {
   mallopt(M_MMAP_THRESHOLD, 512 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
