@@ -4,13 +4,12 @@
 # (threads, preset, arch, measure), mocast/PyTorch ratios, the issue 3 §6 targets and the machine.
 #   model_report.py RAW.jsonl --out bench/results/model.json [--rounds N --min-seconds S ...]
 import argparse
-import json
 import os
 import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from motion_report import machine_info, read_lines, verdict  # noqa: E402  (same machine block)
+from motion_report import machine_info, read_lines, verdict, write_json  # noqa: E402  (same machine block)
 
 KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500"]
 TARGET_TRAIN_RATIO = 2.0      # training samples/s >= 2x PyTorch
@@ -165,13 +164,7 @@ def main():
         "errors": errors,
     }
     print_table(result)
-    tmp = args.out + ".tmp"
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(tmp, "w") as f:
-        json.dump(result, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, args.out)
-    print(f"\nwrote {args.out}")
+    write_json(args.out, result)
     return 1 if errors else 0
 
 

@@ -17,6 +17,17 @@ TARGET_BVH_MB_S = 300.0
 TARGET_RATIO = 20.0
 
 
+
+def write_json(path, result):
+    """Writes the results atomically (a temporary file, then a rename) and says where."""
+    tmp = path + ".tmp"
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(tmp, "w") as f:
+        json.dump(result, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, path)
+    print(f"\nwrote {path}")
+
 def run(cmd):
     try:
         return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.strip()
@@ -268,13 +279,7 @@ def main():
     for e in errors:
         print(f"error: {e['impl']} {e['kind']} {e['file']}: {e['error']}", file=sys.stderr)
 
-    tmp = args.out + ".tmp"
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(tmp, "w") as f:
-        json.dump(result, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, args.out)
-    print(f"\nwrote {args.out}")
+    write_json(args.out, result)
     return 1 if errors else 0
 
 

@@ -4,13 +4,12 @@
 # issue 4 §5 targets, what stood in for the models, and the machine the numbers came from.
 #   render_report.py RAW.jsonl --out bench/results/render.json [--rounds N --clip-frames N ...]
 import argparse
-import json
 import os
 import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from motion_report import machine_info, read_lines, verdict  # noqa: E402  (same machine block)
+from motion_report import machine_info, read_lines, verdict, write_json  # noqa: E402  (same machine block)
 
 TARGET_OFFSCREEN_FPS = 120.0  # at 640x480
 TARGET_GUI_MS = 8.0
@@ -120,13 +119,7 @@ def main():
           f"start {verdict(t['cold_start_met'])}; memory {verdict(t['memory_met'])}")
     for e in result["errors"]:
         print(f"error: {e}", file=sys.stderr)
-    tmp = args.out + ".tmp"
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(tmp, "w") as f:
-        json.dump(result, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, args.out)
-    print(f"\nwrote {args.out}")
+    write_json(args.out, result)
     return 1 if result["errors"] else 0
 
 

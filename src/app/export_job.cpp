@@ -72,15 +72,18 @@ Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& f
   std::vector<render::Image> kept;
   std::vector<Rgb> reserved = reservedGifColors(session, r.view);
   std::unique_ptr<GifWriter> gif;
+  auto openGifWithPaletteOfKept = [&] {
+    std::vector<const render::Image*> samples;
+    for (const auto& img : kept) samples.push_back(&img);
+    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved),
+                                      r.dither);
+  };
   if (total <= kKeepAll) {
     MOCAST_TRY(renderFrames(session, r, frames, progress, [&](const render::Image& img, int, int) {
       kept.push_back(img);
       return okStatus();
     }));
-    std::vector<const render::Image*> samples;
-    for (const auto& img : kept) samples.push_back(&img);
-    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved),
-                                      r.dither);
+    openGifWithPaletteOfKept();
     for (size_t k = 0; k < kept.size(); ++k) MOCAST_TRY(gif->add(kept[k], delays[k]));
   } else {
     ExportFrames sampled = frames;
@@ -93,10 +96,7 @@ Status exportGif(Session& session, const ExportRequest& r, const ExportFrames& f
       kept.push_back(img);
       return okStatus();
     }));
-    std::vector<const render::Image*> samples;
-    for (const auto& img : kept) samples.push_back(&img);
-    gif = std::make_unique<GifWriter>(r.out, r.width, r.height, buildGifPalette(samples, reserved),
-                                      r.dither);
+    openGifWithPaletteOfKept();
     MOCAST_TRY(renderFrames(
         session, r, frames, progress,
         [&](const render::Image& img, int k, int) { return gif->add(img, delays[size_t(k)]); }));
