@@ -10,6 +10,8 @@
 #include <cstring>
 #include <limits>
 
+#include <sys/mman.h>
+
 #include "motion/clip_finish.h"
 #include "motion/file_io.h"
 #include "motion/text_scanner.h"
@@ -51,6 +53,16 @@ std::string quoted(std::string_view s) {
   for (char c : s.substr(0, 40)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
   if (s.size() > 40) out += "...";
   return out + "'";
+}
+
+// A long clip's values are tens of MB of fresh memory, and first touching each 4 KB page costs a
+// kernel fault that, on a VM, costs about as much as parsing the numbers on it. Transparent huge
+// pages make those faults 512x fewer. Only a hint: where THP is off it changes nothing.
+void adviseHugePages(void* data, size_t bytes) {
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  uintptr_t first = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  uintptr_t last = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
 const char* kBvhHint = "a BVH file starts with HIERARCHY, then ROOT/JOINT blocks, then MOTION";
@@ -386,6 +398,7 @@ class BvhParser {
     double remaining = double(text_.size() - size_t(sc_.pos() - text_.data()));
     double plausible = std::min(claimedFrames_, remaining / (2.0 * channels) + 1);
     values.reserve(size_t(plausible) * channels);
+    adviseHugePages(values.data(), values.capacity() * sizeof(float));
 
     int rows = 0;
     for (;;) {
@@ -400,8 +413,12 @@ class BvhParser {
       for (; got < channels; ++got) {
         sc_.skipBlanks();
         if (sc_.atEol()) break;
-        const char* valueAt = sc_.pos();
         double v;
+        if (sc_.plainDecimal(v)) {
+          out[got] = static_cast<float>(v);
+          continue;
+        }
+        const char* valueAt = sc_.pos();
         Status parsed = number(v, "the motion row");
         if (!parsed.ok()) {
           if ((cutOff = isCutOffNumberAtEnd(valueAt))) break;
