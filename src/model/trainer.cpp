@@ -273,6 +273,7 @@ nlohmann::json tableToJson(const EvalTable& t) {
 int runTraining(const TrainRequest& request) {
   // Configuration: the file, or the one recorded in the checkpoint being resumed.
   TrainConfig config;
+  std::string configDir;  // relative paths in the config are taken from here
   nlohmann::json resumeState;
   std::string resumeDir =
       request.resumeDir.empty() ? "" : resolveCheckpointFolder(request.resumeDir);
@@ -280,18 +281,20 @@ int runTraining(const TrainRequest& request) {
     auto c = readTrainConfig(request.configPath);
     if (!c) return std::fprintf(stderr, "%s\n", c.error().format().c_str()), 2;
     config = std::move(*c);
+    configDir = fs::absolute(fs::path(request.configPath)).parent_path().string();
   } else if (!resumeDir.empty()) {
     auto meta = readMeta(resumeDir);
     if (!meta) return std::fprintf(stderr, "%s\n", meta.error().format().c_str()), 2;
-    if (!meta->training.contains("config") || !meta->training.contains("config_dir")) {
+    if (!meta->training.contains("config") || !meta->training.contains("config_dir") ||
+        !meta->training["config_dir"].is_string()) {
       std::fprintf(stderr,
                    "%s/meta.json:0:0: error: this checkpoint records no training config\nhint: "
                    "pass --config too\n",
                    resumeDir.c_str());
       return 2;
     }
-    auto c = trainConfigFromJson(meta->training["config"], resumeDir + "/meta.json",
-                                 meta->training["config_dir"].get<std::string>());
+    configDir = meta->training["config_dir"].get<std::string>();
+    auto c = trainConfigFromJson(meta->training["config"], resumeDir + "/meta.json", configDir);
     if (!c) return std::fprintf(stderr, "%s\n", c.error().format().c_str()), 2;
     config = std::move(*c);
   } else {
@@ -510,9 +513,7 @@ int runTraining(const TrainRequest& request) {
     meta.training = {
         {"command", request.commandLine},
         {"config", config.source},
-        {"config_dir",
-         fs::absolute(fs::path(request.configPath.empty() ? "." : request.configPath).parent_path())
-             .string()},
+        {"config_dir", configDir},
         {"epochs", epoch + 1},
         {"wall_time_s", wallBefore},
         {"threads", config.threads},
@@ -533,8 +534,6 @@ int runTraining(const TrainRequest& request) {
                               {"train_files", config.trainFiles},
                               {"validation_files", config.validationFiles},
                               {"test_files", config.testFiles}};
-    if (!resumeDir.empty() && request.configPath.empty() && resumeState.contains("config_dir"))
-      meta.training["config_dir"] = resumeState["config_dir"];
     meta.evaluation = tableToJson(table);
     std::ostringstream optimizerBytes;
     {

@@ -33,6 +33,7 @@ if(MOCAST_WITH_TORCH)
     test_gcn_reference.cpp
     test_overfit.cpp
     test_predict_cli.cpp
+    test_train_resume.cpp
   )
   target_link_libraries(test_model_torch PRIVATE mocast_model GTest::gtest_main)
   mocast_test_target(test_model_torch)
