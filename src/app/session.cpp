@@ -57,7 +57,7 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
     for (size_t i = 1; i < truth_.xyz.size(); i += 3) floorY_ = std::min(floorY_, truth_.xyz[i]);
   }
   resetCache();
-  windowStart_ = std::min(windowStart_, lastStart());
+  windowStart_ = std::min(windowStart_.load(), lastStart());
   horizon_ = std::clamp(horizon_, 1, outputN());
   return okStatus();
 }
@@ -98,8 +98,10 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
   predictorMutex_.push_back(std::make_shared<std::mutex>());
   std::lock_guard<std::mutex> lock(cacheMutex_);
   cache_.emplace_back(size_t(std::max(0, lastStart() + 1)));
+  rolling_.emplace_back(size_t(std::max(0, lastStart() + 1)), std::nanf(""));
+  resident_.push_back(0);
   horizon_ = std::clamp(horizon_, 1, outputN());
-  windowStart_ = std::clamp(windowStart_, 0, lastStart());
+  windowStart_ = std::clamp(windowStart_.load(), 0, lastStart());
   return okStatus();
 }
 
@@ -108,6 +110,8 @@ void Session::removeTrack(size_t index) {
   std::lock_guard<std::mutex> lock(cacheMutex_);
   tracks_.erase(tracks_.begin() + long(index));
   cache_.erase(cache_.begin() + long(index));
+  rolling_.erase(rolling_.begin() + long(index));
+  resident_.erase(resident_.begin() + long(index));
   predictorMutex_.erase(predictorMutex_.begin() + long(index));
 }
 
@@ -120,10 +124,12 @@ std::unique_ptr<Session> Session::snapshot() const {
   s->floorY_ = floorY_;
   s->tracks_ = tracks_;
   s->predictorMutex_ = predictorMutex_;
-  s->windowStart_ = windowStart_;
+  s->windowStart_ = windowStart_.load();
   s->horizon_ = horizon_;
   std::lock_guard<std::mutex> lock(cacheMutex_);
   s->cache_ = cache_;  // forecasts are immutable once made: sharing the pointers is safe
+  s->rolling_ = rolling_;
+  s->resident_ = resident_;
   return s;
 }
 
@@ -172,8 +178,10 @@ void Session::setHorizon(int h) {
 
 void Session::resetCache() {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  cache_.assign(tracks_.size(),
-                std::vector<std::shared_ptr<const Forecast>>(size_t(std::max(0, lastStart() + 1))));
+  const size_t starts = size_t(std::max(0, lastStart() + 1));
+  cache_.assign(tracks_.size(), std::vector<std::shared_ptr<const Forecast>>(starts));
+  rolling_.assign(tracks_.size(), std::vector<float>(starts, std::nanf("")));
+  resident_.assign(tracks_.size(), 0);
 }
 
 std::shared_ptr<const Forecast> Session::cachedForecast(size_t track, int start) const {
@@ -182,15 +190,25 @@ std::shared_ptr<const Forecast> Session::cachedForecast(size_t track, int start)
   return cache_[track][size_t(start)];
 }
 
+bool Session::isComputed(size_t track, int start) const {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  return track < rolling_.size() && start >= 0 && size_t(start) < rolling_[track].size() &&
+         !std::isnan(rolling_[track][size_t(start)]);
+}
+
 std::shared_ptr<const Forecast> Session::forecast(size_t track, int start) {
   if (auto f = cachedForecast(track, start)) return f;
   if (!clip_ || track >= tracks_.size() || start < 0 || start > lastStart()) return nullptr;
-  computeBatch(track, {start});
+  // The next windows too: whoever asks for one (playback, an export) usually asks for the next.
+  std::vector<int> starts{start};
+  for (int s = start + 1; s <= std::min(lastStart(), start + kOnDemandBatch - 1); ++s)
+    if (!cachedForecast(track, s)) starts.push_back(s);
+  computeBatch(track, starts, true);
   return cachedForecast(track, start);
 }
 
-void Session::computeBatch(size_t track, const std::vector<int>& starts) {
-  if (mapped_) return computeMappedBatch(track, starts);
+void Session::computeBatch(size_t track, const std::vector<int>& starts, bool keep) {
+  if (mapped_) return computeMappedBatch(track, starts, keep);
   model::Predictor& p = *tracks_[track].predictor;
   const model::PredictorInfo& info = p.info();
   const motion::JointSet& set = info.jointSet;
@@ -224,28 +242,40 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts) {
     f->mpjpe = motion::mpjpePerFrame(f->predicted, truth);
     made.push_back(f);
   }
+  store(track, starts, made, keep);
+}
+
+void Session::store(size_t track, const std::vector<int>& starts,
+                    const std::vector<std::shared_ptr<const Forecast>>& made, bool keep) {
   std::lock_guard<std::mutex> lock(cacheMutex_);
   if (track >= cache_.size()) return;
-  for (int b = 0; b < batch; ++b)
-    if (size_t(starts[b]) < cache_[track].size())
-      cache_[track][size_t(starts[b])] = made[size_t(b)];
+  std::vector<std::shared_ptr<const Forecast>>& cache = cache_[track];
+  const int here = windowStart_.load(), radius = kResidentForecasts / 2;
+  for (size_t b = 0; b < made.size(); ++b) {
+    const size_t s = size_t(starts[b]);
+    if (s >= cache.size()) continue;
+    double sum = 0;
+    for (float e : made[b]->mpjpe) sum += e;
+    rolling_[track][s] =
+        made[b]->mpjpe.empty() ? std::nanf("") : float(sum / made[b]->mpjpe.size());
+    // The current window is always kept: it is what the caller is about to show.
+    if (!keep && std::abs(int(s) - here) > radius && int(s) != here) continue;
+    if (!cache[s]) ++resident_[track];
+    cache[s] = made[b];
+  }
+  if (resident_[track] <= kResidentForecasts) return;
+  auto justMade = [&](size_t s) {
+    return keep && std::find(starts.begin(), starts.end(), int(s)) != starts.end();
+  };
+  for (size_t s = 0; s < cache.size(); ++s)
+    if (cache[s] && std::abs(int(s) - here) > radius && !justMade(s))
+      cache[s].reset(), --resident_[track];
 }
 
 std::vector<float> Session::rollingError(size_t track) const {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  std::vector<float> out;
-  if (track >= cache_.size()) return out;
-  out.reserve(cache_[track].size());
-  for (const auto& f : cache_[track]) {
-    if (!f || f->mpjpe.empty()) {
-      out.push_back(std::nanf(""));
-      continue;
-    }
-    double sum = 0;
-    for (float e : f->mpjpe) sum += e;
-    out.push_back(float(sum / f->mpjpe.size()));
-  }
-  return out;
+  if (track >= rolling_.size()) return {};
+  return rolling_[track];
 }
 
 void Session::computeAll(const std::atomic<bool>* cancel,
@@ -257,15 +287,15 @@ void Session::computeAll(const std::atomic<bool>* cancel,
     // Nearest to the current start first, so what the user looks at fills in first.
     std::vector<int> order(size_t(std::max(starts, 0)));
     for (int s = 0; s < starts; ++s) order[size_t(s)] = s;
-    int here = windowStart_;
+    int here = windowStart_.load();
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return std::abs(a - here) < std::abs(b - here); });
     std::vector<int> batch;
     for (size_t i = 0; i <= order.size(); ++i) {
-      if (i < order.size() && !cachedForecast(t, order[i])) batch.push_back(order[i]);
+      if (i < order.size() && !isComputed(t, order[i])) batch.push_back(order[i]);
       if ((batch.size() == 64 || i == order.size()) && !batch.empty()) {
         if (cancel && *cancel) return;
-        computeBatch(t, batch);
+        computeBatch(t, batch, false);
         batch.clear();
       }
       if (i < order.size()) ++done;

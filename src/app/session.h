@@ -75,19 +75,26 @@ class Session {
   // Valid window starts: 0 .. lastStart().
   int lastStart() const { return std::max(0, frameCount() - inputN() - outputN()); }
 
-  int windowStart() const { return windowStart_; }
+  int windowStart() const { return windowStart_.load(); }
   void setWindowStart(int s);
-  int predictionStart() const { return windowStart_ + inputN(); }
+  int predictionStart() const { return windowStart() + inputN(); }
   void setPredictionStart(int p) { setWindowStart(p - inputN()); }
   int horizon() const { return horizon_; }  // 1..outputN
   void setHorizon(int h);
 
   // The forecast of `track` for the window starting at `start`, computed now if needed.
   std::shared_ptr<const Forecast> forecast(size_t track, int start);
-  // The cached forecast or nullptr (never computes).
+  // The cached forecast or nullptr (never computes). Only the kResidentForecasts windows nearest
+  // the current start stay cached; the rest are recomputed on demand.
   std::shared_ptr<const Forecast> cachedForecast(size_t track, int start) const;
-  // Mean MPJPE over the horizon of every window start (NaN where not computed yet).
+  // Mean MPJPE over the horizon of every window start (NaN where not computed yet). Kept for
+  // every start, evicted or not.
   std::vector<float> rollingError(size_t track) const;
+  // A 4,000-frame clip with 3 models would hold ~140 MB of forecasts; the viewer shows one
+  // window at a time and plots only the rolling error, so it keeps this many per track.
+  static constexpr int kResidentForecasts = 1024;
+  // Windows computed together when a forecast is asked for that is not cached.
+  static constexpr int kOnDemandBatch = 8;
   // Computes every missing forecast, in batches, nearest to the current start first.
   // `cancel` stops it early; `progress` gets (done, total).
   void computeAll(const std::atomic<bool>* cancel = nullptr,
@@ -103,8 +110,15 @@ class Session {
 
  private:
   void resetCache();
-  void computeBatch(size_t track, const std::vector<int>& starts);
-  void computeMappedBatch(size_t track, const std::vector<int>& starts);
+  // Whether the window at `start` has been predicted (its rolling error is known).
+  bool isComputed(size_t track, int start) const;
+  // `keep`: cache all of these, however far from the current start (asked for on demand).
+  void computeBatch(size_t track, const std::vector<int>& starts, bool keep);
+  void computeMappedBatch(size_t track, const std::vector<int>& starts, bool keep);
+  // Records the rolling errors of `made` (one per start), caches those near the current start
+  // (or all, with `keep`), and evicts the ones farthest from it beyond kResidentForecasts.
+  void store(size_t track, const std::vector<int>& starts,
+             const std::vector<std::shared_ptr<const Forecast>>& made, bool keep);
   // Binds the clip to a joint map for `set` when it is a BVH clip (no-op otherwise).
   Status mapClipTo(const motion::JointSet& set);
   // Model frames → session frames for window lengths (1 when no map is in use).
@@ -118,10 +132,12 @@ class Session {
   std::vector<std::string> jointNames_;
   float floorY_ = 0.0f;
   std::vector<Track> tracks_;
-  int windowStart_ = 0;
+  std::atomic<int> windowStart_{0};  // read by the forecasting thread
   int horizon_ = 1;
   mutable std::mutex cacheMutex_;
   std::vector<std::vector<std::shared_ptr<const Forecast>>> cache_;  // [track][start]
+  std::vector<std::vector<float>> rolling_;                          // [track][start]
+  std::vector<int> resident_;                                        // [track] cached count
   std::vector<std::shared_ptr<std::mutex>> predictorMutex_;          // shared with snapshots
   std::vector<std::string> messages_;
 };

@@ -12,7 +12,7 @@
 
 namespace mocast::app {
 
-void Session::computeMappedBatch(size_t track, const std::vector<int>& starts) {
+void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, bool keep) {
   model::Predictor& p = *tracks_[track].predictor;
   const model::PredictorInfo& info = p.info();
   const motion::MappedMotion& m = *mapped_;
@@ -83,11 +83,7 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts) {
     f->mpjpe = motion::mpjpePerFrame(predScored, truthScored);
     made.push_back(f);
   }
-  std::lock_guard<std::mutex> lock(cacheMutex_);
-  if (track >= cache_.size()) return;
-  for (int b = 0; b < batch; ++b)
-    if (size_t(starts[size_t(b)]) < cache_[track].size())
-      cache_[track][size_t(starts[size_t(b)])] = made[size_t(b)];
+  store(track, starts, made, keep);
 }
 
 }  // namespace mocast::app

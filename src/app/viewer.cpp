@@ -14,6 +14,8 @@
 #include <ctime>
 #include <filesystem>
 
+#include <malloc.h>
+
 #include "render/gl.h"
 
 #include <GLFW/glfw3.h>
@@ -48,6 +50,11 @@ Viewer::~Viewer() {
 }
 
 int Viewer::run(ViewerOptions options, ViewerSettings settings) {
+  // The models free megabyte tensors between thousands of small, long-lived forecasts. Under
+  // glibc's dynamic mmap threshold those tensors come from the heap, and the holes they leave
+  // between forecasts stay resident: 2.9 GB for a 4,000-frame clip and one model, measured. A
+  // fixed threshold maps them and hands them back on free (380 MB the same run).
+  mallopt(M_MMAP_THRESHOLD, 128 << 10);
   options_ = std::move(options);
   settings_ = std::move(settings);
   auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,

@@ -510,24 +510,23 @@ int runTraining(const TrainRequest& request) {
       meta.fpsConvention =
           "BVH clips through joint map " + data->mapUsed + ", resampled to the set's training rate";
     }
-    meta.training = {
-        {"command", request.commandLine},
-        {"config", config.source},
-        {"config_dir", configDir},
-        {"epochs", epoch + 1},
-        {"wall_time_s", wallBefore},
-        {"threads", config.threads},
-        {"seed", config.seed},
-        {"batch_size", config.batchSize},
-        {"git_revision", gitRevision()},
-        {"train_files", data->trainFiles},
-        {"train_windows", data->train.size()},
-        {"validation", data->validationKind},
-        {"validation_windows", data->validation.size()},
-        {"notes", data->notes},
-        {"final_validation_mpjpe_mm", record["validation_mm"]},
-        {"final_test_mpjpe_mm", test},
-        {"history", history}};
+    meta.training = {{"command", request.commandLine},
+                     {"config", config.source},
+                     {"config_dir", configDir},
+                     {"epochs", epoch + 1},
+                     {"wall_time_s", wallBefore},
+                     {"threads", config.threads},
+                     {"seed", config.seed},
+                     {"batch_size", config.batchSize},
+                     {"git_revision", gitRevision()},
+                     {"train_files", data->trainFiles},
+                     {"train_windows", data->train.size()},
+                     {"validation", data->validationKind},
+                     {"validation_windows", data->validation.size()},
+                     {"notes", data->notes},
+                     {"final_validation_mpjpe_mm", record["validation_mm"]},
+                     {"final_test_mpjpe_mm", test},
+                     {"history", history}};
     if (config.dataset == Dataset::Bvh)
       meta.training["bvh"] = {{"folder", fs::absolute(config.dataDir).lexically_normal().string()},
                               {"joint_map", data->mapUsed},

@@ -27,3 +27,9 @@ target_link_libraries(test_mapped_session PRIVATE mocast_app_core GTest::gtest_m
 mocast_test_target(test_mapped_session)
 add_test(NAME app_mapped_session COMMAND test_mapped_session)
 set_tests_properties(app_mapped_session PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
+
+add_executable(test_session_cache test_session_cache.cpp)
+target_link_libraries(test_session_cache PRIVATE mocast_app_core GTest::gtest_main)
+mocast_test_target(test_session_cache)
+add_test(NAME app_session_cache COMMAND test_session_cache)
+set_tests_properties(app_session_cache PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)

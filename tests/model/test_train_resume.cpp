@@ -24,9 +24,8 @@ TEST(TrainResume, TwoPlusTwoEpochsEqualFourStraight) {
   const std::string config = sourceDir() + "/configs/train/bandai-ltd-h36m-22-tiny.json";
   const std::string dir = scratchDir("train-resume");
   const std::string mocast = shellQuote(mocastBinary());
-  ProcessResult straight = runProcess(mocast + " train --config " + shellQuote(config) +
-                                      " --out " + shellQuote(dir + "/straight") +
-                                      " --epochs 4 --json");
+  ProcessResult straight = runProcess(mocast + " train --config " + shellQuote(config) + " --out " +
+                                      shellQuote(dir + "/straight") + " --epochs 4 --json");
   ASSERT_EQ(straight.status, 0) << straight.err;
   ProcessResult first = runProcess(mocast + " train --config " + shellQuote(config) + " --out " +
                                    shellQuote(dir + "/resumed") + " --epochs 2 --json");
