@@ -510,9 +510,10 @@ int runTraining(const TrainRequest& request) {
     meta.training = {
         {"command", request.commandLine},
         {"config", config.source},
-        {"config_dir",
-         fs::absolute(fs::path(request.configPath.empty() ? "." : request.configPath).parent_path())
-             .string()},
+        // absolute() first: the parent of "config.json" or "." is "", which absolute() refuses.
+        {"config_dir", (request.configPath.empty() ? fs::current_path()
+                                                   : fs::absolute(request.configPath).parent_path())
+                           .string()},
         {"epochs", epoch + 1},
         {"wall_time_s", wallBefore},
         {"threads", config.threads},
