@@ -222,7 +222,16 @@ int runEval(EvalOptions& o) {
                            : *dataset == model::Dataset::Cmu ? "cmu-25"
                            : models.empty() ? info.jointSet.name  // BVH: any set, one for all
                                             : models.front()->info().jointSet.name;
-    if (info.jointSet.name != expected)
+    const bool same = *dataset == model::Dataset::Bvh && !models.empty()
+                          ? motion::sameJointSet(info.jointSet, models.front()->info().jointSet)
+                          : info.jointSet.name == expected;
+    if (!same && *dataset == model::Dataset::Bvh)
+      return reportError(makeError(
+          info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
+          "checkpoint predicts " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+              info.jointSet.name + "), other joints than the first model's (" + expected + ")",
+          "evaluate models of one joint set together"));
+    if (!same)
       return reportError(makeError(info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
                                    "checkpoint expects " +
                                        std::to_string(info.jointSet.nodeCount()) + " nodes (" +

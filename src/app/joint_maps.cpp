@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "app/resources.h"
+#include "motion/own_joints.h"
 
 namespace mocast::app {
 
@@ -20,6 +21,15 @@ Result<std::vector<motion::JointMap>> shippedJointMaps() {
 
 Result<motion::MapBinding> bindClip(const motion::Clip& clip, const motion::JointSet& set,
                                     std::string_view forced) {
+  if (set.own) {
+    if (!forced.empty())
+      return makeError(clip.path, 0, 0,
+                       "--map " + std::string(forced) +
+                           " names a joint map, but this model predicts its training "
+                           "collection's own joints",
+                       "leave out --map: such a model matches the clip's joints by name");
+    return motion::bindOwnJoints(set, clip.skeleton, clip.path);
+  }
   auto maps = shippedJointMaps();
   if (!maps) return maps.error();
   return motion::chooseJointMap(*maps, clip.skeleton, set, forced, clip.path);

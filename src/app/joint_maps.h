@@ -15,7 +15,8 @@ namespace mocast::app {
 std::string jointMapsDir();
 Result<std::vector<motion::JointMap>> shippedJointMaps();
 
-// The detected map (or the one named `forced`) for `clip` and `set`.
+// The detected map (or the one named `forced`) for `clip` and `set`; for a collection's own set,
+// the clip's joints by name (motion/own_joints.h).
 Result<motion::MapBinding> bindClip(const motion::Clip& clip, const motion::JointSet& set,
                                     std::string_view forced);
 

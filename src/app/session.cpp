@@ -65,7 +65,7 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
 Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
   const model::PredictorInfo& info = predictor->info();
   if (clip_ && clip_->format == motion::Format::Bvh) {
-    if (!tracks_.empty() && mapped_ && mapped_->jointSet().name != info.jointSet.name)
+    if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet))
       return makeError(source, 0, 0,
                        "this model predicts " + info.jointSet.name + "; the clip is mapped to " +
                            mapped_->jointSet().name + " for the other models",

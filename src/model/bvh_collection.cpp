@@ -8,6 +8,7 @@
 
 #include "motion/load.h"
 #include "motion/mapped_motion.h"
+#include "motion/own_joints.h"
 
 namespace mocast::model {
 
@@ -31,6 +32,14 @@ Result<std::vector<std::string>> listBvhFolder(const std::string& folder) {
 
 namespace {
 
+Result<motion::Clip> loadBvh(const std::string& path) {
+  auto clip = motion::loadClip(path);
+  if (!clip) return clip.error();
+  if (clip->format != motion::Format::Bvh)
+    return makeError(path, 0, 0, "not a BVH file", "a BVH collection holds .bvh files only");
+  return clip;
+}
+
 // Same joints in the same tree; offsets may differ (subjects differ in size).
 bool sameHierarchy(const motion::Skeleton& a, const motion::Skeleton& b) {
   if (a.jointCount() != b.jointCount()) return false;
@@ -43,6 +52,12 @@ bool sameHierarchy(const motion::Skeleton& a, const motion::Skeleton& b) {
 
 }  // namespace
 
+Result<motion::JointSet> collectionJointSet(const std::string& folder, const std::string& file) {
+  auto clip = loadBvh((fs::path(folder) / file).string());
+  if (!clip) return clip.error();
+  return motion::ownJointSet(*clip);
+}
+
 Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<std::string>& files,
                                  const motion::JointSet& set,
                                  const std::vector<motion::JointMap>& maps, const std::string& map,
@@ -52,10 +67,8 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
   std::string firstPath, chosen = map;
   for (const std::string& name : files) {
     std::string path = (fs::path(folder) / name).string();
-    auto clip = motion::loadClip(path);
+    auto clip = loadBvh(path);
     if (!clip) return clip.error();
-    if (clip->format != motion::Format::Bvh)
-      return makeError(path, 0, 0, "not a BVH file", "a BVH collection holds .bvh files only");
     if (!first)
       first = clip->skeleton, firstPath = path;
     else if (!sameHierarchy(*first, clip->skeleton))
@@ -64,7 +77,9 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
           "this file's skeleton differs from " + fs::path(firstPath).filename().string() + "'s",
           "a collection's files must share one skeleton (same joint names and tree); split the "
           "folder");
-    auto binding = motion::chooseJointMap(maps, clip->skeleton, set, chosen, path);
+    auto binding = set.own ? motion::bindOwnJoints(set, clip->skeleton, path)
+                           : motion::chooseJointMap(maps, clip->skeleton, set, chosen, path);
+    if (!binding && set.own) return binding.error();
     if (!binding) {
       // A collection names its map in the config, not with --map.
       Error e = binding.error();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "model/joint_set_meta.h"
 #include "motion/file_io.h"
 #include "motion/joint_set.h"
 
@@ -19,25 +20,27 @@ nlohmann::json metaToJson(const CheckpointMeta& m) {
     hyper["growth"] = s.growth;
     hyper["leaky_slope"] = s.leakySlope;
   }
-  return {{"magic", kCheckpointMagic},
-          {"format_version", kCheckpointVersion},
-          {"name", m.name},
-          {"arch", archName(s.arch)},
-          {"hyper", hyper},
-          {"node_n", s.nodeCount},
-          {"dct_n", s.dctN},
-          {"input_n", s.inputN},
-          {"output_n", s.outputN},
-          {"dataset", m.dataset},
-          {"joint_set", s.jointSet},
-          {"skeleton", {{"format", m.skeleton}, {"joints", m.skeletonJoints}}},
-          {"units", m.units},
-          {"fps", m.fps},
-          {"fps_convention", m.fpsConvention},
-          {"parameters", m.parameters},
-          {"weights", {{"file", m.weightsFile}, {"dtype", m.weightsDtype}}},
-          {"training", m.training},
-          {"evaluation", m.evaluation}};
+  nlohmann::json j = {{"magic", kCheckpointMagic},
+                      {"format_version", kCheckpointVersion},
+                      {"name", m.name},
+                      {"arch", archName(s.arch)},
+                      {"hyper", hyper},
+                      {"node_n", s.nodeCount},
+                      {"dct_n", s.dctN},
+                      {"input_n", s.inputN},
+                      {"output_n", s.outputN},
+                      {"dataset", m.dataset},
+                      {"joint_set", s.jointSet},
+                      {"skeleton", {{"format", m.skeleton}, {"joints", m.skeletonJoints}}},
+                      {"units", m.units},
+                      {"fps", m.fps},
+                      {"fps_convention", m.fpsConvention},
+                      {"parameters", m.parameters},
+                      {"weights", {{"file", m.weightsFile}, {"dtype", m.weightsDtype}}},
+                      {"training", m.training},
+                      {"evaluation", m.evaluation}};
+  if (s.jointSet == motion::kCollectionJointSet) j["joints"] = ownJointsToJson(m.jointSet);
+  return j;
 }
 
 namespace {
@@ -126,15 +129,24 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   MOCAST_TRY(limits("hyper.hidden", m.spec.hidden, 1, 8192));
   MOCAST_TRY(limits("hyper.num_stage", m.spec.numStage, 0, 256));
   if (m.spec.arch == Arch::Dense) MOCAST_TRY(limits("hyper.growth", m.spec.growth, 1, 8192));
-  if (auto set = motion::findJointSet(m.spec.jointSet)) {
-    if (set->nodeCount() != m.spec.nodeCount)
-      return r.bad("node_n", "is " + std::to_string(m.spec.nodeCount) + " but joint set " +
-                                 set->name + " has " + std::to_string(set->nodeCount()) + " nodes");
+  if (m.spec.jointSet == motion::kCollectionJointSet) {
+    auto own = ownJointsFromJson(j.contains("joints") ? j["joints"] : nlohmann::json(), path);
+    if (!own) return own.error();
+    m.jointSet = std::move(*own);
+    m.skeleton = "bvh";
+  } else if (auto set = motion::findJointSet(m.spec.jointSet)) {
+    m.jointSet = *set;
     m.skeleton = set->skeleton == motion::Format::H36m ? "h36m" : "cmu";
-    m.skeletonJoints = set->skeletonJoints;
   } else {
-    return r.bad("joint_set", "is '" + m.spec.jointSet + "', which this mocast does not know");
+    return r.bad("joint_set",
+                 "is '" + m.spec.jointSet +
+                     "', which this mocast does not know (h36m-22, cmu-25, collection)");
   }
+  if (m.jointSet.nodeCount() != m.spec.nodeCount)
+    return r.bad("node_n", "is " + std::to_string(m.spec.nodeCount) + " but joint set " +
+                               m.jointSet.name + " has " + std::to_string(m.jointSet.nodeCount()) +
+                               " nodes");
+  m.skeletonJoints = m.jointSet.skeletonJoints;
   if (j.contains("units") && j["units"].is_string()) m.units = j["units"];
   if (j.contains("fps") && j["fps"].is_number()) m.fps = j["fps"];
   if (j.contains("fps_convention") && j["fps_convention"].is_string())

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/model_spec.h"
+#include "motion/joint_set.h"
 #include "motion/result.h"
 
 namespace mocast::model {
@@ -19,8 +20,11 @@ inline constexpr int kCheckpointVersion = 1;
 struct CheckpointMeta {
   std::string name;  // e.g. "ltd-cmu-3d-10-25"; contains the architecture
   ModelSpec spec;
-  std::string dataset = "h36m";   // "h36m", "cmu", or "bvh:<collection>"
-  std::string skeleton = "h36m";  // the skeleton the joint set indexes
+  // The set spec.jointSet names, resolved on reading. Written out only for a collection's own set
+  // ("joints", joint_set_meta.h), which must be filled in; a shipped set is known by its name.
+  motion::JointSet jointSet;
+  std::string dataset = "h36m";   // "h36m", "cmu" or "bvh"
+  std::string skeleton = "h36m";  // the skeleton the joint set indexes ("bvh": its own)
   int skeletonJoints = 32;
   std::string units = "mm";
   double fps = 25.0;

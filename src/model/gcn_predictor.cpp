@@ -144,7 +144,7 @@ Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkp
   PredictorInfo info;
   info.name = meta->name;
   info.spec = meta->spec;
-  info.jointSet = *motion::findJointSet(meta->spec.jointSet);
+  info.jointSet = meta->jointSet;
   info.fps = meta->fps;
   info.checkpoint = checkpointDir;
   return std::make_unique<GcnPredictor>(net, std::move(info));

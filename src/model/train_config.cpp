@@ -80,13 +80,23 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     c.spec.jointSet = bvh                          ? j.value("joint_set", std::string("h36m-22"))
                       : c.dataset == Dataset::H36m ? "h36m-22"
                                                    : "cmu-25";
-    if (!motion::findJointSet(c.spec.jointSet))
-      return bad("joint_set", "must be h36m-22 or cmu-25");
+    // "collection": the first training file's own joints (motion/own_joints.h); its node count
+    // is known once that file is read (the trainer fills it in).
+    const bool own = bvh && c.spec.jointSet == motion::kCollectionJointSet;
+    if (!own && !motion::findJointSet(c.spec.jointSet))
+      return bad("joint_set", bvh ? "must be h36m-22, cmu-25 or collection (the files' own joints)"
+                                  : "must be h36m-22 or cmu-25");
+    if (own && j.contains("joint_map"))
+      return bad("joint_map",
+                 "is for the shipped joint sets; \"joint_set\": \"collection\" uses the files' "
+                 "own joints, matched by name");
     if (j.contains("preset")) {
       std::string presetDataset, set = c.spec.jointSet;
       if (!applyPreset(j["preset"].get<std::string>(), c.spec, &presetDataset))
         return bad("preset", "must be h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
-      if (bvh && c.spec.jointSet != set)
+      if (own)
+        c.spec.jointSet = set;  // the preset gives the window and the DCT only
+      else if (bvh && c.spec.jointSet != set)
         return bad("preset", "is for " + c.spec.jointSet + ", not " + set);
       if (!bvh && presetDataset != dataset)
         return bad("preset", "is for " + presetDataset + ", not " + dataset);
@@ -95,7 +105,7 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     c.trainFiles = j.value("train_files", c.trainFiles);
     c.validationFiles = j.value("validation_files", c.validationFiles);
     c.testFiles = j.value("test_files", c.testFiles);
-    c.spec.nodeCount = motion::findJointSet(c.spec.jointSet)->nodeCount();
+    c.spec.nodeCount = own ? 0 : motion::findJointSet(c.spec.jointSet)->nodeCount();
     c.spec.inputN = j.value("input_n", c.spec.inputN);
     c.spec.outputN = j.value("output_n", c.spec.outputN);
     c.spec.dctN = j.value("dct_n", c.spec.dctN);

@@ -20,7 +20,9 @@ struct TrainConfig {
   Dataset dataset = Dataset::H36m;  // "dataset": "h36m" | "cmu" | "bvh"
   std::string dataDir;              // "data_dir", relative to the config file's folder
   // BVH collections ("dataset": "bvh"): data_dir is a folder of .bvh files sharing a skeleton,
-  // "joint_set" a shipped set reached through a joint map, splits are file names in data_dir.
+  // "joint_set" a shipped set reached through a joint map or "collection" (the first training
+  // file's own joints, spec.nodeCount 0 until the trainer reads it), splits are file names in
+  // data_dir.
   std::string jointMap;                           // "joint_map": a map name; "" picks the best one
   std::vector<std::string> trainFiles;            // "train_files"
   std::vector<std::string> validationFiles;       // "validation_files": none = holdout_fraction

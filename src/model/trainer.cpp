@@ -68,9 +68,8 @@ struct TrainData {
   std::string mapUsed;  // BVH collections: the joint map every file went through
 };
 
-// Training (and validation) sequences of a BVH collection, through one joint map.
-Status loadBvhFiles(const TrainConfig& c, const std::vector<motion::JointMap>& maps,
-                    const motion::JointSet& set, TrainData& d) {
+// Every file a BVH collection's splits name is in its folder.
+Status checkBvhSplits(const TrainConfig& c) {
   auto listed = listBvhFolder(c.dataDir);
   if (!listed) return listed.error();
   for (const auto* split : {&c.trainFiles, &c.validationFiles, &c.testFiles})
@@ -79,6 +78,13 @@ Status loadBvhFiles(const TrainConfig& c, const std::vector<motion::JointMap>& m
         return makeError((fs::path(c.dataDir) / name).string(), 0, 0,
                          "a split names this file, which is not in data_dir",
                          "splits name .bvh files of data_dir, e.g. " + listed->front());
+  return okStatus();
+}
+
+// Training (and validation) sequences of a BVH collection, through one joint map or by name.
+Status loadBvhFiles(const TrainConfig& c, const std::vector<motion::JointMap>& maps,
+                    const motion::JointSet& set, TrainData& d) {
+  MOCAST_TRY(checkBvhSplits(c));
   auto train = loadBvhSplit(c.dataDir, c.trainFiles, set, maps, c.jointMap, &d.mapUsed);
   if (!train) return train.error();
   for (const auto& p : train->sequences) d.sequences.push_back(toNodes(p, set));
@@ -91,9 +97,9 @@ Status loadBvhFiles(const TrainConfig& c, const std::vector<motion::JointMap>& m
   return okStatus();
 }
 
-Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::JointMap>& maps) {
+Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::JointMap>& maps,
+                                const motion::JointSet& set) {
   TrainData d;
-  const motion::JointSet set = *motion::findJointSet(c.spec.jointSet);
   const int T = c.spec.seqLen();
   auto addWindows = [&](int seq, int from, int to, std::vector<Window>& out, int stride) {
     for (int s = from; s + T <= to; s += stride) out.push_back({seq, s});
@@ -321,7 +327,18 @@ int runTraining(const TrainRequest& request) {
 
   torch::manual_seed(config.seed);
   at::set_num_threads(config.threads);
-  const motion::JointSet set = *motion::findJointSet(config.spec.jointSet);
+  // A shipped set, or a collection's own: the first training file's joints.
+  motion::JointSet set;
+  if (config.spec.jointSet == motion::kCollectionJointSet) {
+    Status splits = checkBvhSplits(config);
+    if (!splits.ok()) return std::fprintf(stderr, "%s\n", splits.error().format().c_str()), 2;
+    auto own = collectionJointSet(config.dataDir, config.trainFiles.front());
+    if (!own) return std::fprintf(stderr, "%s\n", own.error().format().c_str()), 2;
+    set = std::move(*own);
+    config.spec.nodeCount = set.nodeCount();
+  } else {
+    set = *motion::findJointSet(config.spec.jointSet);
+  }
 
   std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config.dataset).c_str(),
                config.dataDir.c_str());
@@ -332,10 +349,16 @@ int runTraining(const TrainRequest& request) {
     if (!loaded) return std::fprintf(stderr, "%s\n", loaded.error().format().c_str()), 2;
     maps = std::move(*loaded);
   }
-  auto data = loadTrainData(config, maps);
+  auto data = loadTrainData(config, maps, set);
   if (!data) return std::fprintf(stderr, "%s\n", data.error().format().c_str()), 2;
   for (const std::string& note : data->notes) std::fprintf(stderr, "note: %s\n", note.c_str());
-  if (!data->mapUsed.empty()) std::fprintf(stderr, "joint map: %s\n", data->mapUsed.c_str());
+  if (set.own)
+    std::fprintf(stderr,
+                 "joint set: the collection's own %d joints below %s (%zu predicted), matched by "
+                 "name\n",
+                 set.skeletonJoints, set.own->joints.front().name.c_str(), set.used.size());
+  else if (!data->mapUsed.empty())
+    std::fprintf(stderr, "joint map: %s\n", data->mapUsed.c_str());
   auto testSet = config.dataset == Dataset::H36m
                      ? buildTestSet(Dataset::H36m, config.dataDir, Protocol::Ltd8,
                                     config.spec.inputN, config.spec.outputN, config.testSubject)
@@ -495,6 +518,7 @@ int runTraining(const TrainRequest& request) {
     CheckpointMeta meta;
     meta.name = config.name;
     meta.spec = config.spec;
+    meta.jointSet = set;
     meta.dataset = datasetName(config.dataset);
     meta.skeleton = meta.dataset;
     meta.skeletonJoints = set.skeletonJoints;
@@ -502,10 +526,12 @@ int runTraining(const TrainRequest& request) {
       meta.fpsConvention =
           "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
     if (config.dataset == Dataset::Bvh) {
-      meta.skeleton = set.skeleton == motion::Format::H36m ? "h36m" : "cmu";
+      meta.skeleton = set.own ? "bvh" : set.skeleton == motion::Format::H36m ? "h36m" : "cmu";
       meta.fps = info.fps;
       meta.fpsConvention =
-          "BVH clips through joint map " + data->mapUsed + ", resampled to the set's training rate";
+          (set.own ? std::string("BVH clips by joint name (the collection's own joints)")
+                   : "BVH clips through joint map " + data->mapUsed) +
+          ", resampled to the set's training rate";
     }
     meta.training = {
         {"command", request.commandLine},
@@ -530,6 +556,7 @@ int runTraining(const TrainRequest& request) {
         {"history", history}};
     if (config.dataset == Dataset::Bvh)
       meta.training["bvh"] = {{"folder", fs::absolute(config.dataDir).lexically_normal().string()},
+                              {"joint_set", set.name},
                               {"joint_map", data->mapUsed},
                               {"train_files", config.trainFiles},
                               {"validation_files", config.validationFiles},

@@ -18,6 +18,7 @@ add_library(mocast_motion STATIC
   local_poses.cpp
   mapped_motion.cpp
   metrics.cpp
+  own_joints.cpp
   result.cpp
   skeleton.cpp
   synthetic_walk.cpp

@@ -65,6 +65,7 @@ std::string normalizeJointName(std::string_view name) {
 
 const Skeleton& datasetSkeleton(const JointSet& set) {
   static const Skeleton h36m = h36mSkeleton(), cmu = cmuSkeleton();
+  if (set.own) return *set.own;
   return set.skeleton == Format::Cmu ? cmu : h36m;
 }
 

@@ -34,8 +34,8 @@ struct JointMap {
 // Lower case, letters and digits only: "Left_Up-Leg" and "leftupleg" are the same name.
 std::string normalizeJointName(std::string_view name);
 
-// The dataset skeleton a joint set indexes, and its joints' unique names ("Site" joints of H3.6M
-// are called "<Parent>_Site").
+// The skeleton a joint set indexes (the dataset's, or a collection's own), and its joints' unique
+// names ("Site" joints of H3.6M are called "<Parent>_Site").
 const Skeleton& datasetSkeleton(const JointSet& set);
 std::string datasetJointName(const JointSet& set, int joint);
 int findDatasetJoint(const JointSet& set, std::string_view name);  // -1 when absent

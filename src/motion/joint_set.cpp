@@ -1,4 +1,4 @@
-// The shipped joint sets (see joint_set.h); indices are LearnTrajDep's.
+// The shipped joint sets and set comparison (see joint_set.h); indices are LearnTrajDep's.
 #include "motion/joint_set.h"
 
 #include <algorithm>
@@ -37,6 +37,12 @@ bool JointSet::isConstant(int joint) const {
   for (auto [ignored, twin] : twins)
     if (ignored == joint) return false;
   return true;
+}
+
+bool sameJointSet(const JointSet& a, const JointSet& b) {
+  if (a.name != b.name || a.used != b.used || a.skeletonJoints != b.skeletonJoints) return false;
+  if (!a.own || !b.own) return !a.own && !b.own;
+  return a.own->names() == b.own->names() && a.own->parents() == b.own->parents();
 }
 
 const JointSet& h36m22() {

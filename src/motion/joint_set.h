@@ -1,8 +1,10 @@
 // Named joint sets: which joints of a dataset skeleton a model sees (one graph node per
 // coordinate), which ignored joints copy a "twin" at evaluation, and how many joints the
-// published MPJPE averages over (models.md §3.4, §3.5, §4.2).
+// published MPJPE averages over (models.md §3.4, §3.5, §4.2). Besides the shipped sets, a BVH
+// collection can define its own (own_joints.h): such a set carries its skeleton with it.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,15 +12,22 @@
 #include <vector>
 
 #include "motion/clip.h"
+#include "motion/skeleton.h"
 
 namespace mocast::motion {
 
+// The name of every set a BVH collection defines from its own joints (config and meta.json).
+inline constexpr const char* kCollectionJointSet = "collection";
+
 struct JointSet {
-  std::string name;                        // "h36m-22", "cmu-25"
-  Format skeleton = Format::H36m;          // the dataset skeleton the indices refer to
-  int skeletonJoints = 0;                  // 32 or 38
+  std::string name;                        // "h36m-22", "cmu-25" or "collection"
+  Format skeleton = Format::H36m;          // the dataset skeleton the indices refer to (Bvh: own)
+  int skeletonJoints = 0;                  // 32 or 38; a collection's own count
   std::vector<int> used;                   // ascending joint indices the model predicts
   std::vector<std::pair<int, int>> twins;  // (ignored joint, joint whose position it copies)
+  // A collection's own skeleton: joint 0 is the root whose pose is removed, offsets in mm. Null
+  // for the shipped sets, whose skeleton is the dataset's (dataset_skeletons.h).
+  std::shared_ptr<const Skeleton> own;
 
   int nodeCount() const { return 3 * int(used.size()); }
   // Flat coordinate indices 3j+axis of the used joints (LTD's dim_used).
@@ -27,6 +36,10 @@ struct JointSet {
   // Neither used nor a twin: constant under LTD's zero-root FK (e.g. the hips of H3.6M).
   bool isConstant(int joint) const;
 };
+
+// Whether two sets describe the same model joints: the same shipped set, or own sets with the
+// same joint names, parents and used joints (their bone lengths may differ).
+bool sameJointSet(const JointSet& a, const JointSet& b);
 
 const JointSet& h36m22();
 const JointSet& cmu25();

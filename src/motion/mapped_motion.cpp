@@ -79,27 +79,34 @@ Result<MappedMotion> MappedMotion::make(const Clip& clip, MapBinding binding,
         parent < 0 ? glm::dvec3(0.0) : m.datasetRest_[size_t(parent)] + ds.joints[size_t(j)].offset;
   }
 
+  // The dataset's axes from the hips and head; a collection's own set keeps the pelvis's axes (the
+  // identity align_), as the models trained on it saw them.
+  if (!set.own) MOCAST_TRY(m.alignToDataset(clip.path));
+  for (int k = 0; k < m.skeleton_.jointCount(); ++k)
+    if (int d = m.binding_.datasetOf[size_t(k)]; d >= 0 && set.isUsed(d)) m.scored_.push_back(k);
+  return m;
+}
+
+Status MappedMotion::alignToDataset(const std::string& clipPath) {
+  const JointSet& set = binding_.set;
   // The source at rest: every rotation zero, position channels as in the first frame. Its hips and
   // head give the pelvis-local axes that correspond to the dataset's.
-  std::vector<glm::dquat> identity(size_t(m.poses_.joints), glm::dquat(1, 0, 0, 0));
-  std::vector<glm::dvec3> rest(size_t(m.poses_.joints)), restTargets;
-  poseWorld(m.skeleton_, identity.data(), m.poses_.offset.data(), rest.data());
-  placeTargets(m.binding_, rest, restTargets);
+  std::vector<glm::dquat> identity(size_t(poses_.joints), glm::dquat(1, 0, 0, 0));
+  std::vector<glm::dvec3> rest(size_t(poses_.joints)), restTargets;
+  poseWorld(skeleton_, identity.data(), poses_.offset.data(), rest.data());
+  placeTargets(binding_, rest, restTargets);
   int l = findDatasetJoint(set, "LeftUpLeg"), r = findDatasetJoint(set, "RightUpLeg"),
       h = findDatasetJoint(set, "Head");
   glm::dmat3 src = bodyAxes(restTargets[size_t(l)], restTargets[size_t(r)], restTargets[0],
                             restTargets[size_t(h)]);
-  glm::dmat3 dst = bodyAxes(m.datasetRest_[size_t(l)], m.datasetRest_[size_t(r)], m.datasetRest_[0],
-                            m.datasetRest_[size_t(h)]);
+  glm::dmat3 dst = bodyAxes(datasetRest_[size_t(l)], datasetRest_[size_t(r)], datasetRest_[0],
+                            datasetRest_[size_t(h)]);
   if (!std::isfinite(src[0][0] + src[1][1] + src[2][2]))
-    return makeError(clip.path, 0, 0,
+    return makeError(clipPath, 0, 0,
                      "the mapped hips or head coincide at rest; the body's axes are undefined",
                      "check the map's LeftUpLeg, RightUpLeg and Head targets");
-  m.align_ = glm::normalize(glm::quat_cast(dst * glm::transpose(src)));
-
-  for (int k = 0; k < m.skeleton_.jointCount(); ++k)
-    if (int d = m.binding_.datasetOf[size_t(k)]; d >= 0 && set.isUsed(d)) m.scored_.push_back(k);
-  return m;
+  align_ = glm::normalize(glm::quat_cast(dst * glm::transpose(src)));
+  return okStatus();
 }
 
 MappedSample MappedMotion::sample(double seconds) const {

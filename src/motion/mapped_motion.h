@@ -1,7 +1,8 @@
 // A source clip (any BVH skeleton) seen through a joint map in a model's training convention
 // (models.md §3.2): root translation and rotation removed, millimetres, the dataset's axes (up +Y,
-// left +X, facing +Z), any time sampled by slerp, and optionally the dataset's bone lengths. And
-// the way back: a predicted dataset pose onto the source joints, in the clip's own place and size.
+// left +X, facing +Z; a collection's own set keeps the pelvis's axes), any time sampled by slerp,
+// and optionally the dataset's bone lengths. And the way back: a predicted dataset pose onto the
+// source joints, in the clip's own place and size.
 #pragma once
 
 #include <string>
@@ -65,6 +66,9 @@ class MappedMotion {
   double meanUprightDegrees() const;
 
  private:
+  // align_ from the source's hips and head at rest to the dataset's (shipped sets).
+  Status alignToDataset(const std::string& clipPath);
+
   Skeleton skeleton_;
   MapBinding binding_;
   LocalPoses poses_;

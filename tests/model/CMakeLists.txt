@@ -4,7 +4,8 @@
 #    metadata. Links mocast_model_core only: no LibTorch start-up.
 #  - test_model_torch: everything that needs LibTorch, as ONE process (LibTorch costs ~0.6 s per
 #    process): the fused op, both GCNs against PyTorch, weights in and out, bad checkpoints,
-#    training, `mocast predict`, `mocast train` on a BVH collection.
+#    training, `mocast predict`, `mocast train` on a BVH collection (through a map and with its own
+#    joints).
 # Both run build/mocast as a subprocess for the CLI contracts, so they depend on it.
 add_executable(test_model_core
   test_checkpoint_meta.cpp
@@ -27,6 +28,7 @@ set_tests_properties(model_core PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIME
 if(MOCAST_WITH_TORCH)
   add_executable(test_model_torch
     test_bad_checkpoints.cpp
+    test_bvh_own_joints.cpp
     test_bvh_training.cpp
     test_checkpoint_roundtrip.cpp
     test_gcn_ops.cpp

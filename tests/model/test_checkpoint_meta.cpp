@@ -1,13 +1,16 @@
-// Checkpoint metadata (checkpoint_meta.h): meta.json round trip, and every broken meta.json or a
-// missing folder gives an error that names meta.json and says what to do, both through the C++
-// API and through `mocast eval --checkpoint` (exit status 2, `FILE:LINE:COL: error:` + `hint:`,
-// no crash, nothing written).
+// Checkpoint metadata (checkpoint_meta.h): meta.json round trip (a BVH collection's own joint set
+// included), and every broken meta.json or a missing folder gives an error that names meta.json
+// and says what to do, both through the C++ API and through `mocast eval --checkpoint` (exit
+// status 2, `FILE:LINE:COL: error:` + `hint:`, no crash, nothing written).
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 
 #include "model/checkpoint_meta.h"
 #include "model_test_util.h"
+#include "motion/load.h"
+#include "motion/own_joints.h"
 
 namespace mocast::model {
 namespace {
@@ -52,6 +55,79 @@ TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
       EXPECT_EQ(back->spec.firstLayer, DenseFirstLayer::Keep);
       EXPECT_DOUBLE_EQ(back->spec.leakySlope, 0.2);
     }
+  }
+}
+
+// A model of the Bandai clips' own joints (joint_set "collection").
+CheckpointMeta ownMeta() {
+  CheckpointMeta m;
+  EXPECT_TRUE(applyPreset("h36m-3d-10-10", m.spec));
+  auto clip = motion::loadClip(sharedData() + "/bvh/bandai1_walk_normal_001.bvh");
+  EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().format());
+  if (!clip) return m;
+  auto set = motion::ownJointSet(*clip);
+  EXPECT_TRUE(set.ok()) << (set.ok() ? "" : set.error().format());
+  if (!set) return m;
+  m.name = "ltd-bandai-own";
+  m.spec.jointSet = "collection";
+  m.spec.nodeCount = set->nodeCount();
+  m.jointSet = *set;
+  m.dataset = m.skeleton = "bvh";
+  m.skeletonJoints = set->skeletonJoints;
+  return m;
+}
+
+TEST(CheckpointMeta, OwnJointSetIsWrittenInFullAndReadBack) {
+  CheckpointMeta m = ownMeta();
+  ASSERT_TRUE(m.jointSet.own);
+  nlohmann::json j = metaToJson(m);
+  EXPECT_EQ(j["joint_set"], "collection");
+  EXPECT_EQ(j["joints"]["root"], "Hips");
+  EXPECT_EQ(j["joints"]["names"].size(), 26u);
+  EXPECT_EQ(j["joints"]["used"].size(), 20u);
+  EXPECT_EQ(j["skeleton"]["format"], "bvh");
+  auto back = metaFromJson(nlohmann::json::parse(j.dump()), "meta.json");
+  ASSERT_TRUE(back.ok()) << back.error().format();
+  const motion::JointSet& set = back->jointSet;
+  ASSERT_TRUE(set.own);
+  EXPECT_TRUE(motion::sameJointSet(set, m.jointSet));
+  EXPECT_EQ(set.twins, m.jointSet.twins);
+  EXPECT_EQ(back->spec.nodeCount, 60);
+  EXPECT_EQ(back->skeletonJoints, 26);
+  EXPECT_EQ(back->skeleton, "bvh");
+  for (int k = 0; k < set.skeletonJoints; ++k)
+    EXPECT_LT(
+        glm::length(set.own->joints[size_t(k)].offset - m.jointSet.own->joints[size_t(k)].offset),
+        1e-3);
+  // A shipped set's name is enough: no joints block.
+  EXPECT_FALSE(metaToJson(cmuMeta(Arch::Ltd)).contains("joints"));
+}
+
+TEST(CheckpointMeta, EveryBrokenPartOfAnOwnJointSetIsNamed) {
+  const struct {
+    const char* name;
+    void (*mutate)(nlohmann::json&);
+    const char* what;
+  } bad[] = {
+      {"no-joints", [](nlohmann::json& j) { j.erase("joints"); }, "'joints' is missing"},
+      {"parent-after", [](nlohmann::json& j) { j["joints"]["parents"][3] = 7; },
+       "'joints.parents' entry 3"},
+      {"unknown-used", [](nlohmann::json& j) { j["joints"]["used"][0] = "Tail"; },
+       "'joints.used' names 'Tail'"},
+      {"short-offsets", [](nlohmann::json& j) { j["joints"]["offsets_mm"].erase(0); },
+       "one entry per name"},
+      {"repeated-name", [](nlohmann::json& j) { j["joints"]["names"][2] = "Hips"; },
+       "repeated name ('Hips')"},
+      {"node-n", [](nlohmann::json& j) { j["node_n"] = 66; }, "'node_n' is 66"},
+  };
+  for (const auto& b : bad) {
+    nlohmann::json j = metaToJson(ownMeta());
+    b.mutate(j);
+    auto m = metaFromJson(j, "ckpt/meta.json");
+    ASSERT_FALSE(m.ok()) << b.name;
+    EXPECT_EQ(m.error().file, "ckpt/meta.json") << b.name;
+    EXPECT_NE(m.error().what.find(b.what), std::string::npos) << b.name << ": " << m.error().what;
+    EXPECT_FALSE(m.error().hint.empty()) << b.name;
   }
 }
 

@@ -7,6 +7,7 @@ add_executable(test_motion
   test_fk_reference.cpp
   test_joint_maps.cpp
   test_malformed.cpp
+  test_own_joints.cpp
   test_real_data.cpp
   test_resample.cpp
   test_round_trip.cpp
