@@ -1,8 +1,11 @@
 // bench_model: speed of mocast's LibTorch LtdGcn and DenseGcn (issue 3 §6) — training samples/s
 // at batch 16 and 256, eval latency at batch 1, eval throughput at batch 256 and a rolling
-// prediction over every window of a 1,500-frame clip. One JSON object per measurement on stdout;
-// scripts/bench model runs it interleaved with bench/model_peer.py (PyTorch) and takes medians.
+// prediction over every window of a 1,500-frame clip. With --bvh-config, also a BVH collection
+// (issue 6 §3): loading its training files as the trainer does, and training samples/s at batch
+// 16 on its real windows. One JSON object per measurement on stdout; scripts/bench model runs it
+// interleaved with bench/model_peer.py (PyTorch, no BVH rows) and takes medians.
 //   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
+//               [--bvh-config CONFIG.json [--bvh-data FOLDER]]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -17,7 +21,9 @@
 
 #include <torch/torch.h>
 
+#include "model/bvh_collection.h"
 #include "model/gcn_predictor.h"
+#include "model/train_config.h"
 #include "motion/joint_set.h"
 
 namespace {
@@ -32,7 +38,11 @@ struct Options {
   int threads = 1, round = 0;
   double minSeconds = 1.0;
   std::vector<std::string> archs, presets;
+  std::string bvhConfig, bvhData;  // a "joint_set": "collection" train config; its data_dir
 };
+
+// The preset column of the BVH rows.
+constexpr const char* kBvhLabel = "bvh-collection";
 
 // Synthetic smooth trajectories (mm), the same formula as model_peer.py: timings do not depend
 // on the values, but denormals or saturated tanh could, so they stay in a realistic range.
@@ -164,6 +174,82 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   emit(o, arch, preset, "rolling_1500", kRollingBatch, t, starts);
 }
 
+// A BVH collection with its own joints (the config's training files): the load as the trainer
+// does it (own joint set, every file through MappedMotion at 25 Hz), then the trainer's step at
+// batch 16 on its windows in a fixed shuffled order, batch filled from the sequences each step.
+// The network is the default one (hidden 256, 12 stages), as in the other rows, not the config's.
+int benchBvh(const Options& o) {
+  auto config = readTrainConfig(o.bvhConfig);
+  if (!config) return std::fprintf(stderr, "%s\n", config.error().format().c_str()), 2;
+  if (!o.bvhData.empty()) config->dataDir = o.bvhData;
+  if (config->spec.jointSet != mocast::motion::kCollectionJointSet) {
+    std::fprintf(stderr, "bench_model: %s must have \"joint_set\": \"collection\"\n",
+                 o.bvhConfig.c_str());
+    return 2;
+  }
+  mocast::motion::JointSet set;
+  LoadedSplit split;
+  auto load = [&]() -> bool {
+    auto own = collectionJointSet(config->dataDir, config->trainFiles.front());
+    if (!own) return std::fprintf(stderr, "%s\n", own.error().format().c_str()), false;
+    auto loaded = loadBvhSplit(config->dataDir, config->trainFiles, *own, {}, "");
+    if (!loaded) return std::fprintf(stderr, "%s\n", loaded.error().format().c_str()), false;
+    set = std::move(*own), split = std::move(*loaded);
+    return true;
+  };
+  if (!load()) return 2;
+  double frames = 0;
+  for (const auto& p : split.sequences) frames += p.frames;
+  emit(o, "-", kBvhLabel, "bvh_load", 0, timeIt([&] { load(); }, o.minSeconds, 1), frames);
+
+  const int n = set.nodeCount(), T = config->spec.seqLen(), inN = config->spec.inputN,
+            outN = config->spec.outputN, batch = 16;
+  std::vector<std::vector<float>> nodes;
+  std::vector<std::pair<int, int>> windows;  // (sequence, first frame)
+  for (const auto& p : split.sequences) {
+    std::vector<float> seq(size_t(p.frames) * n);
+    for (int f = 0; f < p.frames; ++f)
+      for (size_t k = 0; k < set.used.size(); ++k)
+        std::memcpy(&seq[size_t(f) * n + 3 * k], p.at(f, set.used[k]), 3 * sizeof(float));
+    for (int s = 0; s + T <= p.frames; ++s) windows.push_back({int(nodes.size()), s});
+    nodes.push_back(std::move(seq));
+  }
+  std::mt19937 shuffleRng(1);
+  std::shuffle(windows.begin(), windows.end(), shuffleRng);
+  for (const std::string& arch : o.archs) {
+    ModelSpec spec;
+    spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
+    spec.jointSet = set.name, spec.nodeCount = n;
+    spec.inputN = inN, spec.outputN = outN, spec.dctN = config->spec.dctN;
+    torch::manual_seed(1);
+    std::shared_ptr<GcnNet> net = makeNet(spec);
+    const DctBasis dct = DctBasis::make(T, spec.dctN);
+    torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(5e-4));
+    net->train();
+    std::vector<float> buffer(size_t(batch) * T * n);
+    size_t next = 0;
+    Timing t = timeIt(
+        [&] {
+          for (int b = 0; b < batch; ++b, next = (next + 1) % windows.size()) {
+            auto [seq, start] = windows[next];
+            std::memcpy(&buffer[size_t(b) * T * n], &nodes[size_t(seq)][size_t(start) * n],
+                        sizeof(float) * size_t(T) * n);
+          }
+          auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
+          auto observed = target.slice(1, 0, inN);
+          auto out = net->forward(toCoefficients(padObserved(observed, outN), dct));
+          auto loss = trajectoryLoss(toTrajectories(out, dct), target);
+          optimizer.zero_grad();
+          loss.backward();
+          torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+          optimizer.step();
+        },
+        o.minSeconds, 5);
+    emit(o, arch, kBvhLabel, "train_bvh_b16", batch, t, batch);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,6 +273,10 @@ int main(int argc, char** argv) {
       o.archs.push_back(value());
     else if (a == "--preset")
       o.presets.push_back(value());
+    else if (a == "--bvh-config")
+      o.bvhConfig = value();
+    else if (a == "--bvh-data")
+      o.bvhData = value();
     else {
       std::fprintf(stderr, "bench_model: unknown option %s\n", a.c_str());
       return 2;
@@ -205,5 +295,5 @@ int main(int argc, char** argv) {
     }
     for (const auto& arch : o.archs) benchOne(o, arch, preset);
   }
-  return 0;
+  return o.bvhConfig.empty() ? 0 : benchBvh(o);
 }

@@ -11,7 +11,10 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from motion_report import machine_info, read_lines, verdict, write_json  # noqa: E402  (same machine block)
 
-KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500"]
+KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500",
+         # BVH collection (bench_model --bvh-config; mocast only): its load, frames/s at 25 Hz,
+         # and training on its real windows.
+         "bvh_load", "train_bvh_b16"]
 TARGET_TRAIN_RATIO = 2.0      # training samples/s >= 2x PyTorch
 TARGET_LATENCY_MS = 2.5       # eval latency at batch 1
 TARGET_ROLLING_S = 3.0        # every window of a 1,500-frame clip
@@ -34,7 +37,8 @@ def side(rs):
 def rows(records):
     keys = sorted({(r["threads"], r["preset"], r["arch"], r["kind"]) for r in records
                    if r["kind"] in KINDS},
-                  key=lambda k: (k[0], k[1], k[2], KINDS.index(k[3])))
+                  # The BVH-collection rows after the presets of each thread count.
+                  key=lambda k: (k[0], k[1] == "bvh-collection", k[1], k[2], KINDS.index(k[3])))
     out = []
     for threads, preset, arch, kind in keys:
         pick = lambda impl: [r for r in records if r["impl"] == impl and r["threads"] == threads
@@ -99,10 +103,12 @@ def print_table(result):
         unit = "samples/s" if r["measure"].startswith(("train", "eval_b256")) else "ms"
         if r["measure"] == "rolling_1500":
             unit = "s (all windows)"
+        if r["measure"] == "bvh_load":
+            unit = "frames/s"
         def value(s):
             if s is None:
                 return None
-            if unit == "samples/s":
+            if unit in ("samples/s", "frames/s"):
                 return s["samples_per_s"]
             return s["ms"] if unit == "ms" else s["seconds_median"]
         print(f"{r['threads']:>3} {r['preset']:<14} {r['arch']:<6} {r['measure']:<13} "
@@ -151,6 +157,12 @@ def main():
                     "model.eval() -> IDCT under torch.no_grad(); latency = one call at batch 1",
             "rolling_1500": "every window start of the 1,500-frame clip, observed frames in, future "
                             "out, in batches of 256, one timed pass per round",
+            "bvh_collection": "mocast only (PyTorch has no BVH loader here): the training files of "
+                              "configs/train/bandai-ltd-own-tiny.json with the collection's own "
+                              "joints (60 nodes); bvh_load = the trainer's load of those files "
+                              "(own joint set, MappedMotion at 25 Hz), frames/s; train_bvh_b16 = "
+                              "the trainer's step at batch 16 on their windows, batch filled from "
+                              "the sequences each step, default network (hidden 256, 12 stages)",
             "threads": "at::set_num_threads(T) + set_num_interop_threads(1) in bench_model; "
                        "torch.set_num_threads(T) + set_num_interop_threads(1) in the peer",
             "interleaving": "each round runs bench_model and model_peer.py back to back per thread "
