@@ -65,11 +65,15 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
 Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
   const model::PredictorInfo& info = predictor->info();
   if (clip_ && clip_->format == motion::Format::Bvh) {
-    if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet))
+    if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet)) {
+      const std::string& other = mapped_->jointSet().name;
+      std::string mine =
+          info.jointSet.name + (info.jointSet.name == other ? " of other joints" : "");
       return makeError(source, 0, 0,
-                       "this model predicts " + info.jointSet.name + "; the clip is mapped to " +
-                           mapped_->jointSet().name + " for the other models",
+                       "this model predicts " + mine + "; the clip is mapped to " + other +
+                           " for the other models",
                        "compare models of one joint set");
+    }
     if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info.jointSet));
   } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
