@@ -20,6 +20,7 @@ render::Figure figureFrom(const Session& session, const float* frame, const glm:
   for (int j = 0; j < joints; ++j)
     f.joints[size_t(j)] = glm::vec3(frame[3 * j], frame[3 * j + 1], frame[3 * j + 2]);
   f.parents = session.parents();
+  f.hidden = session.hiddenJoints();
   f.color = color;
   return f;
 }
@@ -35,8 +36,9 @@ void frameCamera(const Session& session, render::OrbitCamera& camera) {
   for (int f = 0; f < p.frames; f += stride) {
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (int j = 0; j < p.joints; ++j)
-      for (int a = 0; a < 3; ++a)
-        lo[a] = std::min(lo[a], p.at(f, j)[a]), hi[a] = std::max(hi[a], p.at(f, j)[a]);
+      if (session.hiddenJoints().empty() || !session.hiddenJoints()[size_t(j)])
+        for (int a = 0; a < 3; ++a)
+          lo[a] = std::min(lo[a], p.at(f, j)[a]), hi[a] = std::max(hi[a], p.at(f, j)[a]);
     largest = glm::max(largest, hi - lo);
     if (f == 0) firstLo = lo, firstHi = hi;
   }
@@ -65,7 +67,7 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
 
   render::OrbitCamera camera = settings.camera;
   if (camera.followRoot) {
-    const float* root = truthFrame;  // joint 0
+    const float* root = truthFrame + 3 * session.followJoint();
     camera.target.x = root[0];
     camera.target.z = root[2];
   }

@@ -51,15 +51,43 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   truth_ = motion::forwardKinematics(*clip_, fk);
   parents_ = clip_->skeleton.parents();
   jointNames_ = clip_->skeleton.names();
+  findStaticRoots();
   floorY_ = 0.0f;
   if (!truth_.xyz.empty()) {
     floorY_ = 1e30f;
-    for (size_t i = 1; i < truth_.xyz.size(); i += 3) floorY_ = std::min(floorY_, truth_.xyz[i]);
+    for (size_t i = 1; i < truth_.xyz.size(); i += 3)
+      if (hiddenJoints_.empty() || !hiddenJoints_[(i / 3) % size_t(truth_.joints)])
+        floorY_ = std::min(floorY_, truth_.xyz[i]);
   }
   resetCache();
   windowStart_ = std::min(windowStart_.load(), lastStart());
   horizon_ = std::clamp(horizon_, 1, outputN());
   return okStatus();
+}
+
+void Session::findStaticRoots() {
+  hiddenJoints_.clear();
+  followJoint_ = 0;
+  const int joints = truth_.joints;
+  std::vector<bool> hidden(size_t(joints), false);
+  bool any = false;
+  for (int j = 0; j < joints; ++j) {
+    if (parents_[size_t(j)] >= 0) continue;
+    // Still within 1 mm over the whole clip, while a child moves by more than 10 cm.
+    auto travel = [&](int k) {
+      float most = 0.0f;
+      for (int f = 1; f < truth_.frames; ++f)
+        for (int a = 0; a < 3; ++a)
+          most = std::max(most, std::fabs(truth_.at(f, k)[a] - truth_.at(0, k)[a]));
+      return most;
+    };
+    if (travel(j) > 1.0f) continue;
+    for (int c = 0; c < joints; ++c)
+      if (parents_[size_t(c)] == j && travel(c) > 100.0f) hidden[size_t(j)] = any = true;
+  }
+  if (!any) return;
+  hiddenJoints_ = std::move(hidden);
+  while (followJoint_ < joints - 1 && hiddenJoints_[size_t(followJoint_)]) ++followJoint_;
 }
 
 Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
@@ -126,6 +154,8 @@ std::unique_ptr<Session> Session::snapshot() const {
   s->parents_ = parents_;
   s->jointNames_ = jointNames_;
   s->floorY_ = floorY_;
+  s->hiddenJoints_ = hiddenJoints_;
+  s->followJoint_ = followJoint_;
   s->tracks_ = tracks_;
   s->predictorMutex_ = predictorMutex_;
   s->windowStart_ = windowStart_.load();

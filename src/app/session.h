@@ -63,6 +63,11 @@ class Session {
   double realFrameMs() const;
   int frameCount() const { return truth_.frames; }
   float floorHeight() const { return floorY_; }
+  // Joints not drawn: a root that never moves while the body travels (Bandai's joint_Root at the
+  // world origin) would draw a bone from the origin to the pelvis. Empty when none.
+  const std::vector<bool>& hiddenJoints() const { return hiddenJoints_; }
+  // The joint the camera follows: the first one drawn (the pelvis when a static root is hidden).
+  int followJoint() const { return followJoint_; }
 
   std::vector<Track>& tracks() { return tracks_; }
   const std::vector<Track>& tracks() const { return tracks_; }
@@ -110,6 +115,8 @@ class Session {
 
  private:
   void resetCache();
+  // Sets hiddenJoints_ and followJoint_ from truth_.
+  void findStaticRoots();
   // Whether the window at `start` has been predicted (its rolling error is known).
   bool isComputed(size_t track, int start) const;
   // `keep`: cache all of these, however far from the current start (asked for on demand).
@@ -131,6 +138,8 @@ class Session {
   std::vector<int> parents_;
   std::vector<std::string> jointNames_;
   float floorY_ = 0.0f;
+  std::vector<bool> hiddenJoints_;
+  int followJoint_ = 0;
   std::vector<Track> tracks_;
   std::atomic<int> windowStart_{0};  // read by the forecasting thread
   int horizon_ = 1;

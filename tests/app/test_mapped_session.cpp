@@ -95,3 +95,27 @@ TEST(MappedSession, ModelsOfAnotherJointSetAreRefused) {
 
 }  // namespace
 }  // namespace mocast::testing
+
+namespace mocast::testing {
+namespace {
+
+// Bandai's joint_Root never leaves the world origin while the body dashes away: drawing it would
+// draw a bone from the origin to the pelvis, and following it would leave the figure off screen.
+TEST(MappedSession, AStaticRootIsHiddenAndTheCameraFollowsThePelvis) {
+  app::Session bandai;
+  ASSERT_TRUE(bandai.openClip(sharedData() + "/bvh/bandai1_dash_active_001.bvh").ok());
+  ASSERT_EQ(bandai.jointNames()[0], "joint_Root");
+  ASSERT_EQ(bandai.hiddenJoints().size(), size_t(bandai.truth().joints));
+  EXPECT_TRUE(bandai.hiddenJoints()[0]);
+  for (size_t j = 1; j < bandai.hiddenJoints().size(); ++j) EXPECT_FALSE(bandai.hiddenJoints()[j]);
+  EXPECT_EQ(bandai.jointNames()[size_t(bandai.followJoint())], "Hips");
+
+  // A root that carries the motion (cgspeed's Hips) is drawn and followed.
+  app::Session cgspeed;
+  ASSERT_TRUE(cgspeed.openClip(sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh").ok());
+  EXPECT_TRUE(cgspeed.hiddenJoints().empty());
+  EXPECT_EQ(cgspeed.followJoint(), 0);
+}
+
+}  // namespace
+}  // namespace mocast::testing
