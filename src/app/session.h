@@ -96,8 +96,9 @@ class Session {
   // every start, evicted or not.
   std::vector<float> rollingError(size_t track) const;
   // A 4,000-frame clip with 3 models would hold ~140 MB of forecasts; the viewer shows one
-  // window at a time and plots only the rolling error, so it keeps this many per track.
-  static constexpr int kResidentForecasts = 1024;
+  // window at a time and plots only the rolling error, so it keeps this many per track (±10 s
+  // around the start at 25 Hz).
+  static constexpr int kResidentForecasts = 512;
   // Windows computed together when a forecast is asked for that is not cached.
   static constexpr int kOnDemandBatch = 8;
   // Computes every missing forecast, in batches, nearest to the current start first.

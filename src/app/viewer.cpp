@@ -200,6 +200,9 @@ void Viewer::loadCheckpointAsync(const std::string& path) {
       else
         l.error = p.error().format();
     }
+    // Reading a checkpoint goes through ~20 MB of temporaries in this thread's own malloc arena,
+    // which glibc keeps resident after the thread ends unless asked.
+    malloc_trim(0);
     std::lock_guard<std::mutex> lock(loadMutex_);
     loaded_.push_back(std::move(l));
   });
@@ -395,6 +398,7 @@ void Viewer::restartForecasts() {
       forecastTotal_ = total;
     });
     forecastDone_ = forecastTotal_.load();
+    malloc_trim(0);  // the batches' temporaries
   });
 }
 
