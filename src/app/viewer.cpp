@@ -55,6 +55,11 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   // between forecasts stay resident: 2.9 GB for a 4,000-frame clip and one model, measured. A
   // fixed threshold maps them and hands them back on free (380 MB the same run).
   mallopt(M_MMAP_THRESHOLD, 128 << 10);
+  // A fixed mmap threshold also fixes the trim threshold at 128 KB: every frame would then give
+  // the top of the heap back with brk and fault it in again (two thirds of the GUI thread's time,
+  // measured). Keep a few MB.
+  mallopt(M_TRIM_THRESHOLD, 8 << 20);
+  mallopt(M_TOP_PAD, 4 << 20);
   options_ = std::move(options);
   settings_ = std::move(settings);
   auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
