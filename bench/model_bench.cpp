@@ -72,6 +72,18 @@ torch::Tensor trajectoryLoss(const torch::Tensor& predicted, const torch::Tensor
       .mean();
 }
 
+// One training step as the trainer takes it: DCT → net → IDCT → loss, Adam, gradient-norm clip 1.
+void trainStep(GcnNet& net, torch::optim::Adam& optimizer, const torch::Tensor& target,
+               const DctBasis& dct, int inN, int outN) {
+  auto observed = target.slice(1, 0, inN);
+  auto out = net.forward(toCoefficients(padObserved(observed, outN), dct));
+  auto loss = trajectoryLoss(toTrajectories(out, dct), target);
+  optimizer.zero_grad();
+  loss.backward();
+  torch::nn::utils::clip_grad_norm_(net.parameters(), 1.0);
+  optimizer.step();
+}
+
 // One untimed call (unless `warmUp` is false: a batch-256 training step takes long enough on its
 // own, after the batch-16 steps warmed the code up), then calls until minSeconds have passed.
 struct Timing {
@@ -131,18 +143,9 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(5e-4));
   for (int batch : {16, 256}) {
     auto target = windows(clip, n, batch, T);
-    auto observed = target.slice(1, 0, inN);
     net->train();
-    Timing t = timeIt(
-        [&] {
-          auto out = net->forward(toCoefficients(padObserved(observed, outN), dct));
-          auto loss = trajectoryLoss(toTrajectories(out, dct), target);
-          optimizer.zero_grad();
-          loss.backward();
-          torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
-          optimizer.step();
-        },
-        o.minSeconds, batch == 256 ? 1 : 5, batch == 16);
+    Timing t = timeIt([&] { trainStep(*net, optimizer, target, dct, inN, outN); }, o.minSeconds,
+                      batch == 256 ? 1 : 5, batch == 16);
     emit(o, arch, preset, batch == 16 ? "train_b16" : "train_b256", batch, t, batch);
   }
 
@@ -236,13 +239,7 @@ int benchBvh(const Options& o) {
                         sizeof(float) * size_t(T) * n);
           }
           auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
-          auto observed = target.slice(1, 0, inN);
-          auto out = net->forward(toCoefficients(padObserved(observed, outN), dct));
-          auto loss = trajectoryLoss(toTrajectories(out, dct), target);
-          optimizer.zero_grad();
-          loss.backward();
-          torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
-          optimizer.step();
+          trainStep(*net, optimizer, target, dct, inN, outN);
         },
         o.minSeconds, 5);
     emit(o, arch, kBvhLabel, "train_bvh_b16", batch, t, batch);

@@ -132,4 +132,16 @@ inline void expectCliError(const ProcessResult& r, const std::string& fileFragme
   EXPECT_EQ(r.err.find("Segmentation"), std::string::npos) << r.err;
 }
 
+// The BVH training config `base` with data_dir pointing at the shared clips and `change` merged
+// in, written to a scratch file named after `name`; returns its path.
+inline std::string bvhConfigVariant(const std::string& base, const std::string& name,
+                                    const nlohmann::json& change) {
+  nlohmann::json j = nlohmann::json::parse(readText(base));
+  j["data_dir"] = sharedData() + "/bvh";
+  j.merge_patch(change);
+  std::string path = scratchDir("bvh-config-" + name) + "/config.json";
+  writeText(path, j.dump(2));
+  return path;
+}
+
 }  // namespace mocast::testing

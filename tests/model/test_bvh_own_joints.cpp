@@ -188,14 +188,8 @@ TEST_F(OwnJoints, ABrokenJointsBlockIsExplained) {
                  "meta.json", "'joints.used' names 'Tail'");
 }
 
-// A config like the own-joints one with `change` applied, written to a scratch file.
 std::string variant(const std::string& name, const nlohmann::json& change) {
-  nlohmann::json j = nlohmann::json::parse(readText(ownConfig()));
-  j["data_dir"] = sharedData() + "/bvh";
-  j.merge_patch(change);
-  std::string path = scratchDir("bvh-own-config-" + name) + "/config.json";
-  writeText(path, j.dump(2));
-  return path;
+  return bvhConfigVariant(ownConfig(), "own-" + name, change);
 }
 
 TEST(OwnJointsConfig, UserErrorsAreReportedWithAHint) {

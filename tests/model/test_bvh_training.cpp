@@ -65,14 +65,8 @@ TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
   EXPECT_EQ(averages, 2);  // the trained model and zero-velocity
 }
 
-// A config like the tiny one with `change` applied, written to a scratch file.
 std::string variant(const std::string& name, const nlohmann::json& change) {
-  nlohmann::json j = nlohmann::json::parse(readText(tinyConfig()));
-  j["data_dir"] = sharedData() + "/bvh";
-  j.merge_patch(change);
-  std::string path = scratchDir("bvh-config-" + name) + "/config.json";
-  writeText(path, j.dump(2));
-  return path;
+  return bvhConfigVariant(tinyConfig(), "" + name, change);
 }
 
 TEST(BvhTraining, UserErrorsAreReportedWithAHint) {
