@@ -144,4 +144,18 @@ inline std::string bvhConfigVariant(const std::string& base, const std::string& 
   return path;
 }
 
+// An `mocast eval --json` table of a BVH collection scored with one model and zero-velocity:
+// one average row each, over the test file's 8 windows, with positive errors.
+inline void expectModelAndZeroVelocityAverages(const nlohmann::json& table) {
+  int averages = 0;
+  for (const auto& row : table["rows"]) {
+    if (row["action"] != "average") continue;
+    ++averages;
+    EXPECT_EQ(row["windows"], 8);
+    for (const auto& v : row["mpjpe_mm"])
+      EXPECT_TRUE(v.is_number() && v.get<double>() > 0) << row.dump();
+  }
+  EXPECT_EQ(averages, 2);  // the trained model and zero-velocity
+}
+
 }  // namespace mocast::testing

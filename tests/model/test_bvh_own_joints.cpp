@@ -147,15 +147,7 @@ TEST_F(OwnJoints, EvalScoresTheRecordedTestFile) {
   nlohmann::json table = nlohmann::json::parse(e.out);
   EXPECT_EQ(table["actions"], nlohmann::json({"bandai1_kick_normal_001"}));
   EXPECT_NE(table["note"].get<std::string>().find("all 26 skeleton joints"), std::string::npos);
-  int averages = 0;
-  for (const auto& row : table["rows"]) {
-    if (row["action"] != "average") continue;
-    ++averages;
-    EXPECT_EQ(row["windows"], 8);
-    for (const auto& v : row["mpjpe_mm"])
-      EXPECT_TRUE(v.is_number() && v.get<double>() > 0) << row.dump();
-  }
-  EXPECT_EQ(averages, 2);  // the trained model and zero-velocity
+  expectModelAndZeroVelocityAverages(table);
 }
 
 TEST_F(OwnJoints, ACgspeedClipIsRefusedWithTheMissingJointsNamed) {

@@ -54,15 +54,7 @@ TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
   nlohmann::json table = nlohmann::json::parse(e.out);
   EXPECT_EQ(table["dataset"], "bvh");
   EXPECT_EQ(table["actions"], nlohmann::json({"bandai1_kick_normal_001"}));
-  int averages = 0;
-  for (const auto& row : table["rows"]) {
-    if (row["action"] != "average") continue;
-    ++averages;
-    EXPECT_EQ(row["windows"], 8);
-    for (const auto& v : row["mpjpe_mm"])
-      EXPECT_TRUE(v.is_number() && v.get<double>() > 0) << row.dump();
-  }
-  EXPECT_EQ(averages, 2);  // the trained model and zero-velocity
+  expectModelAndZeroVelocityAverages(table);
 }
 
 std::string variant(const std::string& name, const nlohmann::json& change) {
