@@ -4,7 +4,8 @@
 //   bench_render --clip FILE [--dataset cmu|h36m] [--model NAME]... [--size WxH]... [--frames N]
 //                [--round N]   (--model: a checkpoint folder or zero-velocity; default two
 //                zero-velocity)
-// Kinds: "scene" (3D scene, 4x MSAA resolve, read back) and "frame" (+ legend and caption).
+// Kinds: "scene" (3D scene, analytic edge AA, copied to the target and read back) and "frame" (+
+// legend and caption).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

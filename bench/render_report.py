@@ -64,7 +64,7 @@ def main():
             "rounds": args.rounds,
             "offscreen": "bench_render: OSMesa (llvmpipe), MESA_GL_VERSION_OVERRIDE=3.3FC; ground truth "
                          "+ 2 zero-velocity tracks (3 skeletons) and the floor via the app's "
-                         "OffscreenFrames, 4x MSAA, read back each frame; 'scene' = 3D only, 'frame' "
+                         "OffscreenFrames, analytic edge anti-aliasing (no MSAA), read back each frame; 'scene' = 3D only, 'frame' "
                          "= + legend and caption (what mocast render writes); per-round median over "
                          f"{args.frames} frames after 5 untimed ones, each frame a new start/horizon",
             "gui_frame": "mocast view --hidden under its own Xvfb, 1280x720 window, long clip + 3 "

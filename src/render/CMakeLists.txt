@@ -21,6 +21,8 @@ target_link_libraries(mocast_glad PUBLIC ${CMAKE_DL_LIBS})
 
 # Shaders are files in shaders/, embedded into the binary at configure time.
 file(GLOB MOCAST_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
+# An edited shader re-runs the configure step, which embeds it again.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MOCAST_SHADER_FILES})
 set(MOCAST_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 set(body "// Generated from shaders/*.glsl by src/render/CMakeLists.txt: do not edit.\n#include \"render/embedded_shaders.h\"\nnamespace mocast::render {\nconst std::vector<EmbeddedShader>& embeddedShaders() {\n  static const std::vector<EmbeddedShader> shaders = {\n")
 foreach(f ${MOCAST_SHADER_FILES})

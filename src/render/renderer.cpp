@@ -1,12 +1,14 @@
 // Scene rendering (see renderer.h).
 //
 // [SECTION] meshes
-// [SECTION] multisampled target
+// [SECTION] offscreen target
 // [SECTION] drawing
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -78,7 +80,7 @@ void bindInstances(GLuint buffer) {
 Renderer::Renderer() = default;
 
 Renderer::~Renderer() {
-  for (Mesh* m : {&sphere_, &cylinder_, &quad_}) {
+  for (Mesh* m : {&box_, &quad_}) {
     if (m->vao) glDeleteVertexArrays(1, &m->vao);
     if (m->vertices) glDeleteBuffers(1, &m->vertices);
     if (m->indices) glDeleteBuffers(1, &m->indices);
@@ -90,41 +92,29 @@ Renderer::~Renderer() {
 }
 
 void Renderer::buildMeshes() {
-  const int slices = 16, stacks = 10;
+  // The skeleton parts' proxy: a cube with corners at -1..1, its faces counter-clockwise seen from
+  // outside (the skeleton pass draws the back faces, so each pixel is shaded once per part).
   std::vector<Vertex> v;
+  for (int i = 0; i < 8; ++i) {
+    glm::vec3 p(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+    v.push_back({p, p});
+  }
   std::vector<unsigned> idx;
-  for (int i = 0; i <= stacks; ++i) {
-    float phi = float(M_PI) * float(i) / stacks;
-    for (int j = 0; j <= slices; ++j) {
-      float theta = 2.0f * float(M_PI) * float(j) / slices;
-      glm::vec3 p(std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta));
-      v.push_back({p, p});
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int bit = 1 << axis, u = 1 << ((axis + 1) % 3), w = 1 << ((axis + 2) % 3);
+      const unsigned base = unsigned(side ? bit : 0);
+      unsigned quad[4] = {base, base | unsigned(u), base | unsigned(u | w), base | unsigned(w)};
+      glm::vec3 outward(0.0f);
+      outward[axis] = side ? 1.0f : -1.0f;
+      const glm::vec3 n = glm::cross(v[quad[1]].position - v[quad[0]].position,
+                                     v[quad[2]].position - v[quad[0]].position);
+      if (glm::dot(n, outward) < 0.0f) std::swap(quad[1], quad[3]);
+      idx.insert(idx.end(), {quad[0], quad[1], quad[2], quad[0], quad[2], quad[3]});
     }
-  }
-  for (int i = 0; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      unsigned a = unsigned(i * (slices + 1) + j), b = a + unsigned(slices + 1);
-      idx.insert(idx.end(), {a, a + 1, b, a + 1, b + 1, b});  // counter-clockwise seen from outside
-    }
-  sphere_.vao = uploadMesh(v, idx, sphere_.vertices, sphere_.indices);
+  box_.vao = uploadMesh(v, idx, box_.vertices, box_.indices);
   bindInstances(instanceBuffer_);
-  sphere_.indexCount = GLsizei(idx.size());
-
-  v.clear();
-  idx.clear();
-  for (int j = 0; j <= slices; ++j) {
-    float theta = 2.0f * float(M_PI) * float(j) / slices;
-    glm::vec3 n(std::cos(theta), std::sin(theta), 0.0f);
-    v.push_back({glm::vec3(n.x, n.y, 0.0f), n});
-    v.push_back({glm::vec3(n.x, n.y, 1.0f), n});
-  }
-  for (int j = 0; j < slices; ++j) {
-    unsigned a = unsigned(2 * j);
-    idx.insert(idx.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
-  }
-  cylinder_.vao = uploadMesh(v, idx, cylinder_.vertices, cylinder_.indices);
-  bindInstances(instanceBuffer_);
-  cylinder_.indexCount = GLsizei(idx.size());
+  box_.indexCount = GLsizei(idx.size());
 
   // The floor and shadow quad: corners in -1..1 (attribute 0 as vec2).
   glGenVertexArrays(1, &quad_.vao);
@@ -156,7 +146,8 @@ Status Renderer::init(int samples) {
   return okStatus();
 }
 
-// [SECTION] multisampled target ------------------------------------------------------------------
+// [SECTION] offscreen target
+// ------------------------------------------------------------------------
 
 void Renderer::ensureTargets(int width, int height) {
   if (width == targetWidth_ && height == targetHeight_ && msFramebuffer_) return;
@@ -167,10 +158,15 @@ void Renderer::ensureTargets(int width, int height) {
     glGenRenderbuffers(1, &msColor_);
     glGenRenderbuffers(1, &msDepth_);
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, msColor_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
+  auto storage = [&](GLuint buffer, GLenum format) {
+    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+    if (samples_ > 1)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width, height);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  };
+  storage(msColor_, GL_RGBA8);
+  storage(msDepth_, GL_DEPTH24_STENCIL8);
   glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
@@ -248,39 +244,52 @@ void Renderer::drawView(const Scene& scene, const View& view) {
     }
   }
 
-  std::vector<Instance> joints, bones;
+  // Joints and bones in one list, drawn far to near: a part's anti-aliased edge blends over
+  // what lies behind it, which must be drawn by then.
+  std::vector<Instance> parts;
   for (const Figure& f : view.figures) {
     auto colorOf = [&](size_t j) {
       return f.jointColors.size() == f.joints.size() ? f.jointColors[j] : f.color;
     };
     for (size_t j = 0; j < f.joints.size(); ++j) {
       if (!f.hidden.empty() && f.hidden[j]) continue;
-      joints.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j)});
+      parts.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j)});
       int p = j < f.parents.size() ? f.parents[j] : -1;
       if (p < 0 || (!f.hidden.empty() && f.hidden[size_t(p)])) continue;
       if (glm::length(f.joints[j] - f.joints[size_t(p)]) < 1.0f) continue;  // zero-length bone
       glm::vec4 c = (colorOf(j) + colorOf(size_t(p))) * 0.5f;
-      bones.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c});
+      parts.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c});
     }
   }
+  if (parts.empty()) return;
+  const glm::vec3 eye = view.camera.eye();
+  std::vector<std::pair<float, size_t>> order;
+  order.reserve(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i)
+    order.push_back({-glm::length((parts[i].start + parts[i].end) * 0.5f - eye), i});
+  std::sort(order.begin(), order.end());
+  std::vector<Instance> sorted;
+  sorted.reserve(parts.size());
+  for (const auto& [negDistance, i] : order) sorted.push_back(parts[i]);
+
   skeletonShader_.use();
   skeletonShader_.set("uViewProj", viewProj);
-  skeletonShader_.set("uEye", view.camera.eye());
+  skeletonShader_.set("uEye", eye);
+  skeletonShader_.set("uPixelAngle", 2.0f * std::tan(glm::radians(view.camera.fovDegrees) * 0.5f) /
+                                         float(std::max(vp.height, 1)));
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(sorted.size() * sizeof(Instance)), sorted.data(),
+               GL_STREAM_DRAW);
   glEnable(GL_CULL_FACE);
+  glCullFace(GL_FRONT);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(box_.vao);
+  glDrawElementsInstanced(GL_TRIANGLES, box_.indexCount, GL_UNSIGNED_INT, nullptr,
+                          GLsizei(sorted.size()));
+  glDisable(GL_BLEND);
   glCullFace(GL_BACK);
-  auto draw = [&](const Mesh& mesh, const std::vector<Instance>& instances, int mode) {
-    if (instances.empty()) return;
-    glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data(),
-                 GL_STREAM_DRAW);
-    skeletonShader_.set("uMode", mode);
-    glBindVertexArray(mesh.vao);
-    glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr,
-                            GLsizei(instances.size()));
-  };
-  draw(sphere_, joints, 0);
-  glDisable(GL_CULL_FACE);  // cylinders are open tubes
-  draw(cylinder_, bones, 1);
+  glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
 }
 

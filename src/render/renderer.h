@@ -1,6 +1,7 @@
-// The scene renderer: instanced spheres and cylinders for skeletons, a checker floor with soft
-// contact shadows, 4x multisampling resolved into the target framebuffer. The same code draws the
-// GLFW window and OSMesa's offscreen buffer, so golden images test what the viewer shows.
+// The scene renderer: skeletons as instanced ray-cast capsules with analytically anti-aliased
+// edges, a checker floor with soft contact shadows, drawn into an offscreen target and copied to
+// the target framebuffer. The same code draws the GLFW window and OSMesa's offscreen buffer, so
+// golden images test what the viewer shows.
 #pragma once
 
 #include <memory>
@@ -20,8 +21,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Needs a current GL 3.3 core context.
-  Status init(int samples = 4);
+  // Needs a current GL 3.3 core context. The edges are anti-aliased in the shaders, so
+  // multisampling is off by default: on llvmpipe 4x MSAA costs more than the rest of the frame.
+  Status init(int samples = 1);
   // Draws every view of `scene` into framebuffer `target` (0 = the default) of the given size.
   void render(const Scene& scene, GLuint target, int width, int height);
   // Reads the framebuffer `target` back, top row first.
@@ -37,10 +39,10 @@ class Renderer {
   void drawView(const Scene& scene, const View& view);
 
   ShaderProgram skeletonShader_, floorShader_, shadowShader_;
-  Mesh sphere_, cylinder_, quad_;
+  Mesh box_, quad_;
   GLuint instanceBuffer_ = 0;
   GLuint msFramebuffer_ = 0, msColor_ = 0, msDepth_ = 0;
-  int samples_ = 4, targetWidth_ = 0, targetHeight_ = 0;
+  int samples_ = 1, targetWidth_ = 0, targetHeight_ = 0;
 };
 
 }  // namespace mocast::render
