@@ -1,7 +1,7 @@
 // Scene rendering (see renderer.h).
 //
 // [SECTION] meshes
-// [SECTION] offscreen target
+// [SECTION] multisampled target (optional)
 // [SECTION] drawing
 #include "render/renderer.h"
 
@@ -146,7 +146,7 @@ Status Renderer::init(int samples) {
   return okStatus();
 }
 
-// [SECTION] offscreen target
+// [SECTION] multisampled target (optional) -------------------------------------------------------
 // ------------------------------------------------------------------------
 
 void Renderer::ensureTargets(int width, int height) {
@@ -158,15 +158,10 @@ void Renderer::ensureTargets(int width, int height) {
     glGenRenderbuffers(1, &msColor_);
     glGenRenderbuffers(1, &msDepth_);
   }
-  auto storage = [&](GLuint buffer, GLenum format) {
-    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
-    if (samples_ > 1)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width, height);
-    else
-      glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-  };
-  storage(msColor_, GL_RGBA8);
-  storage(msDepth_, GL_DEPTH24_STENCIL8);
+  glBindRenderbuffer(GL_RENDERBUFFER, msColor_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
@@ -175,18 +170,23 @@ void Renderer::ensureTargets(int width, int height) {
 // [SECTION] drawing ------------------------------------------------------------------------------
 
 void Renderer::render(const Scene& scene, GLuint target, int width, int height) {
-  ensureTargets(width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
+  // Without multisampling the scene goes straight into the target: llvmpipe copies a blit
+  // through a textured draw, which costs as much as the scene.
+  const bool multisampled = samples_ > 1;
+  if (multisampled) ensureTargets(width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, multisampled ? msFramebuffer_ : target);
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   for (const View& view : scene.views) drawView(scene, view);
   glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  if (multisampled) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+  }
   MOCAST_GL_CHECK();
 }
 

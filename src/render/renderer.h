@@ -1,7 +1,6 @@
 // The scene renderer: skeletons as instanced ray-cast capsules with analytically anti-aliased
-// edges, a checker floor with soft contact shadows, drawn into an offscreen target and copied to
-// the target framebuffer. The same code draws the GLFW window and OSMesa's offscreen buffer, so
-// golden images test what the viewer shows.
+// edges and a checker floor with soft contact shadows. The same code draws the GLFW window and
+// OSMesa's offscreen buffer, so golden images test what the viewer shows.
 #pragma once
 
 #include <memory>
@@ -25,6 +24,7 @@ class Renderer {
   // multisampling is off by default: on llvmpipe 4x MSAA costs more than the rest of the frame.
   Status init(int samples = 1);
   // Draws every view of `scene` into framebuffer `target` (0 = the default) of the given size.
+  // Without multisampling the target needs a depth buffer (both default framebuffers have one).
   void render(const Scene& scene, GLuint target, int width, int height);
   // Reads the framebuffer `target` back, top row first.
   Image readPixels(GLuint target, int width, int height) const;
