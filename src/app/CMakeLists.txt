@@ -19,6 +19,7 @@ add_library(mocast_app_core STATIC
   export_frames.cpp
   export_job.cpp
   export_runner.cpp
+  flat_fills.cpp
   frame_range.cpp
   gif_writer.cpp
   gltf_writer.cpp

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include <imgui.h>
+
+#include "app/flat_fills.h"
 
 namespace mocast::app {
 
@@ -13,6 +16,32 @@ namespace {
 ImU32 color(const glm::vec4& c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha));
 }
+
+// A series longer than the plot is wide: per pixel column, one bar from the lowest to the highest
+// value that falls in it (joined to the previous column's last value). It looks like the full
+// polyline, and llvmpipe draws a few hundred rectangles instead of thousands of anti-aliased lines.
+template <typename YAt>
+void drawEnvelope(ImDrawList* dl, const PlotSeries& s, int columns, float left, const YAt& yAt) {
+  const int n = int(s.values.size());
+  float last = NAN;
+  for (int c = 0; c < columns; ++c) {
+    const int from = int(int64_t(c) * (n - 1) / columns),
+              to = int(int64_t(c + 1) * (n - 1) / columns);
+    float lo = last, hi = last;
+    for (int i = from; i <= to; ++i) {
+      float v = s.values[size_t(i)];
+      if (!std::isfinite(v)) continue;
+      lo = std::isfinite(lo) ? std::min(lo, v) : v;
+      hi = std::isfinite(hi) ? std::max(hi, v) : v;
+      last = v;
+    }
+    if (!std::isfinite(s.values[size_t(to)])) last = NAN;  // a gap stays a gap
+    if (!std::isfinite(lo)) continue;
+    const float x = left + float(c);
+    dl->AddRectFilled(ImVec2(x, yAt(hi) - 0.9f), ImVec2(x + 1.0f, yAt(lo) + 0.9f), color(s.color));
+  }
+}
+
 }  // namespace
 
 std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeries>& series) {
@@ -26,7 +55,7 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 p0(origin.x + left, origin.y + 4),
       p1(origin.x + width - 6, origin.y + spec.height - bottom);
-  dl->AddRectFilled(p0, p1, IM_COL32(30, 32, 36, 255), 3.0f);
+  queueFlatFill(p0, p1, IM_COL32(30, 32, 36, 255), true);
   int n = 0;
   float yMax = 1.0f;
   for (const PlotSeries& s : series) {
@@ -50,7 +79,12 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
     dl->AddText(ImVec2(origin.x + 2, y - 7), IM_COL32(170, 170, 170, 255), buf);
   }
   dl->AddText(ImVec2(origin.x + 2, p0.y - 2), IM_COL32(170, 170, 170, 255), spec.yUnit);
+  const int columns = int(p1.x - p0.x);
   for (const PlotSeries& s : series) {
+    if (int(s.values.size()) > 2 * columns) {
+      drawEnvelope(dl, s, columns, p0.x, yAt);
+      continue;
+    }
     bool drawing = false;
     ImVec2 prev;
     for (int i = 0; i < int(s.values.size()); ++i) {

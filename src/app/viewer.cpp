@@ -24,6 +24,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/demo.h"
+#include "app/flat_fills.h"
 #include "app/model_plugin.h"
 #include "app/palette.h"
 #include "app/predictors.h"
@@ -295,6 +296,7 @@ void Viewer::frame(double dt) {
   window_->framebufferSize(fbw, fbh);
   if (fbw > 0 && fbh > 0) {
     drawScene();
+    clearFlatFills(takeFlatFills(), ImGui::GetIO().DisplayFramebufferScale, fbh);
     glViewport(0, 0, fbw, fbh);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     render::checkGl("viewer frame");

@@ -17,6 +17,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/flat_fills.h"
 #include "app/plot_widgets.h"
 #include "app/viewer.h"
 #include "app/viewer_commands.h"
@@ -29,9 +30,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                         ImGuiWindowFlags_NoCollapse |
-                                         ImGuiWindowFlags_NoSavedSettings;
+// The docked panels draw no background of their own: it is a flat fill (flat_fills.h).
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground;
+
+// The current window's background as a flat fill, the colour as ImGui would blend it over black.
+void queuePanelBackground() {
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  queueFlatFill(pos, ImVec2(pos.x + size.x, pos.y + size.y),
+                ImVec4(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.0f), false);
+}
 
 ImVec4 toImVec4(const glm::vec4& c) {
   return ImVec4(c.r, c.g, c.b, c.a);
@@ -48,7 +58,18 @@ struct ViewerPanels {
   // -----------------------------------------------------------------------------
   static float menuBar(Viewer& v) {
     float height = 0;
-    if (ImGui::BeginMainMenuBar()) {
+    // Its background is a flat fill (flat_fills.h); the menus that open from it keep theirs.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const ImVec4 barColor = style.Colors[ImGuiCol_MenuBarBg];
+    ImGui::PushStyleColor(ImGuiCol_MenuBarBg, ImVec4(0, 0, 0, 0));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+    const bool open = ImGui::BeginMainMenuBar();
+    ImGui::PopStyleColor(2);
+    if (open) {
+      queueFlatFill(ImGui::GetWindowPos(),
+                    ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                           ImGui::GetWindowPos().y + ImGui::GetWindowSize().y),
+                    barColor, false);
       for (const char* menu : {"File", "View", "Playback", "Help"}) {
         if (!ImGui::BeginMenu(menu)) continue;
         for (const ViewerCommand& c : viewerCommands()) {
@@ -422,6 +443,7 @@ void Viewer::drawPanels() {
   ImGui::SetNextWindowPos(ImVec2(0, size.y - bottomHeight));
   ImGui::SetNextWindowSize(ImVec2(size.x, bottomHeight));
   ImGui::Begin("##bottom", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
+  queuePanelBackground();
   if (session_.hasClip()) {
     ViewerPanels::timeline(*this);
     ViewerPanels::plots(*this);
@@ -434,6 +456,7 @@ void Viewer::drawPanels() {
   ImGui::SetNextWindowPos(ImVec2(size.x - sideWidth, menuHeight));
   ImGui::SetNextWindowSize(ImVec2(sideWidth, size.y - menuHeight - bottomHeight));
   ImGui::Begin("##side", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
+  queuePanelBackground();
   ViewerPanels::sequences(*this);
   ViewerPanels::info(*this);
   ViewerPanels::messages(*this);

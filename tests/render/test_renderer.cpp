@@ -4,8 +4,8 @@
 #include <cmath>
 #include <memory>
 
-#include <glm/glm.hpp>
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 
 #include "render/gl_check.h"
 #include "render/offscreen_context.h"
@@ -20,7 +20,8 @@ constexpr float kRadius = 60.0f;  // mm
 struct BoneImage {
   Image image;
   OrbitCamera camera;
-  glm::vec3 start{-600.0f, 1000.0f, 0.0f}, end{600.0f, 1040.0f, 0.0f};  // tilted: edges cross pixels
+  glm::vec3 start{-600.0f, 1000.0f, 0.0f},
+      end{600.0f, 1040.0f, 0.0f};  // tilted: edges cross pixels
 };
 
 BoneImage drawBone() {
@@ -87,7 +88,8 @@ TEST(Renderer, BoneEdgesAreAntiAliased) {
       float d = darkness(b.image, x, y);
       // The lit black figure is at least 0.7 dark; the background 0. Between: an edge pixel.
       if (d > 0.08f && d < 0.65f) ++partlyCovered;
-      if (std::abs(float(y) - axisY) > 40.0f) EXPECT_LT(d, 0.02f) << "stray ink at " << x << "," << y;
+      if (std::abs(float(y) - axisY) > 40.0f)
+        EXPECT_LT(d, 0.02f) << "stray ink at " << x << "," << y;
     }
   }
   // A tilted edge crosses pixels at every sub-pixel offset: about one partial pixel per edge and
