@@ -109,7 +109,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     // A whole frame (events reach ImGui here too) under the UI gate: an export's worker draws its
     // legend with ImGui and loads GL between our frames, never during one.
     std::lock_guard<render::UiGate> gate(render::uiGate());
-    glfwPollEvents();
+    waitForEvents();
     auto now = std::chrono::steady_clock::now();
     double dt = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -244,6 +244,29 @@ void Viewer::adoptLoadedModels() {
 }
 
 // [SECTION] the frame ----------------------------------------------------------------------------
+
+// Draws a frame only when something may have changed: while playing, loading, exporting or
+// running a script, on input (and a few frames after it, for ImGui to settle), and 20 times a
+// second while forecasts fill in. Otherwise it sleeps until an event: an idle viewer costs no CPU
+// and leaves both cores to the forecasts (under Xvfb nothing else limits the frame rate). No
+// export runs while it sleeps, so holding the UI gate meanwhile blocks nobody.
+void Viewer::waitForEvents() {
+  if (script_ || playing_ || pendingModels() > 0 || lastExport_.state == "running") {
+    glfwPollEvents();
+    return;
+  }
+  if (settleFrames_ > 0) {
+    --settleFrames_;
+    glfwPollEvents();
+    return;
+  }
+  const double timeout = forecastDone_ < forecastTotal_ ? 0.05 : 0.5;
+  const auto before = std::chrono::steady_clock::now();
+  glfwWaitEventsTimeout(timeout);
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+  if (waited < 0.9 * timeout) settleFrames_ = 3;  // woken by an event, not the timeout
+}
 
 ViewSettings Viewer::viewSettings() const {
   ViewSettings v;

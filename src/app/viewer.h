@@ -93,6 +93,7 @@ class Viewer {
   void handleMouse(double dt);
   void drawPanels();
   void drawScene();
+  void waitForEvents();
   void adoptLoadedModels();
   void restartForecasts();
   void stopForecasts();
@@ -149,6 +150,7 @@ class Viewer {
 
   std::unique_ptr<ViewerScript> script_;
   int frameIndex_ = 0;
+  int settleFrames_ = 0;  // frames still to draw after the last input (waitForEvents)
 };
 
 }  // namespace mocast::app

@@ -100,22 +100,28 @@ void ViewerScript::step(Viewer& viewer) {
   while (next_ < steps_.size()) {
     const nlohmann::json& s = steps_[next_];
     std::string where = path_ + " step " + std::to_string(next_ + 1);
+    // A wait step holds the script until its condition holds, up to a time limit (not a frame
+    // count: frames come faster or slower with the machine); running out is a failure.
+    auto stillWaiting = [&](bool done, int limitSeconds, const char* what) {
+      const auto now = std::chrono::steady_clock::now();
+      if (!waiting_) waitSince_ = now, waiting_ = true;
+      if (!done && now - waitSince_ < std::chrono::seconds(limitSeconds)) return true;
+      waiting_ = false;
+      if (!done)
+        failures_.push_back(where + ": " + what + " took over " + std::to_string(limitSeconds) +
+                            " s");
+      return false;
+    };
     if (s.contains("wait_models")) {
-      if (viewer.pendingModels() > 0 && ++framesWaited_ < 3000) return;
-      framesWaited_ = 0;
+      if (stillWaiting(viewer.pendingModels() == 0, 300, "loading the models")) return;
     } else if (s.contains("wait_export")) {
       const auto& w = s["wait_export"];
       const bool running = viewer.lastExport().state == "running";
       const bool enough = w.is_object() && viewer.exporter().done() >= w.value("done", 0);
-      auto now = std::chrono::steady_clock::now();
-      if (!waitingExport_) waitSince_ = now, waitingExport_ = true;
-      if (running && !enough && now - waitSince_ < std::chrono::seconds(300)) return;
-      waitingExport_ = false;
-      if (running && !enough) failures_.push_back(where + ": the export took over 300 s");
+      if (stillWaiting(!running || enough, 300, "the export")) return;
       if (!running) exports_.push_back(exportJson(viewer.lastExport()));
     } else if (s.contains("wait_forecasts")) {
-      if (viewer.forecastDone_ < viewer.forecastTotal_ && ++framesWaited_ < 6000) return;
-      framesWaited_ = 0;
+      if (stillWaiting(viewer.forecastDone_ >= viewer.forecastTotal_, 900, "the forecasts")) return;
     }
     ++next_;
     if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());

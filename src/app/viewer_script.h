@@ -12,7 +12,8 @@
 // "export"} opens the dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH", "fps": N,
 // "range": "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}} fills its form
 // and presses Export; {"wait_export": true} waits for the end, {"wait_export": {"done": N}} for N
-// frames; {"cancel_export": true} presses Cancel.
+// frames; {"cancel_export": true} presses Cancel. The wait steps have time limits (models and
+// exports 300 s, forecasts 900 s); running out is a failure.
 #pragma once
 
 #include <chrono>
@@ -41,9 +42,8 @@ class ViewerScript {
   nlohmann::json steps_;
   size_t next_ = 0;
   int waitFrames_ = 0;
-  int framesWaited_ = 0;
-  std::chrono::steady_clock::time_point waitSince_;  // a wait_export's start (it has a time limit)
-  bool waitingExport_ = false;
+  std::chrono::steady_clock::time_point waitSince_;  // when the current wait step began
+  bool waiting_ = false;
   std::vector<std::string> failures_;
   nlohmann::json exports_ = nlohmann::json::array();  // each export's outcome, as a wait saw it
   // input injected on the next frame
