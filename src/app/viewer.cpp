@@ -83,6 +83,8 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   io.IniFilename = nullptr;  // mocast keeps its own settings (viewer_settings.h)
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 4.0f;
+  // Anti-aliased lines from geometry, not from the font texture: it may be sampled NEAREST.
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;
   ImGui::GetStyle().ScaleAllSizes(settings_.uiScale);
   io.FontGlobalScale = settings_.uiScale;
   ImGui_ImplGlfw_InitForOpenGL(window_->window(), true);
@@ -245,6 +247,21 @@ void Viewer::adoptLoadedModels() {
 
 // [SECTION] the frame ----------------------------------------------------------------------------
 
+// Text drawn 1:1 (ui_scale 1 on a 1:1 framebuffer) needs no filtering, and llvmpipe samples
+// NEAREST far faster than LINEAR: the interface is one textured, blended quad after another.
+void Viewer::matchFontFilter() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool oneToOne = settings_.uiScale == 1.0f && io.DisplayFramebufferScale.x == 1.0f &&
+                        io.DisplayFramebufferScale.y == 1.0f;
+  if (oneToOne == fontNearest_ || !io.Fonts->TexID) return;
+  fontNearest_ = oneToOne;
+  const GLint filter = oneToOne ? GL_NEAREST : GL_LINEAR;
+  glBindTexture(GL_TEXTURE_2D, GLuint(reinterpret_cast<intptr_t>(io.Fonts->TexID)));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 // Draws a frame only when something may have changed: while playing, loading, exporting or
 // running a script, on input (and a few frames after it, for ImGui to settle), and 20 times a
 // second while forecasts fill in. Otherwise it sleeps until an event: an idle viewer costs no CPU
@@ -291,6 +308,7 @@ void Viewer::frame(double dt) {
   }
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  matchFontFilter();
   if (script_) script_->injectInput(*this);
   ImGui::NewFrame();
   handleShortcuts();

@@ -94,6 +94,7 @@ class Viewer {
   void drawPanels();
   void drawScene();
   void waitForEvents();
+  void matchFontFilter();
   void adoptLoadedModels();
   void restartForecasts();
   void stopForecasts();
@@ -150,7 +151,9 @@ class Viewer {
 
   std::unique_ptr<ViewerScript> script_;
   int frameIndex_ = 0;
-  int settleFrames_ = 0;  // frames still to draw after the last input (waitForEvents)
+  int settleFrames_ = 0;
+  bool fontNearest_ = false;  // the font texture's filter (matchFontFilter)  // frames still to
+                              // draw after the last input (waitForEvents)
 };
 
 }  // namespace mocast::app
