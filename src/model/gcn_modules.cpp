@@ -96,6 +96,7 @@ torch::Tensor DenseGcn::forward(const torch::Tensor& x) {
   st.slope = spec_.leakySlope;
   st.dropout = is_training() ? spec_.dropout : 0.0;
   st.training = is_training();
+  if (!is_training() && !torch::GradMode::is_enabled()) return forwardInference(x, st);
   std::vector<torch::Tensor> features{convBnAct(gcIn_, bnIn_, x, st, seeds.next())};
   for (const auto& m : *blocks_) {
     auto* block = m->as<DenseBlockImpl>();
@@ -104,6 +105,28 @@ torch::Tensor DenseGcn::forward(const torch::Tensor& x) {
     features.push_back(convBnAct(block->gc2, block->bn2, z, st, seeds.next()));
   }
   return gcOut_->product(torch::cat(features, 2)) + gcOut_->bias + x;
+}
+
+// Every block's input is the concatenation of all features so far, so concatenating anew each
+// block copies O(blocks²) features. Here each block writes its features once into one
+// [N, B, total] tensor, and the next graph convolution reads its first `width` features in place:
+// a row-strided matrix, which BLAS takes as it is. Autograd cannot use this (later writes would
+// change tensors saved for the backward pass), so training concatenates.
+torch::Tensor DenseGcn::forwardInference(const torch::Tensor& x, const BnActSettings& st) {
+  const int64_t n = x.size(0), b = x.size(1);
+  const int64_t total = spec_.hidden + int64_t(spec_.numStage) * spec_.growth;
+  torch::Tensor features = torch::empty({n, b, total}, x.options());
+  features.narrow(2, 0, spec_.hidden).copy_(convBnAct(gcIn_, bnIn_, x, st, seeds.next()));
+  int64_t width = spec_.hidden;
+  for (const auto& m : *blocks_) {
+    auto* block = m->as<DenseBlockImpl>();
+    torch::Tensor z =
+        convBnAct(block->gc1, block->bn1, features.narrow(2, 0, width), st, seeds.next());
+    features.narrow(2, width, spec_.growth)
+        .copy_(convBnAct(block->gc2, block->bn2, z, st, seeds.next()));
+    width += spec_.growth;
+  }
+  return gcOut_->product(features) + gcOut_->bias + x;
 }
 
 std::shared_ptr<GcnNet> makeNet(const ModelSpec& spec) {

@@ -85,6 +85,9 @@ class DenseGcn : public GcnNet {
   torch::Tensor forward(const torch::Tensor& x) override;
 
  private:
+  // Inference (eval mode, no autograd) without the growing concatenations (see the .cpp).
+  torch::Tensor forwardInference(const torch::Tensor& x, const BnActSettings& st);
+
   ModelSpec spec_;
   GraphConvolution gcIn_{nullptr}, gcOut_{nullptr};
   BatchNormFlat bnIn_{nullptr};
