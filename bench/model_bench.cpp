@@ -23,6 +23,7 @@
 
 #include "model/bvh_collection.h"
 #include "model/gcn_predictor.h"
+#include "model/heap_policy.h"
 #include "model/train_config.h"
 #include "motion/joint_set.h"
 
@@ -250,6 +251,8 @@ int benchBvh(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The heap policy of `mocast train` and `mocast eval`, whose speed this measures.
+  mocast::model::keepFreedMemoryInTheHeap();
   Options o;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];

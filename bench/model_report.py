@@ -155,6 +155,9 @@ def main():
                         "Adam 5e-4, gradient-norm clip 1; samples/s = batch / median step time",
             "eval": "mocast: GcnPredictor::predictNodes (NoGradGuard); PyTorch: pad -> DCT -> "
                     "model.eval() -> IDCT under torch.no_grad(); latency = one call at batch 1",
+            "heap": "mocast runs with the heap policy of `mocast train` and `mocast eval` "
+                    "(model/heap_policy.h: freed memory stays in the heap); PyTorch with glibc's "
+                    "defaults, as python3 runs it",
             "rolling_1500": "every window start of the 1,500-frame clip, observed frames in, future "
                             "out, in batches of 256, one timed pass per round",
             "bvh_collection": "mocast only (PyTorch has no BVH loader here): the training files of "

@@ -12,6 +12,7 @@ add_library(mocast_model_core STATIC
   dataset.cpp
   dct.cpp
   evaluate.cpp
+  heap_policy.cpp
   joint_set_meta.cpp
   model_spec.cpp
   numpy_random.cpp

@@ -6,11 +6,11 @@
 #include <fstream>
 
 #include <dlfcn.h>
-#include <malloc.h>
 
 #include <ATen/Parallel.h>
 
 #include "model/gcn_predictor.h"
+#include "model/heap_policy.h"
 #include "model/model_api.h"
 #include "model/trainer.h"
 #include "motion/file_io.h"
@@ -133,16 +133,6 @@ Status pack(const std::string& inDir, const std::string& outDir, bool half) {
   if (!predictor) return predictor.error();
   CheckpointMeta m = *meta;
   return saveCheckpoint(outDir, (*predictor)->net(), m, half);
-}
-
-// Training allocates and frees megabyte tensors every layer. glibc would hand each back to the
-// kernel and page-fault it in again on the next step (2.4x slower training, measured): keep freed
-// memory in the heap. Only for training: a viewer or an export has no such loop to speed up, and
-// should hand memory back.
-void keepFreedMemoryInTheHeap() {
-  mallopt(M_MMAP_THRESHOLD, 512 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 64 << 20);
 }
 
 class TorchModelApi final : public ModelApi {
