@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -110,6 +111,12 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text, std::opti
         case TextScanner::NumberStatus::TooLarge:
           return sc.errorAt(at, "value is outside the float range", "the file is corrupt");
       }
+      // The root translation is scaled when read (CMU: x 70), and must stay a float then.
+      if (got < 3 && !std::isfinite(float(v * clip.skeleton.rootTranslationScale)))
+        return sc.errorAt(at,
+                          "root position is outside the float range once scaled x" +
+                              std::to_string(int(clip.skeleton.rootTranslationScale)),
+                          "the file is corrupt; re-create it from the dataset");
       out[got] = static_cast<float>(v);
     }
     if (got < channels) {

@@ -493,6 +493,9 @@ inline std::vector<MalformedCase> malformedCases() {
                "value is not finite (NaN or infinity)", 2, 31});
   c.push_back({"expmap_past_float_range", "txt", expmapRow(99, "-1e39"),
                "value is outside the float range", 1, 31});
+  // CMU's root translation is scaled x70 when read: 1e38 is a float, 7e39 is not.
+  c.push_back({"expmap_cmu_root_past_float_range_scaled", "txt", "1e38" + expmapRow(117).substr(5),
+               "root position is outside the float range once scaled x70", 1, 1});
   c.push_back({"expmap_spaces", "txt", replaced(expmapRow(99), ",", " "),
                "expected ',' between values", 1, 7});  // at the second value
   c.push_back({"expmap_nul", "txt", expmapRow(99) + std::string("\0", 1) + expmapRow(99),
