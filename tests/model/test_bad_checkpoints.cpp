@@ -98,6 +98,14 @@ TEST(BadCheckpoints, BadFormsGiveClearApiErrors) {
     auto sd = readStateDictBytes(std::string_view(good).substr(0, cut), "cut.pt");
     EXPECT_FALSE(sd.ok()) << "cut at " << cut;
   }
+  // A record whose header claims far more bytes than it stores is refused before anything is
+  // allocated for it. The file is fuzz_state_dict's: reading it once took 20 s and gigabytes.
+  std::string forged = readText(testing::sourceDir() +
+                                "/tests/fuzz/regressions/state_dict/"
+                                "timeout-fe19244b14081182bc9cd03339ee422d9b77b724");
+  auto sd = readStateDictBytes(forged, "forged.pt");
+  ASSERT_FALSE(sd.ok());
+  EXPECT_NE(sd.error().what.find("claims"), std::string::npos) << sd.error().what;
 }
 
 std::string importCommand(const std::string& file, const std::string& arch, const std::string& out,
