@@ -87,6 +87,7 @@ class ZipArchive {
       return fail(path, "not a readable zip archive (" + why + ")");
     }
     zip_error_fini(&error);
+    archiveBytes_ = bytes.size();
     return okStatus();
   }
   std::vector<std::string> names() const {
@@ -104,11 +105,12 @@ class ZipArchive {
     if (!(st.valid & ZIP_STAT_SIZE) || st.size > limit)
       return fail(path, "record '" + name + "' is too large");
     // A record cannot hold more than its compressed bytes can expand to (stored: 1:1; deflate at
-    // most about 1032:1), so a forged size is refused before anything is allocated for it.
+    // most about 1032:1), and those lie inside the archive: a forged size is refused before
+    // anything is allocated for it.
     if (!(st.valid & ZIP_STAT_COMP_SIZE) || !(st.valid & ZIP_STAT_COMP_METHOD))
       return fail(path, "record '" + name + "' has no sizes");
     const double expansion = st.comp_method == ZIP_CM_STORE ? 1.0 : 1032.0;
-    if (double(st.size) > double(st.comp_size) * expansion + 64.0)
+    if (st.comp_size > archiveBytes_ || double(st.size) > double(st.comp_size) * expansion + 64.0)
       return fail(path, "record '" + name + "' claims " + std::to_string(st.size) +
                             " bytes but stores only " + std::to_string(st.comp_size));
     zip_file_t* f = zip_fopen(zip_, name.c_str(), 0);
@@ -127,6 +129,7 @@ class ZipArchive {
 
  private:
   zip_t* zip_ = nullptr;
+  size_t archiveBytes_ = 0;
 };
 
 // [SECTION] pickle values ------------------------------------------------------------------------

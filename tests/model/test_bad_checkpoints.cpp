@@ -99,13 +99,16 @@ TEST(BadCheckpoints, BadFormsGiveClearApiErrors) {
     EXPECT_FALSE(sd.ok()) << "cut at " << cut;
   }
   // A record whose header claims far more bytes than it stores is refused before anything is
-  // allocated for it. The file is fuzz_state_dict's: reading it once took 20 s and gigabytes.
-  std::string forged = readText(testing::sourceDir() +
-                                "/tests/fuzz/regressions/state_dict/"
-                                "timeout-fe19244b14081182bc9cd03339ee422d9b77b724");
-  auto sd = readStateDictBytes(forged, "forged.pt");
-  ASSERT_FALSE(sd.ok());
-  EXPECT_NE(sd.error().what.find("claims"), std::string::npos) << sd.error().what;
+  // allocated for it. The files are fuzz_state_dict's: reading them once took 20 s or 1.7 GB.
+  for (const char* name : {"timeout-fe19244b14081182bc9cd03339ee422d9b77b724",
+                           "oom-b5bcddf1ac41522c9f3e22dc7c438253641f797a"}) {
+    SCOPED_TRACE(name);
+    std::string forged =
+        readText(testing::sourceDir() + "/tests/fuzz/regressions/state_dict/" + name);
+    auto sd = readStateDictBytes(forged, "forged.pt");
+    ASSERT_FALSE(sd.ok());
+    EXPECT_NE(sd.error().what.find("claims"), std::string::npos) << sd.error().what;
+  }
 }
 
 std::string importCommand(const std::string& file, const std::string& arch, const std::string& out,
