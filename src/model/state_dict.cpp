@@ -169,9 +169,34 @@ struct PyObj {
   std::vector<std::int64_t> shape, stride;
 };
 
+// A pickle can build cycles (a list that holds itself), which shared_ptr alone would leak. Every
+// object made while one file is read is remembered, and its references are cleared when the read
+// ends (readStateDictBytes holds the arena).
+struct PyArena {
+  std::vector<std::weak_ptr<PyObj>> made;
+  PyArena* outer = nullptr;
+  PyArena();
+  ~PyArena();
+};
+thread_local PyArena* currentArena = nullptr;
+PyArena::PyArena() : outer(currentArena) {
+  currentArena = this;
+}
+PyArena::~PyArena() {
+  currentArena = outer;
+  for (const std::weak_ptr<PyObj>& w : made)
+    if (PyRef p = w.lock()) {
+      std::vector<PyRef> items;
+      std::vector<std::pair<PyRef, PyRef>> entries;
+      PyRef storage;
+      items.swap(p->items), entries.swap(p->entries), storage.swap(p->storage);
+    }
+}
+
 PyRef make(PyObj::Kind k) {
   auto p = std::make_shared<PyObj>();
   p->kind = k;
+  if (currentArena) currentArena->made.push_back(p);
   return p;
 }
 
@@ -676,6 +701,7 @@ double readElement(const char* p, DType d) {
 }  // namespace
 
 Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& path) {
+  PyArena arena;  // frees the pickle's objects, cycles included, on every way out
   switch (sniffCheckpointFile(bytes)) {
     case CheckpointFileKind::Zip:
       break;
