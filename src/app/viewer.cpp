@@ -268,12 +268,9 @@ void Viewer::matchFontFilter() {
 // and leaves both cores to the forecasts (under Xvfb nothing else limits the frame rate). No
 // export runs while it sleeps, so holding the UI gate meanwhile blocks nobody.
 void Viewer::waitForEvents() {
-  if (script_ || playing_ || pendingModels() > 0 || lastExport_.state == "running") {
-    glfwPollEvents();
-    return;
-  }
-  if (settleFrames_ > 0) {
-    --settleFrames_;
+  const bool busy = script_ || playing_ || pendingModels() > 0 || lastExport_.state == "running";
+  if (busy || settleFrames_ > 0) {
+    if (!busy) --settleFrames_;
     glfwPollEvents();
     return;
   }

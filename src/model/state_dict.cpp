@@ -169,37 +169,6 @@ struct PyObj {
   std::vector<std::int64_t> shape, stride;
 };
 
-// A pickle can build cycles (a list that holds itself), which shared_ptr alone would leak. Every
-// object made while one file is read is remembered, and its references are cleared when the read
-// ends (readStateDictBytes holds the arena).
-struct PyArena {
-  std::vector<std::weak_ptr<PyObj>> made;
-  PyArena* outer = nullptr;
-  PyArena();
-  ~PyArena();
-};
-thread_local PyArena* currentArena = nullptr;
-PyArena::PyArena() : outer(currentArena) {
-  currentArena = this;
-}
-PyArena::~PyArena() {
-  currentArena = outer;
-  for (const std::weak_ptr<PyObj>& w : made)
-    if (PyRef p = w.lock()) {
-      std::vector<PyRef> items;
-      std::vector<std::pair<PyRef, PyRef>> entries;
-      PyRef storage;
-      items.swap(p->items), entries.swap(p->entries), storage.swap(p->storage);
-    }
-}
-
-PyRef make(PyObj::Kind k) {
-  auto p = std::make_shared<PyObj>();
-  p->kind = k;
-  if (currentArena) currentArena->made.push_back(p);
-  return p;
-}
-
 bool storageDType(const std::string& global, DType& out) {
   static const std::map<std::string, DType> kTypes = {
       {"torch.FloatStorage", DType::Float32},  {"torch.HalfStorage", DType::Float16},
@@ -235,6 +204,20 @@ size_t dtypeSize(DType d) {
 class Unpickler {
  public:
   Unpickler(std::string_view data, std::string path) : d_(data), path_(std::move(path)) {}
+  // A pickle can build cycles (a list that holds itself), which shared_ptr alone would leak: the
+  // references of every object it made are cleared when the Unpickler goes, so keep it alive for
+  // as long as its result is used.
+  ~Unpickler() {
+    for (const std::weak_ptr<PyObj>& w : made_)
+      if (PyRef p = w.lock()) {
+        std::vector<PyRef> items;
+        std::vector<std::pair<PyRef, PyRef>> entries;
+        PyRef storage;
+        items.swap(p->items), entries.swap(p->entries), storage.swap(p->storage);
+      }
+  }
+  Unpickler(const Unpickler&) = delete;
+  Unpickler& operator=(const Unpickler&) = delete;
 
   Result<PyRef> run() {
     for (;;) {
@@ -250,6 +233,12 @@ class Unpickler {
   }
 
  private:
+  PyRef make(PyObj::Kind k) {
+    auto p = std::make_shared<PyObj>();
+    p->kind = k;
+    made_.push_back(p);
+    return p;
+  }
   Error fail(const std::string& what) const {
     return makeError(
         path_, 0, 0,
@@ -620,6 +609,7 @@ class Unpickler {
 
   std::string_view d_;
   std::string path_;
+  std::vector<std::weak_ptr<PyObj>> made_;  // everything make() returned (see ~Unpickler)
   size_t p_ = 0;
   bool done_ = false;
   std::vector<PyRef> stack_;
@@ -701,7 +691,6 @@ double readElement(const char* p, DType d) {
 }  // namespace
 
 Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& path) {
-  PyArena arena;  // frees the pickle's objects, cycles included, on every way out
   switch (sniffCheckpointFile(bytes)) {
     case CheckpointFileKind::Zip:
       break;
@@ -725,7 +714,8 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
   if (prefix.empty()) return ZipArchive::fail(path, "the archive has no data.pkl");
   auto pkl = zip.read(prefix + "data.pkl", path, size_t(256) << 20);
   if (!pkl) return pkl.error();
-  auto root = Unpickler(*pkl, path).run();
+  Unpickler unpickler(*pkl, path);  // outlives everything read from `root` below
+  auto root = unpickler.run();
   if (!root) return root.error();
 
   StateDict out;

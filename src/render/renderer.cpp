@@ -1,7 +1,6 @@
 // Scene rendering (see renderer.h).
 //
 // [SECTION] meshes
-// [SECTION] multisampled target (optional)
 // [SECTION] drawing
 #include "render/renderer.h"
 
@@ -86,9 +85,6 @@ Renderer::~Renderer() {
     if (m->indices) glDeleteBuffers(1, &m->indices);
   }
   if (instanceBuffer_) glDeleteBuffers(1, &instanceBuffer_);
-  if (msFramebuffer_) glDeleteFramebuffers(1, &msFramebuffer_);
-  if (msColor_) glDeleteRenderbuffers(1, &msColor_);
-  if (msDepth_) glDeleteRenderbuffers(1, &msDepth_);
 }
 
 void Renderer::buildMeshes() {
@@ -134,8 +130,7 @@ void Renderer::buildMeshes() {
   glBindVertexArray(0);
 }
 
-Status Renderer::init(int samples) {
-  samples_ = samples;
+Status Renderer::init() {
   MOCAST_TRY(skeletonShader_.build("skeleton"));
   MOCAST_TRY(floorShader_.build("floor"));
   MOCAST_TRY(shadowShader_.build("shadow"));
@@ -146,47 +141,18 @@ Status Renderer::init(int samples) {
   return okStatus();
 }
 
-// [SECTION] multisampled target (optional) -------------------------------------------------------
-// ------------------------------------------------------------------------
-
-void Renderer::ensureTargets(int width, int height) {
-  if (width == targetWidth_ && height == targetHeight_ && msFramebuffer_) return;
-  targetWidth_ = width;
-  targetHeight_ = height;
-  if (!msFramebuffer_) {
-    glGenFramebuffers(1, &msFramebuffer_);
-    glGenRenderbuffers(1, &msColor_);
-    glGenRenderbuffers(1, &msDepth_);
-  }
-  glBindRenderbuffer(GL_RENDERBUFFER, msColor_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
-}
-
 // [SECTION] drawing ------------------------------------------------------------------------------
 
 void Renderer::render(const Scene& scene, GLuint target, int width, int height) {
-  // Without multisampling the scene goes straight into the target: llvmpipe copies a blit
-  // through a textured draw, which costs as much as the scene.
-  const bool multisampled = samples_ > 1;
-  if (multisampled) ensureTargets(width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, multisampled ? msFramebuffer_ : target);
+  // The edges are anti-aliased in the shaders, so the scene goes straight into the target: on
+  // llvmpipe 4x MSAA cost more than the rest of the frame, and a resolve blit is a textured draw.
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   for (const View& view : scene.views) drawView(scene, view);
   glDisable(GL_SCISSOR_TEST);
-  if (multisampled) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, target);
-  }
   MOCAST_GL_CHECK();
 }
 

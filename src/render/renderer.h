@@ -20,11 +20,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Needs a current GL 3.3 core context. The edges are anti-aliased in the shaders, so
-  // multisampling is off by default: on llvmpipe 4x MSAA costs more than the rest of the frame.
-  Status init(int samples = 1);
+  // Needs a current GL 3.3 core context.
+  Status init();
   // Draws every view of `scene` into framebuffer `target` (0 = the default) of the given size.
-  // Without multisampling the target needs a depth buffer (both default framebuffers have one).
+  // The target needs a depth buffer (both default framebuffers have one).
   void render(const Scene& scene, GLuint target, int width, int height);
   // Reads the framebuffer `target` back, top row first.
   Image readPixels(GLuint target, int width, int height) const;
@@ -35,14 +34,11 @@ class Renderer {
     GLsizei indexCount = 0;
   };
   void buildMeshes();
-  void ensureTargets(int width, int height);
   void drawView(const Scene& scene, const View& view);
 
   ShaderProgram skeletonShader_, floorShader_, shadowShader_;
   Mesh box_, quad_;
   GLuint instanceBuffer_ = 0;
-  GLuint msFramebuffer_ = 0, msColor_ = 0, msDepth_ = 0;
-  int samples_ = 1, targetWidth_ = 0, targetHeight_ = 0;
 };
 
 }  // namespace mocast::render
