@@ -149,7 +149,7 @@ void Viewer::openPath(const std::string& path) {
     return loadCheckpointAsync(path);
   }
   stopForecasts();
-  Status s = session_.openClip(path, options_.load, options_.mapping);
+  Status s = session_.openClip(path, loadOptionsFor(path), options_.mapping);
   if (!s.ok()) {
     message(s.error().format());
     restartForecasts();
@@ -159,6 +159,40 @@ void Viewer::openPath(const std::string& path) {
   cameraFramed_ = false;
   session_.setPredictionStart(std::max(session_.inputN(), session_.frameCount() / 3));
   status_ = "opened " + path;
+  restartForecasts();
+}
+
+// The command line's --units and --up win over what was remembered for the file.
+motion::LoadOptions Viewer::loadOptionsFor(const std::string& path) const {
+  motion::LoadOptions o = options_.load;
+  if (const ClipOverride* kept = settings_.clipOverride(path)) {
+    if (!o.units) o.units = motion::parseUnits(kept->units);
+    if (!o.up) o.up = motion::parseUpAxis(kept->up);
+  }
+  return o;
+}
+
+void Viewer::setClipUnits(const std::string& units, const std::string& up) {
+  if (!session_.hasClip()) return message("open a clip before choosing its units");
+  if ((!units.empty() && !motion::parseUnits(units)) || (!up.empty() && !motion::parseUpAxis(up)))
+    return message("unknown units '" + units + "' or up axis '" + up +
+                   "'\nhint: units are mm, cm, m, in, ft or cmu; the up axis is y or z");
+  const std::string path = session_.clip().path;
+  // A choice made in the window replaces the command line's for the rest of the run.
+  options_.load.units.reset();
+  options_.load.up.reset();
+  settings_.setClipOverride(path, {units, up});
+  const int start = session_.predictionStart(), horizon = session_.horizon();
+  stopForecasts();
+  if (Status s = session_.openClip(path, loadOptionsFor(path), options_.mapping); !s.ok()) {
+    message(s.error().format());
+  } else {
+    session_.setPredictionStart(start);
+    session_.setHorizon(horizon);
+    cameraFramed_ = false;  // the figure changed size
+    status_ = "units " + std::string(motion::unitsName(session_.clip().units.units)) +
+              ", up axis " + std::string(motion::upAxisName(session_.clip().up));
+  }
   restartForecasts();
 }
 

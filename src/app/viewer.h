@@ -50,6 +50,9 @@ class Viewer {
   // ---- actions (the command table, scripts and panels call these) ----
   void openPath(const std::string& path);  // a clip file or a checkpoint folder
   void openDemo();
+  // Reads the open clip again in these units and up axis ("" = detected), keeping the
+  // prediction start, and remembers the choice for that file.
+  void setClipUnits(const std::string& units, const std::string& up);
   void addZeroVelocity();
   void togglePlay() { playing_ = !playing_; }
   void stepHorizon(int delta);
@@ -102,6 +105,7 @@ class Viewer {
   void saveScreenshot();
   void pollExport();
   ViewSettings viewSettings() const;
+  motion::LoadOptions loadOptionsFor(const std::string& path) const;
 
   std::unique_ptr<render::WindowContext> window_;
   std::unique_ptr<render::Renderer> renderer_;

@@ -277,6 +277,48 @@ struct ViewerPanels {
     if (ImGui::Button("+ zero-velocity")) v.addZeroVelocity();
   }
 
+  // Two combos: "auto: <guess>" first, then every unit (up axis). Picking one reads the clip
+  // again and remembers the choice for the file.
+  static void unitsChoice(Viewer& v, const motion::Clip& c) {
+    static constexpr motion::Units kUnits[] = {motion::Units::Millimetre, motion::Units::Centimetre,
+                                               motion::Units::Metre,      motion::Units::Inch,
+                                               motion::Units::Foot,       motion::Units::CmuUnit};
+    auto name = [](motion::Units u) { return std::string(motion::unitsName(u)); };
+    std::string units = c.units.overridden ? name(c.units.units) : "";
+    std::string up = c.upOverridden ? std::string(motion::upAxisName(c.up)) : "";
+    bool changed = false;
+    auto comboWidth = [](const char* widest) {
+      return ImGui::CalcTextSize(widest).x + 2 * ImGui::GetStyle().FramePadding.x +
+             ImGui::GetFrameHeight();
+    };
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("units");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(comboWidth("auto: cmu"));
+    std::string autoUnits = "auto: " + name(c.units.detected);
+    if (ImGui::BeginCombo("##units", units.empty() ? autoUnits.c_str() : units.c_str())) {
+      if (ImGui::Selectable(autoUnits.c_str(), units.empty())) units.clear(), changed = true;
+      for (motion::Units u : kUnits)
+        if (ImGui::Selectable(name(u).c_str(), units == name(u))) units = name(u), changed = true;
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::TextUnformatted("up");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(comboWidth("auto: y"));
+    std::string autoUp = "auto: " + std::string(motion::upAxisName(c.detectedUp));
+    if (ImGui::BeginCombo("##up", up.empty() ? autoUp.c_str() : up.c_str())) {
+      if (ImGui::Selectable(autoUp.c_str(), up.empty())) up.clear(), changed = true;
+      for (const char* axis : {"y", "z"})
+        if (ImGui::Selectable(axis, up == axis)) up = axis, changed = true;
+      ImGui::EndCombo();
+    }
+    if (c.units.unusualHeight && !c.units.overridden)
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "check the units:");
+    ImGui::TextWrapped("%s", c.units.reason.c_str());
+    if (changed) v.setClipUnits(units, up);
+  }
+
   static void info(Viewer& v) {
     Session& s = v.session();
     ImGui::Spacing();
@@ -295,9 +337,13 @@ struct ViewerPanels {
       ImGui::TextWrapped(
           "models see every %d frames, labelled %g Hz (LearnTrajDep); 1 step = %.1f ms real",
           c.datasetStep, c.datasetFps, s.realFrameMs());
-    ImGui::TextWrapped("units: %s (%s)", std::string(motion::unitsName(c.units.units)).c_str(),
-                       c.units.reason.c_str());
-    ImGui::Text("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
+    if (c.format == motion::Format::Bvh) {
+      unitsChoice(v, c);
+    } else {  // the dataset defines its unit and axes; the models depend on them
+      ImGui::TextWrapped("units: %s (%s)", std::string(motion::unitsName(c.units.units)).c_str(),
+                         c.units.reason.c_str());
+      ImGui::Text("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
+    }
     if (const motion::MappedMotion* m = s.mapped()) {
       const motion::MapBinding& b = m->binding();
       ImGui::TextWrapped(

@@ -32,6 +32,14 @@ Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path
 
 namespace {
 
+std::string clipUnits(const Viewer& v) {
+  return v.session().hasClip() ? std::string(motion::unitsName(v.session().clip().units.units))
+                               : "";
+}
+std::string clipUp(const Viewer& v) {
+  return v.session().hasClip() ? std::string(motion::upAxisName(v.session().clip().up)) : "";
+}
+
 // The Export dialog's form from a script step; "" or what is wrong with the step.
 std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
   if (!j.is_object()) return "export takes an object of options";
@@ -140,6 +148,10 @@ void ViewerScript::step(Viewer& viewer) {
     if (s.contains("cancel_export")) viewer.cancelExport();
     if (s.contains("set_start")) viewer.session().setPredictionStart(s["set_start"].get<int>());
     if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
+    if (s.contains("set_units")) {  // {"set_units": {"units": "mm", "up": ""}}, "" = detected
+      const auto& u = s["set_units"];
+      viewer.setClipUnits(u.value("units", std::string()), u.value("up", std::string()));
+    }
     if (s.contains("toggle_track")) {
       size_t i = s["toggle_track"].get<size_t>();
       if (i < viewer.session().tracks().size())
@@ -157,6 +169,10 @@ void ViewerScript::step(Viewer& viewer) {
         fail("heat differs");
       if (e.contains("tracks") && e["tracks"].get<size_t>() != viewer.session().tracks().size())
         fail("tracks: " + std::to_string(viewer.session().tracks().size()));
+      if (e.contains("units") && e["units"].get<std::string>() != clipUnits(viewer))
+        fail("units are " + clipUnits(viewer));
+      if (e.contains("up") && e["up"].get<std::string>() != clipUp(viewer))
+        fail("up axis is " + clipUp(viewer));
       if (e.contains("horizon") && e["horizon"].get<int>() != viewer.session().horizon())
         fail("horizon is " + std::to_string(viewer.session().horizon()));
       if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
@@ -252,6 +268,8 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"tracks", viewer.session().tracks().size()},
         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
         {"horizon", viewer.session().horizon()},
+        {"units", clipUnits(viewer)},
+        {"up", clipUp(viewer)},
         {"camera_yaw", viewer.camera_.yawDegrees},
         {"camera_distance", viewer.camera_.distance}}},
       {"export", exportJson(viewer.lastExport())},

@@ -7,7 +7,8 @@
 // Steps: {"open": PATH}, {"wait_models": true}, {"wait_forecasts": true}, {"frames": N},
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
 // {"scroll": STEPS}, {"set_start": S}, {"set_horizon": H}, {"toggle_track": I},
-// {"screenshot": PATH}, {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H,
+// {"set_units": {"units": "mm", "up": "z"}} ("" = detected), {"screenshot": PATH},
+// {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H, "units": U, "up": A,
 // "export": "none|running|done|cancelled|failed", "export_dialog": B}}. Exports: {"command":
 // "export"} opens the dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH", "fps": N,
 // "range": "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}} fills its form

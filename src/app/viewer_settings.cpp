@@ -45,6 +45,10 @@ void ViewerSettings::load() {
   if (j.contains("recent_files") && j["recent_files"].is_array())
     for (const auto& f : j["recent_files"])
       if (f.is_string()) recentFiles.push_back(f.get<std::string>());
+  if (j.contains("clip_overrides") && j["clip_overrides"].is_object())
+    for (const auto& [path, o] : j["clip_overrides"].items())
+      if (o.is_object())
+        clipOverrides[path] = {o.value("units", std::string()), o.value("up", std::string())};
 }
 
 bool ViewerSettings::save() const {
@@ -53,14 +57,37 @@ bool ViewerSettings::save() const {
   MOCAST_VIEWER_SETTINGS(MOCAST_SAVE)
 #undef MOCAST_SAVE
   j["recent_files"] = recentFiles;
+  j["clip_overrides"] = nlohmann::json::object();
+  for (const auto& [path, o] : clipOverrides)
+    j["clip_overrides"][path] = {{"units", o.units}, {"up", o.up}};
   fs::path p(configPath());
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
   return writeFileAtomic(p.string(), j.dump(2) + "\n").ok();
 }
 
+namespace {
+std::string settingsKey(const std::string& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec);
+  return (ec ? fs::path(path) : absolute).lexically_normal().string();
+}
+}  // namespace
+
+const ClipOverride* ViewerSettings::clipOverride(const std::string& path) const {
+  auto it = clipOverrides.find(settingsKey(path));
+  return it == clipOverrides.end() ? nullptr : &it->second;
+}
+
+void ViewerSettings::setClipOverride(const std::string& path, const ClipOverride& o) {
+  if (o.units.empty() && o.up.empty())
+    clipOverrides.erase(settingsKey(path));
+  else
+    clipOverrides[settingsKey(path)] = o;
+}
+
 void ViewerSettings::addRecent(const std::string& path) {
-  std::string absolute = fs::absolute(path).lexically_normal().string();
+  std::string absolute = settingsKey(path);
   recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), absolute),
                     recentFiles.end());
   recentFiles.insert(recentFiles.begin(), absolute);

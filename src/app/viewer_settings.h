@@ -3,6 +3,7 @@
 // $MOCAST_CONFIG_DIR/viewer.json), and every one can be set with --flag=value.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,16 +28,26 @@ namespace mocast::app {
     "sort the per-joint error bars")                                                       \
   X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")
 
+// Units and up axis picked for one clip file, remembered for the next time it opens (viewer.md
+// §2, row 15). An empty field keeps the detected value.
+struct ClipOverride {
+  std::string units;  // "mm", "cm", "m", "in", "ft", "cmu" or ""
+  std::string up;     // "y", "z" or ""
+};
+
 struct ViewerSettings {
 #define MOCAST_DECLARE(type, name, key, flag, def, help) type name = def;
   MOCAST_VIEWER_SETTINGS(MOCAST_DECLARE)
 #undef MOCAST_DECLARE
-  std::vector<std::string> recentFiles;  // most recent first
+  std::vector<std::string> recentFiles;               // most recent first
+  std::map<std::string, ClipOverride> clipOverrides;  // by absolute path
 
   void addFlags(CLI::App* cmd);
   void load();        // from the config file, silently keeping defaults for what is absent
   bool save() const;  // atomically
   void addRecent(const std::string& path);
+  const ClipOverride* clipOverride(const std::string& path) const;       // nullptr: none kept
+  void setClipOverride(const std::string& path, const ClipOverride& o);  // empty o forgets it
   static std::string configPath();
 };
 

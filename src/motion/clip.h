@@ -39,6 +39,8 @@ struct Clip {
 
   UnitsDecision units;  // what the positions' unit is, how it was decided
   UpAxis up = UpAxis::Y;
+  UpAxis detectedUp = UpAxis::Y;  // the guess, kept when the user overrides it
+  bool upOverridden = false;
 
   std::vector<Warning> warnings;
 

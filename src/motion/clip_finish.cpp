@@ -30,12 +30,15 @@ void finishClip(Clip& clip, const LoadOptions& options) {
     clip.values.erase(clip.values.begin(), clip.values.begin() + skip * stride);
     clip.frameCount -= skip;
   }
-  clip.up = options.up ? *options.up : detectUpAxis(clip);
+  clip.detectedUp = detectUpAxis(clip);
+  clip.up = options.up ? *options.up : clip.detectedUp;
+  clip.upOverridden = options.up.has_value();
   clip.units = detectUnits(clip);
   if (options.units) {
     clip.units.units = *options.units;
     clip.units.overridden = true;
-    clip.units.reason = "set by the user";
+    clip.units.reason = "set by the user; the guess was " +
+                        std::string(unitsName(clip.units.detected)) + ": " + clip.units.reason;
   }
 }
 

@@ -143,7 +143,8 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text, std::opti
   clip.frameCount = rows;
   finishClip(clip, options);
   if (!options.units) {
-    clip.units.units = Units::Millimetre;
+    clip.units.units = clip.units.detected = Units::Millimetre;
+    clip.units.unusualHeight = false;  // the dataset defines its unit
     clip.units.reason = clip.format == Format::H36m
                             ? "the H3.6M skeleton is defined in mm"
                             : "the CMU skeleton (offsets x 70) is read as mm, as LearnTrajDep does";

@@ -19,6 +19,9 @@ constexpr Units kAllUnits[] = {Units::Millimetre, Units::Centimetre, Units::Metr
                                Units::Inch,       Units::Foot,       Units::CmuUnit};
 constexpr double kTypicalHeightMm = 1700.0;
 constexpr double kSpanPerHeight = 1.5;
+// Beyond this factor from the typical height no adult fits (and the Bandai actors, whose rest
+// skeleton has no fingers, still read 1.32 m), so the unit is likely not a standard one.
+constexpr double kUnusualHeightFactor = 1.35;
 
 // Bone vectors: the OFFSETs, or the first frame's values where position channels replace them.
 // A joint whose position channels move over the clip carries the body's travel, not a bone
@@ -169,11 +172,18 @@ UnitsDecision detectUnits(const Clip& clip) {
     double miss = std::fabs(std::log(d.figureHeight * millimetresPer(u) / kTypicalHeightMm));
     if (miss < best) best = miss, d.units = u;
   }
-  char buf[200];
+  d.detected = d.units;
+  const double metres = d.figureHeight * millimetresPer(d.units) / 1000.0;
+  d.unusualHeight = best > std::log(kUnusualHeightFactor);
+  char buf[320];
   std::snprintf(buf, sizeof buf,
-                "bones span %.4g units end to end, a figure about %.4g tall: %.2f m in %s", span,
-                d.figureHeight, d.figureHeight * millimetresPer(d.units) / 1000.0,
-                std::string(unitsName(d.units)).c_str());
+                "bones span %.4g units end to end, a figure about %.4g tall: %.2f m in %s%s", span,
+                d.figureHeight, metres, std::string(unitsName(d.units)).c_str(),
+                !d.unusualHeight ? ""
+                : metres > 1.7   ? "; taller than a person, so the file may use a unit of its "
+                                   "own: if the figure looks wrong, pick the units"
+                                 : "; shorter than an adult, so the file may use a unit of its "
+                                   "own: if the figure looks wrong, pick the units");
   d.reason = buf;
   return d;
 }

@@ -21,9 +21,11 @@ std::optional<UpAxis> parseUpAxis(std::string_view s);
 
 struct UnitsDecision {
   Units units = Units::Millimetre;
-  double figureHeight = 0.0;  // estimated standing height, in file units
-  bool overridden = false;    // set by the user instead of detected
-  std::string reason;         // one line: why this unit was chosen
+  Units detected = Units::Millimetre;  // the guess, kept when the user overrides it
+  double figureHeight = 0.0;           // estimated standing height, in file units
+  bool overridden = false;             // set by the user instead of detected
+  bool unusualHeight = false;  // even the best guess reads no adult height (a non-standard unit)
+  std::string reason;          // one line: why this unit was chosen
 
   double mmPerUnit() const { return millimetresPer(units); }
 };
@@ -33,7 +35,8 @@ UpAxis detectUpAxis(const Clip& clip);
 
 // Guesses units from the skeleton's size. The longest joint-to-joint path through the rest-pose
 // bones (fingertip to toe) is about 1.5 standing heights for a human, whatever the pose of the
-// rest skeleton; the unit that reads that height closest to 1.7 m wins.
+// rest skeleton; the unit that reads that height closest to 1.7 m wins. When even that reading is
+// outside 1.26-2.3 m the file likely uses a unit of its own, and the reason says so.
 UnitsDecision detectUnits(const Clip& clip);
 
 }  // namespace mocast::motion

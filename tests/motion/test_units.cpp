@@ -1,9 +1,11 @@
 // Units and up-axis detection on one synthetic skeleton written in metres, centimetres,
 // millimetres and inches (and Z-up), and on the H3.6M skeleton written out as BVH.
 #include <cstdio>
+#include <filesystem>
 
 #include "motion/bvh_reader.h"
 #include "motion/bvh_writer.h"
+#include "motion/load.h"
 #include "motion/units.h"
 #include "motion_test_util.h"
 
@@ -126,6 +128,35 @@ TEST(Units, NamesAndFactors) {
   EXPECT_FALSE(motion::parseUnits("parsec").has_value());
   EXPECT_EQ(motion::parseUpAxis("Z"), motion::UpAxis::Z);
   EXPECT_FALSE(motion::parseUpAxis("x").has_value());
+}
+
+// Every shared BVH file reads as a person in its guessed unit, except cmu_102_01, which is in a
+// unit of its own (its rest pose stands 239 units tall, 9.3 times cmu_01_01's 25.7 CMU units):
+// even the nearest standard unit, cm, gives 2.6 m, so the reason tells the user to check.
+TEST(Units, OnlyTheNonStandardClipIsFlagged) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(sharedData() + "/bvh")) {
+    if (entry.path().extension() != ".bvh") continue;
+    motion::Clip clip = loadOrFail(entry.path().string());
+    const bool odd = entry.path().filename().string().rfind("cmu_102_01", 0) == 0;
+    SCOPED_TRACE(entry.path().filename().string() + ": " + clip.units.reason);
+    EXPECT_EQ(clip.units.unusualHeight, odd);
+    EXPECT_EQ(clip.units.reason.find("pick the units") != std::string::npos, odd);
+    ++files;
+  }
+  EXPECT_GE(files, 10);
+  // Overriding keeps the guess and says it was overridden.
+  motion::LoadOptions o;
+  o.units = motion::Units::Millimetre;
+  o.up = motion::UpAxis::Z;
+  auto clip = motion::loadClip(sharedData() + "/bvh/cmu_102_01_basketball_right_wide_turn.bvh", o);
+  ASSERT_TRUE(clip.ok());
+  EXPECT_EQ(clip->units.units, motion::Units::Millimetre);
+  EXPECT_EQ(clip->units.detected, motion::Units::Centimetre);
+  EXPECT_TRUE(clip->units.overridden);
+  EXPECT_EQ(clip->up, motion::UpAxis::Z);
+  EXPECT_EQ(clip->detectedUp, motion::UpAxis::Y);
+  EXPECT_TRUE(clip->upOverridden);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "render/image.h"
 #include "test_support.h"
+#include "viewer_run.h"
 
 namespace mocast {
 namespace {
@@ -37,26 +38,9 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   ASSERT_TRUE(display && *display)
       << "the viewer test needs a display: run it under xvfb-run -a (scripts/test does)";
   std::string scratch = testing::scratchDir("gui-tour");
-  std::string source = testing::sourceDir();
-  std::ifstream in(source + "/tests/gui/viewer_tour.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string script = std::regex_replace(text.str(), std::regex("\\$\\{SCRATCH\\}"), scratch);
-  std::string scriptPath = scratch + "/tour.json";
-  std::ofstream(scriptPath) << script;
-  std::string report = scratch + "/report.json";
-  std::string command = "cd '" + source + "' && MOCAST_CONFIG_DIR='" + scratch + "' '" +
-                        testing::buildDir() + "/mocast' view --hidden --no-save --script '" +
-                        scriptPath + "' --script-report '" + report + "' > '" + scratch +
-                        "/log.txt' 2>&1";
-  int status = std::system(command.c_str());
-  std::ifstream logIn(scratch + "/log.txt");
-  std::stringstream log;
-  log << logIn.rdbuf();
-  ASSERT_EQ(status, 0) << log.str();
-
-  std::ifstream reportIn(report);
-  nlohmann::json r = nlohmann::json::parse(reportIn);
+  nlohmann::json r = testing::runViewerScript(
+      testing::slurpText(testing::sourceDir() + "/tests/gui/viewer_tour.json"), scratch);
+  ASSERT_TRUE(r.is_object());
   EXPECT_EQ(r["gl_errors"], 0);
   EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
   EXPECT_EQ(r["steps_run"], r["steps"]);
@@ -81,6 +65,48 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   int w = overlay->width, h = overlay->height;
   EXPECT_GT(shareNear(*overlay, 0, 0, w, h, 0xcc, 0x79, 0xa7, 40), 0.0005);
   EXPECT_GT(shareNear(*heat, 0, 0, w / 3, h / 4, 0xfd, 0xe7, 0x37, 30), 0.0005);
+}
+
+// cmu_102_01 is a CMU clip in a unit of its own (about 6 mm): the best standard guess, cm, reads a
+// 2.6 m figure, so the viewer says to check it. A unit picked in the window is used at once,
+// kept for that file only, and the command line's --units still wins over it.
+TEST(ViewerWindow, UnitsPickedInTheWindowAreKeptForThatFile) {
+  const char* display = std::getenv("DISPLAY");
+  ASSERT_TRUE(display && *display) << "the viewer test needs a display: run it under xvfb-run -a";
+  const std::string scratch = testing::scratchDir("gui-units");
+  const std::string odd = testing::sharedData() + "/bvh/cmu_102_01_basketball_right_wide_turn.bvh";
+  const std::string other = testing::sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh";
+
+  testing::ViewerRun first{"'" + odd + "'", true, "first.txt"};
+  nlohmann::json r = testing::runViewerScript(R"([
+      {"frames": 2}, {"expect": {"units": "cm", "up": "y"}},
+      {"set_start": 150}, {"set_units": {"units": "mm", "up": ""}}, {"frames": 3},
+      {"expect": {"units": "mm", "up": "y", "start": 150}}])",
+                                              scratch, first);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
+  EXPECT_EQ(r["steps_run"], r["steps"]);
+  EXPECT_EQ(r["gl_errors"], 0);
+  // The camera framed the figure again: a tenth of the size, so much closer.
+  const double mmDistance = r["state"]["camera_distance"].get<double>();
+
+  testing::ViewerRun again{"'" + odd + "'", false, "again.txt"};
+  r = testing::runViewerScript(R"([{"frames": 3}, {"expect": {"units": "mm"}}])", scratch, again);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_TRUE(r["failures"].empty()) << "not remembered: " << r["failures"].dump(1);
+  EXPECT_NEAR(r["state"]["camera_distance"].get<double>(), mmDistance, 1e-6 * mmDistance);
+
+  testing::ViewerRun cli{"--units cm '" + odd + "'", false, "cli.txt"};
+  r = testing::runViewerScript(R"([{"frames": 3}, {"expect": {"units": "cm"}}])", scratch, cli);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_TRUE(r["failures"].empty()) << "--units should win: " << r["failures"].dump(1);
+  EXPECT_GT(r["state"]["camera_distance"].get<double>(), 3.0 * mmDistance);
+
+  testing::ViewerRun otherFile{"'" + other + "'", false, "other.txt"};
+  r = testing::runViewerScript(R"([{"frames": 3}, {"expect": {"units": "cmu"}}])", scratch,
+                               otherFile);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_TRUE(r["failures"].empty()) << "another file kept its guess: " << r["failures"].dump(1);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "test_support.h"
+#include "viewer_run.h"
 
 namespace mocast {
 namespace {
@@ -21,27 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return testing::slurpText(path);
 }
 
-// Runs the script with ${SCRATCH} replaced; returns the report, or fails with the viewer's log.
 nlohmann::json runScript(const std::string& name, const std::string& scratch) {
-  const std::string source = testing::sourceDir();
-  std::string script = std::regex_replace(slurp(source + "/tests/gui/" + name),
-                                          std::regex("\\$\\{SCRATCH\\}"), scratch);
-  const std::string scriptPath = scratch + "/script.json", report = scratch + "/report.json";
-  std::ofstream(scriptPath) << script;
-  const std::string command = "cd '" + source + "' && MOCAST_CONFIG_DIR='" + scratch + "' '" +
-                              testing::buildDir() + "/mocast' view --hidden --no-save --script '" +
-                              scriptPath + "' --script-report '" + report + "' > '" + scratch +
-                              "/log.txt' 2>&1";
-  int status = std::system(command.c_str());
-  EXPECT_EQ(status, 0) << slurp(scratch + "/log.txt");
-  if (!fs::exists(report)) return nlohmann::json();
-  return nlohmann::json::parse(slurp(report));
+  return testing::runViewerScript(slurp(testing::sourceDir() + "/tests/gui/" + name), scratch);
 }
 
 TEST(ViewerExport, DialogWritesGifAndGlbAndACancelLeavesNothing) {
