@@ -65,11 +65,17 @@ Status applyStateDict(GcnNet& net, const StateDict& weights, const std::string& 
   return okStatus();
 }
 
+// Float16 reaches only 65504. BatchNorm's running variance of DCT coefficients in mm can pass
+// that (the CMU LTD run's bn1 reached 3e5), so a tensor beyond the range stays float32; loading
+// reads either dtype.
 std::string stateDictBytes(GcnNet& net, bool half) {
+  constexpr double kFloat16Max = 65504.0;
   c10::Dict<std::string, at::Tensor> dict;
   auto put = [&](const std::string& name, const torch::Tensor& t) {
     torch::Tensor v = t.detach().contiguous().clone();
-    if (half && v.is_floating_point()) v = v.to(torch::kFloat16);
+    if (half && v.is_floating_point() && v.numel() > 0 &&
+        v.abs().max().item<double>() <= kFloat16Max)
+      v = v.to(torch::kFloat16);
     dict.insert(name, v);
   };
   for (const auto& p : net.named_parameters()) put(p.key(), p.value());

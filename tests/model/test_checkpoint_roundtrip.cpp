@@ -2,6 +2,7 @@
 // under PyTorch's own state_dict names and gives the same output there (float32 and float16), and
 // float16 packing (`mocast pack-checkpoint --half`) changes the eval MPJPE on the real CMU test
 // set by less than 0.05 mm for briefly trained models of both architectures.
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -143,6 +144,44 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
     EXPECT_LT(worstCell, 0.05);
     EXPECT_GT(worstWindow, 0.0);  // the packing really changed the weights
   }
+}
+
+// The finished CMU LTD run's bn1.running_var reached 3e5, past float16's 65504: packed naively it
+// became infinite and the checkpoint was refused as diverged. Such tensors stay float32.
+TEST(CheckpointRoundTrip, HalfPackingKeepsValuesBeyondFloat16Range) {
+  const std::string root = scratchDir("half-range");
+  ModelSpec spec;
+  spec.arch = Arch::Ltd;
+  ASSERT_TRUE(applyPreset("cmu-3d-10-25", spec));
+  torch::manual_seed(7);
+  auto net = makeNet(spec);
+  {
+    torch::NoGradGuard guard;
+    for (auto& b : net->named_buffers())
+      if (b.key() == "bn1.running_var") b.value().uniform_(1e5, 4e5);
+  }
+  net->eval();
+  const std::string full = root + "/ltd", half = full + "-half";
+  ASSERT_TRUE(saveCheckpoint(full, *net, metaFor(spec, "ltd-big-variance"), false).ok());
+  auto packed = runProcess(shellQuote(mocastBinary()) + " pack-checkpoint " + shellQuote(full) +
+                           " --out " + shellQuote(half) + " --half");
+  ASSERT_EQ(packed.status, 0) << packed.err;
+  auto a = loadGcnPredictor(full), b = loadGcnPredictor(half);
+  ASSERT_TRUE(a.ok()) << a.error().format();
+  ASSERT_TRUE(b.ok()) << "the packed checkpoint must load: " << b.error().format();
+  // Still about half the size: only the buffers and out-of-range tensors kept float32.
+  EXPECT_LT(fs::file_size(half + "/weights.pt") * 1.8, fs::file_size(full + "/weights.pt"));
+  std::vector<float> in(size_t(spec.inputN) * spec.nodeCount), outA(size_t(spec.outputN) * spec.nodeCount),
+      outB(outA.size());
+  for (size_t i = 0; i < in.size(); ++i) in[i] = float(100.0 * std::sin(0.37 * double(i)));
+  (*a)->predictNodes(in.data(), 1, outA.data());
+  (*b)->predictNodes(in.data(), 1, outB.data());
+  double worst = 0;
+  for (size_t i = 0; i < outA.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(outB[i]));
+    worst = std::max(worst, double(std::abs(outA[i] - outB[i])));
+  }
+  EXPECT_LT(worst, 1.0) << "mm";
 }
 
 }  // namespace
