@@ -96,9 +96,13 @@ def main():
             emit(args, "gui_frame", error=err)
             return 1
         frame_ms = r["timing"]["frame_ms"][-args.frames:]
+        # CPU of all the process's threads per frame: above the wall time when llvmpipe's
+        # rasterizer threads and the main thread work at once.
+        cpu_ms = r["timing"].get("frame_cpu_ms", [])[-args.frames:]
         problems = r["failures"] + (["GL errors"] if r["gl_errors"] else [])
         emit(args, "gui_frame", ms_median=statistics.median(frame_ms),
              ms_mean=statistics.fmean(frame_ms), ms_p90=sorted(frame_ms)[int(0.9 * len(frame_ms))],
+             cpu_ms_median=statistics.median(cpu_ms) if cpu_ms else None,
              frames=len(frame_ms), width=SIZE[0], height=SIZE[1], tracks=r["state"]["tracks"],
              problems=problems)
         emit(args, "resident_memory", max_rss_mb=rss, models=models, tracks=r["state"]["tracks"])
@@ -113,7 +117,9 @@ def main():
             emit(args, "gui_frame_zero_velocity", error=err)
             return 1
         zv_ms = r["timing"]["frame_ms"][-args.frames:]
+        zv_cpu = r["timing"].get("frame_cpu_ms", [])[-args.frames:]
         emit(args, "gui_frame_zero_velocity", ms_median=statistics.median(zv_ms),
+             cpu_ms_median=statistics.median(zv_cpu) if zv_cpu else None,
              ms_mean=statistics.fmean(zv_ms), frames=len(zv_ms), tracks=r["state"]["tracks"])
         emit(args, "resident_memory_zero_velocity", max_rss_mb=zv_rss, tracks=r["state"]["tracks"])
         return 1 if problems else 0

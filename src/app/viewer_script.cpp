@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 
 #include "render/gl.h"
@@ -98,6 +99,9 @@ int keyCode(const std::string& k) {
 void ViewerScript::step(Viewer& viewer) {
   stepTimes_.push_back(
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  timespec cpu{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);  // all threads: llvmpipe's and the models' too
+  stepCpuTimes_.push_back(double(cpu.tv_sec) + 1e-9 * double(cpu.tv_nsec));
   if (stepTimes_.size() == 2)
     firstFrameUnix_ =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -255,6 +259,9 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
   std::vector<double> frameMs;
   for (size_t i = 1; i < stepTimes_.size(); ++i)
     frameMs.push_back(1000.0 * (stepTimes_[i] - stepTimes_[i - 1]));
+  std::vector<double> frameCpuMs;
+  for (size_t i = 1; i < stepCpuTimes_.size(); ++i)
+    frameCpuMs.push_back(1000.0 * (stepCpuTimes_[i] - stepCpuTimes_[i - 1]));
   nlohmann::json r = {
       {"script", path_},
       {"steps", steps_.size()},
@@ -277,6 +284,7 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
       {"timing",
        {{"frames", stepTimes_.size()},
         {"frame_ms", frameMs},
+        {"frame_cpu_ms", frameCpuMs},
         {"first_frame_unix_s", firstFrameUnix_}}}};
   if (!path.empty()) {
     std::ofstream out(path);

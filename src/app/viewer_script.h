@@ -1,8 +1,8 @@
 // Scripted input for the viewer (`mocast view --script tests/gui/NAME.json`): a list of steps run
 // one per frame through the same paths as a user's input (commands, injected key presses and
 // mouse drags, scrubbing), with screenshots. At the end it writes a JSON report (GL errors, final
-// state, frame timing) and the viewer exits with status 0 only if every step worked and no GL error
-// occurred.
+// state, frame wall and CPU times) and the viewer exits with status 0 only if every step worked and
+// no GL error occurred.
 //
 // Steps: {"open": PATH}, {"wait_models": true}, {"wait_forecasts": true}, {"frames": N},
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
@@ -56,7 +56,8 @@ class ViewerScript {
   // Frame timing for scripts/bench render: step() runs once per frame, so the gaps between its
   // calls are whole frames (events, panels, scene, swap); the second call follows the first
   // frame's swap, stamped in Unix time so that a launcher can measure start-up to first frame.
-  std::vector<double> stepTimes_;  // steady clock, seconds
+  std::vector<double> stepTimes_;     // steady clock, seconds
+  std::vector<double> stepCpuTimes_;  // the process's CPU time, seconds
   double firstFrameUnix_ = 0;
 };
 

@@ -171,8 +171,8 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsValuesBeyondFloat16Range) {
   ASSERT_TRUE(b.ok()) << "the packed checkpoint must load: " << b.error().format();
   // Still about half the size: only the buffers and out-of-range tensors kept float32.
   EXPECT_LT(fs::file_size(half + "/weights.pt") * 1.8, fs::file_size(full + "/weights.pt"));
-  std::vector<float> in(size_t(spec.inputN) * spec.nodeCount), outA(size_t(spec.outputN) * spec.nodeCount),
-      outB(outA.size());
+  std::vector<float> in(size_t(spec.inputN) * spec.nodeCount),
+      outA(size_t(spec.outputN) * spec.nodeCount), outB(outA.size());
   for (size_t i = 0; i < in.size(); ++i) in[i] = float(100.0 * std::sin(0.37 * double(i)));
   (*a)->predictNodes(in.data(), 1, outA.data());
   (*b)->predictNodes(in.data(), 1, outB.data());

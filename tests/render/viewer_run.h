@@ -39,11 +39,10 @@ inline nlohmann::json runViewerScript(const std::string& scriptText, const std::
   std::ofstream(scriptPath) << script;
   std::filesystem::remove(report);
   const std::string log = scratch + "/" + run.logName;
-  const std::string command = "cd '" + sourceDir() + "' && MOCAST_CONFIG_DIR='" + scratch + "' '" +
-                              buildDir() + "/mocast' view --hidden" +
-                              (run.saveSettings ? "" : " --no-save") + " --script '" + scriptPath +
-                              "' --script-report '" + report + "' " + run.extraArgs + " > '" + log +
-                              "' 2>&1";
+  const std::string command =
+      "cd '" + sourceDir() + "' && MOCAST_CONFIG_DIR='" + scratch + "' '" + buildDir() +
+      "/mocast' view --hidden" + (run.saveSettings ? "" : " --no-save") + " --script '" +
+      scriptPath + "' --script-report '" + report + "' " + run.extraArgs + " > '" + log + "' 2>&1";
   int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << slurpText(log);
   if (!std::filesystem::exists(report)) return nlohmann::json();
