@@ -280,9 +280,6 @@ struct ViewerPanels {
   // Two combos: "auto: <guess>" first, then every unit (up axis). Picking one reads the clip
   // again and remembers the choice for the file.
   static void unitsChoice(Viewer& v, const motion::Clip& c) {
-    static constexpr motion::Units kUnits[] = {motion::Units::Millimetre, motion::Units::Centimetre,
-                                               motion::Units::Metre,      motion::Units::Inch,
-                                               motion::Units::Foot,       motion::Units::CmuUnit};
     auto name = [](motion::Units u) { return std::string(motion::unitsName(u)); };
     std::string units = c.units.overridden ? name(c.units.units) : "";
     std::string up = c.upOverridden ? std::string(motion::upAxisName(c.up)) : "";
@@ -298,7 +295,7 @@ struct ViewerPanels {
     std::string autoUnits = "auto: " + name(c.units.detected);
     if (ImGui::BeginCombo("##units", units.empty() ? autoUnits.c_str() : units.c_str())) {
       if (ImGui::Selectable(autoUnits.c_str(), units.empty())) units.clear(), changed = true;
-      for (motion::Units u : kUnits)
+      for (motion::Units u : motion::kAllUnits)
         if (ImGui::Selectable(name(u).c_str(), units == name(u))) units = name(u), changed = true;
       ImGui::EndCombo();
     }

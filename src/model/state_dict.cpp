@@ -209,12 +209,7 @@ class Unpickler {
   // as long as its result is used.
   ~Unpickler() {
     for (const std::weak_ptr<PyObj>& w : made_)
-      if (PyRef p = w.lock()) {
-        std::vector<PyRef> items;
-        std::vector<std::pair<PyRef, PyRef>> entries;
-        PyRef storage;
-        items.swap(p->items), entries.swap(p->entries), storage.swap(p->storage);
-      }
+      if (PyRef p = w.lock()) p->items.clear(), p->entries.clear(), p->storage.reset();
   }
   Unpickler(const Unpickler&) = delete;
   Unpickler& operator=(const Unpickler&) = delete;

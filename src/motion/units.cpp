@@ -15,8 +15,6 @@
 namespace mocast::motion {
 
 namespace {
-constexpr Units kAllUnits[] = {Units::Millimetre, Units::Centimetre, Units::Metre,
-                               Units::Inch,       Units::Foot,       Units::CmuUnit};
 constexpr double kTypicalHeightMm = 1700.0;
 constexpr double kSpanPerHeight = 1.5;
 // Beyond this factor from the typical height no adult fits (and the Bandai actors, whose rest
@@ -175,16 +173,15 @@ UnitsDecision detectUnits(const Clip& clip) {
   d.detected = d.units;
   const double metres = d.figureHeight * millimetresPer(d.units) / 1000.0;
   d.unusualHeight = best > std::log(kUnusualHeightFactor);
-  char buf[320];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "bones span %.4g units end to end, a figure about %.4g tall: %.2f m in %s%s", span,
-                d.figureHeight, metres, std::string(unitsName(d.units)).c_str(),
-                !d.unusualHeight ? ""
-                : metres > 1.7   ? "; taller than a person, so the file may use a unit of its "
-                                   "own: if the figure looks wrong, pick the units"
-                                 : "; shorter than an adult, so the file may use a unit of its "
-                                   "own: if the figure looks wrong, pick the units");
+                "bones span %.4g units end to end, a figure about %.4g tall: %.2f m in %s", span,
+                d.figureHeight, metres, std::string(unitsName(d.units)).c_str());
   d.reason = buf;
+  if (d.unusualHeight)
+    d.reason +=
+        std::string(metres > 1.7 ? "; taller than a person" : "; shorter than an adult") +
+        ", so the file may use a unit of its own: if the figure looks wrong, pick the units";
   return d;
 }
 

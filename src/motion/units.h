@@ -11,6 +11,8 @@ namespace mocast::motion {
 struct Clip;
 
 enum class Units { Millimetre, Centimetre, Metre, Inch, Foot, CmuUnit };
+inline constexpr Units kAllUnits[] = {Units::Millimetre, Units::Centimetre, Units::Metre,
+                                      Units::Inch,       Units::Foot,       Units::CmuUnit};
 enum class UpAxis { Y, Z };
 
 std::string_view unitsName(Units u);  // "mm", "cm", "m", "in", "ft", "cmu"

@@ -169,7 +169,7 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsValuesBeyondFloat16Range) {
   auto a = loadGcnPredictor(full), b = loadGcnPredictor(half);
   ASSERT_TRUE(a.ok()) << a.error().format();
   ASSERT_TRUE(b.ok()) << "the packed checkpoint must load: " << b.error().format();
-  // Still about half the size: only the buffers and out-of-range tensors kept float32.
+  // Still about half the size: only the out-of-range tensor kept float32.
   EXPECT_LT(fs::file_size(half + "/weights.pt") * 1.8, fs::file_size(full + "/weights.pt"));
   std::vector<float> in(size_t(spec.inputN) * spec.nodeCount),
       outA(size_t(spec.outputN) * spec.nodeCount), outB(outA.size());

@@ -4,10 +4,6 @@
 // screenshots themselves.
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -18,8 +14,6 @@
 
 namespace mocast {
 namespace {
-
-namespace fs = std::filesystem;
 
 // The share of pixels in a rectangle whose colour is close to `rgb`.
 double shareNear(const render::Image& img, int x0, int y0, int x1, int y1, int r, int g, int b,
@@ -39,7 +33,7 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
       << "the viewer test needs a display: run it under xvfb-run -a (scripts/test does)";
   std::string scratch = testing::scratchDir("gui-tour");
   nlohmann::json r = testing::runViewerScript(
-      testing::slurpText(testing::sourceDir() + "/tests/gui/viewer_tour.json"), scratch);
+      testing::slurp(testing::sourceDir() + "/tests/gui/viewer_tour.json"), scratch);
   ASSERT_TRUE(r.is_object());
   EXPECT_EQ(r["gl_errors"], 0);
   EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);

@@ -6,9 +6,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -21,12 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  return testing::slurpText(path);
-}
-
 nlohmann::json runScript(const std::string& name, const std::string& scratch) {
-  return testing::runViewerScript(slurp(testing::sourceDir() + "/tests/gui/" + name), scratch);
+  return testing::runViewerScript(testing::slurp(testing::sourceDir() + "/tests/gui/" + name),
+                                  scratch);
 }
 
 TEST(ViewerExport, DialogWritesGifAndGlbAndACancelLeavesNothing) {
@@ -80,7 +74,7 @@ TEST(ViewerExport, DialogWritesGifAndGlbAndACancelLeavesNothing) {
   // GLB: a glTF 2.0 container whose JSON has one node tree per sequence (ground truth and
   // zero-velocity: 38 CMU joints + a figure node each), two skins, one animation, and the
   // viewer's window (prediction start 120, set by the script).
-  const std::string glb = slurp(scratch + "/window.glb");
+  const std::string glb = testing::slurp(scratch + "/window.glb");
   ASSERT_GE(glb.size(), 20u);
   std::uint32_t header[5];
   std::memcpy(header, glb.data(), sizeof header);

@@ -7,22 +7,15 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_run.h"
 #include "test_support.h"
 
 namespace mocast::testing {
-
-inline std::string slurpText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct ViewerRun {
   std::string extraArgs;  // after the script options, e.g. "--units m CLIP"
@@ -44,9 +37,9 @@ inline nlohmann::json runViewerScript(const std::string& scriptText, const std::
       "/mocast' view --hidden" + (run.saveSettings ? "" : " --no-save") + " --script '" +
       scriptPath + "' --script-report '" + report + "' " + run.extraArgs + " > '" + log + "' 2>&1";
   int status = std::system(command.c_str());
-  EXPECT_EQ(status, 0) << slurpText(log);
+  EXPECT_EQ(status, 0) << slurp(log);
   if (!std::filesystem::exists(report)) return nlohmann::json();
-  return nlohmann::json::parse(slurpText(report));
+  return nlohmann::json::parse(slurp(report));
 }
 
 }  // namespace mocast::testing
