@@ -81,8 +81,13 @@ void main() {
   vec3 fill = normalize(vec3(-0.6, 0.3, -0.5));
   float diffuse = max(dot(n, key), 0.0) * 0.65 + max(dot(n, fill), 0.0) * 0.2;
   vec3 h = normalize(key + v);
-  float specular = pow(max(dot(n, h), 0.0), 32.0) * 0.18;
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.12;
+  // Powers by repeated products: llvmpipe evaluates pow() as exp2(log2()), per pixel.
+  float specular = max(dot(n, h), 0.0);
+  specular *= specular, specular *= specular, specular *= specular, specular *= specular;
+  specular *= specular;  // ^32
+  specular *= 0.18;
+  float grazing = 1.0 - max(dot(n, v), 0.0);
+  float rim = grazing * grazing * grazing * 0.12;
   vec3 color = vColor.rgb * (0.32 + diffuse) + vec3(specular + rim);
   fragColor = vec4(min(color, vec3(1.0)), coverage);
 

@@ -32,6 +32,7 @@ add_library(mocast_app_core STATIC
   scene_builder.cpp
   session.cpp
   session_mapped.cpp
+  plot_texture.cpp
   plot_widgets.cpp
   view_options.cpp
   viewer.cpp

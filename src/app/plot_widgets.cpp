@@ -13,6 +13,8 @@
 namespace mocast::app {
 
 namespace {
+constexpr ImU32 kPlotBackground = IM_COL32(30, 32, 36, 255);
+
 ImU32 color(const glm::vec4& c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha));
 }
@@ -55,7 +57,7 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 p0(origin.x + left, origin.y + 4),
       p1(origin.x + width - 6, origin.y + spec.height - bottom);
-  queueFlatFill(p0, p1, IM_COL32(30, 32, 36, 255), true);
+  queueFlatFill(p0, p1, kPlotBackground, true);
   int n = 0;
   float yMax = 1.0f;
   for (const PlotSeries& s : series) {
@@ -66,42 +68,58 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   yMax = std::ceil(yMax * 1.1f / 10.0f) * 10.0f;
   auto xAt = [&](float i) { return n <= 1 ? p0.x : p0.x + (p1.x - p0.x) * i / float(n - 1); };
   auto yAt = [&](float v) { return p1.y - (p1.y - p0.y) * std::clamp(v / yMax, 0.0f, 1.0f); };
+  // The grid and the series: what a cached plot keeps in its texture.
+  auto paintSeries = [&](ImDrawList& list) {
+    for (int k = 1; k <= 3; ++k) {
+      float y = yAt(yMax * k / 4.0f);
+      list.AddLine(ImVec2(p0.x, y), ImVec2(p1.x, y), IM_COL32(255, 255, 255, 18));
+    }
+    const int columns = int(p1.x - p0.x);
+    for (const PlotSeries& s : series) {
+      if (int(s.values.size()) > 2 * columns) {
+        drawEnvelope(&list, s, columns, p0.x, yAt);
+        continue;
+      }
+      bool drawing = false;
+      ImVec2 prev;
+      for (int i = 0; i < int(s.values.size()); ++i) {
+        float v = s.values[size_t(i)];
+        if (!std::isfinite(v)) {
+          drawing = false;
+          continue;
+        }
+        ImVec2 pt(xAt(float(i)), yAt(v));
+        if (drawing)
+          list.AddLine(prev, pt, color(s.color), 1.8f);
+        else if (i + 1 >= int(s.values.size()) || !std::isfinite(s.values[size_t(i + 1)]))
+          list.AddCircleFilled(pt, 2.0f, color(s.color));
+        prev = pt;
+        drawing = true;
+      }
+    }
+  };
+  if (spec.cache) {
+    uint64_t key = hashBytes(&yMax, sizeof yMax);
+    for (const PlotSeries& s : series) {
+      key = hashBytes(&s.color, sizeof s.color, key);
+      key = hashBytes(s.values.data(), s.values.size() * sizeof(float), key);
+    }
+    spec.cache->draw(*dl, p0, p1, key, kPlotBackground, paintSeries);
+  } else {
+    paintSeries(*dl);
+  }
   if (spec.band && n > 1) {
     float a = xAt(float(std::max(0, spec.band->first))),
           b = xAt(float(std::min(n - 1, spec.band->second)));
     dl->AddRectFilled(ImVec2(a, p0.y), ImVec2(b, p1.y), IM_COL32(86, 180, 233, 40));
   }
   for (int k = 1; k <= 3; ++k) {
-    float v = yMax * k / 4.0f, y = yAt(v);
-    dl->AddLine(ImVec2(p0.x, y), ImVec2(p1.x, y), IM_COL32(255, 255, 255, 18));
+    float v = yMax * k / 4.0f;
     char buf[16];
     std::snprintf(buf, sizeof buf, "%.0f", v);
-    dl->AddText(ImVec2(origin.x + 2, y - 7), IM_COL32(170, 170, 170, 255), buf);
+    dl->AddText(ImVec2(origin.x + 2, yAt(v) - 7), IM_COL32(170, 170, 170, 255), buf);
   }
   dl->AddText(ImVec2(origin.x + 2, p0.y - 2), IM_COL32(170, 170, 170, 255), spec.yUnit);
-  const int columns = int(p1.x - p0.x);
-  for (const PlotSeries& s : series) {
-    if (int(s.values.size()) > 2 * columns) {
-      drawEnvelope(dl, s, columns, p0.x, yAt);
-      continue;
-    }
-    bool drawing = false;
-    ImVec2 prev;
-    for (int i = 0; i < int(s.values.size()); ++i) {
-      float v = s.values[size_t(i)];
-      if (!std::isfinite(v)) {
-        drawing = false;
-        continue;
-      }
-      ImVec2 pt(xAt(float(i)), yAt(v));
-      if (drawing)
-        dl->AddLine(prev, pt, color(s.color), 1.8f);
-      else if (i + 1 >= int(s.values.size()) || !std::isfinite(s.values[size_t(i + 1)]))
-        dl->AddCircleFilled(pt, 2.0f, color(s.color));
-      prev = pt;
-      drawing = true;
-    }
-  }
   // x labels: first, middle, last
   for (int i : {0, n / 2, n - 1}) {
     if (i < 0 || n == 0) continue;

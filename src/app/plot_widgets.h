@@ -9,6 +9,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "app/plot_texture.h"
+
 namespace mocast::app {
 
 struct PlotSeries {
@@ -25,6 +27,9 @@ struct LinePlotSpec {
   const char* yUnit = "mm";
   std::optional<int> cursor;                // x index of the vertical cursor
   std::optional<std::pair<int, int>> band;  // shaded x range
+  // Where set, the grid and the series are drawn from this texture, and drawn again only when
+  // they change: for long series (the rolling error over a clip), which change seldom.
+  PlotTexture* cache = nullptr;
 };
 
 // Returns the x index clicked (or dragged to), if any.

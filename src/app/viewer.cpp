@@ -127,6 +127,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   glfwGetWindowSize(window_->window(), &w, &h);
   if (w > 0 && h > 0 && !options_.hidden) settings_.windowWidth = w, settings_.windowHeight = h;
   if (!options_.noSave) settings_.save();
+  rollingPlotTexture_.release();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/export_runner.h"
+#include "app/plot_texture.h"
 #include "app/scene_builder.h"
 #include "app/session.h"
 #include "app/viewer_export.h"
@@ -125,6 +126,7 @@ class Viewer {
   bool screenshotRequested_ = false;
   std::vector<std::string> messages_;
   std::string status_;
+  PlotTexture rollingPlotTexture_;  // the error-over-the-clip plot's series
   int sceneX_ = 0, sceneY_ = 0, sceneW_ = 1,
       sceneH_ = 1;  // 3D area in framebuffer pixels (GL origin)
 

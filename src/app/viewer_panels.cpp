@@ -234,6 +234,7 @@ struct ViewerPanels {
     rs.id = "rolling";
     rs.height = ImGui::GetContentRegionAvail().y - 4;
     rs.cursor = s.windowStart();
+    rs.cache = &v.rollingPlotTexture_;
     rs.xUnit = "";
     for (int k = 0; k <= s.lastStart(); ++k) rs.xLabels.push_back(float(k + s.inputN()));
     if (auto clicked = linePlot(rs, rollingSeries)) s.setWindowStart(*clicked);

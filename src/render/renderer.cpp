@@ -182,11 +182,14 @@ void Renderer::drawView(const Scene& scene, const View& view) {
     glDisableVertexAttribArray(2);
     glDrawElements(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr);
 
+    // A joint this high above the floor casts no shadow (the shader's strength reaches 0), and its
+    // wide, transparent disc would still be blended over every floor pixel under the figure.
+    constexpr float kShadowFadeHeight = 900.0f;
     std::vector<Instance> shadows;
     for (const Figure& f : view.figures) {
       if (!f.castShadow) continue;
       for (size_t j = 0; j < f.joints.size(); ++j)
-        if (f.hidden.empty() || !f.hidden[j])
+        if ((f.hidden.empty() || !f.hidden[j]) && f.joints[j].y - scene.floorY < kShadowFadeHeight)
           shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0)});
     }
     if (!shadows.empty()) {
@@ -198,6 +201,7 @@ void Renderer::drawView(const Scene& scene, const View& view) {
       shadowShader_.set("uFloorY", scene.floorY);
       shadowShader_.set("uRadius", 70.0f);
       shadowShader_.set("uOpacity", 0.22f);
+      shadowShader_.set("uFadeHeight", kShadowFadeHeight);
       glEnableVertexAttribArray(2);
       glVertexAttribDivisor(2, 1);
       glEnable(GL_BLEND);

@@ -4,7 +4,8 @@ set(MOCAST_GL_ENV ${MOCAST_TEST_ENV} "MESA_GL_VERSION_OVERRIDE=3.3FC" "MESA_GLSL
 
 find_package(GIF REQUIRED)  # test_gui_export decodes the viewer's GIF with giflib
 
-add_executable(test_render test_golden.cpp test_renderer.cpp test_gui.cpp test_gui_export.cpp)
+add_executable(test_render test_golden.cpp test_renderer.cpp test_gui.cpp test_gui_export.cpp
+               test_plot_texture.cpp)
 target_link_libraries(test_render PRIVATE mocast_app_core GIF::GIF GTest::gtest_main)
 mocast_test_target(test_render)
 mocast_discover_tests(test_render PREFIX "render." TIMEOUT 600 ENV ${MOCAST_GL_ENV})
