@@ -16,7 +16,9 @@ uint64_t hashBytes(const void* data, size_t size, uint64_t seed) {
   return seed;
 }
 
-PlotTexture::~PlotTexture() { release(); }
+PlotTexture::~PlotTexture() {
+  release();
+}
 
 void PlotTexture::release() {
   if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);

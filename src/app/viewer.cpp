@@ -7,6 +7,7 @@
 // [SECTION] background work
 #include "app/viewer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -297,24 +298,33 @@ void Viewer::matchFontFilter() {
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-// Draws a frame only when something may have changed: while playing, loading, exporting or
-// running a script, on input (and a few frames after it, for ImGui to settle), and 20 times a
-// second while forecasts fill in. Otherwise it sleeps until an event: an idle viewer costs no CPU
-// and leaves both cores to the forecasts (under Xvfb nothing else limits the frame rate). No
-// export runs while it sleeps, so holding the UI gate meanwhile blocks nobody.
+// Draws a frame only when something may have changed: when the next frame of a playing clip is
+// due, while loading, exporting or running a script, on input (and a few frames after it, for
+// ImGui to settle), and 20 times a second while forecasts fill in. Otherwise it sleeps until an
+// event: an idle viewer costs no CPU and leaves both cores to the forecasts (under Xvfb nothing
+// else limits the frame rate). A script that waits for models, forecasts or an export draws as
+// a person's viewer would meanwhile. No export runs while it sleeps, so holding the UI gate
+// meanwhile blocks nobody.
 void Viewer::waitForEvents() {
-  const bool busy = script_ || playing_ || pendingModels() > 0 || lastExport_.state == "running";
+  const bool scripted = script_ && !script_->waiting();
+  const bool busy = scripted || pendingModels() > 0 || lastExport_.state == "running";
   if (busy || settleFrames_ > 0) {
     if (!busy) --settleFrames_;
     glfwPollEvents();
     return;
   }
-  const double timeout = forecastDone_ < forecastTotal_ ? 0.05 : 0.5;
+  double timeout = forecastDone_ < forecastTotal_ ? 0.05 : 0.5;
+  if (playing_ && session_.hasClip() && settings_.speed > 0) {
+    // Playback moves in whole clip frames: between them a new frame would show the same picture.
+    const double untilNextFrame =
+        (session_.realFrameMs() / 1000.0 - playClock_) / double(settings_.speed);
+    timeout = std::clamp(untilNextFrame, 0.0, timeout);
+  }
   const auto before = std::chrono::steady_clock::now();
   glfwWaitEventsTimeout(timeout);
   const double waited =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
-  if (waited < 0.9 * timeout) settleFrames_ = 3;  // woken by an event, not the timeout
+  if (waited < 0.9 * timeout - 0.002) settleFrames_ = 3;  // woken by an event, not the timeout
 }
 
 ViewSettings Viewer::viewSettings() const {

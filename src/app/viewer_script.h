@@ -35,6 +35,8 @@ class ViewerScript {
   static Result<std::unique_ptr<ViewerScript>> load(const std::string& path);
   void step(Viewer& viewer);         // before the frame's ImGui NewFrame
   void injectInput(Viewer& viewer);  // after the backends' NewFrame, before ImGui::NewFrame
+  // Whether a wait step (models, forecasts, an export) is holding the script.
+  bool waiting() const { return waiting_; }
   bool finished() const { return next_ >= steps_.size() && waitFrames_ == 0 && releaseKey_ == 0; }
   int report(Viewer& viewer, const std::string& path);
 

@@ -92,7 +92,8 @@ TEST_F(PlotTextureTest, CachedPlotLooksLikeTheDirectOneAndFollowsItsData) {
   for (bool envelope : {false, true}) {
     std::vector<float> values = rolling;
     if (envelope)
-      while (values.size() < 4 * kWidth) values.insert(values.end(), rolling.begin(), rolling.end());
+      while (values.size() < 4 * kWidth)
+        values.insert(values.end(), rolling.begin(), rolling.end());
     std::vector<PlotSeries> series{{"zero-velocity", pink, values}};
     render::Image direct = draw(series, nullptr);
     render::Image cached = draw(series, &cache_);
