@@ -82,10 +82,9 @@ void main() {
   float diffuse = max(dot(n, key), 0.0) * 0.65 + max(dot(n, fill), 0.0) * 0.2;
   vec3 h = normalize(key + v);
   // Powers by repeated products: llvmpipe evaluates pow() as exp2(log2()), per pixel.
-  float specular = max(dot(n, h), 0.0);
-  specular *= specular, specular *= specular, specular *= specular, specular *= specular;
-  specular *= specular;  // ^32
-  specular *= 0.18;
+  float facing = max(dot(n, h), 0.0);
+  float f2 = facing * facing, f4 = f2 * f2, f8 = f4 * f4, f16 = f8 * f8;
+  float specular = f16 * f16 * 0.18;  // facing^32
   float grazing = 1.0 - max(dot(n, v), 0.0);
   float rim = grazing * grazing * grazing * 0.12;
   vec3 color = vColor.rgb * (0.32 + diffuse) + vec3(specular + rim);

@@ -36,7 +36,8 @@ class PlotTexture {
   bool valid_ = false, failed_ = false;
 };
 
-// FNV-1a over raw bytes, for plot keys.
-uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 1469598103934665603ull);
+// FNV-1a over raw bytes, for plot keys: chain calls by passing the last result as `seed`.
+constexpr uint64_t kHashSeed = 1469598103934665603ull;
+uint64_t hashBytes(const void* data, size_t size, uint64_t seed = kHashSeed);
 
 }  // namespace mocast::app

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "app/flat_fills.h"
+#include "app/plot_texture.h"
 
 namespace mocast::app {
 
@@ -99,7 +100,7 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
     }
   };
   if (spec.cache) {
-    uint64_t key = hashBytes(&yMax, sizeof yMax);
+    uint64_t key = kHashSeed;  // the scale follows from the values
     for (const PlotSeries& s : series) {
       key = hashBytes(&s.color, sizeof s.color, key);
       key = hashBytes(s.values.data(), s.values.size() * sizeof(float), key);

@@ -9,9 +9,9 @@
 
 #include <glm/vec4.hpp>
 
-#include "app/plot_texture.h"
-
 namespace mocast::app {
+
+class PlotTexture;
 
 struct PlotSeries {
   std::string label;

@@ -20,6 +20,7 @@
 #include "render/image.h"
 #include "render/offscreen_context.h"
 #include "render/overlay.h"
+#include "render/renderer.h"
 #include "test_support.h"
 
 namespace mocast::app {
@@ -70,12 +71,7 @@ class PlotTextureTest : public ::testing::Test {
     ImGui::End();
     takeFlatFills();  // the background is cleared above
     imgui_->end();
-    render::Image img;
-    img.width = kWidth, img.height = kHeight;
-    img.rgba.resize(size_t(kWidth) * kHeight * 4);
-    glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-    return img;
+    return render::Renderer().readPixels(0, kWidth, kHeight);
   }
 
   std::unique_ptr<render::OffscreenContext> context_;
