@@ -1,11 +1,12 @@
 // bench_model: speed of mocast's LibTorch LtdGcn and DenseGcn (issue 3 §6) — training samples/s
 // at batch 16 and 256, eval latency at batch 1, eval throughput at batch 256 and a rolling
-// prediction over every window of a 1,500-frame clip. With --bvh-config, also a BVH collection
-// (issue 6 §3): loading its training files as the trainer does, and training samples/s at batch
-// 16 on its real windows. One JSON object per measurement on stdout; scripts/bench model runs it
-// interleaved with bench/model_peer.py (PyTorch, no BVH rows) and takes medians.
+// prediction over every window of a 1,500-frame clip; on a CPU with AVX512_BF16 the three eval
+// measures again in bfloat16 (`_bf16`, the viewer's default there). With --bvh-config, also a BVH
+// collection (issue 6 §3): loading its training files as the trainer does, and training samples/s
+// at batch 16 on its real windows. One JSON object per measurement on stdout; scripts/bench model
+// runs it interleaved with bench/model_peer.py (PyTorch, no BVH rows) and takes medians.
 //   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
-//               [--bvh-config CONFIG.json [--bvh-data FOLDER]]
+//               [--bvh-config CONFIG.json [--bvh-data FOLDER]] [--no-training]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,6 +41,7 @@ struct Options {
   double minSeconds = 1.0;
   std::vector<std::string> archs, presets;
   std::string bvhConfig, bvhData;  // a "joint_set": "collection" train config; its data_dir
+  bool training = true;            // --no-training: the eval rows only (for profiling them)
 };
 
 // The preset column of the BVH rows.
@@ -143,6 +145,7 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   // Training: the trainer's step (Adam 5e-4, gradient-norm clip 1, dropout on).
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(5e-4));
   for (int batch : {16, 256}) {
+    if (!o.training) break;
     auto target = windows(clip, n, batch, T);
     net->train();
     Timing t = timeIt([&] { trainStep(*net, optimizer, target, dct, inN, outN); }, o.minSeconds,
@@ -155,27 +158,35 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   info.spec = spec;
   info.jointSet = *mocast::motion::findJointSet(spec.jointSet);
   GcnPredictor predictor(net, info);
-  for (int batch : {1, 256}) {
-    auto obs = windows(clip, n, batch, inN).contiguous();
-    std::vector<float> future(size_t(batch) * outN * n);
-    Timing t = timeIt([&] { predictor.predictNodes(obs.data_ptr<float>(), batch, future.data()); },
-                      o.minSeconds, batch == 1 ? 20 : 1);
-    emit(o, arch, preset, batch == 1 ? "eval_b1" : "eval_b256", batch, t, batch);
-  }
-
-  // Rolling prediction: the observed frames of every window start, in batches of 256.
   const int starts = kClipFrames - T + 1;
   std::vector<float> observed(size_t(starts) * inN * n), future(size_t(kRollingBatch) * outN * n);
   for (int s = 0; s < starts; ++s)
     std::memcpy(&observed[size_t(s) * inN * n], &clip[size_t(s) * n], sizeof(float) * inN * n);
-  Timing t = timeIt(
-      [&] {
-        for (int s = 0; s < starts; s += kRollingBatch)
-          predictor.predictNodes(&observed[size_t(s) * inN * n],
-                                 std::min(kRollingBatch, starts - s), future.data());
-      },
-      0.0, 1, false);  // eval_b256 warmed the same path up
-  emit(o, arch, preset, "rolling_1500", kRollingBatch, t, starts);
+  auto benchInference = [&](const std::string& suffix) {
+    for (int batch : {1, 256}) {
+      auto obs = windows(clip, n, batch, inN).contiguous();
+      std::vector<float> out(size_t(batch) * outN * n);
+      Timing t = timeIt([&] { predictor.predictNodes(obs.data_ptr<float>(), batch, out.data()); },
+                        o.minSeconds, batch == 1 ? 20 : 1);
+      emit(o, arch, preset, ((batch == 1 ? "eval_b1" : "eval_b256") + suffix).c_str(), batch, t,
+           batch);
+    }
+    // Rolling prediction: the observed frames of every window start, in batches of 256.
+    Timing t = timeIt(
+        [&] {
+          for (int s = 0; s < starts; s += kRollingBatch)
+            predictor.predictNodes(&observed[size_t(s) * inN * n],
+                                   std::min(kRollingBatch, starts - s), future.data());
+        },
+        0.0, 1, false);  // eval_b256 warmed the same path up
+    emit(o, arch, preset, ("rolling_1500" + suffix).c_str(), kRollingBatch, t, starts);
+  };
+  benchInference("");
+  // What the viewer runs by default (--precision auto) on a CPU with native bfloat16.
+  if (cpuHasNativeBfloat16()) {
+    predictor.setPrecision(Precision::BFloat16);
+    benchInference("_bf16");
+  }
 }
 
 // A BVH collection with its own joints (the config's training files): the load as the trainer
@@ -277,6 +288,8 @@ int main(int argc, char** argv) {
       o.bvhConfig = value();
     else if (a == "--bvh-data")
       o.bvhData = value();
+    else if (a == "--no-training")
+      o.training = false;
     else {
       std::fprintf(stderr, "bench_model: unknown option %s\n", a.c_str());
       return 2;

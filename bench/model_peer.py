@@ -34,6 +34,15 @@ def windows(clip, batch, length):
     return torch.stack([clip[(7 * b) % starts:(7 * b) % starts + length] for b in range(batch)])
 
 
+def native_bfloat16():
+    """AVX512_BF16, as bench_model's cpuHasNativeBfloat16 (src/model/precision.cpp)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            return any(line.startswith("flags") and " avx512_bf16" in line for line in f)
+    except OSError:
+        return False
+
+
 def time_it(f, min_seconds, min_iterations, warm_up=True):
     if warm_up:  # one untimed call, as bench_model (not before batch-256 training steps)
         f()
@@ -103,6 +112,16 @@ def bench_one(args, arch, preset):
                 forward(observed[s:s + ROLLING_BATCH])[:, inn:].contiguous()
         # One pass, no untimed one: eval_b256 warmed the same path up.
         emit("rolling_1500", ROLLING_BATCH, time_it(rolling, 0.0, 1, False), starts)
+
+        # PyTorch's own mixed precision for the rows mocast runs in bfloat16 on such a CPU.
+        if native_bfloat16():
+            with torch.autocast("cpu", dtype=torch.bfloat16):
+                for batch in (1, 256):
+                    observed_b = windows(clip, batch, inn)
+                    emit(f"eval_b{batch}_bf16", batch,
+                         time_it(lambda: forward(observed_b)[:, inn:].float().contiguous(),
+                                 args.min_seconds, 20 if batch == 1 else 1), batch)
+                emit("rolling_1500_bf16", ROLLING_BATCH, time_it(rolling, 0.0, 1, False), starts)
 
 
 def main():

@@ -12,6 +12,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from motion_report import machine_info, read_lines, verdict, write_json  # noqa: E402  (same machine block)
 
 KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500",
+         # The same in bfloat16 matrix products (mocast --precision bfloat16, the viewer's
+         # default on a CPU with AVX512_BF16; PyTorch under torch.autocast("cpu", bfloat16)).
+         "eval_b1_bf16", "eval_b256_bf16", "rolling_1500_bf16",
          # BVH collection (bench_model --bvh-config; mocast only): its load, frames/s at 25 Hz,
          # and training on its real windows.
          "bvh_load", "train_bvh_b16"]
@@ -63,6 +66,13 @@ def targets(table):
     train = get("train_b16") + get("train_b256")
     lat = get("eval_b1")
     rolling = get("rolling_1500")
+    lat_bf16 = get("eval_b1_bf16")
+    rolling_bf16 = get("rolling_1500_bf16")
+
+    def both_models(rs):  # the two architectures' rolling times added, per preset and threads
+        return {f"{t}t {pr}": sum(r["mocast"]["seconds_median"] for r in rs
+                                  if r["threads"] == t and r["preset"] == pr and r["mocast"])
+                for t, pr in sorted({(r["threads"], r["preset"]) for r in rs})}
     return {
         "training_speedup_vs_pytorch": TARGET_TRAIN_RATIO,
         "training_met": all(r["speedup"] is not None and r["speedup"] >= TARGET_TRAIN_RATIO
@@ -79,10 +89,13 @@ def targets(table):
         "latency_met_cpu": all(1000 * r["mocast"]["cpu_seconds_median"] <= TARGET_LATENCY_MS
                                for r in lat if r["mocast"]) if lat else None,
         "rolling_s": TARGET_ROLLING_S,
-        # "both models": the two architectures' rolling times added, per preset and thread count.
-        "rolling_both_models_s": {f"{t}t {pr}": sum(r["mocast"]["seconds_median"] for r in rolling
-                                                    if r["threads"] == t and r["preset"] == pr and r["mocast"])
-                                  for t, pr in sorted({(r["threads"], r["preset"]) for r in rolling})},
+        "rolling_both_models_s": both_models(rolling),
+        # bfloat16 matrix products (absent on a CPU without AVX512_BF16).
+        "latency_met_bf16": all(r["mocast"]["ms"] <= TARGET_LATENCY_MS for r in lat_bf16
+                                if r["mocast"]) if lat_bf16 else None,
+        "latency_above_bf16": [f"{r['threads']}t {r['preset']} {r['arch']}: {r['mocast']['ms']:.2f} ms"
+                               for r in lat_bf16 if r["mocast"] and r["mocast"]["ms"] > TARGET_LATENCY_MS],
+        "rolling_both_models_s_bf16": both_models(rolling_bf16),
     }
 
 
@@ -96,12 +109,12 @@ def print_table(result):
     print(f"\nGCN speed, mocast (LibTorch C++) vs PyTorch {result['method']['pytorch']} (python3-torch); "
           f"medians of {result['method']['rounds']} interleaved rounds; speedup = PyTorch time / mocast time, wall clock; (CPU) = the same on process CPU time")
     print(line)
-    print(f"{'thr':>3} {'preset':<14} {'arch':<6} {'measure':<13} {'mocast':>16} {'PyTorch':>16} "
+    print(f"{'thr':>3} {'preset':<14} {'arch':<6} {'measure':<18} {'mocast':>16} {'PyTorch':>16} "
           f"{'speedup':>8} {'(CPU)':>7}  unit")
     print(line)
     for r in result["rows"]:
         unit = "samples/s" if r["measure"].startswith(("train", "eval_b256")) else "ms"
-        if r["measure"] == "rolling_1500":
+        if r["measure"].startswith("rolling_1500"):
             unit = "s (all windows)"
         if r["measure"] == "bvh_load":
             unit = "frames/s"
@@ -111,7 +124,7 @@ def print_table(result):
             if unit in ("samples/s", "frames/s"):
                 return s["samples_per_s"]
             return s["ms"] if unit == "ms" else s["seconds_median"]
-        print(f"{r['threads']:>3} {r['preset']:<14} {r['arch']:<6} {r['measure']:<13} "
+        print(f"{r['threads']:>3} {r['preset']:<14} {r['arch']:<6} {r['measure']:<18} "
               f"{fmt(value(r['mocast']), '16.2f')} {fmt(value(r['pytorch']), '16.2f')} "
               f"{fmt(r['speedup'], '7.2f')}x {fmt(r['speedup_cpu'], '6.2f')}x  {unit}")
     t = result["targets"]
@@ -122,6 +135,12 @@ def print_table(result):
     for k, v in t["rolling_both_models_s"].items():
         print(f"  rolling prediction, both models, {k}: {v:.2f} s (target <= {TARGET_ROLLING_S:.0f} s: "
               f"{verdict(v <= TARGET_ROLLING_S)})")
+    if t["latency_met_bf16"] is not None:
+        print(f"bfloat16 matrix products: latency at batch 1 <= {TARGET_LATENCY_MS} ms: "
+              f"{verdict(t['latency_met_bf16'])}")
+    for k, v in t["rolling_both_models_s_bf16"].items():
+        print(f"  rolling prediction in bfloat16, both models, {k}: {v:.2f} s (target <= "
+              f"{TARGET_ROLLING_S:.0f} s: {verdict(v <= TARGET_ROLLING_S)})")
 
 
 def main():
@@ -158,6 +177,10 @@ def main():
             "heap": "mocast runs with the heap policy of `mocast train` and `mocast eval` "
                     "(model/heap_policy.h: freed memory stays in the heap); PyTorch with glibc's "
                     "defaults, as python3 runs it",
+            "bf16": "rows ending _bf16: mocast with --precision bfloat16 (graph-convolution GEMMs "
+                    "on bfloat16 copies of the weights, float32 accumulation, BN/activations/DCT in "
+                    "float32); PyTorch under torch.autocast('cpu', dtype=torch.bfloat16); only on a "
+                    "CPU with AVX512_BF16",
             "rolling_1500": "every window start of the 1,500-frame clip, observed frames in, future "
                             "out, in batches of 256, one timed pass per round",
             "bvh_collection": "mocast only (PyTorch has no BVH loader here): the training files of "

@@ -40,6 +40,8 @@ struct EvalOptions {
   bool listWindows = false;
   int threads = 0;
   int inputN = 10;
+  // float32 by default: eval reports numbers to compare with the published ones.
+  model::Precision precision = model::Precision::Float32;
 };
 
 Result<model::Dataset> datasetOfFolder(const std::string& dir) {
@@ -214,7 +216,7 @@ int runEval(EvalOptions& o) {
     if (!api) return reportError(api.error());
     (*api)->setThreads(o.threads);
   }
-  auto predictors = openPredictors(o.checkpoints, o.zeroVelocity, datasetName);
+  auto predictors = openPredictors(o.checkpoints, o.zeroVelocity, datasetName, o.precision);
   if (!predictors) return reportError(predictors.error());
   std::vector<model::Predictor*> models;
   int inputN = -1;
@@ -257,6 +259,12 @@ int runEval(EvalOptions& o) {
                      std::to_string(models.front()->info().jointSet.skeletonJoints) +
                      " skeleton joints (LearnTrajDep's convention); " +
                      std::to_string(set->windows.size()) + " test windows";
+  // What the GCNs ran in (zero-velocity has no arithmetic to speak of).
+  model::Precision used = model::Precision::Float32;
+  for (const model::Predictor* m : models)
+    if (!m->info().checkpoint.empty()) used = m->info().precision;
+  if (used != model::Precision::Float32)
+    note += "; GCN matrix products in " + std::string(model::precisionName(used));
   if (o.json) {
     nlohmann::json rows = nlohmann::json::array(), pub = nlohmann::json::array();
     for (const auto& r : table.rows)
@@ -274,6 +282,7 @@ int runEval(EvalOptions& o) {
                                 {"actions", set->actions},
                                 {"incomplete_actions", set->incomplete},
                                 {"missing_files", set->missingFiles},
+                                {"precision", model::precisionName(used)},
                                 {"note", note}}
                      .dump(1)
               << "\n";
@@ -326,6 +335,7 @@ CommandRun setupEvalCommand(CLI::App& parent) {
   cmd->add_option("--input-n", o->inputN,
                   "observed frames, for --list-windows without a checkpoint (default 10)");
   cmd->add_option("--threads", o->threads, "LibTorch threads");
+  addPrecisionOption(cmd, o->precision);
   return [o] { return runEval(*o); };
 }
 

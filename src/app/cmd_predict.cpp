@@ -29,6 +29,7 @@ struct PredictOptions {
   std::string clip;
   int start = -1;
   bool json = false;
+  model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
 };
 
@@ -58,7 +59,7 @@ int runMappedPredict(const PredictOptions& o) {
   Session session;
   if (Status s = session.openClip(o.clip, *load, *mapping); !s.ok()) return reportError(s.error());
   auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint,
-                                 datasetHint(motion::Format::Bvh));
+                                 datasetHint(motion::Format::Bvh), nullptr, o.precision);
   if (!predictor) return reportError(predictor.error());
   std::string name = (*predictor)->info().name;
   if (Status s =
@@ -129,8 +130,8 @@ int runPredict(const PredictOptions& o) {
   std::string datasetHint = clip->format == motion::Format::H36m  ? "h36m"
                             : clip->format == motion::Format::Cmu ? "cmu"
                                                                   : "";
-  auto predictor =
-      openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint, datasetHint);
+  auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint,
+                                 datasetHint, nullptr, o.precision);
   if (!predictor) return reportError(predictor.error());
   const model::PredictorInfo& info = (*predictor)->info();
   const motion::JointSet& set = info.jointSet;
@@ -216,6 +217,7 @@ CommandRun setupPredictCommand(CLI::App& parent) {
       ->required();
   cmd->add_flag("--json", o->json,
                 "print {start, joint_names, predicted_mm, ground_truth_mm, mpjpe_mm}");
+  addPrecisionOption(cmd, o->precision);
   o->clipOptions.addTo(cmd, true);
   return [o] { return runPredict(*o); };
 }

@@ -47,7 +47,7 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
   if (Status s = session.openClip(clip, options.load, options.mapping); !s.ok())
     return reportError(s.error());
   std::string hint = datasetHint(session.clip().format);
-  auto models = openPredictors(checkpoints, true, hint);
+  auto models = openPredictors(checkpoints, true, hint, options.precision);
   if (!models) return reportError(models.error());
   int index = 0;
   for (auto& m : *models) {
@@ -111,6 +111,11 @@ CommandRun setupViewCommand(CLI::App& parent) {
     if (o->settings.layout != "overlay" && o->settings.layout != "side-by-side")
       return reportError(
           usageError("--layout must be overlay or side-by-side", "e.g. --layout side-by-side"));
+    auto precision = model::parsePrecision(o->settings.precision);
+    if (!precision)
+      return reportError(usageError("--precision must be auto, float32 or bfloat16",
+                                    "e.g. --precision float32 for the exact arithmetic"));
+    o->viewer.precision = *precision;
     if (!render::WindowContext::displayAvailable()) {
       if (!o->viewer.script.empty())
         return reportError(usageError("--script needs a display", "run it under xvfb-run -a"));

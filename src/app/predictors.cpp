@@ -13,7 +13,8 @@ std::string datasetHint(motion::Format format) {
 
 Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
                                                         const std::string& datasetHint,
-                                                        const model::Predictor* like) {
+                                                        const model::Predictor* like,
+                                                        model::Precision precision) {
   if (name == kZeroVelocity) {
     if (like) {
       const auto& info = like->info();
@@ -26,15 +27,15 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
   }
   auto api = modelApi();
   if (!api) return api.error();
-  return (*api)->loadPredictor(name);
+  return (*api)->loadPredictor(name, precision);
 }
 
 Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
-    const std::vector<std::string>& checkpoints, bool zeroVelocity,
-    const std::string& datasetHint) {
+    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint,
+    model::Precision precision) {
   std::vector<std::unique_ptr<model::Predictor>> out;
   for (const std::string& c : checkpoints) {
-    auto p = openPredictor(c, datasetHint, out.empty() ? nullptr : out.front().get());
+    auto p = openPredictor(c, datasetHint, out.empty() ? nullptr : out.front().get(), precision);
     if (!p) return p.error();
     out.push_back(std::move(*p));
   }
@@ -47,6 +48,16 @@ Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
     out.push_back(std::move(*z));
   }
   return out;
+}
+
+void addPrecisionOption(CLI::App* cmd, model::Precision& precision) {
+  cmd->add_option_function<std::string>(
+         "--precision",
+         [&precision](const std::string& text) {
+           precision = model::parsePrecision(text).value_or(precision);
+         },
+         std::string(model::kPrecisionHelp) + " (default " + model::precisionName(precision) + ")")
+      ->check(CLI::IsMember({"auto", "float32", "bfloat16"}));
 }
 
 }  // namespace mocast::app

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "model/precision.h"
 #include "model/predictor.h"
 #include "motion/clip.h"
 #include "motion/result.h"
@@ -20,12 +23,18 @@ std::string datasetHint(motion::Format format);
 
 // `name` is a checkpoint folder or "zero-velocity". Zero-velocity takes its joint set and
 // window from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).
-Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
-                                                        const std::string& datasetHint,
-                                                        const model::Predictor* like = nullptr);
+// `precision` is the GCN's arithmetic (model/precision.h).
+Result<std::unique_ptr<model::Predictor>> openPredictor(
+    const std::string& name, const std::string& datasetHint, const model::Predictor* like = nullptr,
+    model::Precision precision = model::Precision::Float32);
 
 // The models of a command line: each --checkpoint, then zero-velocity if asked for.
 Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
-    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint);
+    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint,
+    model::Precision precision = model::Precision::Float32);
+
+// --precision auto|float32|bfloat16 on a command that opens models; `precision` holds the
+// command's default (float32 where numbers are reported, auto in the viewer).
+void addPrecisionOption(CLI::App* cmd, model::Precision& precision);
 
 }  // namespace mocast::app

@@ -25,6 +25,7 @@ void ViewOptions::addTo(CLI::App* cmd, bool startRequired) {
   cmd->add_option("--yaw", yaw, "camera yaw in degrees (default 30)");
   cmd->add_option("--pitch", pitch, "camera pitch in degrees (default 15)");
   cmd->add_option("--zoom", zoom, "camera zoom factor (default 1)");
+  addPrecisionOption(cmd, precision);
   clipOptions.addTo(cmd, true);
 }
 
@@ -47,7 +48,7 @@ Status ViewOptions::openSession(Session& session) const {
   if (!mapping) return mapping.error();
   MOCAST_TRY(session.openClip(clip, *load, *mapping));
   std::string hint = datasetHint(session.clip().format);
-  auto models = openPredictors(checkpoints, zeroVelocity, hint);
+  auto models = openPredictors(checkpoints, zeroVelocity, hint, precision);
   if (!models) return models.error();
   int index = 0;
   for (auto& m : *models) {

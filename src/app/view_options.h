@@ -10,6 +10,7 @@
 #include "app/clip_options.h"
 #include "app/scene_builder.h"
 #include "app/session.h"
+#include "model/precision.h"
 
 namespace mocast::app {
 
@@ -23,6 +24,8 @@ struct ViewOptions {
   bool heat = false;
   bool noLegend = false;
   float yaw = 30.0f, pitch = 15.0f, zoom = 1.0f;
+  // float32 by default, so that a batch render gives the same forecast on any CPU.
+  model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
 
   void addTo(CLI::App* cmd, bool startRequired);

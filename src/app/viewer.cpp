@@ -238,7 +238,7 @@ void Viewer::loadCheckpointAsync(const std::string& path) {
     if (!api) {
       l.error = api.error().format();
     } else {
-      auto p = (*api)->loadPredictor(path);
+      auto p = (*api)->loadPredictor(path, options_.precision);
       if (p)
         l.predictor = std::move(*p);
       else

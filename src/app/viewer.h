@@ -40,6 +40,7 @@ struct ViewerOptions {
   bool noSave = false;             // do not write settings back
   motion::LoadOptions load;        // how clips are read (--units, --up, ...)
   motion::MappingOptions mapping;  // how BVH clips meet the models (--map, --no-bone-scale, ...)
+  model::Precision precision = model::Precision::Auto;  // the GCNs' arithmetic (--precision)
 };
 
 class Viewer {

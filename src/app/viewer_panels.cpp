@@ -262,7 +262,14 @@ struct ViewerPanels {
                         ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoLabel);
       ImGui::SameLine();
       ImGui::TextUnformatted(track.name.c_str());
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", track.source.c_str());
+      if (ImGui::IsItemHovered()) {
+        const auto& info = track.predictor->info();
+        if (info.checkpoint.empty())
+          ImGui::SetTooltip("%s", track.source.c_str());
+        else  // the arithmetic too: bfloat16 forecasts differ from float32 ones by ~0.1 mm
+          ImGui::SetTooltip("%s\n%s arithmetic (--precision)", track.source.c_str(),
+                            model::precisionName(info.precision));
+      }
       ImGui::SameLine(ImGui::GetContentRegionAvail().x + ImGui::GetCursorPosX() - 20);
       if (ImGui::SmallButton("x")) remove = int(t);
       ImGui::PopID();

@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "model/precision.h"
+
 namespace mocast::app {
 
 //        type         member          config key         CLI flag            default     help
@@ -26,7 +28,8 @@ namespace mocast::app {
   X(bool, advance, "advance", "--advance", false, "after the horizon, move the start on")  \
   X(bool, sortJointBars, "sort_joint_bars", "--sort-joint-bars", false,                    \
     "sort the per-joint error bars")                                                       \
-  X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")
+  X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")              \
+  X(std::string, precision, "precision", "--precision", "auto", model::kPrecisionHelp)
 
 // Units and up axis picked for one clip file, remembered for the next time it opens (viewer.md
 // §2, row 15). An empty field keeps the detected value.

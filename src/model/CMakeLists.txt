@@ -16,6 +16,7 @@ add_library(mocast_model_core STATIC
   joint_set_meta.cpp
   model_spec.cpp
   numpy_random.cpp
+  precision.cpp
   predictor.cpp
   protocol.cpp
   state_dict.cpp

@@ -23,6 +23,35 @@ void GraphConvolutionImpl::resetParameters() {
   bias.uniform_(-stdv, stdv);
 }
 
+torch::Tensor GraphConvolutionImpl::product(const torch::Tensor& x) const {
+  if (weightBf16_.defined() && !is_training() && !torch::GradMode::is_enabled())
+    return graphConvBfloat16(x, weightBf16_, attBf16_);
+  return graphConv(x, weight, att);
+}
+
+void GraphConvolutionImpl::useBfloat16(bool on) {
+  torch::NoGradGuard guard;
+  weightBf16_ = on ? weight.detach().to(torch::kBFloat16).contiguous() : torch::Tensor();
+  attBf16_ = on ? att.detach().to(torch::kBFloat16).contiguous() : torch::Tensor();
+}
+
+void GcnNet::prepareForInference(Precision precision) {
+  precision_ = resolvePrecision(precision);
+  for (const auto& m : modules(/*include_self=*/false))
+    if (auto* gc = m->as<GraphConvolutionImpl>())
+      gc->useBfloat16(precision_ == Precision::BFloat16);
+  foldBatchNorms(true);
+}
+
+void GcnNet::train(bool on) {
+  torch::nn::Module::train(on);
+  if (!on) return;
+  precision_ = Precision::Float32;
+  for (const auto& m : modules(/*include_self=*/false))
+    if (auto* gc = m->as<GraphConvolutionImpl>()) gc->useBfloat16(false);
+  foldBatchNorms(false);
+}
+
 BatchNormFlatImpl::BatchNormFlatImpl(int64_t channels) {
   weight = register_parameter("weight", torch::ones({channels}));
   bias = register_parameter("bias", torch::zeros({channels}));
@@ -31,8 +60,20 @@ BatchNormFlatImpl::BatchNormFlatImpl(int64_t channels) {
   num_batches_tracked = register_buffer("num_batches_tracked", torch::zeros({}, torch::kLong));
 }
 
+void foldConvBatchNorm(const GraphConvolution& gc, BatchNormFlat& bn, bool on) {
+  if (!on) {
+    bn->foldedScale = bn->foldedShift = torch::Tensor();
+    return;
+  }
+  foldBatchNorm(gc->bias, bn->weight, bn->bias, bn->running_mean, bn->running_var,
+                BnActSettings{}.eps, bn->foldedScale, bn->foldedShift);
+}
+
 torch::Tensor convBnAct(const GraphConvolution& gc, BatchNormFlat& bn, const torch::Tensor& x,
                         BnActSettings settings, std::uint64_t seed) {
+  if (bn->foldedScale.defined() && !settings.training && !torch::GradMode::is_enabled())
+    return foldedBatchNormAct(gc->product(x), bn->foldedScale, bn->foldedShift, settings.activation,
+                              settings.slope, settings.bfloat16Output);
   settings.seed = seed;
   return batchNormActDropout(gc->product(x), gc->bias, bn->weight, bn->bias, bn->running_mean,
                              bn->running_var, bn->num_batches_tracked, settings);
@@ -54,15 +95,27 @@ LtdGcn::LtdGcn(const ModelSpec& spec) : spec_(spec) {
   gc7_ = register_module("gc7", GraphConvolution(h, spec.dctN, n));
 }
 
+void LtdGcn::foldBatchNorms(bool on) {
+  foldConvBatchNorm(gc1_, bn1_, on);
+  for (const auto& m : *gcbs_) {
+    auto* block = m->as<GcBlockImpl>();
+    foldConvBatchNorm(block->gc1, block->bn1, on);
+    foldConvBatchNorm(block->gc2, block->bn2, on);
+  }
+}
+
 torch::Tensor LtdGcn::forward(const torch::Tensor& x) {
   BnActSettings st;
   st.activation = Activation::Tanh;
   st.dropout = is_training() ? spec_.dropout : 0.0;
   st.training = is_training();
   torch::Tensor y = convBnAct(gc1_, bn1_, x, st, seeds.next());
+  // A block's inner features feed only its second GEMM; the residual stream stays float32.
+  BnActSettings inner = st;
+  inner.bfloat16Output = !is_training() && inferencePrecision() == Precision::BFloat16;
   for (const auto& m : *gcbs_) {
     auto* block = m->as<GcBlockImpl>();
-    torch::Tensor z = convBnAct(block->gc1, block->bn1, y, st, seeds.next());
+    torch::Tensor z = convBnAct(block->gc1, block->bn1, y, inner, seeds.next());
     z = convBnAct(block->gc2, block->bn2, z, st, seeds.next());
     y = z + y;
   }
@@ -90,6 +143,15 @@ DenseGcn::DenseGcn(const ModelSpec& spec) : spec_(spec) {
   gcOut_ = register_module("gc_out", GraphConvolution(width, spec.dctN, n));
 }
 
+void DenseGcn::foldBatchNorms(bool on) {
+  foldConvBatchNorm(gcIn_, bnIn_, on);
+  for (const auto& m : *blocks_) {
+    auto* block = m->as<DenseBlockImpl>();
+    foldConvBatchNorm(block->gc1, block->bn1, on);
+    foldConvBatchNorm(block->gc2, block->bn2, on);
+  }
+}
+
 torch::Tensor DenseGcn::forward(const torch::Tensor& x) {
   BnActSettings st;
   st.activation = Activation::LeakyRelu;
@@ -115,15 +177,20 @@ torch::Tensor DenseGcn::forward(const torch::Tensor& x) {
 torch::Tensor DenseGcn::forwardInference(const torch::Tensor& x, const BnActSettings& st) {
   const int64_t n = x.size(0), b = x.size(1);
   const int64_t total = spec_.hidden + int64_t(spec_.numStage) * spec_.growth;
-  torch::Tensor features = torch::empty({n, b, total}, x.options());
-  features.narrow(2, 0, spec_.hidden).copy_(convBnAct(gcIn_, bnIn_, x, st, seeds.next()));
+  // In bfloat16 the features only ever feed GEMMs, so they are stored rounded already.
+  const bool bf16 = inferencePrecision() == Precision::BFloat16;
+  torch::Tensor features =
+      torch::empty({n, b, total}, x.options().dtype(bf16 ? torch::kBFloat16 : torch::kFloat32));
+  BnActSettings out = st;
+  out.bfloat16Output = bf16;
+  features.narrow(2, 0, spec_.hidden).copy_(convBnAct(gcIn_, bnIn_, x, out, seeds.next()));
   int64_t width = spec_.hidden;
   for (const auto& m : *blocks_) {
     auto* block = m->as<DenseBlockImpl>();
     torch::Tensor z =
-        convBnAct(block->gc1, block->bn1, features.narrow(2, 0, width), st, seeds.next());
+        convBnAct(block->gc1, block->bn1, features.narrow(2, 0, width), out, seeds.next());
     features.narrow(2, width, spec_.growth)
-        .copy_(convBnAct(block->gc2, block->bn2, z, st, seeds.next()));
+        .copy_(convBnAct(block->gc2, block->bn2, z, out, seeds.next()));
     width += spec_.growth;
   }
   return gcOut_->product(features) + gcOut_->bias + x;

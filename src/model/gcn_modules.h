@@ -18,6 +18,7 @@
 
 #include "model/gcn_ops.h"
 #include "model/model_spec.h"
+#include "model/precision.h"
 
 namespace mocast::model {
 
@@ -25,8 +26,16 @@ struct GraphConvolutionImpl : torch::nn::Module {
   GraphConvolutionImpl(int64_t in, int64_t out, int64_t nodes);
   torch::Tensor weight, att, bias;
   void resetParameters();
-  // A·(X·W), without the bias (which the following BN, or the output layer, adds).
-  torch::Tensor product(const torch::Tensor& x) const { return graphConv(x, weight, att); }
+  // A·(X·W), without the bias (which the following BN, or the output layer, adds). In inference
+  // with bfloat16 copies made (useBfloat16), the GEMMs run on those.
+  torch::Tensor product(const torch::Tensor& x) const;
+  // Makes (true) or drops (false) the bfloat16 copies of weight and att. They are not
+  // parameters: the state dict and training never see them.
+  void useBfloat16(bool on);
+  bool usesBfloat16() const { return weightBf16_.defined(); }
+
+ private:
+  torch::Tensor weightBf16_, attBf16_;
 };
 TORCH_MODULE(GraphConvolution);
 
@@ -34,6 +43,9 @@ TORCH_MODULE(GraphConvolution);
 struct BatchNormFlatImpl : torch::nn::Module {
   explicit BatchNormFlatImpl(int64_t channels);
   torch::Tensor weight, bias, running_mean, running_var, num_batches_tracked;
+  // Eval-mode BN + the conv bias folded into one scale and shift per channel (gcn_ops.h), made
+  // by GcnNet::prepareForInference; undefined otherwise. Not parameters.
+  torch::Tensor foldedScale, foldedShift;
 };
 TORCH_MODULE(BatchNormFlat);
 
@@ -50,8 +62,25 @@ struct DropoutSeeds {
 class GcnNet : public torch::nn::Module {
  public:
   virtual torch::Tensor forward(const torch::Tensor& dctNodeMajor) = 0;
+  // Takes what inference reuses on every call from the current weights: each BN folded with its
+  // conv bias, and, for bfloat16 (precision.h; Auto is resolved here), bfloat16 copies of the
+  // graph convolutions' weights. Call it again after the weights change; train(true) drops it
+  // all, so training and its validation passes always see the live parameters.
+  void prepareForInference(Precision precision);
+  Precision inferencePrecision() const { return precision_; }
+  void train(bool on = true) override;
   DropoutSeeds seeds;
+
+ protected:
+  // Folds (true) or drops (false) every BN of the net with the bias of the conv before it.
+  virtual void foldBatchNorms(bool on) = 0;
+
+ private:
+  Precision precision_ = Precision::Float32;
 };
+
+// Makes (on) or drops bn's folded scale and shift from its running statistics and gc's bias.
+void foldConvBatchNorm(const GraphConvolution& gc, BatchNormFlat& bn, bool on);
 
 struct GcBlockImpl : torch::nn::Module {
   GcBlockImpl(int64_t features, int64_t nodes);
@@ -64,6 +93,9 @@ class LtdGcn : public GcnNet {
  public:
   explicit LtdGcn(const ModelSpec& spec);
   torch::Tensor forward(const torch::Tensor& x) override;
+
+ protected:
+  void foldBatchNorms(bool on) override;
 
  private:
   ModelSpec spec_;
@@ -83,6 +115,9 @@ class DenseGcn : public GcnNet {
  public:
   explicit DenseGcn(const ModelSpec& spec);
   torch::Tensor forward(const torch::Tensor& x) override;
+
+ protected:
+  void foldBatchNorms(bool on) override;
 
  private:
   // Inference (eval mode, no autograd) without the growing concatenations (see the .cpp).

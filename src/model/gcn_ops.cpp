@@ -5,6 +5,7 @@
 // [SECTION] autograd glue
 #include "model/gcn_ops.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -285,6 +286,14 @@ torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
   return att.mm(support.view({n, b * fout})).view({n, b, fout});
 }
 
+torch::Tensor graphConvBfloat16(const torch::Tensor& x, const torch::Tensor& weightBf16,
+                                const torch::Tensor& attBf16) {
+  const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weightBf16.size(1);
+  torch::Tensor xb = x.scalar_type() == torch::kBFloat16 ? x : x.to(torch::kBFloat16);
+  torch::Tensor support = xb.reshape({n * b, fin}).mm(weightBf16);
+  return attBf16.mm(support.view({n, b * fout})).view({n, b, fout});
+}
+
 torch::Tensor batchNormActDropout(const torch::Tensor& xIn, const torch::Tensor& bias,
                                   const torch::Tensor& gamma, const torch::Tensor& beta,
                                   torch::Tensor& runningMean, torch::Tensor& runningVar,
@@ -310,6 +319,96 @@ torch::Tensor batchNormActDropout(const torch::Tensor& xIn, const torch::Tensor&
     for (std::int64_t n = lo; n < hi; ++n)
       forwardEvalNode(px, py, s, n, pg, pb, pbias, prm, prv, st);
   });
+  return y;
+}
+
+void foldBatchNorm(const torch::Tensor& bias, const torch::Tensor& gamma, const torch::Tensor& beta,
+                   const torch::Tensor& runningMean, const torch::Tensor& runningVar, double eps,
+                   torch::Tensor& scale, torch::Tensor& shift) {
+  torch::NoGradGuard guard;
+  const std::int64_t features = bias.size(0), nodes = gamma.size(0) / features;
+  // The same float32 arithmetic as forwardEvalNode, so folding changes no result.
+  scale = gamma.detach() / (runningVar.detach() + float(eps)).sqrt();
+  shift = beta.detach() + (bias.detach().repeat({nodes}) - runningMean.detach()) * scale;
+  scale = scale.contiguous();
+  shift = shift.contiguous();
+}
+
+namespace {
+
+// bfloat16 is the top half of a float32: widening is a shift, and narrowing rounds to nearest
+// even (the values here are finite). Plain integer arithmetic, so the loops vectorise.
+inline float widen(std::uint16_t h) {
+  std::uint32_t bits = std::uint32_t(h) << 16;
+  float v;
+  std::memcpy(&v, &bits, 4);
+  return v;
+}
+inline float widen(float v) {
+  return v;
+}
+
+inline void narrowTo(float v, float& out) {
+  out = v;
+}
+inline void narrowTo(float v, std::uint16_t& out) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, 4);
+  out = std::uint16_t((bits + 0x7FFFu + ((bits >> 16) & 1u)) >> 16);
+}
+
+template <typename In, typename Out, Activation act>
+void foldedRows(const In* x, Out* y, const float* scale, const float* shift, std::int64_t B,
+                std::int64_t F, std::int64_t lo, std::int64_t hi, float slope) {
+  for (std::int64_t r = lo; r < hi; ++r) {
+    const In* row = x + r * F;
+    const float* sc = scale + (r / B) * F;
+    const float* sh = shift + (r / B) * F;
+    Out* out = y + r * F;
+    for (std::int64_t f = 0; f < F; ++f)
+      narrowTo(activate(widen(row[f]) * sc[f] + sh[f], act, slope), out[f]);
+  }
+}
+
+// Elements per thread's chunk: a batch-1 layer (~17k elements, a few µs) stays on one thread,
+// where waking a second one costs more than it saves (measured at batch 1 with 2 threads).
+constexpr std::int64_t kFoldedGrainElements = 1 << 18;
+
+template <typename In, typename Out>
+void foldedKernel(const torch::Tensor& x, torch::Tensor& y, const torch::Tensor& scale,
+                  const torch::Tensor& shift, Activation activation, float slope) {
+  const std::int64_t N = x.size(0), B = x.size(1), F = x.size(2);
+  const In* px = static_cast<const In*>(x.data_ptr());
+  Out* py = static_cast<Out*>(y.data_ptr());
+  const float *ps = scale.data_ptr<float>(), *pt = shift.data_ptr<float>();
+  at::parallel_for(0, N * B, std::max<std::int64_t>(1, kFoldedGrainElements / F),
+                   [&](std::int64_t lo, std::int64_t hi) {
+                     if (activation == Activation::Tanh)
+                       foldedRows<In, Out, Activation::Tanh>(px, py, ps, pt, B, F, lo, hi, slope);
+                     else
+                       foldedRows<In, Out, Activation::LeakyRelu>(px, py, ps, pt, B, F, lo, hi,
+                                                                  slope);
+                   });
+}
+
+}  // namespace
+
+torch::Tensor foldedBatchNormAct(const torch::Tensor& xIn, const torch::Tensor& scale,
+                                 const torch::Tensor& shift, Activation activation, double slope,
+                                 bool bfloat16Output) {
+  torch::Tensor x = xIn.contiguous();
+  const bool bf16In = x.scalar_type() == torch::kBFloat16;
+  torch::Tensor y = torch::empty(
+      x.sizes(), x.options().dtype(bfloat16Output ? torch::kBFloat16 : torch::kFloat32));
+  const float leak = float(slope);
+  if (bf16In && bfloat16Output)
+    foldedKernel<std::uint16_t, std::uint16_t>(x, y, scale, shift, activation, leak);
+  else if (bf16In)
+    foldedKernel<std::uint16_t, float>(x, y, scale, shift, activation, leak);
+  else if (bfloat16Output)
+    foldedKernel<float, std::uint16_t>(x, y, scale, shift, activation, leak);
+  else
+    foldedKernel<float, float>(x, y, scale, shift, activation, leak);
   return y;
 }
 

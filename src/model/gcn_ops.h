@@ -24,11 +24,18 @@ struct BnActSettings {
   double eps = 1e-5;
   bool training = false;
   std::uint64_t seed = 0;  // dropout mask seed (training only)
+  // Inference in bfloat16 only: the output feeds nothing but GEMMs, so it may be bfloat16.
+  bool bfloat16Output = false;
 };
 
 // x: [N, B, Fin], weight: [Fin, Fout], att: [N, N] → [N, B, Fout] (no bias).
 torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
                         const torch::Tensor& att);
+
+// The same product for inference with bfloat16 copies of weight and att: x (float32 or bfloat16)
+// is rounded to bfloat16, both GEMMs accumulate in float32, and the result is bfloat16.
+torch::Tensor graphConvBfloat16(const torch::Tensor& x, const torch::Tensor& weightBf16,
+                                const torch::Tensor& attBf16);
 
 // x: [N, B, F] (a graphConv output), bias: [F] (the graph conv's bias), gamma/beta/running*: [N·F].
 // In training, running statistics are updated in place and `batchesTracked` is incremented.
@@ -36,5 +43,18 @@ torch::Tensor batchNormActDropout(const torch::Tensor& x, const torch::Tensor& b
                                   const torch::Tensor& gamma, const torch::Tensor& beta,
                                   torch::Tensor& runningMean, torch::Tensor& runningVar,
                                   torch::Tensor& batchesTracked, const BnActSettings& settings);
+
+// Eval-mode BN with the conv bias folded into one scale and shift per (node, feature) channel:
+// scale = gamma / sqrt(running_var + eps), shift = beta + (bias - running_mean) · scale, both
+// [N·F].
+void foldBatchNorm(const torch::Tensor& bias, const torch::Tensor& gamma, const torch::Tensor& beta,
+                   const torch::Tensor& runningMean, const torch::Tensor& runningVar, double eps,
+                   torch::Tensor& scale, torch::Tensor& shift);
+
+// Inference only: activation(x · scale + shift) per channel, x: [N, B, F] float32 or bfloat16
+// (arithmetic in float32); the result is float32, or bfloat16 where only GEMMs read it.
+torch::Tensor foldedBatchNormAct(const torch::Tensor& x, const torch::Tensor& scale,
+                                 const torch::Tensor& shift, Activation activation, double slope,
+                                 bool bfloat16Output);
 
 }  // namespace mocast::model

@@ -127,6 +127,12 @@ GcnPredictor::GcnPredictor(std::shared_ptr<GcnNet> net, PredictorInfo info)
       info_(std::move(info)),
       dct_(DctBasis::make(info_.spec.seqLen(), info_.spec.dctN)) {
   net_->eval();
+  setPrecision(info_.precision);
+}
+
+void GcnPredictor::setPrecision(Precision precision) {
+  net_->prepareForInference(precision);
+  info_.precision = net_->inferencePrecision();
 }
 
 void GcnPredictor::predictNodes(const float* observed, int batch, float* future) {
@@ -138,7 +144,8 @@ void GcnPredictor::predictNodes(const float* observed, int batch, float* future)
   std::memcpy(future, out.data_ptr<float>(), sizeof(float) * size_t(batch) * outN * n);
 }
 
-Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkpointDir) {
+Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkpointDir,
+                                                       Precision precision) {
   auto meta = readMeta(checkpointDir);
   if (!meta) return meta.error();
   std::string dir = resolveCheckpointFolder(checkpointDir);
@@ -153,6 +160,7 @@ Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkp
   info.jointSet = meta->jointSet;
   info.fps = meta->fps;
   info.checkpoint = checkpointDir;
+  info.precision = precision;  // resolved by the predictor
   return std::make_unique<GcnPredictor>(net, std::move(info));
 }
 

@@ -42,7 +42,9 @@ torch::Tensor padObserved(const torch::Tensor& observed, int outputN);
 
 class GcnPredictor final : public Predictor {
  public:
+  // Puts the net in eval mode and prepares it for info.precision (resolved into info()).
   GcnPredictor(std::shared_ptr<GcnNet> net, PredictorInfo info);
+  void setPrecision(Precision precision);
   const PredictorInfo& info() const override { return info_; }
   void predictNodes(const float* observed, int batch, float* future) override;
   GcnNet& net() { return *net_; }
@@ -53,6 +55,8 @@ class GcnPredictor final : public Predictor {
   DctBasis dct_;
 };
 
-Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkpointDir);
+// `precision` Auto is resolved for this CPU (precision.h).
+Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkpointDir,
+                                                       Precision precision = Precision::Float32);
 
 }  // namespace mocast::model

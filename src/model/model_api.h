@@ -36,7 +36,8 @@ struct ImportRequest {
 class ModelApi {
  public:
   virtual ~ModelApi() = default;
-  virtual Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& checkpointDir) = 0;
+  virtual Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& checkpointDir,
+                                                           Precision precision) = 0;
   virtual int train(const TrainRequest& request) = 0;  // prints progress; returns an exit status
   virtual Status importPytorch(const ImportRequest& request) = 0;
   // Copies a checkpoint's meta.json and weights (optionally as float16) to `outDir`.

@@ -137,8 +137,9 @@ Status pack(const std::string& inDir, const std::string& outDir, bool half) {
 
 class TorchModelApi final : public ModelApi {
  public:
-  Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& dir) override {
-    auto p = loadGcnPredictor(dir);
+  Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& dir,
+                                                   Precision precision) override {
+    auto p = loadGcnPredictor(dir, precision);
     if (!p) return p.error();
     return std::unique_ptr<Predictor>(std::move(*p));
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/model_spec.h"
+#include "model/precision.h"
 #include "motion/joint_set.h"
 #include "motion/positions.h"
 
@@ -19,6 +20,7 @@ struct PredictorInfo {
   motion::JointSet jointSet;
   double fps = 25.0;       // the rate the model's frames are at (dataset convention)
   std::string checkpoint;  // folder it was loaded from ("" for built-ins)
+  Precision precision = Precision::Float32;  // resolved (never Auto)
 };
 
 class Predictor {

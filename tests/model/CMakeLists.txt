@@ -12,6 +12,7 @@ add_executable(test_model_core
   test_dct.cpp
   test_evaluate.cpp
   test_model_spec.cpp
+  test_precision.cpp
   test_protocol.cpp
 )
 target_link_libraries(test_model_core PRIVATE mocast_model_core GTest::gtest_main)

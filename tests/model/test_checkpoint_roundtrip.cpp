@@ -1,7 +1,8 @@
 // Weights move both ways: a checkpoint written by saveCheckpoint loads in PyTorch with torch.load
 // under PyTorch's own state_dict names and gives the same output there (float32 and float16), and
 // float16 packing (`mocast pack-checkpoint --half`) changes the eval MPJPE on the real CMU test
-// set by less than 0.05 mm for briefly trained models of both architectures.
+// set by less than 0.05 mm for briefly trained models of both architectures; so does bfloat16
+// inference (--precision bfloat16) for the committed, fully trained CMU checkpoints.
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -143,6 +144,35 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
         *tb.rows.back().mpjpe.back(), *ta.rows.back().mpjpe.back(), worstCell, worstWindow);
     EXPECT_LT(worstCell, 0.05);
     EXPECT_GT(worstWindow, 0.0);  // the packing really changed the weights
+  }
+}
+
+TEST(CheckpointRoundTrip, BfloatInferenceKeepsCommittedCmuCheckpointsWithin0p05mm) {
+  auto testSet = buildTestSet(Dataset::Cmu, sharedData() + "/cmu", Protocol::Ltd8, 10, 25);
+  ASSERT_TRUE(testSet.ok()) << testSet.error().format();
+  for (const char* name : {"ltd-cmu-3d-10-25", "dense-cmu-3d-10-25"}) {
+    const std::string dir = sourceDir() + "/assets/checkpoints/" + name;
+    auto a = loadGcnPredictor(dir, Precision::Float32),
+         b = loadGcnPredictor(dir, Precision::BFloat16);
+    ASSERT_TRUE(a.ok()) << a.error().format();
+    ASSERT_TRUE(b.ok()) << b.error().format();
+    EXPECT_EQ((*b)->info().precision, Precision::BFloat16);
+    EvalTable ta = evaluate({a->get()}, *testSet), tb = evaluate({b->get()}, *testSet);
+    double worstAverage = 0, worstCell = 0;
+    for (size_t r = 0; r < ta.rows.size(); ++r)
+      for (size_t h = 0; h < ta.rows[r].mpjpe.size(); ++h) {
+        double d = std::abs(*ta.rows[r].mpjpe[h] - *tb.rows[r].mpjpe[h]);
+        worstCell = std::max(worstCell, d);
+        if (ta.rows[r].action == "average") worstAverage = std::max(worstAverage, d);
+      }
+    std::printf(
+        "[ measured ] %s CMU test, bfloat16 vs float32: average MPJPE %.3f vs %.3f mm at 80 ms; "
+        "max change %.4f mm per average, %.4f mm per action\n",
+        name, *tb.rows.back().mpjpe.front(), *ta.rows.back().mpjpe.front(), worstAverage,
+        worstCell);
+    EXPECT_LT(worstAverage, 0.05);
+    EXPECT_LT(worstCell, 0.5);
+    EXPECT_GT(worstCell, 0.0);  // bfloat16 really ran
   }
 }
 

@@ -121,6 +121,54 @@ TEST_P(GcnAgainstPyTorch, PredictorPipelineMatchesLtdDct) {
   EXPECT_GT(maxAbs(ref - last), 1.0);
 }
 
+// --precision bfloat16 against PyTorch's own mixed precision (torch.autocast on the CPU with
+// bfloat16): both are compared with the float32 reference, and mocast's error may not be more than
+// 1.5 times autocast's (plus 0.02 mm). It must be nonzero: the bfloat16 path really ran.
+TEST_P(GcnAgainstPyTorch, BfloatPredictorIsAsCloseAsPyTorchAutocast) {
+  ReferenceCase c = loadCase(GetParam());
+  PredictorInfo info = predictorInfo(c.spec, GetParam());
+  info.precision = Precision::BFloat16;
+  GcnPredictor predictor(loadedNet(c), info);
+  EXPECT_EQ(predictor.info().precision, Precision::BFloat16);
+  torch::Tensor observed = tensorNamed(c.expected, "observed").contiguous();
+  torch::Tensor ref = tensorNamed(c.expected, "future_eval");
+  torch::Tensor autocast = tensorNamed(c.expected, "future_bf16");
+  const int batch = int(observed.size(0));
+  torch::Tensor future = torch::empty({batch, c.spec.outputN, c.spec.nodeCount});
+  predictor.predictNodes(observed.data_ptr<float>(), batch, future.data_ptr<float>());
+  const double ours = maxAbsDiff(future, ref), theirs = maxAbsDiff(autocast, ref);
+  const double oursMean = (future - ref).abs().mean().item<double>(),
+               theirsMean = (autocast - ref).abs().mean().item<double>();
+  std::printf(
+      "[ measured ] %s bfloat16 vs float32 reference: mocast max %.3f mean %.4f mm, PyTorch "
+      "autocast max %.3f mean %.4f mm\n",
+      GetParam().c_str(), ours, oursMean, theirs, theirsMean);
+  EXPECT_GT(ours, 0.0);
+  EXPECT_LE(ours, 1.5 * theirs + 0.02);
+  EXPECT_LE(oursMean, 1.5 * theirsMean + 0.002);
+}
+
+// What inference prepares (folded BNs, bfloat16 weight copies) is dropped by train(true), so a
+// training step and its validation pass see the live parameters in float32 again.
+TEST_P(GcnAgainstPyTorch, TrainingDropsTheInferencePreparation) {
+  ReferenceCase c = loadCase(GetParam());
+  auto net = loadedNet(c);
+  net->eval();
+  net->prepareForInference(Precision::BFloat16);
+  EXPECT_EQ(net->inferencePrecision(), Precision::BFloat16);
+  torch::NoGradGuard guard;
+  torch::Tensor x = nodeMajor(tensorNamed(c.expected, "input_dct"));
+  torch::Tensor prepared = net->forward(x);
+  net->train();
+  net->eval();
+  EXPECT_EQ(net->inferencePrecision(), Precision::Float32);
+  torch::Tensor plain = net->forward(x);
+  auto fresh = loadedNet(c);
+  fresh->eval();
+  EXPECT_EQ(maxAbsDiff(plain, fresh->forward(x)), 0.0);
+  EXPECT_GT(maxAbsDiff(prepared, plain), 0.0);
+}
+
 TEST_P(GcnAgainstPyTorch, TrainModeForwardStatisticsAndGradientsMatch) {
   ReferenceCase c = loadCase(GetParam());
   c.spec.dropout = 0.0;

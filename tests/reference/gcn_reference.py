@@ -321,6 +321,11 @@ def make_case(out_dir, name, data_dir, seed):
         out = model(x)
         expected["output_eval"] = out
         expected["future_eval"] = from_dct(out, T)[:, inN:].contiguous()
+        # PyTorch's own mixed precision (bfloat16 matrix products, float32 elsewhere where the
+        # autocast policy says so): what mocast --precision bfloat16 is measured against.
+        with torch.autocast("cpu", dtype=torch.bfloat16):
+            out_bf16 = model(x)
+        expected["future_bf16"] = from_dct(out_bf16.float(), T)[:, inN:].contiguous()
 
     # Training mode with dropout 0: batch statistics, running-stat updates and gradients.
     train_model = build(spec, dropout=0.0)
