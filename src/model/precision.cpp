@@ -16,9 +16,12 @@ std::optional<Precision> parsePrecision(std::string_view text) {
 
 const char* precisionName(Precision precision) {
   switch (precision) {
-    case Precision::Auto: return "auto";
-    case Precision::Float32: return "float32";
-    case Precision::BFloat16: return "bfloat16";
+    case Precision::Auto:
+      return "auto";
+    case Precision::Float32:
+      return "float32";
+    case Precision::BFloat16:
+      return "bfloat16";
   }
   return "float32";
 }

@@ -150,7 +150,12 @@ void Renderer::render(const Scene& scene, GLuint target, int width, int height) 
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Stencil too, though nothing uses it: both contexts' depth buffers are Z24S8, and clearing
+  // depth alone makes llvmpipe keep the stencil bits with a read-modify-write of every word
+  // (a fifth of its rasterizer time in the viewer), where clearing both is a plain fill. The
+  // views do not overlap, so this one clear serves all of them.
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   for (const View& view : scene.views) drawView(scene, view);
   glDisable(GL_SCISSOR_TEST);
   MOCAST_GL_CHECK();
@@ -161,7 +166,6 @@ void Renderer::drawView(const Scene& scene, const View& view) {
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, vp.y, vp.width, vp.height);
-  glClear(GL_DEPTH_BUFFER_BIT);
   const glm::mat4 viewProj =
       view.camera.viewProjection(float(vp.width) / float(std::max(vp.height, 1)));
   glEnable(GL_DEPTH_TEST);
