@@ -312,6 +312,12 @@ std::vector<float> Session::rollingError(size_t track) const {
   return rolling_[track];
 }
 
+namespace {
+// Windows per forecast batch: large enough for efficient GEMMs, small enough that one batch's
+// tensors (model/tensor_cache.h keeps them for the next) stay a few tens of MB.
+constexpr size_t kForecastBatch = 32;
+}  // namespace
+
 void Session::computeAll(const std::atomic<bool>* cancel,
                          const std::function<void(int, int)>& progress) {
   const int starts = lastStart() + 1;
@@ -327,7 +333,7 @@ void Session::computeAll(const std::atomic<bool>* cancel,
     std::vector<int> batch;
     for (size_t i = 0; i <= order.size(); ++i) {
       if (i < order.size() && !isComputed(t, order[i])) batch.push_back(order[i]);
-      if ((batch.size() == 64 || i == order.size()) && !batch.empty()) {
+      if ((batch.size() == kForecastBatch || i == order.size()) && !batch.empty()) {
         if (cancel && *cancel) return;
         computeBatch(t, batch, false);
         batch.clear();

@@ -488,7 +488,13 @@ void Viewer::restartForecasts() {
       forecastTotal_ = total;
     });
     forecastDone_ = forecastTotal_.load();
-    malloc_trim(0);  // the batches' temporaries
+    // The batches' temporaries: LibTorch's cached blocks (a GCN track means the plugin is
+    // loaded already), then whatever glibc still holds.
+    bool gcn = false;
+    for (const Track& t : session_.tracks()) gcn = gcn || !t.predictor->info().checkpoint.empty();
+    if (auto api = gcn ? modelApi() : Result<model::ModelApi*>(nullptr); api && *api)
+      (*api)->releaseCachedMemory();
+    malloc_trim(0);
   });
 }
 

@@ -31,6 +31,7 @@ if(MOCAST_WITH_TORCH)
     gcn_ops.cpp
     gcn_predictor.cpp
     plugin.cpp
+    tensor_cache.cpp
     trainer.cpp
   )
   target_link_libraries(mocast_model PUBLIC mocast_model_core torch)

@@ -3,6 +3,7 @@
 // viewer's first frame and every test that needs no LibTorch skip its ~0.6 s start-up.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -43,6 +44,8 @@ class ModelApi {
   // Copies a checkpoint's meta.json and weights (optionally as float16) to `outDir`.
   virtual Status packCheckpoint(const std::string& inDir, const std::string& outDir, bool half) = 0;
   virtual void setThreads(int threads) = 0;
+  // Frees the blocks LibTorch tensors left for reuse (model/tensor_cache.h); returns the bytes.
+  virtual std::size_t releaseCachedMemory() = 0;
 };
 
 }  // namespace mocast::model

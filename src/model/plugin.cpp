@@ -12,6 +12,7 @@
 #include "model/gcn_predictor.h"
 #include "model/heap_policy.h"
 #include "model/model_api.h"
+#include "model/tensor_cache.h"
 #include "model/trainer.h"
 #include "motion/file_io.h"
 #include "motion/joint_set.h"
@@ -152,6 +153,7 @@ class TorchModelApi final : public ModelApi {
     return pack(in, out, half);
   }
   void setThreads(int threads) override { at::set_num_threads(threads); }
+  std::size_t releaseCachedMemory() override { return releaseTensorCache(); }
 };
 
 }  // namespace
@@ -160,5 +162,6 @@ class TorchModelApi final : public ModelApi {
 
 extern "C" mocast::model::ModelApi* mocast_model_api_v1() {
   static mocast::model::TorchModelApi api;
+  mocast::model::installTensorCache();
   return &api;
 }

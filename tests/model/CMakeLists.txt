@@ -36,6 +36,7 @@ if(MOCAST_WITH_TORCH)
     test_gcn_reference.cpp
     test_overfit.cpp
     test_predict_cli.cpp
+    test_tensor_cache.cpp
     test_train_resume.cpp
   )
   target_link_libraries(test_model_torch PRIVATE mocast_model GTest::gtest_main)
