@@ -25,6 +25,7 @@
 #include "model/bvh_collection.h"
 #include "model/gcn_predictor.h"
 #include "model/heap_policy.h"
+#include "model/tensor_cache.h"
 #include "model/train_config.h"
 #include "motion/joint_set.h"
 
@@ -262,8 +263,10 @@ int benchBvh(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The heap policy of `mocast train` and `mocast eval`, whose speed this measures.
+  // The heap policy and tensor cache of `mocast train` and `mocast eval` (the plugin installs the
+  // cache), whose speed this measures.
   mocast::model::keepFreedMemoryInTheHeap();
+  mocast::model::installTensorCache();
   Options o;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
