@@ -18,12 +18,20 @@ std::string executableDir() {
   return slash == std::string::npos ? "." : path.substr(0, slash);
 }
 
+namespace {
+std::mutex pluginMutex;
+model::ModelApi* loadedApi = nullptr;
+}  // namespace
+
+model::ModelApi* loadedModelApi() {
+  std::lock_guard<std::mutex> lock(pluginMutex);
+  return loadedApi;
+}
+
 Result<model::ModelApi*> modelApi() {
-  static std::mutex mutex;
-  static model::ModelApi* api = nullptr;
   static std::string failure;
-  std::lock_guard<std::mutex> lock(mutex);
-  if (api) return api;
+  std::lock_guard<std::mutex> lock(pluginMutex);
+  if (loadedApi) return loadedApi;
   const char* env = std::getenv("MOCAST_MODEL_PLUGIN");
   std::string path = env ? env : executableDir() + "/libmocast_model.so";
   if (failure.empty()) {
@@ -32,8 +40,8 @@ Result<model::ModelApi*> modelApi() {
       failure = ::dlerror();
     } else if (auto entry = reinterpret_cast<model::ModelApi* (*)()>(
                    ::dlsym(handle, "mocast_model_api_v1"))) {
-      api = entry();
-      return api;
+      loadedApi = entry();
+      return loadedApi;
     } else {
       failure = "the library has no mocast_model_api_v1";
     }

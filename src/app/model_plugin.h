@@ -9,6 +9,9 @@ namespace mocast::app {
 
 Result<model::ModelApi*> modelApi();
 
+// The plugin if a command has loaded it already, else nullptr (never loads it).
+model::ModelApi* loadedModelApi();
+
 // The folder holding the running executable.
 std::string executableDir();
 

@@ -488,12 +488,8 @@ void Viewer::restartForecasts() {
       forecastTotal_ = total;
     });
     forecastDone_ = forecastTotal_.load();
-    // The batches' temporaries: LibTorch's cached blocks (a GCN track means the plugin is
-    // loaded already), then whatever glibc still holds.
-    bool gcn = false;
-    for (const Track& t : session_.tracks()) gcn = gcn || !t.predictor->info().checkpoint.empty();
-    if (auto api = gcn ? modelApi() : Result<model::ModelApi*>(nullptr); api && *api)
-      (*api)->releaseCachedMemory();
+    // The batches' temporaries: LibTorch's cached blocks, then whatever glibc still holds.
+    if (model::ModelApi* api = loadedModelApi()) api->releaseCachedMemory();
     malloc_trim(0);
   });
 }

@@ -25,7 +25,7 @@ void GraphConvolutionImpl::resetParameters() {
 
 torch::Tensor GraphConvolutionImpl::product(const torch::Tensor& x) const {
   if (weightBf16_.defined() && !is_training() && !torch::GradMode::is_enabled())
-    return graphConvBfloat16(x, weightBf16_, attBf16_);
+    return graphConv(x, weightBf16_, attBf16_);
   return graphConv(x, weight, att);
 }
 
@@ -37,19 +37,21 @@ void GraphConvolutionImpl::useBfloat16(bool on) {
 
 void GcnNet::prepareForInference(Precision precision) {
   precision_ = resolvePrecision(precision);
-  for (const auto& m : modules(/*include_self=*/false))
-    if (auto* gc = m->as<GraphConvolutionImpl>())
-      gc->useBfloat16(precision_ == Precision::BFloat16);
-  foldBatchNorms(true);
+  applyPreparation(true);
 }
 
 void GcnNet::train(bool on) {
   torch::nn::Module::train(on);
   if (!on) return;
   precision_ = Precision::Float32;
+  applyPreparation(false);
+}
+
+void GcnNet::applyPreparation(bool on) {
   for (const auto& m : modules(/*include_self=*/false))
-    if (auto* gc = m->as<GraphConvolutionImpl>()) gc->useBfloat16(false);
-  foldBatchNorms(false);
+    if (auto* gc = m->as<GraphConvolutionImpl>())
+      gc->useBfloat16(on && precision_ == Precision::BFloat16);
+  foldBatchNorms(on);
 }
 
 BatchNormFlatImpl::BatchNormFlatImpl(int64_t channels) {
@@ -95,13 +97,23 @@ LtdGcn::LtdGcn(const ModelSpec& spec) : spec_(spec) {
   gc7_ = register_module("gc7", GraphConvolution(h, spec.dctN, n));
 }
 
-void LtdGcn::foldBatchNorms(bool on) {
-  foldConvBatchNorm(gc1_, bn1_, on);
-  for (const auto& m : *gcbs_) {
-    auto* block = m->as<GcBlockImpl>();
+namespace {
+
+// Both architectures' blocks are gc1 → bn1 → gc2 → bn2.
+template <typename Block>
+void foldBlocks(const torch::nn::ModuleList& blocks, bool on) {
+  for (const auto& m : *blocks) {
+    auto* block = m->as<Block>();
     foldConvBatchNorm(block->gc1, block->bn1, on);
     foldConvBatchNorm(block->gc2, block->bn2, on);
   }
+}
+
+}  // namespace
+
+void LtdGcn::foldBatchNorms(bool on) {
+  foldConvBatchNorm(gc1_, bn1_, on);
+  foldBlocks<GcBlockImpl>(gcbs_, on);
 }
 
 torch::Tensor LtdGcn::forward(const torch::Tensor& x) {
@@ -112,7 +124,7 @@ torch::Tensor LtdGcn::forward(const torch::Tensor& x) {
   torch::Tensor y = convBnAct(gc1_, bn1_, x, st, seeds.next());
   // A block's inner features feed only its second GEMM; the residual stream stays float32.
   BnActSettings inner = st;
-  inner.bfloat16Output = !is_training() && inferencePrecision() == Precision::BFloat16;
+  inner.bfloat16Output = inferencePrecision() == Precision::BFloat16;  // never while training
   for (const auto& m : *gcbs_) {
     auto* block = m->as<GcBlockImpl>();
     torch::Tensor z = convBnAct(block->gc1, block->bn1, y, inner, seeds.next());
@@ -145,11 +157,7 @@ DenseGcn::DenseGcn(const ModelSpec& spec) : spec_(spec) {
 
 void DenseGcn::foldBatchNorms(bool on) {
   foldConvBatchNorm(gcIn_, bnIn_, on);
-  for (const auto& m : *blocks_) {
-    auto* block = m->as<DenseBlockImpl>();
-    foldConvBatchNorm(block->gc1, block->bn1, on);
-    foldConvBatchNorm(block->gc2, block->bn2, on);
-  }
+  foldBlocks<DenseBlockImpl>(blocks_, on);
 }
 
 torch::Tensor DenseGcn::forward(const torch::Tensor& x) {

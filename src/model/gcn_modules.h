@@ -32,7 +32,6 @@ struct GraphConvolutionImpl : torch::nn::Module {
   // Makes (true) or drops (false) the bfloat16 copies of weight and att. They are not
   // parameters: the state dict and training never see them.
   void useBfloat16(bool on);
-  bool usesBfloat16() const { return weightBf16_.defined(); }
 
  private:
   torch::Tensor weightBf16_, attBf16_;
@@ -76,6 +75,8 @@ class GcnNet : public torch::nn::Module {
   virtual void foldBatchNorms(bool on) = 0;
 
  private:
+  // Makes (true) or drops (false) the bfloat16 copies, as precision_ says, and the BN folds.
+  void applyPreparation(bool on);
   Precision precision_ = Precision::Float32;
 };
 

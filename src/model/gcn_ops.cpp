@@ -143,25 +143,6 @@ void forwardTrainNode(const float* x, float* y, Shape s, std::int64_t n, const f
   }
 }
 
-void forwardEvalNode(const float* x, float* y, Shape s, std::int64_t n, const float* gamma,
-                     const float* beta, const float* bias, const float* runningMean,
-                     const float* runningVar, const BnActSettings& st) {
-  const std::int64_t F = s.f, B = s.b;
-  std::vector<float> scale(F), shift(F);
-  for (std::int64_t f = 0; f < F; ++f) {
-    std::int64_t c = n * F + f;
-    scale[f] = gamma[c] / std::sqrt(runningVar[c] + float(st.eps));
-    shift[f] = beta[c] + (bias[f] - runningMean[c]) * scale[f];
-  }
-  const float slope = float(st.slope);
-  for (std::int64_t b = 0; b < B; ++b) {
-    const float* row = x + (n * B + b) * F;
-    float* out = y + (n * B + b) * F;
-    for (std::int64_t f = 0; f < F; ++f)
-      out[f] = activate(row[f] * scale[f] + shift[f], st.activation, slope);
-  }
-}
-
 void backwardNode(const float* x, const float* y, const float* gy, float* gx, Shape s,
                   std::int64_t n, const float* gamma, const float* mean, const float* invstd,
                   float* gGamma, float* gBeta, const BnActSettings& st, const DropoutMask& mask) {
@@ -282,16 +263,10 @@ class BnActFunction : public torch::autograd::Function<BnActFunction> {
 torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
                         const torch::Tensor& att) {
   const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
-  torch::Tensor support = x.reshape({n * b, fin}).mm(weight);
+  // Inference with bfloat16 weights rounds x to bfloat16 too; otherwise this is a no-op.
+  torch::Tensor xw = x.scalar_type() == weight.scalar_type() ? x : x.to(weight.scalar_type());
+  torch::Tensor support = xw.reshape({n * b, fin}).mm(weight);
   return att.mm(support.view({n, b * fout})).view({n, b, fout});
-}
-
-torch::Tensor graphConvBfloat16(const torch::Tensor& x, const torch::Tensor& weightBf16,
-                                const torch::Tensor& attBf16) {
-  const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weightBf16.size(1);
-  torch::Tensor xb = x.scalar_type() == torch::kBFloat16 ? x : x.to(torch::kBFloat16);
-  torch::Tensor support = xb.reshape({n * b, fin}).mm(weightBf16);
-  return attBf16.mm(support.view({n, b * fout})).view({n, b, fout});
 }
 
 torch::Tensor batchNormActDropout(const torch::Tensor& xIn, const torch::Tensor& bias,
@@ -308,18 +283,11 @@ torch::Tensor batchNormActDropout(const torch::Tensor& xIn, const torch::Tensor&
                                 std::int64_t(st.activation), st.slope, st.dropout, st.momentum,
                                 st.eps, std::int64_t(st.seed & 0x7FFFFFFFFFFFFFFFull));
   }
+  // Eval mode without a prepared fold (a validation pass, a test): fold now, for this call.
   torch::NoGradGuard guard;
-  Shape s{x.size(0), x.size(1), x.size(2)};
-  auto y = torch::empty_like(x);
-  const float *px = x.data_ptr<float>(), *pg = gamma.data_ptr<float>(),
-              *pb = beta.data_ptr<float>(), *pbias = bias.data_ptr<float>(),
-              *prm = runningMean.data_ptr<float>(), *prv = runningVar.data_ptr<float>();
-  float* py = y.data_ptr<float>();
-  at::parallel_for(0, s.n, 1, [&](std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t n = lo; n < hi; ++n)
-      forwardEvalNode(px, py, s, n, pg, pb, pbias, prm, prv, st);
-  });
-  return y;
+  torch::Tensor scale, shift;
+  foldBatchNorm(bias, gamma, beta, runningMean, runningVar, st.eps, scale, shift);
+  return foldedBatchNormAct(x, scale, shift, st.activation, st.slope, false);
 }
 
 void foldBatchNorm(const torch::Tensor& bias, const torch::Tensor& gamma, const torch::Tensor& beta,
@@ -327,7 +295,6 @@ void foldBatchNorm(const torch::Tensor& bias, const torch::Tensor& gamma, const 
                    torch::Tensor& scale, torch::Tensor& shift) {
   torch::NoGradGuard guard;
   const std::int64_t features = bias.size(0), nodes = gamma.size(0) / features;
-  // The same float32 arithmetic as forwardEvalNode, so folding changes no result.
   scale = gamma.detach() / (runningVar.detach() + float(eps)).sqrt();
   shift = beta.detach() + (bias.detach().repeat({nodes}) - runningMean.detach()) * scale;
   scale = scale.contiguous();

@@ -28,14 +28,11 @@ struct BnActSettings {
   bool bfloat16Output = false;
 };
 
-// x: [N, B, Fin], weight: [Fin, Fout], att: [N, N] → [N, B, Fout] (no bias).
+// x: [N, B, Fin], weight: [Fin, Fout], att: [N, N] → [N, B, Fout] (no bias), in the weights'
+// dtype. With bfloat16 copies of weight and att (inference), x is rounded to bfloat16 and both
+// GEMMs accumulate in float32.
 torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
                         const torch::Tensor& att);
-
-// The same product for inference with bfloat16 copies of weight and att: x (float32 or bfloat16)
-// is rounded to bfloat16, both GEMMs accumulate in float32, and the result is bfloat16.
-torch::Tensor graphConvBfloat16(const torch::Tensor& x, const torch::Tensor& weightBf16,
-                                const torch::Tensor& attBf16);
 
 // x: [N, B, F] (a graphConv output), bias: [F] (the graph conv's bias), gamma/beta/running*: [N·F].
 // In training, running statistics are updated in place and `batchesTracked` is incremented.

@@ -36,9 +36,10 @@ TEST(TensorCache, ForecastsAreUnchangedAndBlocksAreReusedUnderTheCap) {
   const std::size_t afterFirst = tensorCacheBytes();
   const std::vector<float> second = forecastCmu(**predictor, observed);
   const std::size_t afterSecond = tensorCacheBytes();
-  std::printf("[ measured ] Dense-GCN CMU, batch 32: %.1f MB cached after one forecast, %.1f MB "
-              "after two\n",
-              afterFirst / 1048576.0, afterSecond / 1048576.0);
+  std::printf(
+      "[ measured ] Dense-GCN CMU, batch 32: %.1f MB cached after one forecast, %.1f MB "
+      "after two\n",
+      afterFirst / 1048576.0, afterSecond / 1048576.0);
   EXPECT_EQ(first, plain);
   EXPECT_EQ(second, plain);
   EXPECT_GT(afterFirst, std::size_t(1) << 20);
