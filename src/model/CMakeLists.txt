@@ -30,11 +30,15 @@ if(MOCAST_WITH_TORCH)
     gcn_modules.cpp
     gcn_ops.cpp
     gcn_predictor.cpp
+    packed_graph_conv.cpp
     plugin.cpp
     tensor_cache.cpp
     trainer.cpp
   )
-  target_link_libraries(mocast_model PUBLIC mocast_model_core torch)
+  # oneDNN is the library LibTorch itself runs bfloat16 GEMMs with (the same libdnnl.so.2);
+  # mocast calls it directly to keep packed weights and primitives between calls.
+  find_package(dnnl CONFIG REQUIRED)
+  target_link_libraries(mocast_model PUBLIC mocast_model_core torch PRIVATE DNNL::dnnl)
   # The fused kernels are built for this machine's vector units (mocast is always built where it
   # runs, by scripts/setup).
   set_source_files_properties(gcn_ops.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")

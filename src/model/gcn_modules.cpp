@@ -24,15 +24,19 @@ void GraphConvolutionImpl::resetParameters() {
 }
 
 torch::Tensor GraphConvolutionImpl::product(const torch::Tensor& x) const {
-  if (weightBf16_.defined() && !is_training() && !torch::GradMode::is_enabled())
-    return graphConv(x, weightBf16_, attBf16_);
+  if (!is_training() && !torch::GradMode::is_enabled()) {
+    if (packed_) return packed_->apply(x);
+    if (weightBf16_.defined()) return graphConv(x, weightBf16_, attBf16_);
+  }
   return graphConv(x, weight, att);
 }
 
-void GraphConvolutionImpl::useBfloat16(bool on) {
+void GraphConvolutionImpl::prepareForInference(bool on, Precision precision) {
   torch::NoGradGuard guard;
-  weightBf16_ = on ? weight.detach().to(torch::kBFloat16).contiguous() : torch::Tensor();
-  attBf16_ = on ? att.detach().to(torch::kBFloat16).contiguous() : torch::Tensor();
+  packed_ = on ? PackedGraphConv::make(weight, att, precision) : nullptr;
+  const bool atenBf16 = on && !packed_ && precision == Precision::BFloat16;
+  weightBf16_ = atenBf16 ? weight.detach().to(torch::kBFloat16).contiguous() : torch::Tensor();
+  attBf16_ = atenBf16 ? att.detach().to(torch::kBFloat16).contiguous() : torch::Tensor();
 }
 
 void GcnNet::prepareForInference(Precision precision) {
@@ -49,8 +53,7 @@ void GcnNet::train(bool on) {
 
 void GcnNet::applyPreparation(bool on) {
   for (const auto& m : modules(/*include_self=*/false))
-    if (auto* gc = m->as<GraphConvolutionImpl>())
-      gc->useBfloat16(on && precision_ == Precision::BFloat16);
+    if (auto* gc = m->as<GraphConvolutionImpl>()) gc->prepareForInference(on, precision_);
   foldBatchNorms(on);
 }
 
@@ -72,13 +75,15 @@ void foldConvBatchNorm(const GraphConvolution& gc, BatchNormFlat& bn, bool on) {
 }
 
 torch::Tensor convBnAct(const GraphConvolution& gc, BatchNormFlat& bn, const torch::Tensor& x,
-                        BnActSettings settings, std::uint64_t seed) {
+                        BnActSettings settings, std::uint64_t seed, const torch::Tensor& into) {
   if (bn->foldedScale.defined() && !settings.training && !torch::GradMode::is_enabled())
     return foldedBatchNormAct(gc->product(x), bn->foldedScale, bn->foldedShift, settings.activation,
-                              settings.slope, settings.bfloat16Output);
+                              settings.slope, settings.bfloat16Output, into);
   settings.seed = seed;
-  return batchNormActDropout(gc->product(x), gc->bias, bn->weight, bn->bias, bn->running_mean,
-                             bn->running_var, bn->num_batches_tracked, settings);
+  torch::Tensor y =
+      batchNormActDropout(gc->product(x), gc->bias, bn->weight, bn->bias, bn->running_mean,
+                          bn->running_var, bn->num_batches_tracked, settings);
+  return into.defined() ? into.copy_(y) : y;
 }
 
 GcBlockImpl::GcBlockImpl(int64_t features, int64_t nodes) {
@@ -191,14 +196,14 @@ torch::Tensor DenseGcn::forwardInference(const torch::Tensor& x, const BnActSett
       torch::empty({n, b, total}, x.options().dtype(bf16 ? torch::kBFloat16 : torch::kFloat32));
   BnActSettings out = st;
   out.bfloat16Output = bf16;
-  features.narrow(2, 0, spec_.hidden).copy_(convBnAct(gcIn_, bnIn_, x, out, seeds.next()));
+  convBnAct(gcIn_, bnIn_, x, out, seeds.next(), features.narrow(2, 0, spec_.hidden));
   int64_t width = spec_.hidden;
   for (const auto& m : *blocks_) {
     auto* block = m->as<DenseBlockImpl>();
     torch::Tensor z =
         convBnAct(block->gc1, block->bn1, features.narrow(2, 0, width), out, seeds.next());
-    features.narrow(2, width, spec_.growth)
-        .copy_(convBnAct(block->gc2, block->bn2, z, out, seeds.next()));
+    convBnAct(block->gc2, block->bn2, z, out, seeds.next(),
+              features.narrow(2, width, spec_.growth));
     width += spec_.growth;
   }
   return gcOut_->product(features) + gcOut_->bias + x;

@@ -18,6 +18,7 @@
 
 #include "model/gcn_ops.h"
 #include "model/model_spec.h"
+#include "model/packed_graph_conv.h"
 #include "model/precision.h"
 
 namespace mocast::model {
@@ -26,15 +27,17 @@ struct GraphConvolutionImpl : torch::nn::Module {
   GraphConvolutionImpl(int64_t in, int64_t out, int64_t nodes);
   torch::Tensor weight, att, bias;
   void resetParameters();
-  // A·(X·W), without the bias (which the following BN, or the output layer, adds). In inference
-  // with bfloat16 copies made (useBfloat16), the GEMMs run on those.
+  // A·(X·W), without the bias (which the following BN, or the output layer, adds). Prepared
+  // inference runs the GEMMs on oneDNN's packed copies (float32 out), or where oneDNN has no
+  // native matmul for the precision, through ATen on plain copies (bfloat16 out in bfloat16).
   torch::Tensor product(const torch::Tensor& x) const;
-  // Makes (true) or drops (false) the bfloat16 copies of weight and att. They are not
-  // parameters: the state dict and training never see them.
-  void useBfloat16(bool on);
+  // Makes (on) or drops the copies of weight and att that inference in `precision` (resolved)
+  // uses. They are not parameters: the state dict and training never see them.
+  void prepareForInference(bool on, Precision precision);
 
  private:
   torch::Tensor weightBf16_, attBf16_;
+  std::shared_ptr<PackedGraphConv> packed_;
 };
 TORCH_MODULE(GraphConvolution);
 
@@ -48,9 +51,11 @@ struct BatchNormFlatImpl : torch::nn::Module {
 };
 TORCH_MODULE(BatchNormFlat);
 
-// Graph conv → BN (+ conv bias) → activation → dropout, through the fused op.
+// Graph conv → BN (+ conv bias) → activation → dropout, through the fused op. Prepared
+// inference may write the result into `into` (see foldedBatchNormAct); otherwise it is copied
+// there.
 torch::Tensor convBnAct(const GraphConvolution& gc, BatchNormFlat& bn, const torch::Tensor& x,
-                        BnActSettings settings, std::uint64_t seed);
+                        BnActSettings settings, std::uint64_t seed, const torch::Tensor& into = {});
 
 // Per-step dropout seeds: each layer of each training step gets its own.
 struct DropoutSeeds {

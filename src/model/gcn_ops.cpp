@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <ATen/Parallel.h>
+#include <oneapi/dnnl/dnnl.h>
 #include <torch/autograd.h>
 
 namespace mocast::model {
@@ -185,6 +186,58 @@ void backwardNode(const float* x, const float* y, const float* gy, float* gx, Sh
 
 // [SECTION] autograd glue -----------------------------------------------------------------------
 
+// Row-major C = op(A)·op(B) in float32 through oneDNN's JIT GEMM, which has AVX-512 kernels where
+// Debian's OpenBLAS runs its Haswell ones: 1.6x faster on a training step's GEMMs here, except
+// dA = dY·Sᵀ (a long, thin reduction), where OpenBLAS is faster and ATen's mm stays.
+void sgemm(bool transA, bool transB, std::int64_t m, std::int64_t n, std::int64_t k, const float* a,
+           std::int64_t lda, const float* b, std::int64_t ldb, float* c, std::int64_t ldc) {
+  dnnl_status_t status = dnnl_sgemm(transA ? 'T' : 'N', transB ? 'T' : 'N', m, n, k, 1.0f, a, lda,
+                                    b, ldb, 0.0f, c, ldc);
+  TORCH_CHECK(status == dnnl_success, "dnnl_sgemm failed with status ", int(status));
+}
+
+// y = A·(X·W) in float32 with both GEMMs and three of the four backward GEMMs in sgemm.
+// x: [N, B, Fin], weight: [Fin, Fout], att: [N, N], all contiguous.
+class GraphConvFunction : public torch::autograd::Function<GraphConvFunction> {
+ public:
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, torch::Tensor x,
+                               torch::Tensor weight, torch::Tensor att) {
+    const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
+    auto support = torch::empty({n, b, fout}, x.options());
+    auto y = torch::empty({n, b, fout}, x.options());
+    sgemm(false, false, n * b, fout, fin, x.data_ptr<float>(), fin, weight.data_ptr<float>(), fout,
+          support.data_ptr<float>(), fout);
+    sgemm(false, false, n, b * fout, n, att.data_ptr<float>(), n, support.data_ptr<float>(),
+          b * fout, y.data_ptr<float>(), b * fout);
+    ctx->save_for_backward({x, weight, att, support});
+    return y;
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    auto saved = ctx->get_saved_variables();
+    torch::Tensor x = saved[0], weight = saved[1], att = saved[2], support = saved[3];
+    torch::Tensor gy = grads[0].contiguous();
+    const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
+    torch::Tensor gx, gWeight, gAtt;
+    if (ctx->needs_input_grad(2)) gAtt = gy.view({n, b * fout}).mm(support.view({n, b * fout}).t());
+    auto gSupport = torch::empty({n, b, fout}, x.options());
+    sgemm(true, false, n, b * fout, n, att.data_ptr<float>(), n, gy.data_ptr<float>(), b * fout,
+          gSupport.data_ptr<float>(), b * fout);
+    if (ctx->needs_input_grad(1)) {
+      gWeight = torch::empty({fin, fout}, x.options());
+      sgemm(true, false, fin, fout, n * b, x.data_ptr<float>(), fin, gSupport.data_ptr<float>(),
+            fout, gWeight.data_ptr<float>(), fout);
+    }
+    if (ctx->needs_input_grad(0)) {
+      gx = torch::empty({n, b, fin}, x.options());
+      sgemm(false, true, n * b, fin, fout, gSupport.data_ptr<float>(), fout,
+            weight.data_ptr<float>(), fout, gx.data_ptr<float>(), fin);
+    }
+    return {gx, gWeight, gAtt};
+  }
+};
+
 class BnActFunction : public torch::autograd::Function<BnActFunction> {
  public:
   static torch::Tensor forward(torch::autograd::AutogradContext* ctx, torch::Tensor x,
@@ -262,6 +315,8 @@ class BnActFunction : public torch::autograd::Function<BnActFunction> {
 
 torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
                         const torch::Tensor& att) {
+  if (x.scalar_type() == torch::kFloat32 && weight.scalar_type() == torch::kFloat32)
+    return GraphConvFunction::apply(x.contiguous(), weight.contiguous(), att.contiguous());
   const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
   // Inference with bfloat16 weights rounds x to bfloat16 too; otherwise this is a no-op.
   torch::Tensor xw = x.scalar_type() == weight.scalar_type() ? x : x.to(weight.scalar_type());
@@ -325,13 +380,14 @@ inline void narrowTo(float v, std::uint16_t& out) {
 }
 
 template <typename In, typename Out, Activation act>
-void foldedRows(const In* x, Out* y, const float* scale, const float* shift, std::int64_t B,
-                std::int64_t F, std::int64_t lo, std::int64_t hi, float slope) {
+void foldedRows(const In* x, Out* y, std::int64_t yRowStride, const float* scale,
+                const float* shift, std::int64_t B, std::int64_t F, std::int64_t lo,
+                std::int64_t hi, float slope) {
   for (std::int64_t r = lo; r < hi; ++r) {
     const In* row = x + r * F;
     const float* sc = scale + (r / B) * F;
     const float* sh = shift + (r / B) * F;
-    Out* out = y + r * F;
+    Out* out = y + r * yRowStride;
     for (std::int64_t f = 0; f < F; ++f)
       narrowTo(activate(widen(row[f]) * sc[f] + sh[f], act, slope), out[f]);
   }
@@ -347,14 +403,16 @@ void foldedKernel(const torch::Tensor& x, torch::Tensor& y, const torch::Tensor&
   const std::int64_t N = x.size(0), B = x.size(1), F = x.size(2);
   const In* px = static_cast<const In*>(x.data_ptr());
   Out* py = static_cast<Out*>(y.data_ptr());
+  const std::int64_t yRowStride = y.stride(1);
   const float *ps = scale.data_ptr<float>(), *pt = shift.data_ptr<float>();
   at::parallel_for(0, N * B, std::max<std::int64_t>(1, kFoldedGrainElements / F),
                    [&](std::int64_t lo, std::int64_t hi) {
                      if (activation == Activation::Tanh)
-                       foldedRows<In, Out, Activation::Tanh>(px, py, ps, pt, B, F, lo, hi, slope);
+                       foldedRows<In, Out, Activation::Tanh>(px, py, yRowStride, ps, pt, B, F, lo,
+                                                             hi, slope);
                      else
-                       foldedRows<In, Out, Activation::LeakyRelu>(px, py, ps, pt, B, F, lo, hi,
-                                                                  slope);
+                       foldedRows<In, Out, Activation::LeakyRelu>(px, py, yRowStride, ps, pt, B, F,
+                                                                  lo, hi, slope);
                    });
 }
 
@@ -362,11 +420,14 @@ void foldedKernel(const torch::Tensor& x, torch::Tensor& y, const torch::Tensor&
 
 torch::Tensor foldedBatchNormAct(const torch::Tensor& xIn, const torch::Tensor& scale,
                                  const torch::Tensor& shift, Activation activation, double slope,
-                                 bool bfloat16Output) {
+                                 bool bfloat16Output, const torch::Tensor& into) {
   torch::Tensor x = xIn.contiguous();
   const bool bf16In = x.scalar_type() == torch::kBFloat16;
-  torch::Tensor y = torch::empty(
-      x.sizes(), x.options().dtype(bfloat16Output ? torch::kBFloat16 : torch::kFloat32));
+  const auto outType = bfloat16Output ? torch::kBFloat16 : torch::kFloat32;
+  torch::Tensor y = into.defined() ? into : torch::empty(x.sizes(), x.options().dtype(outType));
+  TORCH_CHECK(y.sizes() == x.sizes() && y.scalar_type() == outType && y.stride(2) == 1 &&
+                  y.stride(0) == y.size(1) * y.stride(1),
+              "foldedBatchNormAct: the destination must be [N, B, F] rows of the output dtype");
   const float leak = float(slope);
   if (bf16In && bfloat16Output)
     foldedKernel<std::uint16_t, std::uint16_t>(x, y, scale, shift, activation, leak);

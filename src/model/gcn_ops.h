@@ -1,7 +1,7 @@
 // The two operations every GCN layer is made of, written for mocast's node-major layout
 // [N nodes, B batch, F features], in which both matrix products of a graph convolution are
 // single GEMMs with no copies (models.md §1.2: y = A·(X·W) + b):
-//  - graphConv: A·(X·W), through torch autograd;
+//  - graphConv: A·(X·W), a custom autograd function whose float32 GEMMs run in oneDNN;
 //  - batchNormActDropout: BN over the N·F channels + bias + tanh or LeakyReLU + dropout, fused
 //    into one custom autograd function (two passes forward, two backward). The dropout mask is a
 //    counter-based hash of (seed, element), so it needs no storage and is the same for any
@@ -49,9 +49,11 @@ void foldBatchNorm(const torch::Tensor& bias, const torch::Tensor& gamma, const 
                    torch::Tensor& scale, torch::Tensor& shift);
 
 // Inference only: activation(x · scale + shift) per channel, x: [N, B, F] float32 or bfloat16
-// (arithmetic in float32); the result is float32, or bfloat16 where only GEMMs read it.
+// (arithmetic in float32); the result is float32, or bfloat16 where only GEMMs read it. It is
+// written into `into` where that is given: an [N, B, F] view of that dtype whose rows may be
+// strided (a slice of Dense-GCN's feature buffer).
 torch::Tensor foldedBatchNormAct(const torch::Tensor& x, const torch::Tensor& scale,
                                  const torch::Tensor& shift, Activation activation, double slope,
-                                 bool bfloat16Output);
+                                 bool bfloat16Output, const torch::Tensor& into = {});
 
 }  // namespace mocast::model

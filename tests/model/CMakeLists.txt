@@ -34,6 +34,7 @@ if(MOCAST_WITH_TORCH)
     test_checkpoint_roundtrip.cpp
     test_gcn_ops.cpp
     test_gcn_reference.cpp
+    test_graph_conv.cpp
     test_overfit.cpp
     test_predict_cli.cpp
     test_tensor_cache.cpp
