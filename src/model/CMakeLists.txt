@@ -38,7 +38,10 @@ if(MOCAST_WITH_TORCH)
   # oneDNN is the library LibTorch itself runs bfloat16 GEMMs with (the same libdnnl.so.2);
   # mocast calls it directly to keep packed weights and primitives between calls.
   find_package(dnnl CONFIG REQUIRED)
-  target_link_libraries(mocast_model PUBLIC mocast_model_core torch PRIVATE DNNL::dnnl)
+  # GNU OpenMP, the runtime LibTorch and oneDNN run on: packed_graph_conv.cpp makes the primitives
+  # of small products single-threaded (omp_set_num_threads around their creation).
+  find_library(MOCAST_GOMP NAMES libgomp.so.1 gomp REQUIRED)
+  target_link_libraries(mocast_model PUBLIC mocast_model_core torch PRIVATE DNNL::dnnl ${MOCAST_GOMP})
   # The fused kernels are built for this machine's vector units (mocast is always built where it
   # runs, by scripts/setup).
   set_source_files_properties(gcn_ops.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")

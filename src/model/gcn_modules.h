@@ -67,9 +67,9 @@ class GcnNet : public torch::nn::Module {
  public:
   virtual torch::Tensor forward(const torch::Tensor& dctNodeMajor) = 0;
   // Takes what inference reuses on every call from the current weights: each BN folded with its
-  // conv bias, and, for bfloat16 (precision.h; Auto is resolved here), bfloat16 copies of the
-  // graph convolutions' weights. Call it again after the weights change; train(true) drops it
-  // all, so training and its validation passes always see the live parameters.
+  // conv bias, and the graph convolutions' weights packed for oneDNN in the precision's dtype
+  // (precision.h; Auto is resolved here). Call it again after the weights change; train(true)
+  // drops it all, so training and its validation passes always see the live parameters.
   void prepareForInference(Precision precision);
   Precision inferencePrecision() const { return precision_; }
   void train(bool on = true) override;
@@ -80,7 +80,7 @@ class GcnNet : public torch::nn::Module {
   virtual void foldBatchNorms(bool on) = 0;
 
  private:
-  // Makes (true) or drops (false) the bfloat16 copies, as precision_ says, and the BN folds.
+  // Makes (true) or drops (false) the graph convolutions' copies for precision_ and the BN folds.
   void applyPreparation(bool on);
   Precision precision_ = Precision::Float32;
 };

@@ -5,8 +5,14 @@
 #include <cstring>
 
 #include <ATen/Parallel.h>
-#include <oneapi/dnnl/dnnl.hpp>
 #include <torch/torch.h>
+#include <oneapi/dnnl/dnnl.hpp>
+
+// The OpenMP runtime's own calls (GNU libgomp, linked as LibTorch and oneDNN link it).
+extern "C" {
+int omp_get_max_threads(void);
+void omp_set_num_threads(int);
+}
 
 namespace mocast::model {
 
@@ -19,6 +25,27 @@ using Type = dnnl::memory::data_type;
 // Plans kept per layer: the viewer forecasts in a few batch sizes (a full batch, the last one,
 // single windows), and each plan holds its own primitives.
 constexpr std::size_t kMaxPlans = 6;
+
+// A primitive decides its thread count when it is made. Below this many multiply-adds (X·W of
+// a batch of about 3 windows) a second thread costs more in wake-ups than it saves: at batch 1
+// with 2 threads a forward took 2.5 ms against 2.1 ms on one.
+constexpr std::int64_t kSingleThreadMacs = std::int64_t(16) << 20;
+
+// Makes OpenMP regions started from this thread single-threaded while it lives.
+class SingleThreadScope {
+ public:
+  explicit SingleThreadScope(bool active) : saved_(active ? omp_get_max_threads() : 0) {
+    if (active) omp_set_num_threads(1);
+  }
+  ~SingleThreadScope() {
+    if (saved_) omp_set_num_threads(saved_);
+  }
+  SingleThreadScope(const SingleThreadScope&) = delete;
+  SingleThreadScope& operator=(const SingleThreadScope&) = delete;
+
+ private:
+  int saved_;
+};
 
 dnnl::engine& cpuEngine() {
   static dnnl::engine engine(dnnl::engine::kind::cpu, 0);
@@ -89,6 +116,7 @@ std::shared_ptr<const PackedGraphConv::Plan> PackedGraphConv::planFor(
   plan->batch = batch, plan->rowStride = rowStride, plan->threads = threads;
   const std::int64_t rows = nodes_ * batch;
   const Type type = weight_.scalar_type() == torch::kBFloat16 ? Type::bf16 : Type::f32;
+  SingleThreadScope singleThreaded(rows * in_ * out_ < kSingleThreadMacs);
   dnnl::engine& engine = cpuEngine();
   const dnnl::primitive_attr attr = userScratchpad();
 
@@ -137,9 +165,8 @@ torch::Tensor PackedGraphConv::apply(const torch::Tensor& xIn) const {
 
   torch::Tensor support = torch::empty({nodes_, batch, out_}, x.options());
   torch::Tensor out = torch::empty({nodes_, batch, out_}, x.options().dtype(torch::kFloat32));
-  torch::Tensor scratch =
-      torch::empty({std::int64_t(std::max<std::size_t>(plan->scratchBytes, 1))},
-                   x.options().dtype(torch::kUInt8));
+  torch::Tensor scratch = torch::empty({std::int64_t(std::max<std::size_t>(plan->scratchBytes, 1))},
+                                       x.options().dtype(torch::kUInt8));
   dnnl::engine& engine = cpuEngine();
   dnnl::stream& stream = threadStream();
   dnnl::memory scratchpad({{std::int64_t(plan->scratchBytes)}, Type::u8, Tag::a}, engine,

@@ -32,7 +32,8 @@ class GraphConvOnCommittedWeights : public ::testing::Test {
     dct_ = DctBasis::make(spec_.seqLen(), spec_.dctN);
   }
   Layer layer(const std::string& name) {
-    return {params_.at(name + ".weight").detach().clone(), params_.at(name + ".att").detach().clone()};
+    return {params_.at(name + ".weight").detach().clone(),
+            params_.at(name + ".att").detach().clone()};
   }
   // Real input features: the DCT coefficients of `batch` CMU training windows [N, B, dct_n],
   // and the first layer's output on them, scaled to unit spread [N, B, 256].
@@ -46,7 +47,8 @@ class GraphConvOnCommittedWeights : public ::testing::Test {
   }
   static torch::Tensor referenceFloat64(const torch::Tensor& x, const Layer& l) {
     const int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = l.weight.size(1);
-    torch::Tensor support = x.to(torch::kDouble).reshape({n * b, fin}).mm(l.weight.to(torch::kDouble));
+    torch::Tensor support =
+        x.to(torch::kDouble).reshape({n * b, fin}).mm(l.weight.to(torch::kDouble));
     return l.att.to(torch::kDouble).mm(support.view({n, b * fout})).view({n, b, fout});
   }
   static double relativeError(const torch::Tensor& got, const torch::Tensor& want) {
