@@ -87,9 +87,9 @@ std::shared_ptr<PackedGraphConv> PackedGraphConv::make(const torch::Tensor& weig
                                                        Precision precision) {
   torch::NoGradGuard guard;
   std::shared_ptr<PackedGraphConv> conv(new PackedGraphConv());
-  const auto dtype = precision == Precision::BFloat16 ? torch::kBFloat16 : torch::kFloat32;
-  conv->weight_ = weight.detach().to(dtype).contiguous();
-  conv->att_ = att.detach().to(dtype).contiguous();
+  conv->dtype_ = precision == Precision::BFloat16 ? torch::kBFloat16 : torch::kFloat32;
+  conv->weightSource_ = weight.detach();
+  conv->att_ = att.detach().to(conv->dtype_).contiguous();
   conv->nodes_ = att.size(0);
   conv->in_ = weight.size(0);
   conv->out_ = weight.size(1);
@@ -115,7 +115,7 @@ std::shared_ptr<const PackedGraphConv::Plan> PackedGraphConv::planFor(
   auto plan = std::make_shared<Plan>();
   plan->batch = batch, plan->rowStride = rowStride, plan->threads = threads;
   const std::int64_t rows = nodes_ * batch;
-  const Type type = weight_.scalar_type() == torch::kBFloat16 ? Type::bf16 : Type::f32;
+  const Type type = dtype_ == torch::kBFloat16 ? Type::bf16 : Type::f32;
   SingleThreadScope singleThreaded(rows * in_ * out_ < kSingleThreadMacs);
   dnnl::engine& engine = cpuEngine();
   const dnnl::primitive_attr attr = userScratchpad();
@@ -143,7 +143,8 @@ std::shared_ptr<const PackedGraphConv::Plan> PackedGraphConv::planFor(
   for (const auto& p : plans_)
     if (p->packedWeight.get_desc() == first.weights_desc()) plan->packedWeight = p->packedWeight;
   if (!plan->packedWeight) {
-    dnnl::memory plain({{in_, out_}, type, Tag::ab}, engine, weight_.data_ptr());
+    torch::Tensor weight = weightSource_.to(dtype_).contiguous();
+    dnnl::memory plain({{in_, out_}, type, Tag::ab}, engine, weight.data_ptr());
     plan->packedWeight = dnnl::memory(first.weights_desc(), engine);
     dnnl::reorder(plain, plan->packedWeight).execute(threadStream(), plain, plan->packedWeight);
     threadStream().wait();
@@ -155,8 +156,7 @@ std::shared_ptr<const PackedGraphConv::Plan> PackedGraphConv::planFor(
 }
 
 torch::Tensor PackedGraphConv::apply(const torch::Tensor& xIn) const {
-  torch::Tensor x =
-      xIn.scalar_type() == weight_.scalar_type() ? xIn : xIn.to(weight_.scalar_type());
+  torch::Tensor x = xIn.scalar_type() == dtype_ ? xIn : xIn.to(dtype_);
   // Rows may be strided, but the nodes' row blocks must follow each other evenly.
   if (x.stride(2) != 1 || x.stride(0) != x.size(1) * x.stride(1)) x = x.contiguous();
   TORCH_CHECK(x.size(0) == nodes_ && x.size(2) == in_, "graph convolution input shape");

@@ -37,7 +37,10 @@ class PackedGraphConv {
   PackedGraphConv() = default;
   std::shared_ptr<const Plan> planFor(std::int64_t batch, std::int64_t rowStride) const;
 
-  torch::Tensor weight_, att_;  // in the precision's dtype, plain row-major
+  // The caller's weight (sharing its storage: a new plan may want it packed anew) and a copy of
+  // att in the precision's dtype, plain row-major.
+  torch::Tensor weightSource_, att_;
+  torch::ScalarType dtype_ = torch::kFloat32;
   std::int64_t nodes_ = 0, in_ = 0, out_ = 0;
   mutable std::mutex mutex_;
   mutable std::vector<std::shared_ptr<const Plan>> plans_;  // the most recently made last
