@@ -1,6 +1,7 @@
 // Checkpoint weights and the GCN predictor (see gcn_predictor.h).
 #include "model/gcn_predictor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -135,13 +136,22 @@ void GcnPredictor::setPrecision(Precision precision) {
   info_.precision = net_->inferencePrecision();
 }
 
+// Windows per forward. A layer's activations for 32 windows (2-8 MB) stay near the cores, so
+// 256 windows ran 7-17% slower per window than 32 on one thread (bench model's rolling batch).
+constexpr int kWindowsPerForward = 32;
+
 void GcnPredictor::predictNodes(const float* observed, int batch, float* future) {
   torch::NoGradGuard guard;
   const int inN = info_.spec.inputN, outN = info_.spec.outputN, n = info_.spec.nodeCount;
-  auto obs = torch::from_blob(const_cast<float*>(observed), {batch, inN, n}, torch::kFloat32);
-  auto traj = toTrajectories(net_->forward(toCoefficients(padObserved(obs, outN), dct_)), dct_);
-  auto out = traj.slice(1, inN, inN + outN).contiguous();
-  std::memcpy(future, out.data_ptr<float>(), sizeof(float) * size_t(batch) * outN * n);
+  for (int first = 0; first < batch; first += kWindowsPerForward) {
+    const int count = std::min(kWindowsPerForward, batch - first);
+    auto obs = torch::from_blob(const_cast<float*>(observed) + size_t(first) * inN * n,
+                                {count, inN, n}, torch::kFloat32);
+    auto traj = toTrajectories(net_->forward(toCoefficients(padObserved(obs, outN), dct_)), dct_);
+    auto out = traj.slice(1, inN, inN + outN).contiguous();
+    std::memcpy(future + size_t(first) * outN * n, out.data_ptr<float>(),
+                sizeof(float) * size_t(count) * outN * n);
+  }
 }
 
 Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkpointDir,
