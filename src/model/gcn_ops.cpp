@@ -144,23 +144,31 @@ void forwardTrainNode(const float* x, float* y, Shape s, std::int64_t n, const f
   }
 }
 
-void backwardNode(const float* x, const float* y, const float* gy, float* gx, Shape s,
-                  std::int64_t n, const float* gamma, const float* mean, const float* invstd,
-                  float* gGamma, float* gBeta, const BnActSettings& st, const DropoutMask& mask) {
+// The per-element pass is templated on the activation and on dropout, and its pointers are
+// restrict-qualified, so that it vectorises across features: with a runtime branch and
+// possibly aliased accumulators it ran scalar, 11% of a 2-thread training step.
+template <Activation act, bool masked>
+void backwardNodeAs(const float* __restrict x, const float* __restrict y,
+                    const float* __restrict gy, float* __restrict gx, Shape s, std::int64_t n,
+                    const float* __restrict gamma, const float* __restrict mean,
+                    const float* __restrict invstd, float* __restrict gGamma,
+                    float* __restrict gBeta, float slope, const DropoutMask& mask) {
   const std::int64_t F = s.f, B = s.b;
-  std::vector<float> sumG(F, 0.0f), sumGX(F, 0.0f);
-  const float* mu = mean + n * F;
-  const float* is = invstd + n * F;
-  const float unscale = mask.active ? 1.0f / mask.scale : 1.0f;
-  const float slope = float(st.slope);
+  std::vector<float> sumGBuffer(F, 0.0f), sumGXBuffer(F, 0.0f), kBuffer(F);
+  float* __restrict sumG = sumGBuffer.data();
+  float* __restrict sumGX = sumGXBuffer.data();
+  float* __restrict k = kBuffer.data();
+  const float* __restrict mu = mean + n * F;
+  const float* __restrict is = invstd + n * F;
+  const float unscale = masked ? 1.0f / mask.scale : 1.0f;
   for (std::int64_t b = 0; b < B; ++b) {
-    std::int64_t o = (n * B + b) * F;
-    std::uint32_t first = std::uint32_t(o);
+    const std::int64_t o = (n * B + b) * F;
+    const std::uint32_t first = std::uint32_t(o);
     for (std::int64_t f = 0; f < F; ++f) {
       float a = y[o + f] * unscale;  // activation output where kept
-      float d = st.activation == Activation::Tanh ? 1.0f - a * a : (a > 0.0f ? 1.0f : slope);
+      float d = act == Activation::Tanh ? 1.0f - a * a : (a > 0.0f ? 1.0f : slope);
       float g = gy[o + f] * d;
-      if (mask.active)
+      if (masked)
         g = keepElement(first + std::uint32_t(f), mask.seed, mask.threshold) ? g * mask.scale
                                                                              : 0.0f;
       float xhat = (x[o + f] - mu[f]) * is[f];
@@ -169,19 +177,37 @@ void backwardNode(const float* x, const float* y, const float* gy, float* gx, Sh
       sumGX[f] += g * xhat;
     }
   }
-  std::vector<float> k(F);
   for (std::int64_t f = 0; f < F; ++f) {
     gGamma[n * F + f] = sumGX[f];
     gBeta[n * F + f] = sumG[f];
     k[f] = gamma[n * F + f] * is[f] / float(B);
   }
   for (std::int64_t b = 0; b < B; ++b) {
-    std::int64_t o = (n * B + b) * F;
+    const std::int64_t o = (n * B + b) * F;
     for (std::int64_t f = 0; f < F; ++f) {
       float xhat = (x[o + f] - mu[f]) * is[f];
       gx[o + f] = k[f] * (float(B) * gx[o + f] - sumG[f] - xhat * sumGX[f]);
     }
   }
+}
+
+void backwardNode(const float* x, const float* y, const float* gy, float* gx, Shape s,
+                  std::int64_t n, const float* gamma, const float* mean, const float* invstd,
+                  float* gGamma, float* gBeta, const BnActSettings& st, const DropoutMask& mask) {
+  const float slope = float(st.slope);
+  const bool tanh = st.activation == Activation::Tanh;
+  if (tanh && mask.active)
+    backwardNodeAs<Activation::Tanh, true>(x, y, gy, gx, s, n, gamma, mean, invstd, gGamma, gBeta,
+                                           slope, mask);
+  else if (tanh)
+    backwardNodeAs<Activation::Tanh, false>(x, y, gy, gx, s, n, gamma, mean, invstd, gGamma, gBeta,
+                                            slope, mask);
+  else if (mask.active)
+    backwardNodeAs<Activation::LeakyRelu, true>(x, y, gy, gx, s, n, gamma, mean, invstd, gGamma,
+                                                gBeta, slope, mask);
+  else
+    backwardNodeAs<Activation::LeakyRelu, false>(x, y, gy, gx, s, n, gamma, mean, invstd, gGamma,
+                                                 gBeta, slope, mask);
 }
 
 // [SECTION] autograd glue -----------------------------------------------------------------------
