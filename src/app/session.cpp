@@ -313,8 +313,8 @@ std::vector<float> Session::rollingError(size_t track) const {
 }
 
 namespace {
-// Windows per forecast batch: large enough for efficient GEMMs, small enough that one batch's
-// tensors (model/tensor_cache.h keeps them for the next) stay a few tens of MB.
+// Windows per forecast batch: how often the worker publishes results and checks for cancelling.
+// (The predictor itself forwards at most 32 windows at a time, for its GEMMs and memory.)
 constexpr size_t kForecastBatch = 32;
 }  // namespace
 

@@ -343,10 +343,10 @@ torch::Tensor graphConv(const torch::Tensor& x, const torch::Tensor& weight,
                         const torch::Tensor& att) {
   if (x.scalar_type() == torch::kFloat32 && weight.scalar_type() == torch::kFloat32)
     return GraphConvFunction::apply(x.contiguous(), weight.contiguous(), att.contiguous());
+  // ATen's path, for inference on bfloat16 copies where oneDNN has no native bfloat16 matmul
+  // (packed_graph_conv.h): x is rounded to bfloat16 too.
   const std::int64_t n = x.size(0), b = x.size(1), fin = x.size(2), fout = weight.size(1);
-  // Inference with bfloat16 weights rounds x to bfloat16 too; otherwise this is a no-op.
-  torch::Tensor xw = x.scalar_type() == weight.scalar_type() ? x : x.to(weight.scalar_type());
-  torch::Tensor support = xw.reshape({n * b, fin}).mm(weight);
+  torch::Tensor support = x.to(weight.scalar_type()).reshape({n * b, fin}).mm(weight);
   return att.mm(support.view({n, b * fout})).view({n, b, fout});
 }
 
