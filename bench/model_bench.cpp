@@ -36,6 +36,7 @@ using namespace mocast::model;
 
 constexpr int kClipFrames = 1500;  // the rolling prediction's clip (issue 3 §6)
 constexpr int kRollingBatch = 256;
+constexpr int kTrainB256WarmUps = 3;  // see timeIt (model_peer.py uses the same)
 
 struct Options {
   int threads = 1, round = 0;
@@ -43,6 +44,7 @@ struct Options {
   std::vector<std::string> archs, presets;
   std::string bvhConfig, bvhData;  // a "joint_set": "collection" train config; its data_dir
   bool training = true;            // --no-training: the eval rows only (for profiling them)
+  int onlyTrainBatch = 0;          // --train-batch N: that training row only (for profiling it)
 };
 
 // The preset column of the BVH rows.
@@ -88,8 +90,10 @@ void trainStep(GcnNet& net, torch::optim::Adam& optimizer, const torch::Tensor& 
   optimizer.step();
 }
 
-// One untimed call (unless `warmUp` is false: a batch-256 training step takes long enough on its
-// own, after the batch-16 steps warmed the code up), then calls until minSeconds have passed.
+// `warmUps` untimed calls, then calls until minSeconds have passed. Batch-256 training takes three:
+// until the heap has grown to a step's peak, steps fault fresh pages in (Dense-GCN CMU, one
+// thread: 8.4 s for the first step, 2.5 s averaged over the next two, 1.9 s over fourteen).
+// A training run pays that once, not every step.
 struct Timing {
   double seconds = 0;     // mean wall time per call
   double cpuSeconds = 0;  // mean CPU time of the whole process (all threads) per call
@@ -103,8 +107,8 @@ double processCpuSeconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 Timing timeIt(const std::function<void()>& f, double minSeconds, int minIterations,
-              bool warmUp = true) {
-  if (warmUp) f();
+              int warmUps = 1) {
+  for (int i = 0; i < warmUps; ++i) f();
   Timing t;
   const double cpuStart = processCpuSeconds();
   auto start = Clock::now();
@@ -147,10 +151,11 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(5e-4));
   for (int batch : {16, 256}) {
     if (!o.training) break;
+    if (o.onlyTrainBatch && batch != o.onlyTrainBatch) continue;
     auto target = windows(clip, n, batch, T);
     net->train();
     Timing t = timeIt([&] { trainStep(*net, optimizer, target, dct, inN, outN); }, o.minSeconds,
-                      batch == 256 ? 1 : 5, batch == 16);
+                      batch == 256 ? 1 : 5, batch == 256 ? kTrainB256WarmUps : 1);
     emit(o, arch, preset, batch == 16 ? "train_b16" : "train_b256", batch, t, batch);
   }
 
@@ -179,9 +184,10 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
             predictor.predictNodes(&observed[size_t(s) * inN * n],
                                    std::min(kRollingBatch, starts - s), future.data());
         },
-        0.0, 1, false);  // eval_b256 warmed the same path up
+        0.0, 1, 0);  // eval_b256 warmed the same path up
     emit(o, arch, preset, ("rolling_1500" + suffix).c_str(), kRollingBatch, t, starts);
   };
+  if (o.onlyTrainBatch) return;
   benchInference("");
   // What the viewer runs by default (--precision auto) on a CPU with native bfloat16.
   if (cpuHasNativeBfloat16()) {
@@ -293,6 +299,8 @@ int main(int argc, char** argv) {
       o.bvhData = value();
     else if (a == "--no-training")
       o.training = false;
+    else if (a == "--train-batch")
+      o.onlyTrainBatch = std::atoi(value().c_str());
     else {
       std::fprintf(stderr, "bench_model: unknown option %s\n", a.c_str());
       return 2;

@@ -43,8 +43,11 @@ def native_bfloat16():
         return False
 
 
-def time_it(f, min_seconds, min_iterations, warm_up=True):
-    if warm_up:  # one untimed call, as bench_model (not before batch-256 training steps)
+TRAIN_B256_WARM_UPS = 3  # as bench_model (kTrainB256WarmUps): steps until the heap stops growing
+
+
+def time_it(f, min_seconds, min_iterations, warm_ups=1):
+    for _ in range(warm_ups):  # untimed calls, as bench_model's timeIt
         f()
     iterations, start, cpu_start = 0, time.perf_counter(), time.process_time()
     elapsed = 0.0
@@ -84,6 +87,8 @@ def bench_one(args, arch, preset):
     optimizer = torch.optim.Adam(model.parameters(), lr=5e-4)
     model.train()
     for batch in (16, 256):
+        if args.train_batch and batch != args.train_batch:
+            continue
         target = windows(clip, batch, seq)
         observed = target[:, :inn]
 
@@ -94,7 +99,10 @@ def bench_one(args, arch, preset):
             torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
             optimizer.step()
         emit(f"train_b{batch}", batch,
-             time_it(step, args.min_seconds, 1 if batch == 256 else 5, batch == 16), batch)
+             time_it(step, args.min_seconds, 1 if batch == 256 else 5,
+                     TRAIN_B256_WARM_UPS if batch == 256 else 1), batch)
+    if args.train_batch:
+        return
 
     model.eval()
     with torch.no_grad():
@@ -111,7 +119,7 @@ def bench_one(args, arch, preset):
             for s in range(0, starts, ROLLING_BATCH):
                 forward(observed[s:s + ROLLING_BATCH])[:, inn:].contiguous()
         # One pass, no untimed one: eval_b256 warmed the same path up.
-        emit("rolling_1500", ROLLING_BATCH, time_it(rolling, 0.0, 1, False), starts)
+        emit("rolling_1500", ROLLING_BATCH, time_it(rolling, 0.0, 1, 0), starts)
 
         # PyTorch's own mixed precision for the rows mocast runs in bfloat16 on such a CPU.
         if native_bfloat16():
@@ -121,7 +129,7 @@ def bench_one(args, arch, preset):
                     emit(f"eval_b{batch}_bf16", batch,
                          time_it(lambda: forward(observed_b)[:, inn:].float().contiguous(),
                                  args.min_seconds, 20 if batch == 1 else 1), batch)
-                emit("rolling_1500_bf16", ROLLING_BATCH, time_it(rolling, 0.0, 1, False), starts)
+                emit("rolling_1500_bf16", ROLLING_BATCH, time_it(rolling, 0.0, 1, 0), starts)
 
 
 def main():
@@ -131,6 +139,8 @@ def main():
     ap.add_argument("--min-seconds", type=float, default=1.0)
     ap.add_argument("--arch", action="append")
     ap.add_argument("--preset", action="append")
+    ap.add_argument("--train-batch", type=int, default=0,
+                    help="that training row only (for profiling it)")
     args = ap.parse_args()
     # Fixed explicitly, as bench_model does with at::set_num_threads / set_num_interop_threads.
     torch.set_num_threads(args.threads)

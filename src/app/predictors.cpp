@@ -57,7 +57,9 @@ void addPrecisionOption(CLI::App* cmd, model::Precision& precision) {
            precision = model::parsePrecision(text).value_or(precision);
          },
          std::string(model::kPrecisionHelp) + " (default " + model::precisionName(precision) + ")")
-      ->check(CLI::IsMember({"auto", "float32", "bfloat16"}));
+      ->check([](const std::string& text) {
+        return model::parsePrecision(text) ? std::string() : "must be auto, float32 or bfloat16";
+      });
 }
 
 }  // namespace mocast::app

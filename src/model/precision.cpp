@@ -8,9 +8,8 @@
 namespace mocast::model {
 
 std::optional<Precision> parsePrecision(std::string_view text) {
-  if (text == "auto") return Precision::Auto;
-  if (text == "float32" || text == "fp32") return Precision::Float32;
-  if (text == "bfloat16" || text == "bf16") return Precision::BFloat16;
+  for (Precision p : kAllPrecisions)
+    if (text == precisionName(p)) return p;
   return std::nullopt;
 }
 

@@ -10,11 +10,14 @@
 namespace mocast::model {
 
 enum class Precision { Auto, Float32, BFloat16 };
+inline constexpr Precision kAllPrecisions[] = {Precision::Auto, Precision::Float32,
+                                               Precision::BFloat16};
 
 inline constexpr const char* kPrecisionHelp =
     "model arithmetic: float32, bfloat16 (matrix products only) or auto (bfloat16 where the CPU "
     "has native bfloat16 dot products, AVX512_BF16)";
 
+// Exactly the names precisionName gives: one spelling for the flag, the settings file and errors.
 std::optional<Precision> parsePrecision(std::string_view text);
 const char* precisionName(Precision precision);  // "auto", "float32", "bfloat16"
 

@@ -14,8 +14,9 @@ namespace {
 TEST(Precision, NamesParseAndPrintBack) {
   for (Precision p : {Precision::Auto, Precision::Float32, Precision::BFloat16})
     EXPECT_EQ(parsePrecision(precisionName(p)), p);
-  EXPECT_EQ(parsePrecision("bf16"), Precision::BFloat16);
-  EXPECT_EQ(parsePrecision("fp32"), Precision::Float32);
+  // No aliases: the flag's check and the settings file accept the same three names.
+  EXPECT_FALSE(parsePrecision("bf16").has_value());
+  EXPECT_FALSE(parsePrecision("fp32").has_value());
   EXPECT_FALSE(parsePrecision("half").has_value());
   EXPECT_FALSE(parsePrecision("").has_value());
 }
