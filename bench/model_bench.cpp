@@ -16,6 +16,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <time.h>
@@ -26,6 +27,7 @@
 #include "model/gcn_predictor.h"
 #include "model/heap_policy.h"
 #include "model/tensor_cache.h"
+#include "model/thread_budget.h"
 #include "model/train_config.h"
 #include "motion/joint_set.h"
 
@@ -136,13 +138,46 @@ void emit(const Options& o, const std::string& arch, const std::string& preset, 
   std::fflush(stdout);
 }
 
+// The network every row measures: hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128
+// (the defaults), untrained from seed 1.
+std::shared_ptr<GcnNet> benchNet(const std::string& arch, const std::string& preset,
+                                 ModelSpec& spec) {
+  spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
+  applyPreset(preset, spec);
+  torch::manual_seed(1);
+  return makeNet(spec);
+}
+
+// The Predictor the app uses (DCT → net → IDCT, NoGradGuard).
+GcnPredictor benchPredictor(std::shared_ptr<GcnNet> net, const ModelSpec& spec) {
+  PredictorInfo info;
+  info.spec = spec;
+  info.jointSet = *mocast::motion::findJointSet(spec.jointSet);
+  return GcnPredictor(std::move(net), info);
+}
+
+// The observed frames of every window start of the clip, window after window.
+std::vector<float> rollingInputs(const std::vector<float>& clip, const ModelSpec& spec) {
+  const int n = spec.nodeCount, inN = spec.inputN, starts = kClipFrames - spec.seqLen() + 1;
+  std::vector<float> observed(size_t(starts) * inN * n);
+  for (int s = 0; s < starts; ++s)
+    std::memcpy(&observed[size_t(s) * inN * n], &clip[size_t(s) * n], sizeof(float) * inN * n);
+  return observed;
+}
+
+// Rolling prediction: every window start, in batches of 256.
+void predictRolling(GcnPredictor& predictor, const ModelSpec& spec,
+                    const std::vector<float>& observed, std::vector<float>& future) {
+  const int n = spec.nodeCount, inN = spec.inputN, starts = kClipFrames - spec.seqLen() + 1;
+  future.resize(size_t(kRollingBatch) * spec.outputN * n);
+  for (int s = 0; s < starts; s += kRollingBatch)
+    predictor.predictNodes(&observed[size_t(s) * inN * n], std::min(kRollingBatch, starts - s),
+                           future.data());
+}
+
 void benchOne(const Options& o, const std::string& arch, const std::string& preset) {
   ModelSpec spec;
-  spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
-  applyPreset(preset,
-              spec);  // hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128: defaults
-  torch::manual_seed(1);
-  std::shared_ptr<GcnNet> net = makeNet(spec);
+  std::shared_ptr<GcnNet> net = benchNet(arch, preset, spec);
   const int n = spec.nodeCount, T = spec.seqLen(), inN = spec.inputN, outN = spec.outputN;
   const std::vector<float> clip = syntheticClip(kClipFrames, n);
   const DctBasis dct = DctBasis::make(T, spec.dctN);
@@ -159,15 +194,10 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
     emit(o, arch, preset, batch == 16 ? "train_b16" : "train_b256", batch, t, batch);
   }
 
-  // Evaluation goes through the Predictor the app uses (DCT → net → IDCT, NoGradGuard).
-  PredictorInfo info;
-  info.spec = spec;
-  info.jointSet = *mocast::motion::findJointSet(spec.jointSet);
-  GcnPredictor predictor(net, info);
+  GcnPredictor predictor = benchPredictor(net, spec);
   const int starts = kClipFrames - T + 1;
-  std::vector<float> observed(size_t(starts) * inN * n), future(size_t(kRollingBatch) * outN * n);
-  for (int s = 0; s < starts; ++s)
-    std::memcpy(&observed[size_t(s) * inN * n], &clip[size_t(s) * n], sizeof(float) * inN * n);
+  const std::vector<float> observed = rollingInputs(clip, spec);
+  std::vector<float> future;
   auto benchInference = [&](const std::string& suffix) {
     for (int batch : {1, 256}) {
       auto obs = windows(clip, n, batch, inN).contiguous();
@@ -177,14 +207,8 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
       emit(o, arch, preset, ((batch == 1 ? "eval_b1" : "eval_b256") + suffix).c_str(), batch, t,
            batch);
     }
-    // Rolling prediction: the observed frames of every window start, in batches of 256.
-    Timing t = timeIt(
-        [&] {
-          for (int s = 0; s < starts; s += kRollingBatch)
-            predictor.predictNodes(&observed[size_t(s) * inN * n],
-                                   std::min(kRollingBatch, starts - s), future.data());
-        },
-        0.0, 1, 0);  // eval_b256 warmed the same path up
+    Timing t = timeIt([&] { predictRolling(predictor, spec, observed, future); }, 0.0, 1,
+                      0);  // eval_b256 warmed the same path up
     emit(o, arch, preset, ("rolling_1500" + suffix).c_str(), kRollingBatch, t, starts);
   };
   if (o.onlyTrainBatch) return;
@@ -193,6 +217,44 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
   if (cpuHasNativeBfloat16()) {
     predictor.setPrecision(Precision::BFloat16);
     benchInference("_bf16");
+  }
+}
+
+// Both models' rolling prediction as the viewer makes it when it has two threads or more: each
+// model on a thread of its own with half of them (model/thread_budget.h), at the same time.
+void benchBothModels(const Options& o, const std::string& preset) {
+  struct Model {
+    ModelSpec spec;
+    std::shared_ptr<GcnNet> net;
+    std::vector<float> observed, future;
+  };
+  std::vector<Model> models(2);
+  std::vector<GcnPredictor> predictors;
+  const char* archs[] = {"ltd", "dense"};
+  for (int i = 0; i < 2; ++i) {
+    Model& m = models[size_t(i)];
+    m.net = benchNet(archs[i], preset, m.spec);
+    m.observed = rollingInputs(syntheticClip(kClipFrames, m.spec.nodeCount), m.spec);
+    predictors.push_back(benchPredictor(m.net, m.spec));
+  }
+  auto concurrentPass = [&] {
+    std::vector<std::thread> workers;
+    for (size_t i = 0; i < models.size(); ++i)
+      workers.emplace_back([&, i] {
+        useThreadsOnThisThread(std::max(1, o.threads / 2));
+        predictRolling(predictors[i], models[i].spec, models[i].observed, models[i].future);
+      });
+    for (std::thread& w : workers) w.join();
+  };
+  const int starts = kClipFrames - models[0].spec.seqLen() + 1;
+  for (bool bf16 : {false, true}) {
+    if (bf16 && !cpuHasNativeBfloat16()) break;
+    for (GcnPredictor& p : predictors)
+      p.setPrecision(bf16 ? Precision::BFloat16 : Precision::Float32);
+    // One untimed pass makes the primitives for the workers' thread count.
+    Timing t = timeIt(concurrentPass, 0.0, 1, 1);
+    emit(o, "both", preset, bf16 ? "rolling_1500_both_bf16" : "rolling_1500_both", kRollingBatch, t,
+         starts);
   }
 }
 
@@ -318,6 +380,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     for (const auto& arch : o.archs) benchOne(o, arch, preset);
+    if (o.threads >= 2 && o.archs.size() == 2 && !o.onlyTrainBatch) benchBothModels(o, preset);
   }
   return o.bvhConfig.empty() ? 0 : benchBvh(o);
 }

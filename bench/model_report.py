@@ -15,6 +15,10 @@ KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500",
          # The same in bfloat16 matrix products (mocast --precision bfloat16, the viewer's
          # default on a CPU with AVX512_BF16; PyTorch under torch.autocast("cpu", bfloat16)).
          "eval_b1_bf16", "eval_b256_bf16", "rolling_1500_bf16",
+         # Both models at once, each on a thread of its own with half the threads, as the viewer
+         # forecasts with two threads or more (mocast only; PyTorch's figure is its two
+         # rolling_1500 rows added: torch.set_num_threads has no per-thread team size).
+         "rolling_1500_both", "rolling_1500_both_bf16",
          # BVH collection (bench_model --bvh-config; mocast only): its load, frames/s at 25 Hz,
          # and training on its real windows.
          "bvh_load", "train_bvh_b16"]
@@ -57,6 +61,19 @@ def rows(records):
                # waits for a core that a loaded machine adds to the wall time.
                "speedup_cpu": p["cpu_seconds_median"] / m["cpu_seconds_median"] if m and p else None}
         out.append(row)
+    for row in out:
+        if row["arch"] == "both" and row["pytorch"] is None and row["mocast"]:
+            in_turn = [r["pytorch"] for r in out if r["threads"] == row["threads"]
+                       and r["preset"] == row["preset"] and r["arch"] in ("ltd", "dense")
+                       and r["measure"] == row["measure"].replace("_both", "") and r["pytorch"]]
+            if len(in_turn) == 2:
+                seconds = sum(p["seconds_median"] for p in in_turn)
+                cpu = sum(p["cpu_seconds_median"] for p in in_turn)
+                row["pytorch"] = {"seconds_median": seconds, "cpu_seconds_median": cpu,
+                                  "samples_per_s": row["samples"] / seconds, "ms": 1000 * seconds,
+                                  "from": "its ltd and dense rolling rows, one after the other"}
+                row["speedup"] = seconds / row["mocast"]["seconds_median"]
+                row["speedup_cpu"] = cpu / row["mocast"]["cpu_seconds_median"]
     return out
 
 
@@ -69,10 +86,18 @@ def targets(table):
     lat_bf16 = get("eval_b1_bf16")
     rolling_bf16 = get("rolling_1500_bf16")
 
-    def both_models(rs):  # the two architectures' rolling times added, per preset and threads
+    def in_turn(rs):  # the two architectures' rolling times added, per preset and threads
         return {f"{t}t {pr}": sum(r["mocast"]["seconds_median"] for r in rs
-                                  if r["threads"] == t and r["preset"] == pr and r["mocast"])
+                                  if r["threads"] == t and r["preset"] == pr and r["mocast"]
+                                  and r["arch"] != "both")
                 for t, pr in sorted({(r["threads"], r["preset"]) for r in rs})}
+
+    def both_models(rs, together):  # what the viewer takes: side by side where measured
+        out = in_turn(rs)
+        for r in together:
+            if r["mocast"]:
+                out[f"{r['threads']}t {r['preset']}"] = r["mocast"]["seconds_median"]
+        return out
     return {
         "training_speedup_vs_pytorch": TARGET_TRAIN_RATIO,
         "training_met": all(r["speedup"] is not None and r["speedup"] >= TARGET_TRAIN_RATIO
@@ -89,13 +114,15 @@ def targets(table):
         "latency_met_cpu": all(1000 * r["mocast"]["cpu_seconds_median"] <= TARGET_LATENCY_MS
                                for r in lat if r["mocast"]) if lat else None,
         "rolling_s": TARGET_ROLLING_S,
-        "rolling_both_models_s": both_models(rolling),
+        "rolling_both_models_s": both_models(rolling, get("rolling_1500_both")),
+        "rolling_both_models_in_turn_s": in_turn(rolling),
         # bfloat16 matrix products (absent on a CPU without AVX512_BF16).
         "latency_met_bf16": all(r["mocast"]["ms"] <= TARGET_LATENCY_MS for r in lat_bf16
                                 if r["mocast"]) if lat_bf16 else None,
         "latency_above_bf16": [f"{r['threads']}t {r['preset']} {r['arch']}: {r['mocast']['ms']:.2f} ms"
                                for r in lat_bf16 if r["mocast"] and r["mocast"]["ms"] > TARGET_LATENCY_MS],
-        "rolling_both_models_s_bf16": both_models(rolling_bf16),
+        "rolling_both_models_s_bf16": both_models(rolling_bf16, get("rolling_1500_both_bf16")),
+        "rolling_both_models_in_turn_s_bf16": in_turn(rolling_bf16),
     }
 
 
@@ -132,15 +159,19 @@ def print_table(result):
           f"(on CPU time: {verdict(t['training_met_cpu'])}); latency at batch 1 <= "
           f"{TARGET_LATENCY_MS} ms: {verdict(t['latency_met'])} (on CPU time: "
           f"{verdict(t['latency_met_cpu'])})")
+    def in_turn_note(k, key):
+        v = t[key].get(k)
+        return f"; one after the other {v:.2f} s" if v is not None else ""
     for k, v in t["rolling_both_models_s"].items():
         print(f"  rolling prediction, both models, {k}: {v:.2f} s (target <= {TARGET_ROLLING_S:.0f} s: "
-              f"{verdict(v <= TARGET_ROLLING_S)})")
+              f"{verdict(v <= TARGET_ROLLING_S)}{in_turn_note(k, 'rolling_both_models_in_turn_s')})")
     if t["latency_met_bf16"] is not None:
         print(f"bfloat16 matrix products: latency at batch 1 <= {TARGET_LATENCY_MS} ms: "
               f"{verdict(t['latency_met_bf16'])}")
     for k, v in t["rolling_both_models_s_bf16"].items():
         print(f"  rolling prediction in bfloat16, both models, {k}: {v:.2f} s (target <= "
-              f"{TARGET_ROLLING_S:.0f} s: {verdict(v <= TARGET_ROLLING_S)})")
+              f"{TARGET_ROLLING_S:.0f} s: {verdict(v <= TARGET_ROLLING_S)}"
+              f"{in_turn_note(k, 'rolling_both_models_in_turn_s_bf16')})")
 
 
 def main():
@@ -193,9 +224,14 @@ def main():
                        "torch.set_num_threads(T) + set_num_interop_threads(1) in the peer",
             "interleaving": "each round runs bench_model and model_peer.py back to back per thread "
                             "count, alternating which goes first",
-            "timing": "one untimed call (none before batch-256 training steps), then calls until "
+            "timing": "one untimed call (three before batch-256 training steps: until the heap "
+                      "has grown to a step's peak, steps fault fresh pages in), then calls until "
                       "min_seconds pass (at least 5/1 training steps at batch 16/256, 20/1 eval "
                       "calls at batch 1/256)",
+            "rolling_1500_both": "with 2+ threads: both models at once, each on a thread of its own "
+                                 "with half the threads (model/thread_budget.h), as the viewer "
+                                 "forecasts; the rolling targets use it where measured, the "
+                                 "*_in_turn_s sums otherwise; PyTorch: its two rolling rows added",
         },
         "rows": table,
         "targets": targets(table),

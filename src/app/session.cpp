@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
+#include <thread>
 
 #include "app/joint_maps.h"
 #include "motion/fk.h"
@@ -319,11 +321,20 @@ constexpr size_t kForecastBatch = 32;
 }  // namespace
 
 void Session::computeAll(const std::atomic<bool>* cancel,
-                         const std::function<void(int, int)>& progress) {
+                         const std::function<void(int, int)>& progress,
+                         const ForecastWorkers& workers) {
   const int starts = lastStart() + 1;
   const int total = starts * int(tracks_.size());
-  int done = 0;
-  for (size_t t = 0; t < tracks_.size(); ++t) {
+  std::atomic<int> done{0};
+  std::mutex progressMutex;
+  auto advance = [&] {
+    const int now = ++done;
+    if (progress && (now % 64 == 0 || now == total)) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      progress(now, total);
+    }
+  };
+  auto computeTrack = [&](size_t t) {
     // Nearest to the current start first, so what the user looks at fills in first.
     std::vector<int> order(size_t(std::max(starts, 0)));
     for (int s = 0; s < starts; ++s) order[size_t(s)] = s;
@@ -338,10 +349,22 @@ void Session::computeAll(const std::atomic<bool>* cancel,
         computeBatch(t, batch, false);
         batch.clear();
       }
-      if (i < order.size()) ++done;
-      if (progress && (done % 64 == 0 || done == total)) progress(done, total);
+      if (i < order.size()) advance();
     }
-  }
+  };
+  std::atomic<size_t> nextTrack{0};
+  auto work = [&] {
+    for (size_t t = nextTrack++; t < tracks_.size(); t = nextTrack++) computeTrack(t);
+  };
+  const int threads = std::min(workers.count, int(tracks_.size()));
+  if (threads <= 1) return work();
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i)
+    pool.emplace_back([&] {
+      if (workers.onStart) workers.onStart();
+      work();
+    });
+  for (std::thread& t : pool) t.join();
 }
 
 }  // namespace mocast::app

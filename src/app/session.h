@@ -40,6 +40,13 @@ struct Track {
   std::shared_ptr<model::Predictor> predictor;
 };
 
+// How Session::computeAll spreads the tracks over threads: `count` threads take the next track
+// not yet taken, each after running `onStart` (e.g. to give itself its share of the cores).
+struct ForecastWorkers {
+  int count = 1;  // 1: the calling thread computes every track, nothing else runs
+  std::function<void()> onStart;
+};
+
 class Session {
  public:
   Session();
@@ -102,9 +109,10 @@ class Session {
   // Windows computed together when a forecast is asked for that is not cached.
   static constexpr int kOnDemandBatch = 8;
   // Computes every missing forecast, in batches, nearest to the current start first.
-  // `cancel` stops it early; `progress` gets (done, total).
+  // `cancel` stops it early; `progress` gets (done, total), from one thread at a time.
   void computeAll(const std::atomic<bool>* cancel = nullptr,
-                  const std::function<void(int, int)>& progress = {});
+                  const std::function<void(int, int)>& progress = {},
+                  const ForecastWorkers& workers = {});
 
   // A copy for another thread (the viewer's export): the clip, the tracks (sharing their
   // predictors and each predictor's lock, so no model runs twice at once), the current window and

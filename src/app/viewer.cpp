@@ -477,16 +477,36 @@ void Viewer::stopForecasts() {
   cancelForecasts_ = false;
 }
 
+// Each GCN on a thread of its own with its share of the cores: at these matrix sizes a team of
+// two threads waits on itself, so two models side by side on one core each finish sooner than
+// one after the other on both (bench model's rolling_1500_both rows against rolling_1500).
+ForecastWorkers Viewer::forecastWorkers() const {
+  int models = 0;
+  for (const Track& t : session_.tracks()) models += t.predictor->info().checkpoint.empty() ? 0 : 1;
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  ForecastWorkers workers;
+  workers.count = std::max(1, std::min(models, cores));
+  model::ModelApi* api = loadedModelApi();
+  if (workers.count > 1 && api)
+    workers.onStart = [api, share = cores / workers.count] { api->useThreadsOnThisThread(share); };
+  else
+    workers.count = 1;
+  return workers;
+}
+
 void Viewer::restartForecasts() {
   stopForecasts();
   if (!session_.hasClip() || session_.tracks().empty()) return;
   forecastDone_ = 0;
   forecastTotal_ = (session_.lastStart() + 1) * int(session_.tracks().size());
-  forecaster_ = std::thread([this] {
-    session_.computeAll(&cancelForecasts_, [this](int done, int total) {
-      forecastDone_ = done;
-      forecastTotal_ = total;
-    });
+  forecaster_ = std::thread([this, workers = forecastWorkers()] {
+    session_.computeAll(
+        &cancelForecasts_,
+        [this](int done, int total) {
+          forecastDone_ = done;
+          forecastTotal_ = total;
+        },
+        workers);
     forecastDone_ = forecastTotal_.load();
     // The batches' temporaries: LibTorch's cached blocks, then whatever glibc still holds.
     if (model::ModelApi* api = loadedModelApi()) api->releaseCachedMemory();

@@ -102,6 +102,7 @@ class Viewer {
   void matchFontFilter();
   void adoptLoadedModels();
   void restartForecasts();
+  ForecastWorkers forecastWorkers() const;  // how restartForecasts spreads the models
   void stopForecasts();
   void loadCheckpointAsync(const std::string& path);
   void saveScreenshot();

@@ -33,6 +33,7 @@ if(MOCAST_WITH_TORCH)
     packed_graph_conv.cpp
     plugin.cpp
     tensor_cache.cpp
+    thread_budget.cpp
     trainer.cpp
   )
   # oneDNN is the library LibTorch itself runs bfloat16 GEMMs with (the same libdnnl.so.2);

@@ -44,6 +44,8 @@ class ModelApi {
   // Copies a checkpoint's meta.json and weights (optionally as float16) to `outDir`.
   virtual Status packCheckpoint(const std::string& inDir, const std::string& outDir, bool half) = 0;
   virtual void setThreads(int threads) = 0;
+  // The cores the predictions made from the calling thread may use (model/thread_budget.h).
+  virtual void useThreadsOnThisThread(int threads) = 0;
   // Frees the blocks LibTorch tensors left for reuse (model/tensor_cache.h); returns the bytes.
   virtual std::size_t releaseCachedMemory() = 0;
 };

@@ -13,6 +13,7 @@
 #include "model/heap_policy.h"
 #include "model/model_api.h"
 #include "model/tensor_cache.h"
+#include "model/thread_budget.h"
 #include "model/trainer.h"
 #include "motion/file_io.h"
 #include "motion/joint_set.h"
@@ -153,6 +154,7 @@ class TorchModelApi final : public ModelApi {
     return pack(in, out, half);
   }
   void setThreads(int threads) override { at::set_num_threads(threads); }
+  void useThreadsOnThisThread(int threads) override { model::useThreadsOnThisThread(threads); }
   std::size_t releaseCachedMemory() override { return releaseTensorCache(); }
 };
 

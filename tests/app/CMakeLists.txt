@@ -33,3 +33,14 @@ target_link_libraries(test_session_cache PRIVATE mocast_app_core GTest::gtest_ma
 mocast_test_target(test_session_cache)
 add_test(NAME app_session_cache COMMAND test_session_cache)
 set_tests_properties(app_session_cache PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
+
+# The viewer's forecasts with one thread per model, through the plugin, against one thread.
+add_executable(test_parallel_forecasts test_parallel_forecasts.cpp)
+target_link_libraries(test_parallel_forecasts PRIVATE mocast_app_core GTest::gtest_main)
+mocast_test_target(test_parallel_forecasts)
+add_dependencies(test_parallel_forecasts mocast)
+if(MOCAST_WITH_TORCH)
+  add_dependencies(test_parallel_forecasts mocast_model)
+  add_test(NAME app_parallel_forecasts COMMAND test_parallel_forecasts)
+  set_tests_properties(app_parallel_forecasts PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
+endif()

@@ -38,6 +38,7 @@ if(MOCAST_WITH_TORCH)
     test_overfit.cpp
     test_predict_cli.cpp
     test_tensor_cache.cpp
+    test_thread_budget.cpp
     test_train_resume.cpp
   )
   target_link_libraries(test_model_torch PRIVATE mocast_model GTest::gtest_main)
