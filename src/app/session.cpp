@@ -325,14 +325,12 @@ void Session::computeAll(const std::atomic<bool>* cancel,
                          const ForecastWorkers& workers) {
   const int starts = lastStart() + 1;
   const int total = starts * int(tracks_.size());
-  std::atomic<int> done{0};
-  std::mutex progressMutex;
+  int done = 0;
+  std::mutex progressMutex;  // the count and its reports stay in order across the workers
   auto advance = [&] {
-    const int now = ++done;
-    if (progress && (now % 64 == 0 || now == total)) {
-      std::lock_guard<std::mutex> lock(progressMutex);
-      progress(now, total);
-    }
+    std::lock_guard<std::mutex> lock(progressMutex);
+    ++done;
+    if (progress && (done % 64 == 0 || done == total)) progress(done, total);
   };
   auto computeTrack = [&](size_t t) {
     // Nearest to the current start first, so what the user looks at fills in first.
