@@ -225,7 +225,6 @@ void benchOne(const Options& o, const std::string& arch, const std::string& pres
 void benchBothModels(const Options& o, const std::string& preset) {
   struct Model {
     ModelSpec spec;
-    std::shared_ptr<GcnNet> net;
     std::vector<float> observed, future;
   };
   std::vector<Model> models(2);
@@ -233,9 +232,9 @@ void benchBothModels(const Options& o, const std::string& preset) {
   const char* archs[] = {"ltd", "dense"};
   for (int i = 0; i < 2; ++i) {
     Model& m = models[size_t(i)];
-    m.net = benchNet(archs[i], preset, m.spec);
+    std::shared_ptr<GcnNet> net = benchNet(archs[i], preset, m.spec);
     m.observed = rollingInputs(syntheticClip(kClipFrames, m.spec.nodeCount), m.spec);
-    predictors.push_back(benchPredictor(m.net, m.spec));
+    predictors.push_back(benchPredictor(net, m.spec));
   }
   auto concurrentPass = [&] {
     std::vector<std::thread> workers;
