@@ -277,6 +277,9 @@ nlohmann::json tableToJson(const EvalTable& t) {
 // [SECTION] the loop -----------------------------------------------------------------------------
 
 int runTraining(const TrainRequest& request) {
+  // The revision of the tree when training starts: the code that runs (HEAD may move on while a
+  // long run goes, and its later epochs would otherwise name commits that never trained it).
+  const std::string revision = gitRevision();
   // Configuration: the file, or the one recorded in the checkpoint being resumed.
   TrainConfig config;
   std::string configDir;  // relative paths in the config are taken from here
@@ -544,7 +547,7 @@ int runTraining(const TrainRequest& request) {
                      {"threads", config.threads},
                      {"seed", config.seed},
                      {"batch_size", config.batchSize},
-                     {"git_revision", gitRevision()},
+                     {"git_revision", revision},
                      {"train_files", data->trainFiles},
                      {"train_windows", data->train.size()},
                      {"validation", data->validationKind},
