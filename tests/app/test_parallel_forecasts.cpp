@@ -51,8 +51,8 @@ TEST(ParallelForecasts, TwoOneCoreWorkersScoreWhatOneThreadScores) {
     workerThreads.insert(std::this_thread::get_id());
   };
   int lastDone = 0, lastTotal = 0;
-  parallel.computeAll(nullptr, [&](int done, int total) { lastDone = done, lastTotal = total; },
-                      workers);
+  parallel.computeAll(
+      nullptr, [&](int done, int total) { lastDone = done, lastTotal = total; }, workers);
 
   EXPECT_EQ(workerThreads.size(), 2u);
   EXPECT_EQ(workerThreads.count(std::this_thread::get_id()), 0u);

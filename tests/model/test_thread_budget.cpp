@@ -16,9 +16,8 @@ namespace {
 // The distinct OpenMP threads an ATen parallel loop over many grains ran on.
 int threadsUsedByParallelFor() {
   std::atomic<int> mask{0};
-  at::parallel_for(0, 1024, 1, [&](int64_t, int64_t) {
-    mask |= 1 << std::min(at::get_thread_num(), 30);
-  });
+  at::parallel_for(0, 1024, 1,
+                   [&](int64_t, int64_t) { mask |= 1 << std::min(at::get_thread_num(), 30); });
   return __builtin_popcount(unsigned(mask.load()));
 }
 
