@@ -88,8 +88,7 @@ def targets(table):
 
     def in_turn(rs):  # the two architectures' rolling times added, per preset and threads
         return {f"{t}t {pr}": sum(r["mocast"]["seconds_median"] for r in rs
-                                  if r["threads"] == t and r["preset"] == pr and r["mocast"]
-                                  and r["arch"] != "both")
+                                  if r["threads"] == t and r["preset"] == pr and r["mocast"])
                 for t, pr in sorted({(r["threads"], r["preset"]) for r in rs})}
 
     def both_models(rs, together):  # what the viewer takes: side by side where measured

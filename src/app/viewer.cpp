@@ -485,13 +485,11 @@ ForecastWorkers Viewer::forecastWorkers() const {
   int models = 0;
   for (const Track& t : session_.tracks()) models += t.predictor->info().checkpoint.empty() ? 0 : 1;
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  ForecastWorkers workers;
-  workers.count = std::max(1, std::min(models, cores));
   model::ModelApi* api = loadedModelApi();
-  if (workers.count > 1 && api)
-    workers.onStart = [api, share = cores / workers.count] { api->useThreadsOnThisThread(share); };
-  else
-    workers.count = 1;
+  ForecastWorkers workers;
+  if (std::min(models, cores) < 2 || !api) return workers;  // one thread, all the cores
+  workers.count = std::min(models, cores);
+  workers.onStart = [api, share = cores / workers.count] { api->useThreadsOnThisThread(share); };
   return workers;
 }
 

@@ -39,8 +39,8 @@ if(MOCAST_WITH_TORCH)
   # oneDNN is the library LibTorch itself runs bfloat16 GEMMs with (the same libdnnl.so.2);
   # mocast calls it directly to keep packed weights and primitives between calls.
   find_package(dnnl CONFIG REQUIRED)
-  # GNU OpenMP, the runtime LibTorch and oneDNN run on: packed_graph_conv.cpp makes the primitives
-  # of small products single-threaded (omp_set_num_threads around their creation).
+  # GNU OpenMP, the runtime LibTorch and oneDNN run on: thread_budget.cpp sets per-thread team
+  # sizes (the viewer's forecast workers, small products' primitives made single-threaded).
   find_library(MOCAST_GOMP NAMES libgomp.so.1 gomp REQUIRED)
   target_link_libraries(mocast_model PUBLIC mocast_model_core torch PRIVATE DNNL::dnnl ${MOCAST_GOMP})
   # The fused kernels are built for this machine's vector units (mocast is always built where it

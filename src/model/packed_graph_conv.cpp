@@ -8,11 +8,7 @@
 #include <torch/torch.h>
 #include <oneapi/dnnl/dnnl.hpp>
 
-// The OpenMP runtime's own calls (GNU libgomp, linked as LibTorch and oneDNN link it).
-extern "C" {
-int omp_get_max_threads(void);
-void omp_set_num_threads(int);
-}
+#include "model/thread_budget.h"
 
 namespace mocast::model {
 
@@ -30,22 +26,6 @@ constexpr std::size_t kMaxPlans = 6;
 // a batch of about 3 windows) a second thread costs more in wake-ups than it saves: at batch 1
 // with 2 threads a forward took 2.5 ms against 2.1 ms on one.
 constexpr std::int64_t kSingleThreadMacs = std::int64_t(16) << 20;
-
-// Makes OpenMP regions started from this thread single-threaded while it lives.
-class SingleThreadScope {
- public:
-  explicit SingleThreadScope(bool active) : saved_(active ? omp_get_max_threads() : 0) {
-    if (active) omp_set_num_threads(1);
-  }
-  ~SingleThreadScope() {
-    if (saved_) omp_set_num_threads(saved_);
-  }
-  SingleThreadScope(const SingleThreadScope&) = delete;
-  SingleThreadScope& operator=(const SingleThreadScope&) = delete;
-
- private:
-  int saved_;
-};
 
 dnnl::engine& cpuEngine() {
   static dnnl::engine engine(dnnl::engine::kind::cpu, 0);

@@ -5,7 +5,11 @@
 
 #include <ATen/Parallel.h>
 
-extern "C" void omp_set_num_threads(int);  // GNU libgomp, the runtime LibTorch and oneDNN use
+// The OpenMP runtime's own calls (GNU libgomp, linked as LibTorch and oneDNN link it).
+extern "C" {
+int omp_get_max_threads(void);
+void omp_set_num_threads(int);
+}
 
 namespace mocast::model {
 
@@ -15,6 +19,14 @@ void useThreadsOnThisThread(int threads) {
   at::internal::lazy_init_num_threads();
   (void)at::get_num_threads();
   omp_set_num_threads(std::max(threads, 1));
+}
+
+SingleThreadScope::SingleThreadScope(bool active) : saved_(active ? omp_get_max_threads() : 0) {
+  if (active) omp_set_num_threads(1);
+}
+
+SingleThreadScope::~SingleThreadScope() {
+  if (saved_) omp_set_num_threads(saved_);
 }
 
 }  // namespace mocast::model

@@ -22,6 +22,7 @@ int threadsUsedByParallelFor() {
 }
 
 TEST(ThreadBudget, OneThreadsTeamStaysOneAndTheCallerKeepsItsOwn) {
+  const int processDefault = at::get_num_threads();  // given back: later tests run with it
   at::set_num_threads(2);
   const int callerTeam = at::get_num_threads();
   int workerTeam = -1, workerUsed = -1;
@@ -35,6 +36,7 @@ TEST(ThreadBudget, OneThreadsTeamStaysOneAndTheCallerKeepsItsOwn) {
   EXPECT_EQ(workerTeam, 1);
   EXPECT_EQ(workerUsed, 1);
   EXPECT_EQ(at::get_num_threads(), callerTeam);
+  at::set_num_threads(processDefault);
 }
 
 }  // namespace
