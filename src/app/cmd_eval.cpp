@@ -150,9 +150,9 @@ nlohmann::json valuesJson(const std::vector<std::optional<double>>& v) {
   return a;
 }
 
-void printRow(const std::string& action, const std::string& model,
+void printRow(int actionWidth, const std::string& action, const std::string& model,
               const std::vector<std::optional<double>>& v) {
-  std::printf("%-24s %-36s", action.c_str(), model.c_str());
+  std::printf("%-*s %-36s", actionWidth, action.c_str(), model.c_str());
   for (const auto& x : v) {
     if (x)
       std::printf(" %7.1f", *x);
@@ -298,17 +298,20 @@ int runEval(EvalOptions& o) {
         "actions' rows)\n",
         set->actions.size());
   }
-  std::printf("\n%-24s %-36s", "action", "model");
+  // The published rows' labels ("average (as published, all actions)") are longer than any action.
+  int actionWidth = 24;
+  for (const auto& r : published) actionWidth = std::max(actionWidth, int(r.action.size()));
+  std::printf("\n%-*s %-36s", actionWidth, "action", "model");
   for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
   std::printf("\n");
   std::vector<std::string> actions = set->actions;
   actions.push_back("average");
   for (const std::string& action : actions) {
     for (const auto& r : table.rows)
-      if (r.action == action) printRow(action, r.model, r.mpjpe);
+      if (r.action == action) printRow(actionWidth, action, r.model, r.mpjpe);
     for (const auto& r : published)
       if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0))
-        printRow(r.action, r.model, r.mpjpe);
+        printRow(actionWidth, r.action, r.model, r.mpjpe);
     std::printf("\n");
   }
   return 0;
