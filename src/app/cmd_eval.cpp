@@ -298,14 +298,15 @@ int runEval(EvalOptions& o) {
         "actions' rows)\n",
         set->actions.size());
   }
-  // The published rows' labels ("average (as published, all actions)") are longer than any action.
+  std::vector<std::string> actions = set->actions;
+  actions.push_back("average");
+  // Published labels ("average (as published, all actions)") and BVH file stems can be long.
   int actionWidth = 24;
+  for (const auto& a : actions) actionWidth = std::max(actionWidth, int(a.size()));
   for (const auto& r : published) actionWidth = std::max(actionWidth, int(r.action.size()));
   std::printf("\n%-*s %-36s", actionWidth, "action", "model");
   for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
   std::printf("\n");
-  std::vector<std::string> actions = set->actions;
-  actions.push_back("average");
   for (const std::string& action : actions) {
     for (const auto& r : table.rows)
       if (r.action == action) printRow(actionWidth, action, r.model, r.mpjpe);
