@@ -150,9 +150,15 @@ nlohmann::json valuesJson(const std::vector<std::optional<double>>& v) {
   return a;
 }
 
-void printRow(int actionWidth, const std::string& action, const std::string& model,
+// Column widths of the text table, wide enough for its longest label.
+struct TableWidths {
+  int action = 24;
+  int model = 36;
+};
+
+void printRow(const TableWidths& w, const std::string& action, const std::string& model,
               const std::vector<std::optional<double>>& v) {
-  std::printf("%-*s %-36s", actionWidth, action.c_str(), model.c_str());
+  std::printf("%-*s %-*s", w.action, action.c_str(), w.model, model.c_str());
   for (const auto& x : v) {
     if (x)
       std::printf(" %7.1f", *x);
@@ -300,19 +306,24 @@ int runEval(EvalOptions& o) {
   }
   std::vector<std::string> actions = set->actions;
   actions.push_back("average");
-  // Published labels ("average (as published, all actions)") and BVH file stems can be long.
-  int actionWidth = 24;
-  for (const auto& a : actions) actionWidth = std::max(actionWidth, int(a.size()));
-  for (const auto& r : published) actionWidth = std::max(actionWidth, int(r.action.size()));
-  std::printf("\n%-*s %-36s", actionWidth, "action", "model");
+  // Published labels ("average (as published, all actions)"), BVH file stems and meta.json
+  // names can be long.
+  TableWidths widths;
+  for (const auto& a : actions) widths.action = std::max(widths.action, int(a.size()));
+  for (const auto& r : published) {
+    widths.action = std::max(widths.action, int(r.action.size()));
+    widths.model = std::max(widths.model, int(r.model.size()));
+  }
+  for (const auto& r : table.rows) widths.model = std::max(widths.model, int(r.model.size()));
+  std::printf("\n%-*s %-*s", widths.action, "action", widths.model, "model");
   for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
   std::printf("\n");
   for (const std::string& action : actions) {
     for (const auto& r : table.rows)
-      if (r.action == action) printRow(actionWidth, action, r.model, r.mpjpe);
+      if (r.action == action) printRow(widths, action, r.model, r.mpjpe);
     for (const auto& r : published)
       if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0))
-        printRow(actionWidth, r.action, r.model, r.mpjpe);
+        printRow(widths, r.action, r.model, r.mpjpe);
     std::printf("\n");
   }
   return 0;

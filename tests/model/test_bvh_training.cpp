@@ -55,6 +55,29 @@ TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
   EXPECT_EQ(table["dataset"], "bvh");
   EXPECT_EQ(table["actions"], nlohmann::json({"bandai1_kick_normal_001"}));
   expectModelAndZeroVelocityAverages(table);
+
+  // The text table keeps its columns in line when a user names a model at length.
+  nlohmann::json renamed = meta;
+  renamed["name"] = "bandai-ltd-h36m-22-tiny-retrained-with-a-much-longer-descriptive-name";
+  writeText(out + "/meta.json", renamed.dump(2));
+  ProcessResult text =
+      runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(out) + " --data " +
+                 shellQuote(sharedData() + "/bvh") + " --zero-velocity");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find(renamed["name"].get<std::string>()), std::string::npos) << text.out;
+  std::istringstream textLines(text.out);
+  size_t headerWidth = 0;
+  int rows = 0;
+  for (std::string line; std::getline(textLines, line);) {
+    if (line.rfind("action ", 0) == 0)
+      headerWidth = line.size();
+    else if (headerWidth > 0 && !line.empty()) {
+      EXPECT_EQ(line.size(), headerWidth) << "row out of line with the header:\n" << text.out;
+      ++rows;
+    }
+  }
+  EXPECT_EQ(rows, 4)
+      << text.out;  // the action and the average, each for the model and zero-velocity
 }
 
 std::string variant(const std::string& name, const nlohmann::json& change) {
