@@ -6,7 +6,7 @@
 // at batch 16 on its real windows. One JSON object per measurement on stdout; scripts/bench model
 // runs it interleaved with bench/model_peer.py (PyTorch, no BVH rows) and takes medians.
 //   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
-//               [--bvh-config CONFIG.json [--bvh-data FOLDER]] [--no-training]
+//               [--bvh-config CONFIG.json [--bvh-data FOLDER]] [--no-training] [--growth G]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -47,6 +47,7 @@ struct Options {
   std::string bvhConfig, bvhData;  // a "joint_set": "collection" train config; its data_dir
   bool training = true;            // --no-training: the eval rows only (for profiling them)
   int onlyTrainBatch = 0;          // --train-batch N: that training row only (for profiling it)
+  int denseGrowth = 0;             // --growth G: Dense-GCN's growth (0: the preset's default)
 };
 
 // The preset column of the BVH rows.
@@ -139,11 +140,12 @@ void emit(const Options& o, const std::string& arch, const std::string& preset, 
 }
 
 // The network every row measures: hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128
-// (the defaults), untrained from seed 1.
-std::shared_ptr<GcnNet> benchNet(const std::string& arch, const std::string& preset,
-                                 ModelSpec& spec) {
+// (the defaults; --growth changes g), untrained from seed 1.
+std::shared_ptr<GcnNet> benchNet(const Options& o, const std::string& arch,
+                                 const std::string& preset, ModelSpec& spec) {
   spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
   applyPreset(preset, spec);
+  if (o.denseGrowth > 0) spec.growth = o.denseGrowth;
   torch::manual_seed(1);
   return makeNet(spec);
 }
@@ -177,7 +179,7 @@ void predictRolling(GcnPredictor& predictor, const ModelSpec& spec,
 
 void benchOne(const Options& o, const std::string& arch, const std::string& preset) {
   ModelSpec spec;
-  std::shared_ptr<GcnNet> net = benchNet(arch, preset, spec);
+  std::shared_ptr<GcnNet> net = benchNet(o, arch, preset, spec);
   const int n = spec.nodeCount, T = spec.seqLen(), inN = spec.inputN, outN = spec.outputN;
   const std::vector<float> clip = syntheticClip(kClipFrames, n);
   const DctBasis dct = DctBasis::make(T, spec.dctN);
@@ -232,7 +234,7 @@ void benchBothModels(const Options& o, const std::string& preset) {
   const char* archs[] = {"ltd", "dense"};
   for (int i = 0; i < 2; ++i) {
     Model& m = models[size_t(i)];
-    std::shared_ptr<GcnNet> net = benchNet(archs[i], preset, m.spec);
+    std::shared_ptr<GcnNet> net = benchNet(o, archs[i], preset, m.spec);
     m.observed = rollingInputs(syntheticClip(kClipFrames, m.spec.nodeCount), m.spec);
     predictors.push_back(benchPredictor(net, m.spec));
   }
@@ -360,6 +362,8 @@ int main(int argc, char** argv) {
       o.bvhData = value();
     else if (a == "--no-training")
       o.training = false;
+    else if (a == "--growth")
+      o.denseGrowth = std::atoi(value().c_str());
     else if (a == "--train-batch")
       o.onlyTrainBatch = std::atoi(value().c_str());
     else {

@@ -152,7 +152,8 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
 TEST(CheckpointRoundTrip, BfloatInferenceKeepsCommittedCmuCheckpointsWithin0p1mm) {
   auto testSet = buildTestSet(Dataset::Cmu, sharedData() + "/cmu", Protocol::Ltd8, 10, 25);
   ASSERT_TRUE(testSet.ok()) << testSet.error().format();
-  for (const char* name : {"ltd-cmu-3d-10-25", "dense-cmu-3d-10-25"}) {
+  for (const char* name :
+       {"ltd-cmu-3d-10-25", "dense-cmu-3d-10-25", "extra/dense-cmu-3d-10-25-g192"}) {
     const std::string dir = sourceDir() + "/assets/checkpoints/" + name;
     auto a = loadGcnPredictor(dir, Precision::Float32),
          b = loadGcnPredictor(dir, Precision::BFloat16);
