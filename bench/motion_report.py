@@ -55,7 +55,8 @@ def machine_info(args):
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "git_revision": run(["git", "rev-parse", "HEAD"]),
         "git_dirty": bool(status) if status is not None else None,
-        "git_modified": [l[3:] for l in status.splitlines()] if status else [],
+        # run() strips the output, so the first line may have lost its leading status column.
+        "git_modified": [l.split(maxsplit=1)[1] for l in status.splitlines()] if status else [],
         "load_average_before": args.load_before,
         "load_average_after": [round(x, 2) for x in os.getloadavg()],
         "compiler": first_line(run([args.cxx, "--version"])) if args.cxx else None,
