@@ -47,9 +47,11 @@ TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
   EXPECT_NE(bvh["folder"].get<std::string>().find("bvh"), std::string::npos);
 
   // The checkpoint loads and is scored on the recorded test file (8 windows, as for CMU).
-  ProcessResult e =
-      runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(out) + " --data " +
-                 shellQuote(sharedData() + "/bvh") + " --zero-velocity --json");
+  auto evalWithZeroVelocity = [&](const std::string& format) {
+    return runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(out) +
+                      " --data " + shellQuote(sharedData() + "/bvh") + " --zero-velocity" + format);
+  };
+  ProcessResult e = evalWithZeroVelocity(" --json");
   ASSERT_EQ(e.status, 0) << e.err;
   nlohmann::json table = nlohmann::json::parse(e.out);
   EXPECT_EQ(table["dataset"], "bvh");
@@ -60,9 +62,7 @@ TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
   nlohmann::json renamed = meta;
   renamed["name"] = "bandai-ltd-h36m-22-tiny-retrained-with-a-much-longer-descriptive-name";
   writeText(out + "/meta.json", renamed.dump(2));
-  ProcessResult text =
-      runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(out) + " --data " +
-                 shellQuote(sharedData() + "/bvh") + " --zero-velocity");
+  ProcessResult text = evalWithZeroVelocity("");
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find(renamed["name"].get<std::string>()), std::string::npos) << text.out;
   std::istringstream textLines(text.out);
