@@ -76,8 +76,8 @@ TEST(BvhTraining, TinyBandaiRunLowersValidationErrorAndEvaluates) {
       ++rows;
     }
   }
-  EXPECT_EQ(rows, 4)
-      << text.out;  // the action and the average, each for the model and zero-velocity
+  // The action and the average, each for the model and zero-velocity.
+  EXPECT_EQ(rows, 4) << text.out;
 }
 
 std::string variant(const std::string& name, const nlohmann::json& change) {
