@@ -37,6 +37,8 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
                                               "lr_decay_every",
                                               "lr_gamma",
                                               "max_norm",
+                                              "weight_decay",
+                                              "att_init",
                                               "batch_size",
                                               "epochs",
                                               "seed",
@@ -125,6 +127,11 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     c.lrDecayEvery = j.value("lr_decay_every", c.lrDecayEvery);
     c.lrGamma = j.value("lr_gamma", c.lrGamma);
     c.maxNorm = j.value("max_norm", c.maxNorm);
+    c.weightDecay = j.value("weight_decay", c.weightDecay);
+    std::string attInit = j.value("att_init", std::string("uniform"));
+    if (attInit != "uniform" && attInit != "identity")
+      return bad("att_init", "must be uniform or identity");
+    c.attIdentityInit = attInit == "identity";
     c.batchSize = j.value("batch_size", c.batchSize);
     c.epochs = j.value("epochs", c.epochs);
     c.seed = j.value("seed", c.seed);
@@ -153,6 +160,7 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
   if (c.epochs < 1) return bad("epochs", "must be at least 1");
   if (c.threads < 1 || c.threads > 256) return bad("threads", "must be 1 to 256");
   if (c.lr <= 0) return bad("lr", "must be positive");
+  if (c.weightDecay < 0) return bad("weight_decay", "must be 0 or more");
   if (c.holdoutFraction < 0 || c.holdoutFraction >= 1)
     return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");

@@ -31,6 +31,10 @@ struct TrainConfig {
   int lrDecayEvery = 2;                           // "lr_decay_every" (epochs)
   double lrGamma = 0.96;                          // "lr_gamma"
   double maxNorm = 1.0;                           // "max_norm": gradient clip
+  double weightDecay = 0;                         // "weight_decay": Adam's L2 term (LTD: 0)
+  // "att_init": "uniform" (LTD: the adjacency from U(±1/sqrt(out)) like the weights) or
+  // "identity" (the same plus the identity, so every layer starts close to a per-node map).
+  bool attIdentityInit = false;
   int batchSize = 16;                             // "batch_size"
   int epochs = 50;                                // "epochs"
   std::uint64_t seed = 1;                         // "seed"
@@ -39,7 +43,8 @@ struct TrainConfig {
   std::vector<int> validationSubjects{11};        // "validation_subjects" (H3.6M)
   int testSubject = 5;                            // "test_subject" (H3.6M)
   double holdoutFraction = 0.1;  // "holdout_fraction": validation from the end of each training
-                                 // file when no validation subject is present
+                                 // file when no validation subject is present (CMU: only when
+                                 // the config names it, as LTD's CMU schedule validates nothing)
   int maxTrainWindows = 0;       // "max_train_windows": 0 = all windows each epoch
   int validationStride = 1;      // "validation_stride": take every k-th validation window
   bool halfWeights = false;      // "half_weights": store the final weights as float16

@@ -142,7 +142,8 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
     d.trainFiles = int(trainFiles.files.size());
   }
   const bool namedValidation = !validationFiles.files.empty() || !c.validationFiles.empty();
-  bool holdout = c.dataset != Dataset::Cmu && !namedValidation && c.holdoutFraction > 0;
+  const bool holdoutAsked = c.dataset != Dataset::Cmu || c.source.contains("holdout_fraction");
+  bool holdout = holdoutAsked && !namedValidation && c.holdoutFraction > 0;
   for (int i = 0; i < d.trainFiles; ++i) {
     int frames = d.sequences[i].frames;
     int cut = holdout ? int(frames * (1.0 - c.holdoutFraction)) : frames;
@@ -272,6 +273,13 @@ nlohmann::json tableToJson(const EvalTable& t) {
           {"incomplete_actions", t.incomplete}};
 }
 
+// runs/NAME → runs/NAME-best
+std::string bestCheckpointFolder(const std::string& outDir) {
+  std::string dir = fs::path(outDir).lexically_normal().string();
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir + "-best";
+}
+
 }  // namespace
 
 // [SECTION] the loop -----------------------------------------------------------------------------
@@ -377,10 +385,18 @@ int runTraining(const TrainRequest& request) {
 
   auto net = makeNet(config.spec);
   net->seeds.step = config.seed;
-  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.lr));
+  if (config.attIdentityInit) {
+    torch::NoGradGuard guard;
+    for (auto& p : net->named_parameters())
+      if (fs::path(p.key()).extension() == ".att" || p.key() == "att")
+        p.value().add_(torch::eye(p.value().size(0)));
+  }
+  torch::optim::Adam optimizer(net->parameters(),
+                               torch::optim::AdamOptions(config.lr).weight_decay(config.weightDecay));
   int firstEpoch = 0;
   double lr = config.lr;
   double wallBefore = 0;
+  double bestValidation = 1e30;  // the best/ checkpoint's validation error (LTD keeps that epoch)
   nlohmann::json history = nlohmann::json::array();
   if (!resumeDir.empty()) {
     auto weights = readStateDict(resumeDir + "/weights.pt");
@@ -395,6 +411,7 @@ int runTraining(const TrainRequest& request) {
       lr = resumeState.at("lr").get<double>();
       net->seeds.step = resumeState.at("dropout_seed").get<std::uint64_t>();
       wallBefore = resumeState.value("wall_time_s", 0.0);
+      bestValidation = resumeState.value("best_validation_mm", bestValidation);
       history = resumeState.value("history", nlohmann::json::array());
     } catch (const std::exception& e) {
       std::fprintf(
@@ -570,15 +587,24 @@ int runTraining(const TrainRequest& request) {
       optimizer.save(archive);
       archive.save_to(optimizerBytes);
     }
+    const bool isBest = valCount && valSum / valCount < bestValidation;
+    if (isBest) bestValidation = valSum / valCount;
     nlohmann::json state = {{"epochs_done", epoch + 1},
                             {"lr", lr},
                             {"dropout_seed", net->seeds.step},
                             {"wall_time_s", wallBefore},
+                            {"best_validation_mm", bestValidation},
                             {"history", history},
                             {"config_dir", meta.training["config_dir"]}};
     Status saved = saveCheckpoint(
         outDir, *net, meta, false,
         {{"optimizer.pt", optimizerBytes.str()}, {"train_state.json", state.dump(2)}});
+    // DIR-best: the epoch with the lowest validation error so far, which LTD keeps. A sibling,
+    // because each epoch's write replaces DIR whole.
+    if (saved.ok() && isBest) {
+      meta.training["kept_epoch"] = "the lowest validation error of the epochs so far";
+      saved = saveCheckpoint(bestCheckpointFolder(outDir), *net, meta, false);
+    }
     if (!saved.ok()) {
       std::fprintf(stderr, "%s\n", saved.error().format().c_str());
       status = 2;
