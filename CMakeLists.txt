@@ -30,10 +30,10 @@ if(MOCAST_WITH_TORCH)
   find_package(Torch REQUIRED)  # here, so that its imported targets are visible to tests too
 endif()
 
-add_subdirectory(src/motion)
-add_subdirectory(src/model)
-add_subdirectory(src/render)
-add_subdirectory(src/app)
+include(cmake/rooms.cmake)
+foreach(room ${MOCAST_ROOMS})
+  add_subdirectory(src/${room})
+endforeach()
 
 if(MOCAST_BENCH)
   add_subdirectory(bench)

@@ -19,7 +19,7 @@
 
 #include "motion/bvh_reader.h"
 #include "motion/expmap_reader.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/fk.h"
 
 namespace {

@@ -15,10 +15,10 @@
 
 #include <time.h>
 
-#include "app/offscreen_frames.h"
-#include "app/predictors.h"
-#include "app/scene_builder.h"
-#include "app/session.h"
+#include "scene/offscreen_frames.h"
+#include "session/predictors.h"
+#include "scene/scene_builder.h"
+#include "session/session.h"
 
 namespace {
 

@@ -24,6 +24,7 @@ add_library(mocast_model_core STATIC
 )
 target_link_libraries(mocast_model_core PUBLIC mocast_motion nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 set_target_properties(mocast_model_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+mocast_check_room(model mocast_model_core)
 
 if(MOCAST_WITH_TORCH)
   add_library(mocast_model SHARED

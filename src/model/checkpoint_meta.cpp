@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "model/joint_set_meta.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {

@@ -10,7 +10,7 @@
 
 #include "model/model_spec.h"
 #include "motion/joint_set.h"
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::model {
 

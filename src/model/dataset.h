@@ -8,7 +8,7 @@
 
 #include "motion/clip.h"
 #include "motion/positions.h"
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::model {
 

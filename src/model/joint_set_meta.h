@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "motion/joint_set.h"
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::model {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "model/predictor.h"
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::model {
 

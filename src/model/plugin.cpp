@@ -15,7 +15,7 @@
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
 #include "model/trainer.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {

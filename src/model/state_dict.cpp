@@ -13,7 +13,7 @@
 
 #include <zip.h>
 
-#include "motion/file_io.h"
+#include "base/file_io.h"
 
 namespace mocast::model {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::model {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <set>
 
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {

@@ -25,7 +25,7 @@
 #include "model/evaluate.h"
 #include "model/gcn_predictor.h"
 #include "model/protocol.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {

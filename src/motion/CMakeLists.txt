@@ -10,7 +10,6 @@ add_library(mocast_motion STATIC
   clip_finish.cpp
   dataset_skeletons.cpp
   expmap_reader.cpp
-  file_io.cpp
   fk.cpp
   joint_map.cpp
   joint_set.cpp
@@ -19,11 +18,11 @@ add_library(mocast_motion STATIC
   mapped_motion.cpp
   metrics.cpp
   own_joints.cpp
-  result.cpp
   skeleton.cpp
   synthetic_walk.cpp
   units.cpp
 )
 target_include_directories(mocast_motion PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(mocast_motion PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mocast_motion PUBLIC mocast_base glm::glm PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(mocast_motion PROPERTIES POSITION_INDEPENDENT_CODE ON)
+mocast_check_room(motion mocast_motion)

@@ -13,7 +13,7 @@
 #include <sys/mman.h>
 
 #include "motion/clip_finish.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/text_scanner.h"
 
 namespace mocast::motion {

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/fk.h"
 
 namespace mocast::motion {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "motion/skeleton.h"
 #include "motion/units.h"
 

@@ -10,7 +10,7 @@
 
 #include "motion/clip_finish.h"
 #include "motion/dataset_skeletons.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion/text_scanner.h"
 
 namespace mocast::motion {

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "motion/dataset_skeletons.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 
 namespace mocast::motion {
 

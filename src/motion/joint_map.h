@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "motion/joint_set.h"
-#include "motion/result.h"
+#include "base/result.h"
 #include "motion/skeleton.h"
 
 namespace mocast::motion {

@@ -9,7 +9,7 @@
 #include "motion/clip.h"
 #include "motion/joint_map.h"
 #include "motion/joint_set.h"
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::motion {
 

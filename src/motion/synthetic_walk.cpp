@@ -13,7 +13,7 @@
 
 #include "motion/clip_finish.h"
 #include "motion/dataset_skeletons.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 
 namespace mocast::motion {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::motion {
 

@@ -58,4 +58,5 @@ add_library(mocast_render STATIC
 )
 target_include_directories(mocast_render PUBLIC ${CMAKE_SOURCE_DIR}/src /usr/include/imgui /usr/include/imgui/backends)
 target_compile_definitions(mocast_render PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
-target_link_libraries(mocast_render PUBLIC mocast_glad glm::glm PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB glfw mocast_motion)
+target_link_libraries(mocast_render PUBLIC mocast_glad glm::glm PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB glfw mocast_base)
+mocast_check_room(render mocast_render)

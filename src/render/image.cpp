@@ -8,7 +8,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include "motion/file_io.h"
+#include "base/file_io.h"
 
 namespace mocast::render {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::render {
 

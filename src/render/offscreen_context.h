@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace mocast::render {
 

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/gl.h"
 #include "render/image.h"
 #include "render/scene.h"

@@ -6,7 +6,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/gl.h"
 
 namespace mocast::render {

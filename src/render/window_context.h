@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 struct GLFWwindow;
 

@@ -12,7 +12,7 @@ mocast_discover_tests(test_app PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
 # Mapped BVH clips with the committed CMU checkpoints, in process through the model plugin (links
 # the app core, not LibTorch). Its own test so that it can run alone: ctest -R app_mapped_models.
 add_executable(test_mapped_models test_mapped_models.cpp)
-target_link_libraries(test_mapped_models PRIVATE mocast_app_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_mapped_models PRIVATE mocast_session nlohmann_json::nlohmann_json GTest::gtest_main)
 mocast_test_target(test_mapped_models)
 add_dependencies(test_mapped_models mocast)
 if(MOCAST_WITH_TORCH)
@@ -23,20 +23,20 @@ set_tests_properties(app_mapped_models PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV
 
 # The session on mapped BVH clips with zero-velocity: in process, no plugin.
 add_executable(test_mapped_session test_mapped_session.cpp)
-target_link_libraries(test_mapped_session PRIVATE mocast_app_core GTest::gtest_main)
+target_link_libraries(test_mapped_session PRIVATE mocast_session GTest::gtest_main)
 mocast_test_target(test_mapped_session)
 add_test(NAME app_mapped_session COMMAND test_mapped_session)
 set_tests_properties(app_mapped_session PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
 
 add_executable(test_session_cache test_session_cache.cpp)
-target_link_libraries(test_session_cache PRIVATE mocast_app_core GTest::gtest_main)
+target_link_libraries(test_session_cache PRIVATE mocast_session GTest::gtest_main)
 mocast_test_target(test_session_cache)
 add_test(NAME app_session_cache COMMAND test_session_cache)
 set_tests_properties(app_session_cache PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
 
 # The viewer's forecasts with one thread per model, through the plugin, against one thread.
 add_executable(test_parallel_forecasts test_parallel_forecasts.cpp)
-target_link_libraries(test_parallel_forecasts PRIVATE mocast_app_core GTest::gtest_main)
+target_link_libraries(test_parallel_forecasts PRIVATE mocast_session GTest::gtest_main)
 mocast_test_target(test_parallel_forecasts)
 add_dependencies(test_parallel_forecasts mocast)
 if(MOCAST_WITH_TORCH)

@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/predictors.h"
-#include "app/session.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "test_support.h"
 
 namespace mocast::testing {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
-#include "app/predictors.h"
-#include "app/session.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "motion/fk.h"
 #include "test_support.h"
 

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "app/model_plugin.h"
-#include "app/predictors.h"
-#include "app/session.h"
+#include "session/model_plugin.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "test_support.h"
 
 namespace mocast::testing {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/predictors.h"
-#include "app/session.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "test_support.h"
 
 namespace mocast::testing {

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GIF REQUIRED)
 
 add_executable(test_export test_export.cpp)
-target_link_libraries(test_export PRIVATE mocast_app_core GIF::GIF nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_export PRIVATE mocast_cli GIF::GIF nlohmann_json::nlohmann_json GTest::gtest_main)
 mocast_test_target(test_export)
 add_dependencies(test_export mocast)
 gtest_discover_tests(test_export

@@ -14,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/export_job.h"
-#include "app/gif_writer.h"
-#include "app/view_options.h"
+#include "export/job.h"
+#include "export/gif_writer.h"
+#include "cli/view_options.h"
 #include "cli_run.h"
 #include "motion/fk.h"
 #include "motion/load.h"

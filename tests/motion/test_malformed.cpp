@@ -10,7 +10,7 @@
 #include "motion/bvh_reader.h"
 #include "motion/bvh_writer.h"
 #include "motion/expmap_reader.h"
-#include "motion/file_io.h"
+#include "base/file_io.h"
 #include "motion_test_util.h"
 
 namespace mocast::testing {

@@ -6,6 +6,6 @@ find_package(GIF REQUIRED)  # test_gui_export decodes the viewer's GIF with gifl
 
 add_executable(test_render test_golden.cpp test_renderer.cpp test_gui.cpp test_gui_export.cpp
                test_plot_texture.cpp)
-target_link_libraries(test_render PRIVATE mocast_app_core GIF::GIF GTest::gtest_main)
+target_link_libraries(test_render PRIVATE mocast_viewer GIF::GIF GTest::gtest_main)
 mocast_test_target(test_render)
 mocast_discover_tests(test_render PREFIX "render." TIMEOUT 600 ENV ${MOCAST_GL_ENV})

@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "app/offscreen_frames.h"
-#include "app/palette.h"
-#include "app/predictors.h"
-#include "app/session.h"
+#include "scene/offscreen_frames.h"
+#include "scene/palette.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "render/gl_check.h"
 #include "test_support.h"
 

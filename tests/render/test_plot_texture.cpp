@@ -11,11 +11,11 @@
 
 #include <imgui.h>
 
-#include "app/flat_fills.h"
-#include "app/plot_texture.h"
-#include "app/plot_widgets.h"
-#include "app/predictors.h"
-#include "app/session.h"
+#include "viewer/flat_fills.h"
+#include "viewer/plot_texture.h"
+#include "viewer/plot_widgets.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "render/gl_check.h"
 #include "render/image.h"
 #include "render/offscreen_context.h"

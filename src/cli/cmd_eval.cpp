@@ -1,0 +1,356 @@
+// `mocast eval --checkpoint DIR [--checkpoint DIR ...] [--zero-velocity] --data DIR
+// [--protocol ltd8|hri256] [--json] [--list-windows]`: MPJPE per action at 80/160/320/400 ms
+// (+560/1000 ms for 25-frame models), LearnTrajDep's way, beside the published numbers in
+// configs/published/*.json, naming the actions the data cannot cover. A folder of BVH files is
+// scored on the test files its checkpoint was trained beside (meta.json training.bvh).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command_table.h"
+#include "session/joint_maps.h"
+#include "session/model_plugin.h"
+#include "cli/precision_option.h"
+#include "session/predictors.h"
+#include "session/resources.h"
+#include "model/bvh_collection.h"
+#include "model/checkpoint_meta.h"
+#include "model/evaluate.h"
+#include "model/heap_policy.h"
+#include "model/protocol.h"
+#include "base/file_io.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct EvalOptions {
+  std::vector<std::string> checkpoints;
+  bool zeroVelocity = false;
+  std::string data;
+  std::string protocol = "ltd8";
+  bool json = false;
+  bool listWindows = false;
+  int threads = 0;
+  int inputN = 10;
+  // float32 by default: eval reports numbers to compare with the published ones.
+  model::Precision precision = model::Precision::Float32;
+};
+
+Result<model::Dataset> datasetOfFolder(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return makeError(dir, 0, 0, "data folder not found",
+                     "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
+  if (fs::is_directory(dir + "/S5", ec) || fs::is_directory(dir + "/S1", ec))
+    return model::Dataset::H36m;
+  if (fs::is_directory(dir + "/test", ec)) return model::Dataset::Cmu;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bvh") return model::Dataset::Bvh;
+  return makeError(dir, 0, 0,
+                   "not an H3.6M (S1/, S5/ ...), CMU (train/, test/) or BVH (*.bvh) data folder",
+                   "e.g. --data ../shared/data/h36m or --data ../shared/data/cmu");
+}
+
+// A BVH folder's test set: the test files and map the first BVH-trained checkpoint records when
+// the folder holds them all, else every file through the detected map.
+Result<model::TestSet> bvhTestSet(const std::string& folder,
+                                  const std::vector<std::string>& checkpoints,
+                                  const motion::JointSet& set, int inputN) {
+  auto listed = model::listBvhFolder(folder);
+  if (!listed) return listed.error();
+  std::vector<std::string> files = *listed;
+  std::string map;
+  for (const std::string& c : checkpoints) {
+    auto meta = model::readMeta(c);
+    if (!meta || !meta->training.contains("bvh")) continue;
+    const auto& b = meta->training["bvh"];
+    auto test = b.value("test_files", std::vector<std::string>{});
+    bool all = !test.empty();
+    for (const auto& f : test)
+      all = all && std::find(listed->begin(), listed->end(), f) != listed->end();
+    if (all)
+      files = test, map = b.value("joint_map", std::string());
+    else
+      std::fprintf(stderr, "note: %s's test files are not all in %s; evaluating every file\n",
+                   c.c_str(), folder.c_str());
+    break;
+  }
+  auto maps = shippedJointMaps();
+  if (!maps) return maps.error();
+  return model::buildBvhTestSet(folder, files, set, *maps, map, inputN);
+}
+
+struct PublishedRow {
+  std::string model, action;
+  std::vector<std::optional<double>> mpjpe;
+};
+
+// Published rows for this dataset and protocol, aligned to `horizonsMs`.
+std::vector<PublishedRow> publishedRows(const std::string& dataset, const std::string& protocol,
+                                        const std::vector<int>& horizonsMs,
+                                        const std::vector<std::string>& evaluatedActions) {
+  std::vector<PublishedRow> rows;
+  std::string dir = resourcePath("configs/published");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return rows;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    auto text = readWholeFile(f.string(), 1 << 20);
+    if (!text) continue;
+    nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    if (j.is_discarded() || j.value("protocol", "") != protocol || !j.contains("datasets") ||
+        !j["datasets"].contains(dataset))
+      continue;
+    const auto& d = j["datasets"][dataset];
+    std::vector<int> ms = d.value("horizons_ms", std::vector<int>{});
+    auto align = [&](const nlohmann::json& values) {
+      std::vector<std::optional<double>> out(horizonsMs.size());
+      for (size_t h = 0; h < horizonsMs.size(); ++h)
+        for (size_t k = 0; k < ms.size() && k < values.size(); ++k)
+          if (ms[k] == horizonsMs[h] && values[k].is_number()) out[h] = values[k].get<double>();
+      return out;
+    };
+    std::string name = j.value("model", f.stem().string());
+    std::vector<double> sum(horizonsMs.size(), 0.0);
+    std::vector<int> count(horizonsMs.size(), 0);
+    for (const std::string& action : evaluatedActions) {
+      if (!d["actions"].contains(action)) continue;
+      PublishedRow r{name, action, align(d["actions"][action])};
+      for (size_t h = 0; h < r.mpjpe.size(); ++h)
+        if (r.mpjpe[h]) sum[h] += *r.mpjpe[h], ++count[h];
+      rows.push_back(r);
+    }
+    PublishedRow same{name, "average (same actions)", {}};
+    for (size_t h = 0; h < horizonsMs.size(); ++h)
+      same.mpjpe.push_back(count[h] == int(evaluatedActions.size()) && count[h] > 0
+                               ? std::optional<double>(sum[h] / count[h])
+                               : std::nullopt);
+    rows.push_back(same);
+    if (d.contains("average"))
+      rows.push_back({name, "average (as published, all actions)", align(d["average"])});
+  }
+  return rows;
+}
+
+nlohmann::json valuesJson(const std::vector<std::optional<double>>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : v)
+    a.push_back(x ? nlohmann::json(std::round(*x * 1000) / 1000) : nlohmann::json(nullptr));
+  return a;
+}
+
+// Column widths of the text table, wide enough for its longest label.
+struct TableWidths {
+  int action = 24;
+  int model = 36;
+};
+
+void printRow(const TableWidths& w, const std::string& action, const std::string& model,
+              const std::vector<std::optional<double>>& v) {
+  std::printf("%-*s %-*s", w.action, action.c_str(), w.model, model.c_str());
+  for (const auto& x : v) {
+    if (x)
+      std::printf(" %7.1f", *x);
+    else
+      std::printf(" %7s", "-");
+  }
+  std::printf("\n");
+}
+
+int runEval(EvalOptions& o) {
+  model::keepFreedMemoryInTheHeap();  // a batch command: batch after batch of tensors
+  if (o.protocol != "ltd8" && o.protocol != "hri256")
+    return reportError(usageError("--protocol must be ltd8 or hri256",
+                                  "ltd8: LearnTrajDep's 8 windows per action; hri256: 256"));
+  auto dataset = datasetOfFolder(o.data);
+  if (!dataset) return reportError(dataset.error());
+  std::string datasetName = model::datasetName(*dataset);
+  model::Protocol protocol = o.protocol == "ltd8" ? model::Protocol::Ltd8 : model::Protocol::Hri256;
+
+  if (*dataset == model::Dataset::Bvh && protocol != model::Protocol::Ltd8)
+    return reportError(usageError("the hri256 protocol is defined for H3.6M only",
+                                  "use --protocol ltd8 for BVH folders"));
+  if (o.listWindows) {
+    auto set = *dataset == model::Dataset::Bvh
+                   ? bvhTestSet(o.data, o.checkpoints, motion::h36m22(), o.inputN)
+                   : model::buildTestSet(*dataset, o.data, protocol, o.inputN, 0);
+    if (!set) return reportError(set.error());
+    nlohmann::json windows = nlohmann::json::array();
+    for (const auto& w : set->windows)
+      windows.push_back({{"action", w.action},
+                         {"subaction", w.subaction},
+                         {"file", w.file},
+                         {"first_frame", w.firstFrame}});
+    if (o.json) {
+      std::cout << nlohmann::json{{"protocol", o.protocol},
+                                  {"dataset", datasetName},
+                                  {"input_n", o.inputN},
+                                  {"windows", windows},
+                                  {"incomplete_actions", set->incomplete}}
+                       .dump(1)
+                << "\n";
+    } else {
+      for (const auto& w : set->windows)
+        std::printf("%-18s %d %6d  %s\n", w.action.c_str(), w.subaction, w.firstFrame,
+                    w.file.c_str());
+      if (!set->incomplete.empty()) {
+        std::printf("incomplete (not evaluated):");
+        for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
+        std::printf("\n");
+      }
+    }
+    return 0;
+  }
+  if (o.checkpoints.empty() && !o.zeroVelocity)
+    return reportError(
+        usageError("eval needs at least one --checkpoint or --zero-velocity",
+                   "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 "
+                   "--zero-velocity --data ../shared/data/cmu"));
+  if (o.threads > 0 && !o.checkpoints.empty()) {
+    auto api = modelApi();
+    if (!api) return reportError(api.error());
+    (*api)->setThreads(o.threads);
+  }
+  auto predictors = openPredictors(o.checkpoints, o.zeroVelocity, datasetName, o.precision);
+  if (!predictors) return reportError(predictors.error());
+  std::vector<model::Predictor*> models;
+  int inputN = -1;
+  for (auto& p : *predictors) {
+    const auto& info = p->info();
+    std::string expected = *dataset == model::Dataset::H36m  ? "h36m-22"
+                           : *dataset == model::Dataset::Cmu ? "cmu-25"
+                           : models.empty() ? info.jointSet.name  // BVH: any set, one for all
+                                            : models.front()->info().jointSet.name;
+    const bool same = *dataset == model::Dataset::Bvh && !models.empty()
+                          ? motion::sameJointSet(info.jointSet, models.front()->info().jointSet)
+                          : info.jointSet.name == expected;
+    if (!same && *dataset == model::Dataset::Bvh)
+      return reportError(makeError(
+          info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
+          "checkpoint predicts " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+              info.jointSet.name + "), other joints than the first model's (" + expected + ")",
+          "evaluate models of one joint set together"));
+    if (!same)
+      return reportError(makeError(info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
+                                   "checkpoint expects " +
+                                       std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+                                       info.jointSet.name + "); this data gives " + expected,
+                                   "evaluate it on the dataset it was trained on"));
+    if (inputN >= 0 && info.spec.inputN != inputN)
+      return reportError(usageError("models observe different numbers of frames (" +
+                                        std::to_string(inputN) + " and " +
+                                        std::to_string(info.spec.inputN) + ")",
+                                    "evaluate models with the same input_n together"));
+    inputN = info.spec.inputN;
+    models.push_back(p.get());
+  }
+  auto set = *dataset == model::Dataset::Bvh
+                 ? bvhTestSet(o.data, o.checkpoints, models.front()->info().jointSet, inputN)
+                 : model::buildTestSet(*dataset, o.data, protocol, inputN, 0);
+  if (!set) return reportError(set.error());
+  model::EvalTable table = model::evaluate(models, *set);
+  auto published = publishedRows(datasetName, o.protocol, table.horizonsMs, set->actions);
+  std::string note = "MPJPE in mm averaged over all " +
+                     std::to_string(models.front()->info().jointSet.skeletonJoints) +
+                     " skeleton joints (LearnTrajDep's convention); " +
+                     std::to_string(set->windows.size()) + " test windows";
+  // What the GCNs ran in (zero-velocity has no arithmetic to speak of).
+  model::Precision used = model::Precision::Float32;
+  for (const model::Predictor* m : models)
+    if (!m->info().checkpoint.empty()) used = m->info().precision;
+  if (used != model::Precision::Float32)
+    note += "; GCN matrix products in " + std::string(model::precisionName(used));
+  if (o.json) {
+    nlohmann::json rows = nlohmann::json::array(), pub = nlohmann::json::array();
+    for (const auto& r : table.rows)
+      rows.push_back({{"model", r.model},
+                      {"action", r.action},
+                      {"mpjpe_mm", valuesJson(r.mpjpe)},
+                      {"windows", r.windows}});
+    for (const auto& r : published)
+      pub.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}});
+    std::cout << nlohmann::json{{"protocol", o.protocol},
+                                {"dataset", datasetName},
+                                {"horizons_ms", table.horizonsMs},
+                                {"rows", rows},
+                                {"published", pub},
+                                {"actions", set->actions},
+                                {"incomplete_actions", set->incomplete},
+                                {"missing_files", set->missingFiles},
+                                {"precision", model::precisionName(used)},
+                                {"note", note}}
+                     .dump(1)
+              << "\n";
+    return 0;
+  }
+  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), datasetName.c_str(),
+              o.data.c_str(), note.c_str());
+  if (!set->incomplete.empty()) {
+    std::printf("not evaluated, files missing from the data:");
+    for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
+    std::printf(
+        "\n(averages below cover the %zu evaluated actions; compare them with the published 'same "
+        "actions' rows)\n",
+        set->actions.size());
+  }
+  std::vector<std::string> actions = set->actions;
+  actions.push_back("average");
+  // Published labels ("average (as published, all actions)"), BVH file stems and meta.json
+  // names can be long.
+  TableWidths widths;
+  for (const auto& a : actions) widths.action = std::max(widths.action, int(a.size()));
+  for (const auto& r : published) {
+    widths.action = std::max(widths.action, int(r.action.size()));
+    widths.model = std::max(widths.model, int(r.model.size()));
+  }
+  for (const auto& r : table.rows) widths.model = std::max(widths.model, int(r.model.size()));
+  std::printf("\n%-*s %-*s", widths.action, "action", widths.model, "model");
+  for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
+  std::printf("\n");
+  for (const std::string& action : actions) {
+    for (const auto& r : table.rows)
+      if (r.action == action) printRow(widths, action, r.model, r.mpjpe);
+    for (const auto& r : published)
+      if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0))
+        printRow(widths, r.action, r.model, r.mpjpe);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRun setupEvalCommand(CLI::App* cmd) {
+  auto o = std::make_shared<EvalOptions>();
+  cmd->add_option("--checkpoint", o->checkpoints,
+                  "a checkpoint folder (repeat for several models)");
+  cmd->add_flag("--zero-velocity", o->zeroVelocity, "add the zero-velocity baseline");
+  cmd->add_option(
+         "--data", o->data,
+         "dataset folder: ../shared/data/h36m (S5 is the test subject) or ../shared/data/cmu")
+      ->required();
+  cmd->add_option("--protocol", o->protocol,
+                  "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");
+  cmd->add_flag("--json", o->json,
+                "print {protocol, horizons_ms, rows: [{model, action, mpjpe_mm}], ...}");
+  cmd->add_flag("--list-windows", o->listWindows, "print the test windows instead of evaluating");
+  cmd->add_option("--input-n", o->inputN,
+                  "observed frames, for --list-windows without a checkpoint (default 10)");
+  cmd->add_option("--threads", o->threads, "LibTorch threads");
+  addPrecisionOption(cmd, o->precision);
+  return [o] { return runEval(*o); };
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,6 @@
+// mocast's entry point: everything goes through the command table in cli.cpp.
+#include "cli/command_table.h"
+
+int main(int argc, char** argv) {
+  return mocast::app::runCli(argc, argv);
+}

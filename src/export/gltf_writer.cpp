@@ -1,0 +1,341 @@
+// glTF writing (see gltf_writer.h). The bind pose is the first exported frame with every joint
+// rotation the identity, so inverse bind matrices are plain translations and the stick mesh is
+// built where the joints stand in that frame.
+#include "export/gltf_writer.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <set>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "base/file_io.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kFloat = 5126, kUnsignedShort = 5123, kUnsignedByte = 5121;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// Binary chunk and the bufferViews/accessors that point into it, one view per accessor.
+struct BinaryBuilder {
+  std::string bytes;
+  json views = json::array(), accessors = json::array();
+
+  int add(const void* data, size_t size, int componentType, int count, const char* type, int target,
+          const json& min = nullptr, const json& max = nullptr) {
+    while (bytes.size() % 4) bytes.push_back('\0');
+    json view{{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
+    if (target) view["target"] = target;
+    bytes.append(static_cast<const char*>(data), size);
+    views.push_back(view);
+    json a{{"bufferView", int(views.size()) - 1},
+           {"componentType", componentType},
+           {"count", count},
+           {"type", type}};
+    if (!min.is_null()) a["min"] = min, a["max"] = max;
+    accessors.push_back(a);
+    return int(accessors.size()) - 1;
+  }
+  int addFloats(const std::vector<float>& v, int components, const char* type, int target = 0,
+                bool bounds = false) {
+    json mn = nullptr, mx = nullptr;
+    if (bounds) {
+      mn = json::array(), mx = json::array();
+      for (int c = 0; c < components; ++c) {
+        float lo = INFINITY, hi = -INFINITY;
+        for (size_t i = size_t(c); i < v.size(); i += size_t(components))
+          lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+        mn.push_back(lo), mx.push_back(hi);
+      }
+    }
+    return add(v.data(), v.size() * sizeof(float), kFloat, int(v.size()) / components, type, target,
+               mn, mx);
+  }
+};
+
+glm::vec3 at(const motion::Positions& p, int f, int j) {
+  const float* q = p.at(f, j);
+  return glm::vec3(q[0], q[1], q[2]) * 0.001f;  // mm → m
+}
+
+// The rotation taking direction a to direction b (the shortest arc).
+glm::quat arc(glm::vec3 a, glm::vec3 b) {
+  a = glm::normalize(a), b = glm::normalize(b);
+  float d = glm::dot(a, b);
+  if (d < -0.999999f) {  // opposite: any perpendicular axis
+    glm::vec3 axis = glm::cross(glm::vec3(1, 0, 0), a);
+    if (glm::length(axis) < 1e-6f) axis = glm::cross(glm::vec3(0, 1, 0), a);
+    return glm::angleAxis(float(M_PI), glm::normalize(axis));
+  }
+  glm::vec3 c = glm::cross(a, b);
+  return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+}
+
+std::string hexColor(const glm::vec4& c) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(c.r * 255)),
+                int(std::lround(c.g * 255)), int(std::lround(c.b * 255)));
+  return buf;
+}
+
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+json number(float v) {
+  return std::isnan(v) ? json(nullptr) : json(std::round(double(v) * 1e3) / 1e3);
+}
+
+// A stick (4-sided prism) from a to b and a small octahedron at b, for one joint.
+void addStick(std::vector<float>& pos, std::vector<std::uint16_t>& idx, glm::vec3 a, glm::vec3 b,
+              float radius, bool bone) {
+  auto base = std::uint16_t(pos.size() / 3);
+  auto push = [&](glm::vec3 v) { pos.insert(pos.end(), {v.x, v.y, v.z}); };
+  auto tri = [&](int i, int j, int k) {
+    idx.insert(idx.end(),
+               {std::uint16_t(base + i), std::uint16_t(base + j), std::uint16_t(base + k)});
+  };
+  // Octahedron at the joint.
+  float r = radius * 1.6f;
+  for (glm::vec3 d : {glm::vec3(r, 0, 0), glm::vec3(-r, 0, 0), glm::vec3(0, r, 0),
+                      glm::vec3(0, -r, 0), glm::vec3(0, 0, r), glm::vec3(0, 0, -r)})
+    push(b + d);
+  const int oct[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                         {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (auto& t : oct) tri(t[0], t[1], t[2]);
+  if (!bone) return;
+  glm::vec3 axis = glm::normalize(b - a);
+  glm::vec3 u = glm::normalize(
+      glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+  glm::vec3 v = glm::cross(axis, u);
+  for (glm::vec3 end : {a, b})
+    for (int k = 0; k < 4; ++k) {
+      float t = float(k) * float(M_PI) / 2.0f;
+      push(end + radius * (std::cos(t) * u + std::sin(t) * v));
+    }
+  for (int k = 0; k < 4; ++k) {
+    int a0 = 6 + k, a1 = 6 + (k + 1) % 4, b0 = 10 + k, b1 = 10 + (k + 1) % 4;
+    tri(a0, a1, b1), tri(a0, b1, b0);
+  }
+}
+
+}  // namespace
+
+std::string asciiNodeName(const std::string& raw) {
+  std::string out;
+  for (unsigned char c : raw) out += std::isalnum(c) || c == '_' || c == '-' ? char(c) : '_';
+  return out.empty() ? "joint" : out;
+}
+
+Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& jointNames,
+                 const std::vector<int>& parents, const GltfMetadata& meta, const std::string& path,
+                 bool binary) {
+  const int n = int(frames.frames.size()), joints = int(parents.size());
+  if (n == 0 || frames.sequences.empty())
+    return makeError(path, 0, 0, "nothing to export", "export a non-empty range");
+  BinaryBuilder bin;
+  json nodes = json::array(), skins = json::array(), meshes = json::array(),
+       materials = json::array();
+  json channels = json::array(), samplers = json::array(), sceneNodes = json::array();
+  std::set<std::string> used;
+  auto unique = [&](const std::string& raw) {
+    std::string base = asciiNodeName(raw), name = base;
+    for (int k = 2; used.count(name); ++k) name = base + "_" + std::to_string(k);
+    used.insert(name);
+    return name;
+  };
+  std::vector<float> times(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) times[size_t(k)] = float(k / frames.fps);
+  const int timeAccessor = bin.addFloats(times, 1, "SCALAR", 0, true);
+  std::vector<std::vector<int>> children(static_cast<size_t>(joints));
+  for (int j = 0; j < joints; ++j)
+    if (parents[size_t(j)] >= 0) children[size_t(parents[size_t(j)])].push_back(j);
+
+  json sequencesMeta = json::array();
+  for (size_t s = 0; s < frames.sequences.size(); ++s) {
+    const ExportSequence& seq = frames.sequences[s];
+    const motion::Positions& p = seq.positions;
+    const std::string key = asciiNodeName(seq.name);
+    const int first = int(nodes.size());
+    // World rotations and local TRS per frame and joint.
+    std::vector<glm::quat> world(static_cast<size_t>(joints));
+    std::vector<std::vector<float>> trans(static_cast<size_t>(joints)),
+        rots(static_cast<size_t>(joints));
+    for (int f = 0; f < n; ++f)
+      for (int j = 0; j < joints; ++j) {
+        int pj = parents[size_t(j)];
+        glm::vec3 pos = at(p, f, j);
+        glm::quat parentWorld = pj >= 0 ? world[size_t(pj)] : glm::quat(1, 0, 0, 0);
+        glm::quat w = parentWorld;
+        if (pj >= 0) {
+          glm::vec3 d0 = at(p, 0, j) - at(p, 0, pj), d = pos - at(p, f, pj);
+          // Zero-length bones (the datasets' duplicated joints) carry their parent's rotation.
+          if (glm::length(d0) > 1e-6f && glm::length(d) > 1e-6f) w = arc(d0, d);
+        }
+        world[size_t(j)] = w;
+        glm::vec3 t = pj >= 0 ? glm::inverse(parentWorld) * (pos - at(p, f, pj)) : pos;
+        glm::quat local = glm::normalize(glm::inverse(parentWorld) * w);
+        auto& r = rots[size_t(j)];
+        if (f > 0) {  // keep neighbouring keys in one hemisphere so slerp takes the short way
+          glm::quat prev(r[r.size() - 1], r[r.size() - 4], r[r.size() - 3], r[r.size() - 2]);
+          if (glm::dot(prev, local) < 0) local = -local;
+        }
+        trans[size_t(j)].insert(trans[size_t(j)].end(), {t.x, t.y, t.z});
+        r.insert(r.end(), {local.x, local.y, local.z, local.w});  // glTF order: XYZW
+      }
+    // Joint nodes, in file order, with the first frame as their rest TRS.
+    for (int j = 0; j < joints; ++j) {
+      int pj = parents[size_t(j)];
+      glm::vec3 t = pj >= 0 ? at(p, 0, j) - at(p, 0, pj) : at(p, 0, j);
+      json node{
+          {"name", unique(key + "_" + jointNames[size_t(j)])},
+          {"translation", {t.x, t.y, t.z}},
+          {"extras", {{"bvhName", jointNames[size_t(j)]}, {"joint", j}, {"sequence", seq.name}}}};
+      if (!children[size_t(j)].empty()) {
+        json c = json::array();
+        for (int k : children[size_t(j)]) c.push_back(first + k);
+        node["children"] = c;
+      }
+      nodes.push_back(node);
+      int transAcc = bin.addFloats(trans[size_t(j)], 3, "VEC3");
+      int rotAcc = bin.addFloats(rots[size_t(j)], 4, "VEC4");
+      for (auto [acc, pathName] :
+           {std::pair<int, const char*>{transAcc, "translation"}, {rotAcc, "rotation"}}) {
+        samplers.push_back({{"input", timeAccessor}, {"output", acc}, {"interpolation", "LINEAR"}});
+        channels.push_back({{"sampler", int(samplers.size()) - 1},
+                            {"target", {{"node", first + j}, {"path", pathName}}}});
+      }
+    }
+    // Skin: inverse bind matrices are translations by minus the first frame's joint positions.
+    std::vector<float> ibm;
+    json skinJoints = json::array();
+    for (int j = 0; j < joints; ++j) {
+      glm::vec3 q = at(p, 0, j);
+      ibm.insert(ibm.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -q.x, -q.y, -q.z, 1});
+      skinJoints.push_back(first + j);
+    }
+    int ibmAcc = bin.addFloats(ibm, 16, "MAT4");
+    std::vector<int> roots;
+    for (int j = 0; j < joints; ++j)
+      if (parents[size_t(j)] < 0) roots.push_back(first + j);
+    json skin{{"name", key + "_skin"}, {"joints", skinJoints}, {"inverseBindMatrices", ibmAcc}};
+    if (roots.size() == 1) skin["skeleton"] = roots[0];
+    skins.push_back(skin);
+    for (int r : roots) sceneNodes.push_back(r);
+    // The stick figure: every vertex weighted 1.0 to the joint at the bone's end.
+    std::vector<float> pos, weights;
+    std::vector<std::uint8_t> jointIdx;
+    std::vector<std::uint16_t> idx;
+    const float radius = s == 0 ? 0.012f : 0.015f;
+    for (int j = 0; j < joints; ++j) {
+      int pj = parents[size_t(j)];
+      glm::vec3 b = at(p, 0, j), a = pj >= 0 ? at(p, 0, pj) : b;
+      size_t before = pos.size() / 3;
+      addStick(pos, idx, a, b, radius, pj >= 0 && glm::length(b - a) > 1e-4f);
+      for (size_t v = before; v < pos.size() / 3; ++v) {
+        jointIdx.insert(jointIdx.end(), {std::uint8_t(j), 0, 0, 0});
+        weights.insert(weights.end(), {1, 0, 0, 0});
+      }
+    }
+    int posAcc = bin.addFloats(pos, 3, "VEC3", kArrayBuffer, true);
+    int jointAcc = bin.add(jointIdx.data(), jointIdx.size(), kUnsignedByte,
+                           int(jointIdx.size() / 4), "VEC4", kArrayBuffer);
+    int weightAcc = bin.addFloats(weights, 4, "VEC4", kArrayBuffer);
+    int idxAcc = bin.add(idx.data(), idx.size() * 2, kUnsignedShort, int(idx.size()), "SCALAR",
+                         kElementArrayBuffer);
+    glm::vec4 c = seq.color;
+    materials.push_back(
+        {{"name", key},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), 1.0}},
+           {"metallicFactor", 0.0},
+           {"roughnessFactor", 0.8}}},
+         {"extras", {{"legendColor", hexColor(c)}, {"sequence", seq.name}}}});
+    meshes.push_back({{"name", key + "_figure"},
+                      {"primitives",
+                       {{{"attributes",
+                          {{"POSITION", posAcc}, {"JOINTS_0", jointAcc}, {"WEIGHTS_0", weightAcc}}},
+                         {"indices", idxAcc},
+                         {"material", int(materials.size()) - 1}}}}});
+    nodes.push_back({{"name", unique(key + "_figure")},
+                     {"mesh", int(meshes.size()) - 1},
+                     {"skin", int(skins.size()) - 1}});
+    sceneNodes.push_back(int(nodes.size()) - 1);
+    json perFrame = json::array();
+    for (float e : seq.mpjpe) perFrame.push_back(number(e));
+    sequencesMeta.push_back(
+        {{"name", seq.name},
+         {"nodePrefix", key},
+         {"source", seq.source},
+         {"legendColor", hexColor(c)},
+         {"mpjpeMm", {{"mean", number(seq.meanMpjpe())}, {"perFrame", perFrame}}}});
+  }
+  json frameIndex = json::array();
+  for (const ExportFrame& f : frames.frames) frameIndex.push_back(f.frame);
+  json extras{{"generator", "mocast export"},
+              {"source", meta.source},
+              {"sourceFps", meta.sourceFps},
+              {"fps", frames.fps},
+              {"range", frames.range == ExportRange::Window ? "window" : "clip"},
+              {"windowStart", meta.windowStart},
+              {"predictionStart", meta.predictionStart},
+              {"inputN", meta.inputN},
+              {"outputN", meta.outputN},
+              {"frames", frameIndex},
+              {"units", "m"},
+              {"sequences", sequencesMeta}};
+  while (bin.bytes.size() % 4) bin.bytes.push_back('\0');
+  json buffer{{"byteLength", bin.bytes.size()}};
+  const std::string binName = fs::path(path).stem().string() + ".bin";
+  if (!binary) buffer["uri"] = binName;
+  json doc{{"asset", {{"version", "2.0"}, {"generator", "mocast export"}}},
+           {"scene", 0},
+           {"scenes", {{{"name", meta.animationName}, {"nodes", sceneNodes}, {"extras", extras}}}},
+           {"nodes", nodes},
+           {"skins", skins},
+           {"meshes", meshes},
+           {"materials", materials},
+           {"animations",
+            {{{"name", meta.animationName}, {"channels", channels}, {"samplers", samplers}}}},
+           {"buffers", {buffer}},
+           {"bufferViews", bin.views},
+           {"accessors", bin.accessors}};
+  std::string text = doc.dump();
+  if (!binary) {
+    const std::string binPath = (fs::path(path).parent_path() / binName).string();
+    MOCAST_TRY(writeFileAtomic(binPath, bin.bytes));
+    Status s = writeFileAtomic(path, text);
+    if (!s.ok()) {
+      std::error_code ec;
+      fs::remove(binPath, ec);  // a failed export leaves nothing behind
+    }
+    return s;
+  }
+  // GLB: 12-byte header, a JSON chunk padded with spaces, a BIN chunk padded with zeros.
+  while (text.size() % 4) text.push_back(' ');
+  auto u32 = [](std::string& out, std::uint32_t v) {
+    out.append(reinterpret_cast<const char*>(&v), 4);
+  };
+  std::string glb;
+  u32(glb, 0x46546C67);  // "glTF"
+  u32(glb, 2);
+  u32(glb, std::uint32_t(12 + 8 + text.size() + 8 + bin.bytes.size()));
+  u32(glb, std::uint32_t(text.size()));
+  u32(glb, 0x4E4F534A);  // "JSON"
+  glb += text;
+  u32(glb, std::uint32_t(bin.bytes.size()));
+  u32(glb, 0x004E4942);  // "BIN\0"
+  glb += bin.bytes;
+  return writeFileAtomic(path, glb);
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,38 @@
+// From the session to a render::Scene: which figures stand where and in what colours, for the
+// overlay layout or one viewport per model. The viewer, `mocast render` and the exports all build
+// their frames here, so every output shows the same picture.
+#pragma once
+
+#include <string>
+
+#include "session/session.h"
+#include "render/overlay.h"
+#include "render/scene.h"
+
+namespace mocast::app {
+
+enum class Layout { Overlay, SideBySide };
+
+struct ViewSettings {
+  Layout layout = Layout::Overlay;
+  bool heat = false;  // tint each model's joints by their error
+  bool showGroundTruth = true;
+  bool showFloor = true;
+  render::OrbitCamera camera;  // shared by every viewport (linked cameras)
+};
+
+// Frames the camera on the whole clip's ground truth.
+void frameCamera(const Session& session, render::OrbitCamera& camera);
+
+// The scene at horizon step `step` (1..outputN) of the current window, for a target of
+// width × height pixels. Steps 1-inputN..0 are the observed frames, drawn without the models.
+render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width,
+                         int height);
+
+// Legend entries for the visible sequences.
+render::Legend buildLegend(const Session& session, const ViewSettings& settings);
+
+// "walking_1.txt  start 240  +160 ms (4/10)"
+std::string captionText(const Session& session, int step);
+
+}  // namespace mocast::app

@@ -1,0 +1,53 @@
+// Predictor opening (see predictors.h).
+#include "session/predictors.h"
+
+#include "base/user_error.h"
+#include "session/model_plugin.h"
+#include "motion/joint_set.h"
+
+namespace mocast::app {
+
+std::string datasetHint(motion::Format format) {
+  return format == motion::Format::H36m ? "h36m" : "cmu";
+}
+
+Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
+                                                        const std::string& datasetHint,
+                                                        const model::Predictor* like,
+                                                        model::Precision precision) {
+  if (name == kZeroVelocity) {
+    if (like) {
+      const auto& info = like->info();
+      return model::makeZeroVelocity(info.jointSet, info.spec.inputN, info.spec.outputN, info.fps);
+    }
+    if (datasetHint == "cmu") return model::makeZeroVelocity(motion::cmu25(), 10, 25);
+    if (datasetHint == "h36m") return model::makeZeroVelocity(motion::h36m22(), 10, 10);
+    return usageError("zero-velocity needs to know the dataset",
+                      "add a --checkpoint, or name the data folder");
+  }
+  auto api = modelApi();
+  if (!api) return api.error();
+  return (*api)->loadPredictor(name, precision);
+}
+
+Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
+    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint,
+    model::Precision precision) {
+  std::vector<std::unique_ptr<model::Predictor>> out;
+  for (const std::string& c : checkpoints) {
+    auto p = openPredictor(c, datasetHint, out.empty() ? nullptr : out.front().get(), precision);
+    if (!p) return p.error();
+    out.push_back(std::move(*p));
+  }
+  if (zeroVelocity) {
+    const model::Predictor* like = nullptr;
+    for (const auto& p : out)
+      if (!like || p->info().spec.outputN > like->info().spec.outputN) like = p.get();
+    auto z = openPredictor(kZeroVelocity, datasetHint, like);
+    if (!z) return z.error();
+    out.push_back(std::move(*z));
+  }
+  return out;
+}
+
+}  // namespace mocast::app

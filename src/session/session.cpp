@@ -1,0 +1,368 @@
+// The session document (see session.h).
+#include "session/session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "session/joint_maps.h"
+#include "motion/fk.h"
+#include "motion/joint_set.h"
+#include "motion/load.h"
+#include "motion/metrics.h"
+
+namespace mocast::app {
+
+Session::Session() = default;
+Session::~Session() = default;
+
+Status Session::openClip(const std::string& path, const motion::LoadOptions& options,
+                         const motion::MappingOptions& mapping) {
+  auto clip = motion::loadClip(path, options);
+  if (!clip) return clip.error();
+  std::optional<motion::MappedMotion> mapped;
+  motion::MappingOptions m = mapping;
+  m.nonRootPositions = options.nonRootPositions;
+  for (const Track& t : tracks_) {
+    const motion::JointSet& want = t.predictor->info().jointSet;
+    if (clip->format == motion::Format::Bvh) {
+      if (mapped) continue;  // every track predicts the same joint set (addTrack checks)
+      auto b = bindClip(*clip, want, m.map);
+      if (!b) return b.error();
+      auto made = motion::MappedMotion::make(*clip, std::move(*b), m);
+      if (!made) return made.error();
+      mapped = std::move(*made);
+    } else if (auto set = motion::jointSetFor(clip->format); !set || set->name != want.name) {
+      return makeError(path, 0, 0,
+                       "model " + t.name + " expects " + want.name + "; this clip gives " +
+                           (set ? set->name : "another joint set"),
+                       "remove the model first, or open a clip of its dataset");
+    }
+  }
+  clip_ = std::make_unique<motion::Clip>(std::move(*clip));
+  mapping_ = m;
+  mapped_ = std::move(mapped);
+  motion::FkOptions fk;
+  bool dataset = clip_->format != motion::Format::Bvh;
+  fk.zeroRoot = dataset;  // the models' convention: the root's translation and rotation removed
+  fk.datasetRate = dataset;
+  fk.yUp = true;
+  fk.nonRootPositions = options.nonRootPositions;
+  truth_ = motion::forwardKinematics(*clip_, fk);
+  parents_ = clip_->skeleton.parents();
+  jointNames_ = clip_->skeleton.names();
+  findStaticRoots();
+  floorY_ = 0.0f;
+  if (!truth_.xyz.empty()) {
+    floorY_ = 1e30f;
+    for (size_t i = 1; i < truth_.xyz.size(); i += 3)
+      if (hiddenJoints_.empty() || !hiddenJoints_[(i / 3) % size_t(truth_.joints)])
+        floorY_ = std::min(floorY_, truth_.xyz[i]);
+  }
+  resetCache();
+  windowStart_ = std::min(windowStart_.load(), lastStart());
+  horizon_ = std::clamp(horizon_, 1, outputN());
+  return okStatus();
+}
+
+void Session::findStaticRoots() {
+  hiddenJoints_.clear();
+  followJoint_ = 0;
+  const int joints = truth_.joints;
+  std::vector<bool> hidden(size_t(joints), false);
+  bool any = false;
+  for (int j = 0; j < joints; ++j) {
+    if (parents_[size_t(j)] >= 0) continue;
+    // Still within 1 mm over the whole clip, while a child moves by more than 10 cm.
+    auto travel = [&](int k) {
+      float most = 0.0f;
+      for (int f = 1; f < truth_.frames; ++f)
+        for (int a = 0; a < 3; ++a)
+          most = std::max(most, std::fabs(truth_.at(f, k)[a] - truth_.at(0, k)[a]));
+      return most;
+    };
+    if (travel(j) > 1.0f) continue;
+    for (int c = 0; c < joints; ++c)
+      if (parents_[size_t(c)] == j && travel(c) > 100.0f) hidden[size_t(j)] = any = true;
+  }
+  if (!any) return;
+  hiddenJoints_ = std::move(hidden);
+  while (followJoint_ < joints - 1 && hiddenJoints_[size_t(followJoint_)]) ++followJoint_;
+}
+
+Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
+  const model::PredictorInfo& info = predictor->info();
+  if (clip_ && clip_->format == motion::Format::Bvh) {
+    if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet)) {
+      const std::string& other = mapped_->jointSet().name;
+      std::string mine =
+          info.jointSet.name + (info.jointSet.name == other ? " of other joints" : "");
+      return makeError(source, 0, 0,
+                       "this model predicts " + mine + "; the clip is mapped to " + other +
+                           " for the other models",
+                       "compare models of one joint set");
+    }
+    if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info.jointSet));
+  } else if (clip_) {
+    auto set = motion::jointSetFor(clip_->format);
+    if (!set || set->name != info.jointSet.name)
+      return makeError(
+          source, 0, 0,
+          "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+              info.jointSet.name + "); this clip gives " +
+              (set ? set->name
+                   : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) +
+                         " joints"),
+          "open a clip of the model's dataset, or a model trained on this clip's skeleton");
+  }
+  if (clip_ && !tracks_.empty() &&
+      info.spec.inputN != tracks_.front().predictor->info().spec.inputN)
+    return makeError(source, 0, 0,
+                     "this model observes " + std::to_string(info.spec.inputN) +
+                         " frames, the others " +
+                         std::to_string(tracks_.front().predictor->info().spec.inputN),
+                     "compare models with the same input length");
+  Track t;
+  t.name = info.name;
+  t.source = source;
+  t.predictor = std::move(predictor);
+  tracks_.push_back(std::move(t));
+  predictorMutex_.push_back(std::make_shared<std::mutex>());
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  cache_.emplace_back(size_t(std::max(0, lastStart() + 1)));
+  rolling_.emplace_back(size_t(std::max(0, lastStart() + 1)), std::nanf(""));
+  resident_.push_back(0);
+  horizon_ = std::clamp(horizon_, 1, outputN());
+  windowStart_ = std::clamp(windowStart_.load(), 0, lastStart());
+  return okStatus();
+}
+
+void Session::removeTrack(size_t index) {
+  if (index >= tracks_.size()) return;
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  tracks_.erase(tracks_.begin() + long(index));
+  cache_.erase(cache_.begin() + long(index));
+  rolling_.erase(rolling_.begin() + long(index));
+  resident_.erase(resident_.begin() + long(index));
+  predictorMutex_.erase(predictorMutex_.begin() + long(index));
+}
+
+std::unique_ptr<Session> Session::snapshot() const {
+  auto s = std::make_unique<Session>();
+  if (clip_) s->clip_ = std::make_unique<motion::Clip>(*clip_);
+  s->truth_ = truth_;
+  s->parents_ = parents_;
+  s->jointNames_ = jointNames_;
+  s->floorY_ = floorY_;
+  s->hiddenJoints_ = hiddenJoints_;
+  s->followJoint_ = followJoint_;
+  s->tracks_ = tracks_;
+  s->predictorMutex_ = predictorMutex_;
+  s->windowStart_ = windowStart_.load();
+  s->horizon_ = horizon_;
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  s->cache_ = cache_;  // forecasts are immutable once made: sharing the pointers is safe
+  s->rolling_ = rolling_;
+  s->resident_ = resident_;
+  return s;
+}
+
+double Session::realFrameMs() const {
+  if (!clip_ || clip_->format == motion::Format::Bvh) return labelledFrameMs();
+  return 1000.0 * clip_->datasetStep / clip_->fps;
+}
+
+Status Session::mapClipTo(const motion::JointSet& set) {
+  if (!clip_ || clip_->format != motion::Format::Bvh) return okStatus();
+  auto b = bindClip(*clip_, set, mapping_.map);
+  if (!b) return b.error();
+  auto made = motion::MappedMotion::make(*clip_, std::move(*b), mapping_);
+  if (!made) return made.error();
+  mapped_ = std::move(*made);
+  return okStatus();
+}
+
+double Session::framesPerModelFrame() const {
+  return mapped_ ? mapped_->clipFps() / mapped_->modelFps() : 1.0;
+}
+
+// A mapped window of n model frames observes the clip frames that span (n − 1) model steps, and
+// shows the clip frames inside the n model steps it predicts.
+int Session::inputN() const {
+  int n = 10;
+  if (!tracks_.empty()) n = tracks_.front().predictor->info().spec.inputN;
+  if (mapped_) return int(std::ceil((n - 1) * framesPerModelFrame() - 1e-9)) + 1;
+  return n;
+}
+
+int Session::outputN() const {
+  int n = 0;
+  for (const Track& t : tracks_) n = std::max(n, t.predictor->info().spec.outputN);
+  if (n == 0) n = 10;
+  if (mapped_) return std::max(1, int(std::floor(n * framesPerModelFrame() + 1e-9)));
+  return n;
+}
+
+void Session::setWindowStart(int s) {
+  windowStart_ = std::clamp(s, 0, lastStart());
+}
+void Session::setHorizon(int h) {
+  horizon_ = std::clamp(h, 1, outputN());
+}
+
+void Session::resetCache() {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  const size_t starts = size_t(std::max(0, lastStart() + 1));
+  cache_.assign(tracks_.size(), std::vector<std::shared_ptr<const Forecast>>(starts));
+  rolling_.assign(tracks_.size(), std::vector<float>(starts, std::nanf("")));
+  resident_.assign(tracks_.size(), 0);
+}
+
+std::shared_ptr<const Forecast> Session::cachedForecast(size_t track, int start) const {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  if (track >= cache_.size() || start < 0 || size_t(start) >= cache_[track].size()) return nullptr;
+  return cache_[track][size_t(start)];
+}
+
+bool Session::isComputed(size_t track, int start) const {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  return track < rolling_.size() && start >= 0 && size_t(start) < rolling_[track].size() &&
+         !std::isnan(rolling_[track][size_t(start)]);
+}
+
+std::shared_ptr<const Forecast> Session::forecast(size_t track, int start) {
+  if (auto f = cachedForecast(track, start)) return f;
+  if (!clip_ || track >= tracks_.size() || start < 0 || start > lastStart()) return nullptr;
+  // The next windows too: whoever asks for one (playback, an export) usually asks for the next.
+  std::vector<int> starts{start};
+  for (int s = start + 1; s <= std::min(lastStart(), start + kOnDemandBatch - 1); ++s)
+    if (!cachedForecast(track, s)) starts.push_back(s);
+  computeBatch(track, starts, true);
+  return cachedForecast(track, start);
+}
+
+void Session::computeBatch(size_t track, const std::vector<int>& starts, bool keep) {
+  if (mapped_) return computeMappedBatch(track, starts, keep);
+  model::Predictor& p = *tracks_[track].predictor;
+  const model::PredictorInfo& info = p.info();
+  const motion::JointSet& set = info.jointSet;
+  const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = set.nodeCount();
+  const int batch = int(starts.size());
+  std::vector<float> in(size_t(batch) * inN * nodes), out(size_t(batch) * outN * nodes);
+  for (int b = 0; b < batch; ++b)
+    for (int t = 0; t < inN; ++t)
+      for (size_t k = 0; k < set.used.size(); ++k)
+        std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
+                    truth_.at(starts[b] + t, set.used[k]), 3 * sizeof(float));
+  {
+    std::lock_guard<std::mutex> lock(*predictorMutex_[track]);
+    p.predictNodes(in.data(), batch, out.data());
+  }
+  std::vector<std::shared_ptr<const Forecast>> made;
+  for (int b = 0; b < batch; ++b) {
+    auto f = std::make_shared<Forecast>();
+    f->predicted.resize(outN, truth_.joints);
+    f->predicted.fps = truth_.fps;
+    motion::Positions truth;
+    truth.resize(outN, truth_.joints);
+    for (int t = 0; t < outN; ++t) {
+      int frame = std::min(starts[b] + inN + t, truth_.frames - 1);
+      // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (§4.2).
+      std::memcpy(f->predicted.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
+      std::memcpy(truth.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
+      model::scatterNodes(set, &out[(size_t(b) * outN + t) * nodes], f->predicted.at(t, 0));
+      f->predicted.frameIndex[t] = frame;
+    }
+    f->mpjpe = motion::mpjpePerFrame(f->predicted, truth);
+    made.push_back(f);
+  }
+  store(track, starts, made, keep);
+}
+
+void Session::store(size_t track, const std::vector<int>& starts,
+                    const std::vector<std::shared_ptr<const Forecast>>& made, bool keep) {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  if (track >= cache_.size()) return;
+  std::vector<std::shared_ptr<const Forecast>>& cache = cache_[track];
+  const int here = windowStart_.load(), radius = kResidentForecasts / 2;
+  for (size_t b = 0; b < made.size(); ++b) {
+    const size_t s = size_t(starts[b]);
+    if (s >= cache.size()) continue;
+    double sum = 0;
+    for (float e : made[b]->mpjpe) sum += e;
+    rolling_[track][s] =
+        made[b]->mpjpe.empty() ? std::nanf("") : float(sum / made[b]->mpjpe.size());
+    // The current window is always kept: it is what the caller is about to show.
+    if (!keep && std::abs(int(s) - here) > radius && int(s) != here) continue;
+    if (!cache[s]) ++resident_[track];
+    cache[s] = made[b];
+  }
+  if (resident_[track] <= kResidentForecasts) return;
+  auto justMade = [&](size_t s) {
+    return keep && std::find(starts.begin(), starts.end(), int(s)) != starts.end();
+  };
+  for (size_t s = 0; s < cache.size(); ++s)
+    if (cache[s] && std::abs(int(s) - here) > radius && !justMade(s))
+      cache[s].reset(), --resident_[track];
+}
+
+std::vector<float> Session::rollingError(size_t track) const {
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  if (track >= rolling_.size()) return {};
+  return rolling_[track];
+}
+
+namespace {
+// Windows per forecast batch: how often the worker publishes results and checks for cancelling.
+// (The predictor itself forwards at most 32 windows at a time, for its GEMMs and memory.)
+constexpr size_t kForecastBatch = 32;
+}  // namespace
+
+void Session::computeAll(const std::atomic<bool>* cancel,
+                         const std::function<void(int, int)>& progress,
+                         const ForecastWorkers& workers) {
+  const int starts = lastStart() + 1;
+  const int total = starts * int(tracks_.size());
+  int done = 0;
+  std::mutex progressMutex;  // the count and its reports stay in order across the workers
+  auto advance = [&] {
+    std::lock_guard<std::mutex> lock(progressMutex);
+    ++done;
+    if (progress && (done % 64 == 0 || done == total)) progress(done, total);
+  };
+  auto computeTrack = [&](size_t t) {
+    // Nearest to the current start first, so what the user looks at fills in first.
+    std::vector<int> order(size_t(std::max(starts, 0)));
+    for (int s = 0; s < starts; ++s) order[size_t(s)] = s;
+    int here = windowStart_.load();
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return std::abs(a - here) < std::abs(b - here); });
+    std::vector<int> batch;
+    for (size_t i = 0; i <= order.size(); ++i) {
+      if (i < order.size() && !isComputed(t, order[i])) batch.push_back(order[i]);
+      if ((batch.size() == kForecastBatch || i == order.size()) && !batch.empty()) {
+        if (cancel && *cancel) return;
+        computeBatch(t, batch, false);
+        batch.clear();
+      }
+      if (i < order.size()) advance();
+    }
+  };
+  std::atomic<size_t> nextTrack{0};
+  auto work = [&] {
+    for (size_t t = nextTrack++; t < tracks_.size(); t = nextTrack++) computeTrack(t);
+  };
+  const int threads = std::min(workers.count, int(tracks_.size()));
+  if (threads <= 1) return work();
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i)
+    pool.emplace_back([&] {
+      if (workers.onStart) workers.onStart();
+      work();
+    });
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,298 @@
+// Scripted viewer input (see viewer_script.h).
+#include "viewer/script.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+
+#include "render/gl.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "viewer/viewer.h"
+#include "viewer/commands.h"
+#include "base/file_io.h"
+#include "render/gl_check.h"
+
+namespace mocast::app {
+
+Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path) {
+  auto text = readWholeFile(path, 1 << 20);
+  if (!text) return text.error();
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded() || !(j.is_array() || (j.is_object() && j.contains("steps"))))
+    return makeError(path, 0, 0, "a viewer script is a JSON list of steps (or {\"steps\": [...]})",
+                     "see src/app/viewer_script.h for the step kinds");
+  auto s = std::make_unique<ViewerScript>();
+  s->path_ = path;
+  s->steps_ = j.is_array() ? j : j["steps"];
+  return s;
+}
+
+namespace {
+
+std::string clipUnits(const Viewer& v) {
+  return v.session().hasClip() ? std::string(motion::unitsName(v.session().clip().units.units))
+                               : "";
+}
+std::string clipUp(const Viewer& v) {
+  return v.session().hasClip() ? std::string(motion::upAxisName(v.session().clip().up)) : "";
+}
+
+// The Export dialog's form from a script step; "" or what is wrong with the step.
+std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
+  if (!j.is_object()) return "export takes an object of options";
+  ExportForm& f = viewer.exportForm();
+  if (j.contains("format")) {
+    auto format = parseExportFormat(j["format"].get<std::string>());
+    if (!format) return "unknown export format " + j["format"].dump();
+    f.format = *format;
+    f.out = withExportExtension(f.out, f.format);
+  }
+  if (j.contains("out")) f.out = j["out"].get<std::string>();
+  if (j.contains("size")) {
+    int w = 0, h = 0;
+    if (std::sscanf(j["size"].get<std::string>().c_str(), "%dx%d", &w, &h) != 2)
+      return "size is WxH, e.g. \"320x240\"";
+    f.size[0] = w, f.size[1] = h;
+  }
+  f.fps = j.value("fps", f.fps);
+  if (j.contains("range")) f.clipRange = j["range"].get<std::string>() == "clip";
+  f.horizon = j.value("horizon", f.horizon);
+  f.dither = j.value("dither", f.dither);
+  f.legend = j.value("legend", f.legend);
+  if (j.contains("tracks")) {
+    f.tracks.assign(viewer.session().tracks().size(), false);
+    for (const auto& t : j["tracks"]) {
+      size_t i = t.get<size_t>();
+      if (i >= f.tracks.size()) return "no track " + std::to_string(i);
+      f.tracks[i] = true;
+    }
+  }
+  return "";
+}
+
+nlohmann::json exportJson(const ExportOutcome& e) {
+  return {{"state", e.state},     {"format", e.format}, {"out", e.out},
+          {"written", e.written}, {"error", e.error},   {"frames_drawn", e.framesDrawn}};
+}
+
+int keyCode(const std::string& k) {
+  if (k == "Space") return GLFW_KEY_SPACE;
+  if (k == "Left") return GLFW_KEY_LEFT;
+  if (k == "Right") return GLFW_KEY_RIGHT;
+  if (k == "Home") return GLFW_KEY_HOME;
+  if (k == "End") return GLFW_KEY_END;
+  if (k == "Esc") return GLFW_KEY_ESCAPE;
+  if (k == ",") return GLFW_KEY_COMMA;
+  if (k == ".") return GLFW_KEY_PERIOD;
+  if (k == "+") return GLFW_KEY_EQUAL;
+  if (k == "-") return GLFW_KEY_MINUS;
+  if (k.size() == 1 && k[0] >= 'a' && k[0] <= 'z') return k[0] - 'a' + 'A';
+  if (k.size() == 1 && ((k[0] >= 'A' && k[0] <= 'Z') || (k[0] >= '0' && k[0] <= '9'))) return k[0];
+  return 0;
+}
+}  // namespace
+
+void ViewerScript::step(Viewer& viewer) {
+  stepTimes_.push_back(
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  timespec cpu{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);  // all threads: llvmpipe's and the models' too
+  stepCpuTimes_.push_back(double(cpu.tv_sec) + 1e-9 * double(cpu.tv_nsec));
+  if (stepTimes_.size() == 2)
+    firstFrameUnix_ =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  if (waitFrames_ > 0) {
+    --waitFrames_;
+    return;
+  }
+  while (next_ < steps_.size()) {
+    const nlohmann::json& s = steps_[next_];
+    std::string where = path_ + " step " + std::to_string(next_ + 1);
+    // A wait step holds the script until its condition holds, up to a time limit (not a frame
+    // count: frames come faster or slower with the machine); running out is a failure.
+    auto stillWaiting = [&](bool done, int limitSeconds, const char* what) {
+      const auto now = std::chrono::steady_clock::now();
+      if (!waiting_) waitSince_ = now, waiting_ = true;
+      if (!done && now - waitSince_ < std::chrono::seconds(limitSeconds)) return true;
+      waiting_ = false;
+      if (!done)
+        failures_.push_back(where + ": " + what + " took over " + std::to_string(limitSeconds) +
+                            " s");
+      return false;
+    };
+    if (s.contains("wait_models")) {
+      if (stillWaiting(viewer.pendingModels() == 0, 300, "loading the models")) return;
+    } else if (s.contains("wait_export")) {
+      const auto& w = s["wait_export"];
+      const bool running = viewer.lastExport().state == "running";
+      const bool enough = w.is_object() && viewer.exporter().done() >= w.value("done", 0);
+      if (stillWaiting(!running || enough, 300, "the export")) return;
+      if (!running) exports_.push_back(exportJson(viewer.lastExport()));
+    } else if (s.contains("wait_forecasts")) {
+      if (stillWaiting(viewer.forecastDone_ >= viewer.forecastTotal_, 900, "the forecasts")) return;
+    }
+    ++next_;
+    if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());
+    if (s.contains("command")) {
+      if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>()))
+        c->run(viewer);
+      else
+        failures_.push_back(where + ": unknown command " + s["command"].dump());
+    }
+    if (s.contains("export")) {
+      if (std::string error = fillExportForm(viewer, s["export"]); !error.empty())
+        failures_.push_back(where + ": " + error);
+      else
+        viewer.startExport();
+    }
+    if (s.contains("cancel_export")) viewer.cancelExport();
+    if (s.contains("set_start")) viewer.session().setPredictionStart(s["set_start"].get<int>());
+    if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
+    if (s.contains("set_units")) {  // {"set_units": {"units": "mm", "up": ""}}, "" = detected
+      const auto& u = s["set_units"];
+      viewer.setClipUnits(u.value("units", std::string()), u.value("up", std::string()));
+    }
+    if (s.contains("toggle_track")) {
+      size_t i = s["toggle_track"].get<size_t>();
+      if (i < viewer.session().tracks().size())
+        viewer.session().tracks()[i].visible = !viewer.session().tracks()[i].visible;
+      else
+        failures_.push_back(where + ": no track " + std::to_string(i));
+    }
+    if (s.contains("screenshot")) viewer.requestScreenshot(s["screenshot"].get<std::string>());
+    if (s.contains("expect")) {
+      const auto& e = s["expect"];
+      auto fail = [&](const std::string& what) { failures_.push_back(where + ": " + what); };
+      if (e.contains("layout") && e["layout"].get<std::string>() != viewer.settings().layout)
+        fail("layout is " + viewer.settings().layout);
+      if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat)
+        fail("heat differs");
+      if (e.contains("tracks") && e["tracks"].get<size_t>() != viewer.session().tracks().size())
+        fail("tracks: " + std::to_string(viewer.session().tracks().size()));
+      if (e.contains("units") && e["units"].get<std::string>() != clipUnits(viewer))
+        fail("units are " + clipUnits(viewer));
+      if (e.contains("up") && e["up"].get<std::string>() != clipUp(viewer))
+        fail("up axis is " + clipUp(viewer));
+      if (e.contains("horizon") && e["horizon"].get<int>() != viewer.session().horizon())
+        fail("horizon is " + std::to_string(viewer.session().horizon()));
+      if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
+        fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
+      if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing())
+        fail("playing differs");
+      if (e.contains("export_dialog") &&
+          e["export_dialog"].get<bool>() != viewer.exportDialogShown())
+        fail("the Export dialog is not as expected");
+      if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
+        fail("export is " + viewer.lastExport().state +
+             (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
+      if (e.contains("messages") && e["messages"].get<size_t>() != viewer.messages_.size())
+        fail("messages: " + std::to_string(viewer.messages_.size()));
+    }
+    if (s.contains("key")) {
+      pressKey_ = keyCode(s["key"].get<std::string>());
+      if (!pressKey_) failures_.push_back(where + ": unknown key " + s["key"].dump());
+      shift_ = s.value("shift", false);
+      ctrl_ = s.value("ctrl", false);
+      waitFrames_ = 1;
+      return;
+    }
+    if (s.contains("drag")) {
+      dragX_ = s["drag"][0].get<float>();
+      dragY_ = s["drag"][1].get<float>();
+      dragFrames_ = 6;
+      waitFrames_ = 7;
+      return;
+    }
+    if (s.contains("scroll")) {
+      scroll_ = s["scroll"].get<float>();
+      waitFrames_ = 1;
+      return;
+    }
+    if (s.contains("frames")) {
+      waitFrames_ = s["frames"].get<int>();
+      return;
+    }
+    if (s.contains("screenshot")) {
+      waitFrames_ = 1;
+      return;
+    }
+  }
+}
+
+void ViewerScript::injectInput(Viewer& viewer) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (releaseKey_) {
+    io.KeysDown[releaseKey_] = false;
+    io.KeyShift = io.KeyCtrl = false;
+    releaseKey_ = 0;
+  }
+  if (pressKey_) {
+    io.KeysDown[pressKey_] = true;
+    io.KeyShift = shift_;
+    io.KeyCtrl = ctrl_;
+    releaseKey_ = pressKey_;
+    pressKey_ = 0;
+  }
+  if (dragFrames_ > 0) {
+    float cx = float(viewer.sceneX_) + viewer.sceneW_ * 0.5f;
+    float cy = io.DisplaySize.y - (float(viewer.sceneY_) + viewer.sceneH_ * 0.5f);
+    int done = 6 - dragFrames_;
+    io.MousePos = ImVec2(cx + dragX_ * done / 5.0f, cy + dragY_ * done / 5.0f);
+    io.MouseDown[0] = dragFrames_ > 1;
+    --dragFrames_;
+  }
+  if (scroll_ != 0.0f) {
+    float cx = float(viewer.sceneX_) + viewer.sceneW_ * 0.5f;
+    float cy = io.DisplaySize.y - (float(viewer.sceneY_) + viewer.sceneH_ * 0.5f);
+    io.MousePos = ImVec2(cx, cy);
+    io.MouseWheel = scroll_;
+    scroll_ = 0.0f;
+  }
+}
+
+int ViewerScript::report(Viewer& viewer, const std::string& path) {
+  int glErrors = render::glErrorCount();
+  std::vector<double> frameMs;
+  for (size_t i = 1; i < stepTimes_.size(); ++i)
+    frameMs.push_back(1000.0 * (stepTimes_[i] - stepTimes_[i - 1]));
+  std::vector<double> frameCpuMs;
+  for (size_t i = 1; i < stepCpuTimes_.size(); ++i)
+    frameCpuMs.push_back(1000.0 * (stepCpuTimes_[i] - stepCpuTimes_[i - 1]));
+  nlohmann::json r = {
+      {"script", path_},
+      {"steps", steps_.size()},
+      {"steps_run", next_},
+      {"gl_errors", glErrors},
+      {"failures", failures_},
+      {"messages", viewer.messages_},
+      {"state",
+       {{"layout", viewer.settings().layout},
+        {"heat", viewer.settings().heat},
+        {"tracks", viewer.session().tracks().size()},
+        {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
+        {"horizon", viewer.session().horizon()},
+        {"units", clipUnits(viewer)},
+        {"up", clipUp(viewer)},
+        {"camera_yaw", viewer.camera_.yawDegrees},
+        {"camera_distance", viewer.camera_.distance}}},
+      {"export", exportJson(viewer.lastExport())},
+      {"exports", exports_},
+      {"timing",
+       {{"frames", stepTimes_.size()},
+        {"frame_ms", frameMs},
+        {"frame_cpu_ms", frameCpuMs},
+        {"first_frame_unix_s", firstFrameUnix_}}}};
+  if (!path.empty()) {
+    std::ofstream out(path);
+    out << r.dump(2) << "\n";
+  }
+  for (const std::string& f : failures_) std::fprintf(stderr, "%s\n", f.c_str());
+  if (glErrors) std::fprintf(stderr, "%s: %d GL errors\n", path_.c_str(), glErrors);
+  return failures_.empty() && glErrors == 0 && next_ == steps_.size() ? 0 : 1;
+}
+
+}  // namespace mocast::app

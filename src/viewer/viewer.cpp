@@ -1,0 +1,516 @@
+// The viewer's loop, input and background threads (see viewer.h).
+//
+// [SECTION] start and stop
+// [SECTION] opening things
+// [SECTION] the frame
+// [SECTION] input
+// [SECTION] background work
+#include "viewer/viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+
+#include <malloc.h>
+
+#include "render/gl.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "session/demo.h"
+#include "viewer/flat_fills.h"
+#include "session/model_plugin.h"
+#include "scene/palette.h"
+#include "session/predictors.h"
+#include "viewer/commands.h"
+#include "viewer/script.h"
+#include "render/gl_check.h"
+#include "render/image.h"
+#include "render/overlay.h"
+#include "render/ui_gate.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+
+// [SECTION] start and stop -----------------------------------------------------------------------
+
+Viewer::Viewer() = default;
+
+Viewer::~Viewer() {
+  exporter_.stop();
+  stopForecasts();
+  for (std::thread& t : loaders_)
+    if (t.joinable()) t.join();
+}
+
+int Viewer::run(ViewerOptions options, ViewerSettings settings) {
+  // The models free megabyte tensors between thousands of small, long-lived forecasts. Under
+  // glibc's dynamic mmap threshold those tensors come from the heap, and the holes they leave
+  // between forecasts stay resident: 2.9 GB for a 4,000-frame clip and one model, measured. A
+  // fixed threshold maps them and hands them back on free (380 MB the same run).
+  mallopt(M_MMAP_THRESHOLD, 128 << 10);
+  // A fixed mmap threshold also fixes the trim threshold at 128 KB: every frame would then give
+  // the top of the heap back with brk and fault it in again (two thirds of the GUI thread's time,
+  // measured). Keep a few MB.
+  mallopt(M_TRIM_THRESHOLD, 8 << 20);
+  mallopt(M_TOP_PAD, 4 << 20);
+  options_ = std::move(options);
+  settings_ = std::move(settings);
+  auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
+                                              "mocast", !options_.hidden);
+  if (!window) {
+    std::fprintf(stderr, "%s\n", window.error().format().c_str());
+    return 2;
+  }
+  window_ = std::move(*window);
+  renderer_ = std::make_unique<render::Renderer>();
+  if (Status s = renderer_->init(); !s.ok()) {
+    std::fprintf(stderr, "%s\n", s.error().format().c_str());
+    return 2;
+  }
+  const char* glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  windowGlIsMesa_ = glVersion && std::strstr(glVersion, "Mesa");
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // mocast keeps its own settings (viewer_settings.h)
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 4.0f;
+  // Anti-aliased lines from geometry, not from the font texture: it may be sampled NEAREST.
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;
+  ImGui::GetStyle().ScaleAllSizes(settings_.uiScale);
+  io.FontGlobalScale = settings_.uiScale;
+  ImGui_ImplGlfw_InitForOpenGL(window_->window(), true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+  glfwSetWindowUserPointer(window_->window(), this);
+  glfwSetDropCallback(window_->window(), [](GLFWwindow* w, int count, const char** paths) {
+    auto* viewer = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+    for (int i = 0; i < count; ++i) viewer->openPath(paths[i]);
+  });
+
+  if (!options_.script.empty()) {
+    auto script = ViewerScript::load(options_.script);
+    if (!script) {
+      std::fprintf(stderr, "%s\n", script.error().format().c_str());
+      return 2;
+    }
+    script_ = std::move(*script);
+  }
+  if (options_.files.empty() && !script_) openDemo();
+  for (const std::string& f : options_.files) openPath(f);
+
+  auto last = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(window_->window()) && !quit_) {
+    // A whole frame (events reach ImGui here too) under the UI gate: an export's worker draws its
+    // legend with ImGui and loads GL between our frames, never during one.
+    std::lock_guard<render::UiGate> gate(render::uiGate());
+    waitForEvents();
+    auto now = std::chrono::steady_clock::now();
+    double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    frame(std::min(dt, 0.25));
+    if (script_ && script_->finished()) break;
+  }
+  exporter_.stop();  // outside the gate: the worker may be waiting for it
+  pollExport();
+  int status = 0;
+  if (script_) status = script_->report(*this, options_.scriptReport);
+  stopForecasts();
+  int w = 0, h = 0;
+  glfwGetWindowSize(window_->window(), &w, &h);
+  if (w > 0 && h > 0 && !options_.hidden) settings_.windowWidth = w, settings_.windowHeight = h;
+  if (!options_.noSave) settings_.save();
+  rollingPlotTexture_.release();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  return status;
+}
+
+// [SECTION] opening things -----------------------------------------------------------------------
+
+void Viewer::message(const std::string& text) {
+  messages_.push_back(text);
+  std::fprintf(stderr, "%s\n", text.c_str());
+}
+
+void Viewer::openPath(const std::string& path) {
+  std::error_code ec;
+  if (path == kZeroVelocity) return addZeroVelocity();
+  if (fs::is_directory(path, ec) &&
+      (fs::exists(fs::path(path) / "meta.json", ec) || fs::exists(path + ".previous", ec))) {
+    settings_.addRecent(path);
+    return loadCheckpointAsync(path);
+  }
+  stopForecasts();
+  Status s = session_.openClip(path, loadOptionsFor(path), options_.mapping);
+  if (!s.ok()) {
+    message(s.error().format());
+    restartForecasts();
+    return;
+  }
+  settings_.addRecent(path);
+  cameraFramed_ = false;
+  session_.setPredictionStart(std::max(session_.inputN(), session_.frameCount() / 3));
+  status_ = "opened " + path;
+  restartForecasts();
+}
+
+// The command line's --units and --up win over what was remembered for the file.
+motion::LoadOptions Viewer::loadOptionsFor(const std::string& path) const {
+  motion::LoadOptions o = options_.load;
+  if (const ClipOverride* kept = settings_.clipOverride(path)) {
+    if (!o.units) o.units = motion::parseUnits(kept->units);
+    if (!o.up) o.up = motion::parseUpAxis(kept->up);
+  }
+  return o;
+}
+
+void Viewer::setClipUnits(const std::string& units, const std::string& up) {
+  if (!session_.hasClip()) return message("open a clip before choosing its units");
+  if ((!units.empty() && !motion::parseUnits(units)) || (!up.empty() && !motion::parseUpAxis(up)))
+    return message("unknown units '" + units + "' or up axis '" + up +
+                   "'\nhint: units are mm, cm, m, in, ft or cmu; the up axis is y or z");
+  const std::string path = session_.clip().path;
+  // A choice made in the window replaces the command line's for the rest of the run.
+  options_.load.units.reset();
+  options_.load.up.reset();
+  settings_.setClipOverride(path, {units, up});
+  const int start = session_.predictionStart(), horizon = session_.horizon();
+  stopForecasts();
+  if (Status s = session_.openClip(path, loadOptionsFor(path), options_.mapping); !s.ok()) {
+    message(s.error().format());
+  } else {
+    session_.setPredictionStart(start);
+    session_.setHorizon(horizon);
+    cameraFramed_ = false;  // the figure changed size
+    status_ = "units " + std::string(motion::unitsName(session_.clip().units.units)) +
+              ", up axis " + std::string(motion::upAxisName(session_.clip().up));
+  }
+  restartForecasts();
+}
+
+void Viewer::openDemo() {
+  auto demo = prepareDemo();
+  if (!demo) {
+    message(demo.error().format());
+    return;
+  }
+  openPath(demo->clip);
+  for (const std::string& c : demo->checkpoints) openPath(c);
+  if (demo->checkpoints.empty()) {
+    message("demo: no checkpoints found under assets/checkpoints; showing zero-velocity only");
+    addZeroVelocity();
+  }
+}
+
+void Viewer::addZeroVelocity() {
+  if (!session_.hasClip()) return message("open a clip before adding a model");
+  for (const Track& t : session_.tracks())
+    if (t.source == kZeroVelocity) return;
+  std::string hint = datasetHint(session_.clip().format);
+  const model::Predictor* like =
+      session_.tracks().empty() ? nullptr : session_.tracks().front().predictor.get();
+  auto p = openPredictor(kZeroVelocity, hint, like);
+  if (!p) return message(p.error().format());
+  stopForecasts();
+  if (Status s = session_.addTrack(std::move(*p), kZeroVelocity); !s.ok())
+    message(s.error().format());
+  else
+    session_.tracks().back().color = palette().zeroVelocity;
+  restartForecasts();
+}
+
+void Viewer::loadCheckpointAsync(const std::string& path) {
+  ++loading_;
+  loaders_.emplace_back([this, path] {
+    Loaded l;
+    l.path = path;
+    auto api = modelApi();
+    if (!api) {
+      l.error = api.error().format();
+    } else {
+      auto p = (*api)->loadPredictor(path, options_.precision);
+      if (p)
+        l.predictor = std::move(*p);
+      else
+        l.error = p.error().format();
+    }
+    // Reading a checkpoint goes through ~20 MB of temporaries in this thread's own malloc arena,
+    // which glibc keeps resident after the thread ends unless asked.
+    malloc_trim(0);
+    std::lock_guard<std::mutex> lock(loadMutex_);
+    loaded_.push_back(std::move(l));
+  });
+}
+
+int Viewer::pendingModels() const {
+  return loading_;
+}
+
+void Viewer::adoptLoadedModels() {
+  std::deque<Loaded> ready;
+  {
+    std::lock_guard<std::mutex> lock(loadMutex_);
+    ready.swap(loaded_);
+  }
+  if (ready.empty()) return;
+  stopForecasts();
+  for (Loaded& l : ready) {
+    --loading_;
+    if (!l.predictor) {
+      message(l.error);
+      continue;
+    }
+    std::string name = l.predictor->info().name;
+    if (Status s = session_.addTrack(std::move(l.predictor), l.path); !s.ok()) {
+      message(s.error().format());
+      continue;
+    }
+    session_.tracks().back().color = palette().modelColor(name, int(session_.tracks().size()) - 1);
+    status_ = "loaded " + name;
+  }
+  restartForecasts();
+}
+
+// [SECTION] the frame ----------------------------------------------------------------------------
+
+// Text drawn 1:1 (ui_scale 1 on a 1:1 framebuffer) needs no filtering, and llvmpipe samples
+// NEAREST far faster than LINEAR: the interface is one textured, blended quad after another.
+void Viewer::matchFontFilter() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool oneToOne = settings_.uiScale == 1.0f && io.DisplayFramebufferScale.x == 1.0f &&
+                        io.DisplayFramebufferScale.y == 1.0f;
+  if (oneToOne == fontNearest_ || !io.Fonts->TexID) return;
+  fontNearest_ = oneToOne;
+  const GLint filter = oneToOne ? GL_NEAREST : GL_LINEAR;
+  glBindTexture(GL_TEXTURE_2D, GLuint(reinterpret_cast<intptr_t>(io.Fonts->TexID)));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+// Draws a frame only when something may have changed: when the next frame of a playing clip is
+// due, while loading, exporting or running a script, on input (and a few frames after it, for
+// ImGui to settle), and 20 times a second while forecasts fill in. Otherwise it sleeps until an
+// event: an idle viewer costs no CPU and leaves both cores to the forecasts (under Xvfb nothing
+// else limits the frame rate). A script that waits for models, forecasts or an export draws as
+// a person's viewer would meanwhile. No export runs while it sleeps, so holding the UI gate
+// meanwhile blocks nobody.
+void Viewer::waitForEvents() {
+  const bool scripted = script_ && !script_->waiting();
+  const bool busy = scripted || pendingModels() > 0 || lastExport_.state == "running";
+  if (busy || settleFrames_ > 0) {
+    if (!busy) --settleFrames_;
+    glfwPollEvents();
+    return;
+  }
+  double timeout = forecastDone_ < forecastTotal_ ? 0.05 : 0.5;
+  if (playing_ && session_.hasClip() && settings_.speed > 0) {
+    // Playback moves in whole clip frames: between them a new frame would show the same picture.
+    const double untilNextFrame =
+        (session_.realFrameMs() / 1000.0 - playClock_) / double(settings_.speed);
+    timeout = std::clamp(untilNextFrame, 0.0, timeout);
+  }
+  const auto before = std::chrono::steady_clock::now();
+  glfwWaitEventsTimeout(timeout);
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+  if (waited < 0.9 * timeout - 0.002) settleFrames_ = 3;  // woken by an event, not the timeout
+}
+
+ViewSettings Viewer::viewSettings() const {
+  ViewSettings v;
+  v.layout = layout();
+  v.heat = settings_.heat;
+  v.showGroundTruth = settings_.showGroundTruth;
+  v.showFloor = settings_.showFloor;
+  v.camera = camera_;
+  v.camera.followRoot = settings_.followRoot;
+  return v;
+}
+
+void Viewer::frame(double dt) {
+  ++frameIndex_;
+  adoptLoadedModels();
+  pollExport();
+  if (script_) script_->step(*this);
+  if (session_.hasClip() && !cameraFramed_) {
+    frameCamera(session_, camera_);
+    camera_.distance *= 0.8f;
+    cameraFramed_ = true;
+  }
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  matchFontFilter();
+  if (script_) script_->injectInput(*this);
+  ImGui::NewFrame();
+  handleShortcuts();
+  handleMouse(dt);
+  if (playing_ && session_.hasClip()) {
+    playClock_ += dt * settings_.speed;
+    double frameSeconds = session_.realFrameMs() / 1000.0;
+    while (playClock_ >= frameSeconds) {
+      playClock_ -= frameSeconds;
+      if (session_.horizon() < session_.outputN()) {
+        session_.setHorizon(session_.horizon() + 1);
+      } else if (settings_.advance && session_.windowStart() < session_.lastStart()) {
+        session_.setWindowStart(session_.windowStart() + session_.outputN());
+        session_.setHorizon(1);
+      } else if (settings_.loop) {
+        session_.setHorizon(1);
+      } else {
+        playing_ = false;
+      }
+    }
+  }
+  drawPanels();
+  ImGui::Render();
+
+  int fbw = 0, fbh = 0;
+  window_->framebufferSize(fbw, fbh);
+  if (fbw > 0 && fbh > 0) {
+    drawScene();
+    clearFlatFills(takeFlatFills(), ImGui::GetIO().DisplayFramebufferScale, fbh);
+    glViewport(0, 0, fbw, fbh);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    render::checkGl("viewer frame");
+    if (screenshotRequested_) saveScreenshot();
+  }
+  glfwSwapBuffers(window_->window());
+}
+
+void Viewer::drawScene() {
+  int fbw = 0, fbh = 0;
+  window_->framebufferSize(fbw, fbh);
+  render::Scene scene = buildScene(session_, viewSettings(), session_.horizon(), sceneW_, sceneH_);
+  for (render::View& v : scene.views) v.viewport.x += sceneX_, v.viewport.y += sceneY_;
+  renderer_->render(scene, 0, fbw, fbh);
+}
+
+void Viewer::requestScreenshot(const std::string& path) {
+  pendingScreenshot_ = path;
+  screenshotRequested_ = true;
+}
+
+void Viewer::saveScreenshot() {
+  screenshotRequested_ = false;
+  int fbw = 0, fbh = 0;
+  window_->framebufferSize(fbw, fbh);
+  render::Image img = renderer_->readPixels(0, fbw, fbh);  // the back buffer, before the swap
+  std::string path = pendingScreenshot_;
+  if (path.empty()) {
+    char name[64];
+    std::time_t t = std::time(nullptr);
+    std::strftime(name, sizeof name, "mocast-%Y%m%d-%H%M%S.png", std::localtime(&t));
+    path = name;
+  }
+  Status s = render::savePng(img, path);
+  if (s.ok())
+    status_ = "screenshot: " + path;
+  else
+    message(s.error().format());
+}
+
+// [SECTION] input --------------------------------------------------------------------------------
+
+void Viewer::handleShortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard) return;
+  for (const ViewerCommand& c : viewerCommands()) {
+    if (!c.shortcut.key || !ImGui::IsKeyPressed(c.shortcut.key)) continue;
+    if (c.shortcut.shift != io.KeyShift || c.shortcut.ctrl != io.KeyCtrl) continue;
+    c.run(*this);
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) showHelp_ = false, showOpenDialog_ = false;
+}
+
+void Viewer::handleMouse(double) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse) return;
+  const float scale = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1.0f;
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+    camera_.orbit(io.MouseDelta.x * 0.4f, io.MouseDelta.y * 0.4f);
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
+      ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
+    camera_.pan(io.MouseDelta.x * scale, io.MouseDelta.y * scale, float(sceneH_));
+    settings_.followRoot = false;
+  }
+  if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+}
+
+void Viewer::stepHorizon(int delta) {
+  session_.setHorizon(session_.horizon() + delta);
+}
+void Viewer::stepStart(int delta) {
+  session_.setWindowStart(session_.windowStart() + delta);
+}
+void Viewer::goToStart(bool last) {
+  session_.setWindowStart(last ? session_.lastStart() : 0);
+}
+void Viewer::setLayout(Layout l) {
+  settings_.layout = l == Layout::SideBySide ? "side-by-side" : "overlay";
+}
+void Viewer::changeSpeed(float factor) {
+  settings_.speed = std::clamp(settings_.speed * factor, 0.0625f, 8.0f);
+}
+
+void Viewer::resetCamera() {
+  frameCamera(session_, camera_);
+  camera_.distance *= 0.8f;
+  settings_.followRoot = true;
+}
+
+// [SECTION] background work ----------------------------------------------------------------------
+
+void Viewer::stopForecasts() {
+  cancelForecasts_ = true;
+  if (forecaster_.joinable()) forecaster_.join();
+  cancelForecasts_ = false;
+}
+
+// Each GCN on a thread of its own with its share of the cores. On two cores the two CMU models
+// side by side finished their rolling forecasts in 2.8-3.2 s against 3.0-3.7 s one after the
+// other on both (bench model, three runs), and a busy GUI thread then slows one model down, not
+// an OpenMP team that waits for its slowest thread.
+ForecastWorkers Viewer::forecastWorkers() const {
+  int models = 0;
+  for (const Track& t : session_.tracks()) models += t.predictor->info().checkpoint.empty() ? 0 : 1;
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  model::ModelApi* api = loadedModelApi();
+  ForecastWorkers workers;
+  if (std::min(models, cores) < 2 || !api) return workers;  // one thread, all the cores
+  workers.count = std::min(models, cores);
+  workers.onStart = [api, share = cores / workers.count] { api->useThreadsOnThisThread(share); };
+  return workers;
+}
+
+void Viewer::restartForecasts() {
+  stopForecasts();
+  if (!session_.hasClip() || session_.tracks().empty()) return;
+  forecastDone_ = 0;
+  forecastTotal_ = (session_.lastStart() + 1) * int(session_.tracks().size());
+  forecaster_ = std::thread([this, workers = forecastWorkers()] {
+    session_.computeAll(
+        &cancelForecasts_,
+        [this](int done, int total) {
+          forecastDone_ = done;
+          forecastTotal_ = total;
+        },
+        workers);
+    forecastDone_ = forecastTotal_.load();
+    // The batches' temporaries: LibTorch's cached blocks, then whatever glibc still holds.
+    if (model::ModelApi* api = loadedModelApi()) api->releaseCachedMemory();
+    malloc_trim(0);
+  });
+}
+
+}  // namespace mocast::app
