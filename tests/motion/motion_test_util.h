@@ -43,6 +43,21 @@ inline std::vector<std::string> filesUnder(const std::string& dir, const std::st
 inline std::string fileName(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
+
+// The BVH files of data/README.md §3's table: the top of bvh/, not bvh/bandai-dataset-1/.
+inline std::vector<std::string> readmeTableBvhFiles() {
+  std::vector<std::string> out;
+  for (const std::string& p : filesUnder(sharedData() + "/bvh", ".bvh"))
+    if (std::filesystem::path(p).parent_path() == std::filesystem::path(sharedData() + "/bvh"))
+      out.push_back(p);
+  return out;
+}
+
+// Bandai-Namco dataset-1 clips: bvh/bandai1_*.bvh and bvh/bandai-dataset-1/dataset-1_*.bvh.
+inline bool isBandaiClip(const std::string& path) {
+  const std::string name = fileName(path);
+  return name.rfind("bandai", 0) == 0 || name.rfind("dataset-1_", 0) == 0;
+}
 inline std::string stem(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }

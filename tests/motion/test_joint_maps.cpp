@@ -27,7 +27,7 @@ const std::vector<motion::JointMap>& shippedMaps() {
 // The skeleton family of each shared clip, from the table in ../shared/data/README.md §3.
 std::string familyOf(const std::string& file) {
   if (file.find("daz165") != std::string::npos) return "daz";
-  if (file.rfind("bandai", 0) == 0) return "bandai";
+  if (isBandaiClip(file)) return "bandai";
   if (file.rfind("cmu_102_", 0) == 0) return "asf";
   return "cgspeed";
 }
@@ -69,6 +69,7 @@ TEST(JointMaps, EverySharedBvhMapsWithHumanProportions) {
       o.scaleBones = false;
       auto m = motion::MappedMotion::make(*clip, *b, o);
       ASSERT_TRUE(m.ok()) << m.error().format();
+      int footDown = 0;  // frames with the left foot well below the pelvis
       for (int f : {0, clip->frameCount / 2, clip->frameCount - 1}) {
         motion::MappedSample s = m->sample(f / clip->fps);
         auto len = [&](const char* a, const char* b) {
@@ -91,8 +92,10 @@ TEST(JointMaps, EverySharedBvhMapsWithHumanProportions) {
         EXPECT_LT(glm::length(s.target[0]), 1e-6);
         EXPECT_GT(at(s, *set, "LeftUpLeg").x - at(s, *set, "RightUpLeg").x, 0.0);
         EXPECT_GT(at(s, *set, "Head").y, 300.0);
-        EXPECT_LT(at(s, *set, "LeftFoot").y, -300.0);
+        footDown += at(s, *set, "LeftFoot").y < -300.0;
       }
+      // Feet down on most of them: a bow or a dance may lift a foot or bend the knees in one.
+      EXPECT_GE(footDown, 2);
       // Standing, walking and running figures are upright in the model frame most of the time.
       EXPECT_LT(m->meanUprightDegrees(), 35.0);
     }

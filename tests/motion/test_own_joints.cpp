@@ -66,7 +66,7 @@ TEST(OwnJoints, EveryBandaiClipBindsByNameWithItsRootRemoved) {
   ASSERT_TRUE(set.own);
   const int spine = jointOf(set, "Spine"), hipL = jointOf(set, "UpperLeg_L");
   for (const std::string& path : filesUnder(sharedData() + "/bvh", ".bvh")) {
-    if (fileName(path).rfind("bandai", 0) != 0) continue;
+    if (!isBandaiClip(path)) continue;
     SCOPED_TRACE(path);
     motion::Clip clip = load(path);
     auto b = motion::bindOwnJoints(set, clip.skeleton, path);

@@ -33,16 +33,48 @@ std::set<std::string> stems(const std::vector<std::string>& paths) {
 
 TEST(RealData, FolderHoldsWhatTheReadmeLists) {
   const std::string data = sharedData();
-  EXPECT_EQ(filesUnder(data + "/bvh", ".bvh").size(), 11u);
+  EXPECT_EQ(readmeTableBvhFiles().size(), 11u);
+  EXPECT_EQ(filesUnder(data + "/bvh/bandai-dataset-1", ".bvh").size(), 167u);
   EXPECT_EQ(filesUnder(data + "/h36m/S5", ".txt").size(), 24u);
   EXPECT_EQ(filesUnder(data + "/h36m/S1", ".txt").size(), 30u);
+  EXPECT_EQ(filesUnder(data + "/h36m/S6", ".txt").size(), 30u);
+  EXPECT_EQ(filesUnder(data + "/h36m/S8", ".txt").size(), 30u);
+  EXPECT_EQ(filesUnder(data + "/h36m/S9", ".txt").size(), 26u);
   EXPECT_EQ(filesUnder(data + "/cmu/train", ".txt").size(), 32u);
   EXPECT_EQ(filesUnder(data + "/cmu/test", ".txt").size(), 6u);
   std::set<std::string> s5 = stems(filesUnder(data + "/h36m/S5", ".txt"));
   for (auto& [name, frames] : readmeS5Frames()) EXPECT_TRUE(s5.count(name)) << name;
   std::set<std::string> bvh;
-  for (auto& p : filesUnder(data + "/bvh", ".bvh")) bvh.insert(fileName(p));
+  for (auto& p : readmeTableBvhFiles()) bvh.insert(fileName(p));
   for (auto& [name, row] : readmeBvh()) EXPECT_TRUE(bvh.count(name)) << name;
+}
+
+TEST(RealData, BandaiCollectionAsTheReadmeSays) {
+  // README §3: 167 clips named dataset-1_<content>_<style>_<n>.bvh, "same skeleton, rate and
+  // channel layout as the bandai1_* files" (22 joints, 132 channels, 30 Hz), with these contents.
+  const std::map<std::string, int> contents = {
+      {"walk", 28},      {"bow", 15},      {"bye", 15},        {"byebye", 15}, {"guide", 15},
+      {"walk-back", 15}, {"walk-left", 15}, {"walk-right", 15}, {"dash", 14},   {"run", 14},
+      {"call", 2},       {"slash", 2},     {"punch", 1},       {"respond", 1}};
+  std::map<std::string, int> seen;
+  for (const std::string& path : filesUnder(sharedData() + "/bvh/bandai-dataset-1", ".bvh")) {
+    SCOPED_TRACE(path);
+    const std::string name = stem(path);
+    ASSERT_EQ(name.rfind("dataset-1_", 0), 0u);
+    const size_t contentEnd = name.find('_', 10);
+    ASSERT_NE(contentEnd, std::string::npos);
+    ++seen[name.substr(10, contentEnd - 10)];
+    motion::Clip clip = loadOrFail(path);
+    EXPECT_EQ(clip.fps, 30.0);
+    EXPECT_EQ(clip.skeleton.channelCount, 132);
+    int joints = 0;
+    for (const motion::Joint& j : clip.skeleton.joints) joints += !j.endSite;
+    EXPECT_EQ(joints, 22);
+    ASSERT_EQ(clip.warnings.size(), 1u);
+    EXPECT_NE(clip.warnings[0].what.find("non-root joints have position channels"),
+              std::string::npos);
+  }
+  EXPECT_EQ(seen, contents);
 }
 
 void expectExpmapClip(const std::string& path, Format format, int channels, double fps) {
@@ -81,7 +113,7 @@ TEST(RealData, CmuEveryFileParses) {
 }
 
 TEST(RealData, BvhCountsAsTheReadmeSays) {
-  for (const std::string& path : filesUnder(sharedData() + "/bvh", ".bvh")) {
+  for (const std::string& path : readmeTableBvhFiles()) {
     SCOPED_TRACE(path);
     auto it = readmeBvh().find(fileName(path));
     ASSERT_NE(it, readmeBvh().end()) << "not in the README's BVH table";
@@ -102,7 +134,7 @@ TEST(RealData, BvhCountsAsTheReadmeSays) {
     // README: "the frame count in each header matches the number of motion lines, and every
     // line has as many values as the header declares channels": no other warning than the
     // non-root position notice on the Bandai files (6 channels on every joint).
-    bool bandai = fileName(path).rfind("bandai", 0) == 0;
+    bool bandai = isBandaiClip(path);
     ASSERT_EQ(clip.warnings.size(), bandai ? 1u : 0u);
     if (bandai)
       EXPECT_NE(clip.warnings[0].what.find("non-root joints have position channels"),
@@ -214,7 +246,7 @@ TEST(RealDataFk, BvhBonesKeepTheirLengthOnEveryFrame) {
 TEST(RealDataFk, BandaiBonesUnderTheAddPolicy) {
   // Bandai has position channels on every joint: with Add, each bone is OFFSET + channel value.
   for (const std::string& path : filesUnder(sharedData() + "/bvh", ".bvh")) {
-    if (fileName(path).rfind("bandai", 0) != 0) continue;
+    if (!isBandaiClip(path)) continue;
     motion::LoadOptions o;
     o.nonRootPositions = NonRootPositions::Add;
     motion::Clip clip = loadOrFail(path, o);
@@ -230,13 +262,15 @@ TEST(RealDataUnits, SharedBvhClips) {
   // DAZ in cm. 102_01 (ASF names, not cgspeed) has bones about 9× cgspeed's in its own numbers:
   // its figure reads 2.6 m tall in cm, 0.26 m in mm and 6.6 m in inches, so cm is the only
   // near-human reading.
-  for (const std::string& path : filesUnder(sharedData() + "/bvh", ".bvh")) {
+  for (const std::string& path : readmeTableBvhFiles()) {
     motion::Clip clip = loadOrFail(path);
     const ReadmeBvh& want = readmeBvh().at(fileName(path));
     EXPECT_EQ(motion::unitsName(clip.units.units), want.units) << path << ": " << clip.units.reason;
     EXPECT_FALSE(clip.units.overridden);
     EXPECT_EQ(clip.up, motion::UpAxis::Y) << path;
   }
+  for (const std::string& path : filesUnder(sharedData() + "/bvh/bandai-dataset-1", ".bvh"))
+    EXPECT_EQ(motion::unitsName(loadOrFail(path).units.units), "cm") << path;
   // cgspeed: hip height around 17 CMU units in the first frame.
   motion::Clip cmu = loadOrFail(sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh");
   EXPECT_NEAR(cmu.row(0)[1], 17.0, 2.0);
