@@ -79,7 +79,7 @@ def main():
                                   "zero-velocity; no LibTorch plugin loaded",
             "clip": args.clip, "clip_frames_session_rate": args.clip_frames,
             "models": args.models,
-            "peer": "none: issue 4 §5 names targets only; the viewers viewer.md §1 compares with "
+            "peer": "none: issue 4 §5 names targets only; the viewers docs/viewer.md §1.10 compares with "
                     "(aitviewer, rerun, BVHView) are not Debian packages, so none is run here",
         },
         "offscreen": offscreen,

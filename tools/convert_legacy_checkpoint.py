@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # Converts a PyTorch checkpoint that LibTorch and mocast cannot read directly, above all the
 # legacy (pre-1.6, non-zip) `.pth.tar` files that LearnTrajDep and HisRepItself saved, into a
-# zip-format state dict of float32 tensors that `mocast import-pytorch` reads (models.md §6).
+# zip-format state dict of float32 tensors that `mocast import-pytorch` reads (docs/models.md §11.3).
 #
 #   /usr/bin/python3 tools/convert_legacy_checkpoint.py IN.pth.tar OUT.pt
 #

@@ -1,6 +1,6 @@
 // `mocast predict --checkpoint DIR --clip FILE --start S [--json]`: the forecast of one window
 // whose first observed frame is S (at the model's rate), for the whole skeleton in mm: twin joints
-// filled, constant joints from the ground truth (models.md §4.2); with the ground truth and the
+// filled, constant joints from the ground truth (docs/models.md §6.1); with the ground truth and the
 // MPJPE of each predicted frame. A BVH clip goes through its joint map (the session does it): S
 // and the frames are then the clip's own, and the MPJPE covers the mapped joints.
 #include <cmath>

@@ -1,4 +1,4 @@
-// glTF 2.0 output (.gltf + .bin, or .glb) of exported frames, following viewer.md §3: per sequence
+// glTF 2.0 output (.gltf + .bin, or .glb) of exported frames, following docs/viewer.md §4.2: per sequence
 // one joint-node tree, one skin and a rigidly skinned stick figure; one animation for them all;
 // metres, +Y up, times in seconds; legend colours in materials; metadata in extras.
 #pragma once

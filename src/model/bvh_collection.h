@@ -1,6 +1,6 @@
 // A folder of BVH files that share a skeleton, used as a dataset: each file is seen through a
 // joint map (or, for a collection's own joint set, by joint name) the way prediction sees a clip
-// (motion::MappedMotion, models.md §3.2) and sampled at the joint set's training rate, so
+// (motion::MappedMotion, docs/data.md §5) and sampled at the joint set's training rate, so
 // training, eval and the viewer feed models the same poses.
 #pragma once
 
@@ -28,7 +28,7 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
                                  const std::vector<motion::JointMap>& maps, const std::string& map,
                                  std::string* mapUsed = nullptr);
 
-// The test windows of a BVH collection: 8 per file, drawn as for CMU (models.md §4.1), one
+// The test windows of a BVH collection: 8 per file, drawn as for CMU (docs/models.md §7), one
 // "action" per file (its stem).
 Result<TestSet> buildBvhTestSet(const std::string& folder, const std::vector<std::string>& files,
                                 const motion::JointSet& set,

@@ -1,5 +1,5 @@
 // The H3.6M and CMU datasets as LearnTrajDep reads them: which files make up a split, and each
-// file as zero-rooted world positions at the 25 Hz dataset rate, in mm (models.md §3). Windows
+// file as zero-rooted world positions at the 25 Hz dataset rate, in mm (docs/data.md §6.1). Windows
 // are slices of these sequences; they stream from ../shared/data, nothing is copied.
 #pragma once
 

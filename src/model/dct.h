@@ -1,4 +1,4 @@
-// The orthonormal DCT-II over a whole window, as LearnTrajDep builds it (models.md §2):
+// The orthonormal DCT-II over a whole window, as LearnTrajDep builds it (docs/models.md §3):
 // D[k][i] = w_k cos(pi (i + 1/2) k / N), w_0 = sqrt(1/N), w_k = sqrt(2/N). Its inverse is its
 // transpose. Plain C++ (double), so the DCT can be tested without LibTorch.
 #pragma once

@@ -1,4 +1,4 @@
-// Scoring predictors on a test set the way LearnTrajDep does (models.md §4.2): the prediction
+// Scoring predictors on a test set the way LearnTrajDep does (docs/models.md §6.1): the prediction
 // starts as a copy of the ground truth, the joint set's coordinates are overwritten with the
 // prediction, twins are copied, and MPJPE is averaged over every skeleton joint (32 or 38).
 #pragma once

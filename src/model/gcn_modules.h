@@ -1,9 +1,9 @@
 // LibTorch modules for LearnTraj's GCN (LtdGcn) and Dense-GCN (DenseGcn). Parameter and buffer
 // names equal PyTorch's state_dict keys, so weights move both ways:
 //
-//   LtdGcn (models.md §1):   gc1.{weight,att,bias}  bn1.{weight,bias,running_mean,running_var,
+//   LtdGcn (docs/models.md §1):   gc1.{weight,att,bias}  bn1.{weight,bias,running_mean,running_var,
 //                            num_batches_tracked}  gcbs.{i}.gc1/bn1/gc2/bn2.*  gc7.*
-//   DenseGcn (models.md §8, §10): gc_in.*  bn_in.*  blocks.{l}.gc1/bn1/gc2/bn2.*  gc_out.*
+//   DenseGcn (docs/models.md §2): gc_in.*  bn_in.*  blocks.{l}.gc1/bn1/gc2/bn2.*  gc_out.*
 //
 // Both take and return DCT coefficients in mocast's node-major layout [N, B, dct_n]; the global
 // residual (+ input) is inside forward().

@@ -1,6 +1,6 @@
 // The two operations every GCN layer is made of, written for mocast's node-major layout
 // [N nodes, B batch, F features], in which both matrix products of a graph convolution are
-// single GEMMs with no copies (models.md §1.2: y = A·(X·W) + b):
+// single GEMMs with no copies (docs/models.md §1.2: y = A·(X·W) + b):
 //  - graphConv: A·(X·W), a custom autograd function whose float32 GEMMs run in oneDNN;
 //  - batchNormActDropout: BN over the N·F channels + bias + tanh or LeakyReLU + dropout, fused
 //    into one custom autograd function (two passes forward, two backward). The dropout mask is a

@@ -22,7 +22,7 @@ struct ModelSpec {
   int hidden = 256;   // LTD hidden width, and Dense-GCN's C0
   int numStage = 12;  // GC blocks
   double dropout = 0.5;
-  // Dense-GCN only (models.md §8, §10)
+  // Dense-GCN only (docs/models.md §2)
   DenseFirstLayer firstLayer = DenseFirstLayer::Bottleneck;
   int growth = 128;
   double leakySlope = 0.01;
@@ -30,10 +30,10 @@ struct ModelSpec {
   int seqLen() const { return inputN + outputN; }
 };
 
-// Named presets: h36m-3d-10-10, h36m-3d-10-25, cmu-3d-10-25 (LTD's settings, models.md §1.5).
+// Named presets: h36m-3d-10-10, h36m-3d-10-25, cmu-3d-10-25 (LTD's settings, docs/models.md §1.5).
 bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* dataset = nullptr);
 
-// Learnable parameter count, by arithmetic over the shapes (models.md §1.6).
+// Learnable parameter count, by arithmetic over the shapes (docs/models.md §1.6).
 long long parameterCount(const ModelSpec& spec);
 
 }  // namespace mocast::model

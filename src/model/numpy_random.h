@@ -1,5 +1,5 @@
 // numpy's legacy RandomState, as far as the evaluation protocols use it: seeding with an int and
-// randint(low, high) by masked rejection on 32-bit Mersenne Twister draws (models.md §4.1).
+// randint(low, high) by masked rejection on 32-bit Mersenne Twister draws (docs/models.md §7).
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // Evaluation protocols: which test windows are scored. H3.6M `ltd8` is LearnTrajDep's 8 windows
 // per action (find_indices_srnn), `hri256` is HisRepItself's 256 (find_indices_256); CMU draws 8
-// windows per test file. All reproduce numpy's RandomState(1234567890) exactly (models.md §4.1).
+// windows per test file. All reproduce numpy's RandomState(1234567890) exactly (docs/models.md §7).
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // Training configuration: every setting has one definition here with its default and its JSON
 // key (configs/train/*.json); `mocast train` flags override a few of them. Defaults follow
-// LearnTrajDep's schedule (models.md §1.5, §4.4).
+// LearnTrajDep's schedule (docs/models.md §1.5, §4.3).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// `mocast train`: LearnTrajDep's schedule for either architecture (models.md §4.3, §4.4). Adam at
+// `mocast train`: LearnTrajDep's schedule for either architecture (docs/models.md §4.2–§4.4). Adam at
 // 5e-4, ×0.96 every 2 epochs, gradient-norm clip 1, the loss over all window frames on the used
 // joints; a checkpoint after every epoch (atomic, resumable), a progress bar with ETA, and the
 // validation and test errors each epoch. Deterministic for a seed and a thread count.

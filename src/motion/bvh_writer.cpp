@@ -22,7 +22,7 @@ void appendNumber(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-// Below float's normal range the reader reads 0 (viewer.md §2 #9), so write 0 there too.
+// Below float's normal range the reader reads 0 (docs/viewer.md §2.9), so write 0 there too.
 float flushTiny(float v) {
   return std::fabs(v) < FLT_MIN ? 0.0f : v;
 }

@@ -1,5 +1,5 @@
 // The fixed skeletons behind the exp-map datasets, as LearnTrajDep defines them
-// (models.md §3.3 and §3.5): H3.6M's 32 joints in mm and CMU's 38 joints with offsets × 70.
+// (docs/data.md §5.4 and §5.5): H3.6M's 32 joints in mm and CMU's 38 joints with offsets × 70.
 #pragma once
 
 #include "motion/skeleton.h"

@@ -1,5 +1,5 @@
 // Forward kinematics: channel rows → world joint positions. Euler channels compose intrinsically
-// in file order; exp-maps use Rodrigues in LearnTrajDep's row-vector convention (models.md §3.2).
+// in file order; exp-maps use Rodrigues in LearnTrajDep's row-vector convention (docs/data.md §5).
 // With the root's translation and rotation zeroed this is exactly LTD's `fkl_torch`.
 #pragma once
 

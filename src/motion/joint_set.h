@@ -1,6 +1,6 @@
 // Named joint sets: which joints of a dataset skeleton a model sees (one graph node per
 // coordinate), which ignored joints copy a "twin" at evaluation, and how many joints the
-// published MPJPE averages over (models.md §3.4, §3.5, §4.2). Besides the shipped sets, a BVH
+// published MPJPE averages over (docs/models.md §5, §6.1). Besides the shipped sets, a BVH
 // collection can define its own (own_joints.h): such a set carries its skeleton with it.
 #pragma once
 
@@ -46,7 +46,7 @@ const JointSet& cmu25();
 std::optional<JointSet> findJointSet(std::string_view name);
 std::vector<std::string> jointSetNames();
 // The true rate of the frames the models of `set` were trained on: H3.6M files are 50 Hz, CMU
-// files 120 Hz, and LTD keeps every second frame of both (models.md §3.1, §10), so 25 and 60 Hz,
+// files 120 Hz, and LTD keeps every second frame of both (docs/models.md §8), so 25 and 60 Hz,
 // whatever the "40 ms" labels say. A clip from elsewhere is resampled to this rate.
 double trainingFramesHz(const JointSet& set);
 // The joint set a dataset clip is predicted with.

@@ -1,5 +1,5 @@
 // Choices a user can make when a clip is read: how to treat BVH position channels on non-root
-// joints, and overrides for the detected units, up axis and frame rate (viewer.md §2).
+// joints, and overrides for the detected units, up axis and frame rate (docs/viewer.md §2).
 #pragma once
 
 #include <optional>

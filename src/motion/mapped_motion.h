@@ -1,5 +1,5 @@
 // A source clip (any BVH skeleton) seen through a joint map in a model's training convention
-// (models.md §3.2): root translation and rotation removed, millimetres, the dataset's axes (up +Y,
+// (docs/data.md §5): root translation and rotation removed, millimetres, the dataset's axes (up +Y,
 // left +X, facing +Z; a collection's own set keeps the pelvis's axes), any time sampled by slerp,
 // and optionally the dataset's bone lengths. And the way back: a predicted dataset pose onto the
 // source joints, in the clip's own place and size.

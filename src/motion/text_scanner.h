@@ -81,7 +81,7 @@ class TextScanner {
   enum class NumberStatus { Ok, NotANumber, NotFinite, TooLarge };
 
   // Parses a number starting at the cursor (no leading blanks skipped). On success the cursor
-  // moves past it. Underflow reads as 0, as viewer.md §2 asks.
+  // moves past it. Underflow reads as 0, as docs/viewer.md §2 asks.
   NumberStatus number(double& out) {
     const char* s = p_;
     if (s < end_ && *s == '+') ++s;  // from_chars rejects a leading '+'

@@ -269,7 +269,7 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts, bool ke
     truth.resize(outN, truth_.joints);
     for (int t = 0; t < outN; ++t) {
       int frame = std::min(starts[b] + inN + t, truth_.frames - 1);
-      // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (§4.2).
+      // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (docs/models.md §6.1).
       std::memcpy(f->predicted.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
       std::memcpy(truth.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
       model::scatterNodes(set, &out[(size_t(b) * outN + t) * nodes], f->predicted.at(t, 0));

@@ -31,8 +31,8 @@ namespace mocast::app {
   X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")              \
   X(std::string, precision, "precision", "--precision", "auto", model::kPrecisionHelp)
 
-// Units and up axis picked for one clip file, remembered for the next time it opens (viewer.md
-// §2, row 15). An empty field keeps the detected value.
+// Units and up axis picked for one clip file, remembered for the next time it opens (docs/viewer.md
+// §2.15). An empty field keeps the detected value.
 struct ClipOverride {
   std::string units;  // "mm", "cm", "m", "in", "ft", "cmu" or ""
   std::string up;     // "y", "z" or ""

@@ -27,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// models.md §3.3 and §3.5, typed in: the parents of the dataset skeletons.
+// docs/data.md §5.4 and §5.5, typed in: the parents of the dataset skeletons.
 const std::vector<int> kH36mParents = {-1, 0,  1,  2,  3,  4,  0,  6,  7,  8,  9,
                                        0,  11, 12, 13, 14, 12, 16, 17, 18, 19, 20,
                                        19, 22, 12, 24, 25, 26, 27, 28, 27, 30};

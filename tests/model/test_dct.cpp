@@ -1,4 +1,4 @@
-// The DCT side of the model (dct.h, models.md §2): the basis against LTD's get_dct_matrix (numpy,
+// The DCT side of the model (dct.h, docs/models.md §3): the basis against LTD's get_dct_matrix (numpy,
 // tests/reference/protocol_reference.py), its orthonormality, exact round trips and the
 // projection property on real trajectories, and LTD's padding indices.
 #include <cmath>
@@ -112,7 +112,7 @@ TEST(Dct, TruncatedRoundTripIsAProjection) {
 }
 
 TEST(Dct, PaddingRepeatsTheLastObservedFrame) {
-  // models.md §2: [0, 1, ..., input_n - 1] then input_n - 1 repeated output_n times.
+  // docs/models.md §3: [0, 1, ..., input_n - 1] then input_n - 1 repeated output_n times.
   std::vector<int> expected(10);
   std::iota(expected.begin(), expected.end(), 0);
   expected.insert(expected.end(), 10, 9);

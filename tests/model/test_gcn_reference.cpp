@@ -1,4 +1,4 @@
-// LtdGcn and DenseGcn against an independent PyTorch implementation of the spec
+// LtdGcn and DenseGcn against an independent PyTorch implementation of docs/models.md
 // (tests/reference/gcn_reference.py: standard [B, N, F] layout, nn.BatchNorm1d(N·F)), on real
 // windows: learnable parameter counts; the eval-mode forward; the whole GcnPredictor (padding,
 // DCT, net, IDCT) against LTD's get_dct_matrix pipeline; and training mode with dropout 0 (batch
@@ -59,7 +59,7 @@ TEST(GcnParameterCounts, EqualPyTorchNumelAndTheArithmetic) {
     auto net = makeNet(spec);
     EXPECT_EQ(numelOfParameters(*net), pytorch) << name;
   }
-  // models.md §1.6 (derived by hand in test_model_spec.cpp).
+  // docs/models.md §1.6 (derived by hand in test_model_spec.cpp).
   EXPECT_EQ(counts["ltd-h36m-dct15"]["learnable"], 2545015);
   EXPECT_EQ(counts["ltd-h36m-dct30"]["learnable"], 2552710);
   EXPECT_EQ(counts["ltd-cmu-dct30"]["learnable"], 2700904);

@@ -1,5 +1,5 @@
 // Presets and the parameter arithmetic of model_spec.h, against counts derived by hand from the
-// layer shapes (models.md §1.6, §8.2). The same counts are checked against the instantiated
+// layer shapes (docs/models.md §1.6, §2.7). The same counts are checked against the instantiated
 // LibTorch modules and PyTorch's numel in test_gcn_reference.cpp.
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ TEST(ModelSpec, LtdParameterCountsDerivedByHand) {
   //   block 2·(65536 + 5625 + 256) + 2·38400 = 219634, ×12 = 2635608; gc7 7680 + 5625 + 30 = 13335
   //   total 13561 + 38400 + 2635608 + 13335 = 2700904
   EXPECT_EQ(parameterCount(preset("cmu-3d-10-25")), 2700904);
-  // Angle model (N = 48, dct 20), models.md §1.6: 2263828.
+  // Angle model (N = 48, dct 20), docs/models.md §1.6: 2263828.
   ModelSpec angle = preset("h36m-3d-10-10");
   angle.nodeCount = 48, angle.dctN = 20;
   EXPECT_EQ(parameterCount(angle), 2263828);
@@ -61,7 +61,7 @@ TEST(ModelSpec, DenseBottleneckCountDerivedByHand) {
   //     Σ w_l·128 = 128·(12·256 + 128·66) = 1474560;  constants 12·(4484 + 16896 + 20868 + 16896) =
   //     709728
   //   gc_out (256 + 12·128 = 1792 → 15): 26880 + 4356 + 15 = 31251
-  //   total 8452 + 33792 + 1474560 + 709728 + 31251 = 2257783 (models.md §8.2: ≈ 2.26 M)
+  //   total 8452 + 33792 + 1474560 + 709728 + 31251 = 2257783 (docs/models.md §2.7: ≈ 2.26 M)
   ModelSpec s = preset("h36m-3d-10-10", Arch::Dense);
   EXPECT_EQ(s.firstLayer, DenseFirstLayer::Bottleneck);
   EXPECT_EQ(s.growth, 128);

@@ -1,4 +1,4 @@
-// The test windows (protocol.h, numpy_random.h; models.md §4.1, §3.5) against numpy itself and a
+// The test windows (protocol.h, numpy_random.h; docs/models.md §7) against numpy itself and a
 // Python re-implementation of LearnTrajDep's find_indices_srnn / find_indices_256 and its CMU
 // draw (tests/reference/protocol_reference.py), on the real frame counts of the shared S5 and
 // CMU test files, through the C++ API and `mocast eval --list-windows --json`.
@@ -61,7 +61,7 @@ TEST(NumpyRandom, RandintEqualsNumpyForSeveralSeedsAndRanges) {
 TEST(TestWindows, H36mStartsEqualFindIndicesOnRealFrameCounts) {
   const nlohmann::json& ref = referenceWindows();
   ASSERT_FALSE(ref.is_null());
-  ASSERT_EQ(ref["h36m"].size(), 11u);  // S5 has both subactions of 11 actions (data/README.md)
+  ASSERT_EQ(ref["h36m"].size(), 11u);  // S5 has both subactions of 11 actions (docs/data.md §7)
   for (const auto& a : ref["h36m"]) {
     int n1 = a["frames"][0], n2 = a["frames"][1];
     std::string action = a["action"];

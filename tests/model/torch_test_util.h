@@ -136,7 +136,7 @@ inline torch::Tensor cmuTrainWindows(int count, int seqLen, unsigned seed) {
   return out;
 }
 
-// LTD's training loss (models.md §4.3) of `net` on windows [B, T, N]: mean L2 over batch ×
+// LTD's training loss (docs/models.md §4.2) of `net` on windows [B, T, N]: mean L2 over batch ×
 // frames × joints of IDCT(net(DCT(padded observation))) against the true window.
 inline torch::Tensor ltdLoss(model::GcnNet& net, const model::ModelSpec& spec,
                              const model::DctBasis& dct, const torch::Tensor& windows) {

@@ -1,5 +1,5 @@
-// BVH fixtures generated in code: one per row of the viewer.md §2 policy table (the names at the
-// end of §2), and a table of malformed inputs with the exact error each must give. Shared by the
+// BVH fixtures generated in code: one per row of the docs/viewer.md §2 policy table (the names at the
+// docs/viewer.md §2.20), and a table of malformed inputs with the exact error each must give. Shared by the
 // motion tests, the CLI tests and the fuzz seed dumper, so that no data file lives in the repo.
 #pragma once
 
@@ -49,7 +49,7 @@ inline std::string baseWith(const std::string& from, const std::string& to) {
   return replaced(baseBvh(), from, to, true);
 }
 
-// The §2 fixture corpus, by the names §2 gives them (without .bvh).
+// The fixture corpus of docs/viewer.md §2.20, by the names it gives them (without .bvh).
 inline std::vector<std::pair<std::string, std::string>> policyFixtures() {
   std::vector<std::pair<std::string, std::string>> f;
   f.push_back({"crlf", replaced(baseBvh(), "\n", "\r\n")});
@@ -102,7 +102,7 @@ inline std::vector<std::pair<std::string, std::string>> policyFixtures() {
       {"sci_notation",
        replaced(replaced(baseBvh(), "1 2 3 0 0 0 0 0 0", "1.0e+00 2E0 3e0 0e0 0.0E-5 -0 0 0 0"),
                 "4 5 6 90 0 0 0 0 0", "4 +5 6.0 9.0e1 0 0 1.2379e-06 0 -3.5e-01")});
-  // Row 0 = all zero: each tiny value underflows float and reads as 0 (viewer.md §2 #9).
+  // Row 0 = all zero: each tiny value underflows float and reads as 0 (docs/viewer.md §2.9).
   f.push_back(
       {"tiny_exponent", replaced(replaced(baseBvh(), "1 2 3 0 0 0 0 0 0",
                                           "1e-40 1e-400 -1e-45 1e-39 -1e-400 2.5e-320 0 0 0"),

@@ -1,5 +1,5 @@
 // Helpers for the motion tests: walking the shared data folder, the numbers that
-// ../shared/data/README.md states for its files, running a helper process, and an independent
+// docs/data.md §7 states for its files, running a helper process, and an independent
 // check of the bone-length invariant of forward kinematics.
 #pragma once
 
@@ -44,7 +44,7 @@ inline std::string fileName(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
-// The BVH files of data/README.md §3's table: the top of bvh/, not bvh/bandai-dataset-1/.
+// The BVH files of docs/data.md §7.4's table: the top of bvh/, not bvh/bandai-dataset-1/.
 inline std::vector<std::string> readmeTableBvhFiles() {
   std::vector<std::string> out;
   for (const std::string& p : filesUnder(sharedData() + "/bvh", ".bvh"))
@@ -62,7 +62,7 @@ inline std::string stem(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
 
-// data/README.md §1: frames per H3.6M S5 file.
+// docs/data.md §7.2: frames per H3.6M S5 file.
 inline const std::map<std::string, int>& readmeS5Frames() {
   static const std::map<std::string, int> m = {
       {"directions_2", 2067}, {"eating_1", 3276},          {"eating_2", 2331},
@@ -76,7 +76,7 @@ inline const std::map<std::string, int>& readmeS5Frames() {
   return m;
 }
 
-// data/README.md §3: the BVH table. `joints` counts joints with a CHANNELS line (End Sites are
+// docs/data.md §7.4: the BVH table. `joints` counts joints with a CHANNELS line (End Sites are
 // not joints there): cgspeed 31 joints / 96 channels, DAZ 165 / 498, Bandai 22 / 132.
 struct ReadmeBvh {
   int frames;

@@ -1,5 +1,5 @@
 // motion::forwardKinematics against an independent reference: tests/reference/fk_h36m.py, a numpy
-// re-implementation of LearnTrajDep's fkl_torch (models.md §3.2) run with Debian's python3.
+// re-implementation of LearnTrajDep's fkl_torch (docs/data.md §5) run with Debian's python3.
 // With the root zeroed and every second frame taken, the two must agree to 1e-3 mm.
 #include <nlohmann/json.hpp>
 
@@ -76,7 +76,7 @@ TEST(FkReference, CmuSomeFramesOfOtherClips) {
 }
 
 TEST(FkReference, ReferenceAgreesWithTheModelsMdQuirk) {
-  // models.md §3.2: joints whose parent is the root stay at their offset, and the root itself at
+  // docs/data.md §5: joints whose parent is the root stay at their offset, and the root itself at
   // the origin, whatever columns 0-5 held. Joint 1 (RightUpLeg) offset (−132.948591, 0, 0).
   nlohmann::json ref = reference(sharedData() + "/h36m/S5/eating_1.txt", "h36m", "0,500");
   ASSERT_FALSE(ref.is_null());

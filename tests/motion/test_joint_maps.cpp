@@ -24,7 +24,7 @@ const std::vector<motion::JointMap>& shippedMaps() {
   return maps;
 }
 
-// The skeleton family of each shared clip, from the table in ../shared/data/README.md §3.
+// The skeleton family of each shared clip, from the table in docs/data.md §7.4.
 std::string familyOf(const std::string& file) {
   if (file.find("daz165") != std::string::npos) return "daz";
   if (isBandaiClip(file)) return "bandai";

@@ -1,5 +1,5 @@
 // Every file in ../shared/data parses, with the frame, joint and channel counts that
-// data/README.md gives, and forward kinematics keeps every bone at its rest length on every frame
+// docs/data.md §7 gives, and forward kinematics keeps every bone at its rest length on every frame
 // of every clip. A missing data folder fails (sharedData() adds a failure), it never skips.
 #include <fstream>
 #include <set>
@@ -158,7 +158,7 @@ TEST(RealData, BvhChannelOrdersAsTheReadmeSays) {
   motion::Clip cgspeed = loadOrFail(dir + "cmu_01_01_playground_forward_jumps.bvh");
   for (const motion::Joint& j : cgspeed.skeleton.joints)
     if (!j.endSite) EXPECT_EQ(rotations(j), zyx) << j.name;
-  // The 3dsMax-friendly 131_01 mixes orders inside one file (§2 #1): as many joints of each
+  // The 3dsMax-friendly 131_01 mixes orders inside one file (docs/viewer.md §2.1): as many joints of each
   // order as the raw text has CHANNELS lines ending in that order.
   const std::string mixedPath = dir + "cmu_131_01_mj_style_start_walk_stop.bvh";
   std::ifstream in(mixedPath, std::ios::binary);
@@ -201,7 +201,7 @@ TEST(RealDataFk, H36mBonesKeepTheirLengthOnEveryFrame) {
 }
 
 TEST(RealDataFk, H36mPositionsAreInMillimetres) {
-  // Bone lengths typed in from models.md §3.3 (LTD's `_some_variables`, in mm): right thigh
+  // Bone lengths typed in from docs/data.md §5.4 (LTD's `_some_variables`, in mm): right thigh
   // (joint 2 from joint 1) 442.894612, right shin 454.206447, left upper arm 278.882773.
   motion::Clip clip = loadOrFail(sharedData() + "/h36m/S5/walking_1.txt");
   EXPECT_EQ(clip.units.units, motion::Units::Millimetre);
@@ -224,7 +224,7 @@ TEST(RealDataFk, CmuBonesKeepTheirLengthOnEveryFrame) {
     motion::Clip clip = loadOrFail(path);
     EXPECT_LT(checkBoneLengths(clip, NonRootPositions::Replace, path), 1e-3);
   }
-  // models.md §3.5: offsets are 70 × the table; joint 3 (LeftLeg) is (2.59720, −7.13576, 0).
+  // docs/data.md §5.5: offsets are 70 × the table; joint 3 (LeftLeg) is (2.59720, −7.13576, 0).
   motion::Clip clip = loadOrFail(sharedData() + "/cmu/test/walking/walking_1.txt");
   motion::Positions p = motion::forwardKinematics(clip);
   const double thigh = 70.0 * std::sqrt(2.59720 * 2.59720 + 7.13576 * 7.13576);  // 531.56 mm

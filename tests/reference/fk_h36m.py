@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # Independent reference for mocast's exp-map forward kinematics: a numpy re-implementation of
-# LearnTrajDep's `fkl_torch` + `expmap2rotmat_torch` (models.md §3.2), with the H3.6M and CMU
-# skeleton tables typed in from models.md §3.3 and §3.5. Shares no code with mocast.
+# LearnTrajDep's `fkl_torch` + `expmap2rotmat_torch` (docs/data.md §5), with the H3.6M and CMU
+# skeleton tables typed in from docs/data.md §5.4 and §5.5. Shares no code with mocast.
 #
 #   fk_h36m.py FILE [--dataset h36m|cmu] [--frames 0,1,10] [--all]
 #

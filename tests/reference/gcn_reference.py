@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-# Independent PyTorch reference for mocast's two GCNs, written from models.md alone (LTD: §1,
-# Dense-GCN: §8.2 + §10, DCT and padding: §2) in PyTorch's standard [B, N, F] layout with
+# Independent PyTorch reference for mocast's two GCNs, written from docs/models.md alone (LearnTraj: §1,
+# Dense-GCN: §2, DCT and padding: §3) in PyTorch's standard [B, N, F] layout with
 # nn.BatchNorm1d(N·F). Shares no code with mocast; real windows come through protocol_reference.py
 # and fk_h36m.py beside it.
 #
@@ -32,7 +32,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import protocol_reference  # noqa: E402  (FK, joint sets and windows, beside this file)
 
 # ---------------------------------------------------------------------------------------------
-# Models (models.md §1.2-§1.4 and §8.2/§10)
+# Models (docs/models.md §1.2–§1.4 and §2.2–§2.5)
 
 
 class GraphConvolution(nn.Module):
@@ -145,7 +145,7 @@ def learnable_count(spec):
 
 
 # ---------------------------------------------------------------------------------------------
-# DCT and padding (models.md §2, LTD's get_dct_matrix)
+# DCT and padding (docs/models.md §3, LTD's get_dct_matrix)
 
 
 def get_dct_matrix(n):
@@ -185,7 +185,7 @@ def ltd_loss(traj, truth):
 
 
 # ---------------------------------------------------------------------------------------------
-# Real windows (FK and joint sets from protocol_reference.py, typed in from models.md §3)
+# Real windows (FK and joint sets from protocol_reference.py, typed in from docs/data.md §6.1)
 
 
 def used_joints(dataset):

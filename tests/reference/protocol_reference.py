@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 # Independent numpy reference for mocast's evaluation side: numpy's own RandomState draws,
 # LearnTrajDep's test windows (find_indices_srnn / find_indices_256, the CMU per-file draw;
-# models.md §4.1, §3.5) and its MPJPE (models.md §4.2: the prediction starts as the ground truth,
+# docs/models.md §7) and its MPJPE (docs/models.md §6.1: the prediction starts as the ground truth,
 # used joints are overwritten, twins copied, and the error is averaged over all 32 / 38 joints).
-# Written from the spec; shares no code with mocast. FK comes from fk_h36m.py beside this file.
+# Written from docs/models.md; shares no code with mocast. FK comes from fk_h36m.py beside this file.
 #
 #   protocol_reference.py randint SEED:LOW:HIGH:COUNT ...      {"SEED:LOW:HIGH:COUNT": [...]}
 #   protocol_reference.py dct N                                LTD's get_dct_matrix: dct, idct
@@ -26,7 +26,7 @@ H36M_ACTIONS = ["walking", "eating", "smoking", "discussion", "directions", "gre
                 "walkingdog", "walkingtogether"]
 CMU_ACTIONS = ["basketball", "basketball_signal", "directing_traffic", "jumping", "running",
                "soccer", "walking", "washwindow"]
-# models.md §3.4 / §3.5
+# docs/models.md §5.1 / §5.2
 SETS = {
     "h36m": dict(joints=32, ignored=[0, 1, 6, 11, 16, 20, 23, 24, 28, 31],
                  twins=[(16, 13), (20, 19), (23, 22), (24, 13), (28, 27), (31, 30)]),
@@ -45,7 +45,7 @@ def randint_table(specs):
 
 
 def get_dct_matrix(n):
-    """models.md §2: D[k, i] = w_k cos(pi (i + 1/2) k / n); the IDCT is numpy's inverse."""
+    """docs/models.md §3: D[k, i] = w_k cos(pi (i + 1/2) k / n); the IDCT is numpy's inverse."""
     dct_m = np.eye(n)
     for k in range(n):
         w = np.sqrt(1 / n) if k == 0 else np.sqrt(2 / n)
