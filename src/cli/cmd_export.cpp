@@ -1,7 +1,7 @@
 // `mocast export --clip F [--checkpoint D ...] [--zero-velocity] --start S --format
 // gif|gltf|glb|bvh|png-seq --out F [--size WxH] [--fps N] [--range window|clip] [--horizon K]
 // [--dither]`:
-// a forecast taken out of mocast (export_job.h does the work; this is the command line).
+// a forecast taken out of mocast (export/job.h does the work; this is the command line).
 #include <cstdio>
 #include <memory>
 

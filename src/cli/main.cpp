@@ -1,4 +1,4 @@
-// mocast's entry point: everything goes through the command table in cli.cpp.
+// mocast's entry point: everything goes through the command table in command_table.cpp.
 #include "cli/command_table.h"
 
 int main(int argc, char** argv) {

@@ -1,4 +1,4 @@
-// Export frame collection (see export_frames.h).
+// Export frame collection (see frames.h).
 #include "export/frames.h"
 
 #include <cmath>

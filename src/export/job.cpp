@@ -1,4 +1,4 @@
-// Running one export (see export_job.h).
+// Running one export (see job.h).
 #include "export/job.h"
 
 #include <algorithm>

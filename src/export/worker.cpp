@@ -1,15 +1,15 @@
-// The viewer's background export (see export_runner.h).
+// The viewer's background export (see worker.h).
 #include "export/worker.h"
 
 #include <exception>
 
 namespace mocast::app {
 
-ExportRunner::~ExportRunner() {
+ExportWorker::~ExportWorker() {
   stop();
 }
 
-bool ExportRunner::start(std::unique_ptr<Session> session, ExportRequest request) {
+bool ExportWorker::start(std::unique_ptr<Session> session, ExportRequest request) {
   if (busy()) return false;
   request_ = request;
   cancel_ = false;
@@ -36,7 +36,7 @@ bool ExportRunner::start(std::unique_ptr<Session> session, ExportRequest request
   return true;
 }
 
-std::optional<Result<ExportResult>> ExportRunner::takeResult() {
+std::optional<Result<ExportResult>> ExportWorker::takeResult() {
   if (!busy()) return std::nullopt;
   {
     std::lock_guard<std::mutex> lock(resultMutex_);
@@ -48,7 +48,7 @@ std::optional<Result<ExportResult>> ExportRunner::takeResult() {
   return out;
 }
 
-void ExportRunner::stop() {
+void ExportWorker::stop() {
   cancel_ = true;
   if (worker_.joinable()) worker_.join();
   result_.reset();

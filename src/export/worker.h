@@ -13,12 +13,12 @@
 
 namespace mocast::app {
 
-class ExportRunner {
+class ExportWorker {
  public:
-  ExportRunner() = default;
-  ~ExportRunner();  // cancels and waits: never call it while holding the UI gate
-  ExportRunner(const ExportRunner&) = delete;
-  ExportRunner& operator=(const ExportRunner&) = delete;
+  ExportWorker() = default;
+  ~ExportWorker();  // cancels and waits: never call it while holding the UI gate
+  ExportWorker(const ExportWorker&) = delete;
+  ExportWorker& operator=(const ExportWorker&) = delete;
 
   // Starts `request` on `session`, which the worker owns from now on. False if one is running.
   bool start(std::unique_ptr<Session> session, ExportRequest request);

@@ -1,4 +1,4 @@
-// The viewer's command table (see viewer_commands.h).
+// The viewer's command table (see commands.h).
 #include "viewer/commands.h"
 
 #include "viewer/viewer.h"
@@ -157,7 +157,7 @@ const std::vector<ViewerCommand>& viewerCommands() {
        {GLFW_KEY_SPACE},
        "play the forecast horizon",
        [](Viewer& v) { v.togglePlay(); },
-       [](const Viewer& v) { return v.playing(); }},
+       [](const Viewer& v) { return v.state().playing; }},
       {"toggle-loop",
        "Playback",
        "Loop",
@@ -239,7 +239,7 @@ const std::vector<ViewerCommand>& viewerCommands() {
        {GLFW_KEY_H},
        "show or hide this overlay",
        [](Viewer& v) { v.toggleHelp(); },
-       [](const Viewer& v) { return v.helpShown(); }},
+       [](const Viewer& v) { return v.state().helpShown; }},
   };
   return commands;
 }

@@ -1,4 +1,4 @@
-// The viewer's Export dialog and its background export (see viewer_export.h).
+// The viewer's Export dialog and its background export (see export_dialog.h).
 #include "viewer/export_dialog.h"
 
 #include <algorithm>
@@ -33,7 +33,7 @@ std::string withExportExtension(const std::string& out, ExportFormat format) {
 }
 
 void Viewer::startExport() {
-  if (exporter_.busy()) return message("an export is already running: wait or cancel it");
+  if (exportWorker_.busy()) return message("an export is already running: wait or cancel it");
   if (!session_.hasClip()) return message("export: open a clip first");
   const ExportForm& f = exportForm_;
   ExportRequest r;
@@ -68,33 +68,33 @@ void Viewer::startExport() {
   lastExport_.state = "running";
   lastExport_.format = exportFormatName(r.format);
   lastExport_.out = r.out;
-  status_ = "exporting " + r.out;
-  exporter_.start(std::move(copy), std::move(r));
+  state_.status = "exporting " + r.out;
+  exportWorker_.start(std::move(copy), std::move(r));
 }
 
 void Viewer::cancelExport() {
-  if (exporter_.busy()) exporter_.cancel();
+  if (exportWorker_.busy()) exportWorker_.cancel();
 }
 
 void Viewer::pollExport() {
   if (lastExport_.state != "running") return;
   ++lastExport_.framesDrawn;
-  auto result = exporter_.takeResult();
+  auto result = exportWorker_.takeResult();
   if (!result) {
-    if (!exporter_.busy()) lastExport_.state = "cancelled";  // stopped with the viewer
-    status_ = "exporting " + std::to_string(exporter_.done()) + "/" +
-              std::to_string(exporter_.total()) +
-              (exporter_.cancelRequested() ? ", cancelling" : "");
+    if (!exportWorker_.busy()) lastExport_.state = "cancelled";  // stopped with the viewer
+    state_.status = "exporting " + std::to_string(exportWorker_.done()) + "/" +
+              std::to_string(exportWorker_.total()) +
+              (exportWorker_.cancelRequested() ? ", cancelling" : "");
     return;
   }
   if (result->ok()) {
     lastExport_.state = "done";
     lastExport_.written = (*result)->written;
-    status_ = "exported " + lastExport_.out;
-    if (!(*result)->notes.empty()) status_ += " (" + (*result)->notes.front() + ")";
+    state_.status = "exported " + lastExport_.out;
+    if (!(*result)->notes.empty()) state_.status += " (" + (*result)->notes.front() + ")";
   } else if (result->error().what == "export cancelled") {
     lastExport_.state = "cancelled";
-    status_ = "export cancelled: nothing written";
+    state_.status = "export cancelled: nothing written";
   } else {
     lastExport_.state = "failed";
     lastExport_.error = result->error().formatForDisplay();
@@ -103,12 +103,12 @@ void Viewer::pollExport() {
 }
 
 void drawExportDialog(Viewer& v) {
-  bool& shown = v.exportDialogShown();
+  bool& shown = v.state().exportDialogShown;
   if (!shown) return;
   ExportForm& f = v.exportForm();
   Session& s = v.session();
-  const ExportRunner& runner = v.exporter();
-  const bool busy = runner.busy();
+  const ExportWorker& worker = v.exportWorker();
+  const bool busy = worker.busy();
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.3f),
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
@@ -157,12 +157,12 @@ void drawExportDialog(Viewer& v) {
 
   ImGui::Separator();
   if (busy) {
-    const int total = std::max(1, runner.total());
+    const int total = std::max(1, worker.total());
     char text[64];
-    std::snprintf(text, sizeof text, "%d / %d frames", runner.done(), runner.total());
-    ImGui::ProgressBar(float(runner.done()) / float(total), ImVec2(300, 0), text);
+    std::snprintf(text, sizeof text, "%d / %d frames", worker.done(), worker.total());
+    ImGui::ProgressBar(float(worker.done()) / float(total), ImVec2(300, 0), text);
     ImGui::SameLine();
-    ImGui::BeginDisabled(runner.cancelRequested());
+    ImGui::BeginDisabled(worker.cancelRequested());
     if (ImGui::Button("Cancel", ImVec2(100, 0))) v.cancelExport();
     ImGui::EndDisabled();
   } else {

@@ -1,5 +1,5 @@
 // The viewer's Export dialog: a form with the options of `mocast export` (format, output path,
-// size, fps, range, which tracks, dithering), the export running behind it (export_runner.h) and
+// size, fps, range, which tracks, dithering), the export running behind it (export/worker.h) and
 // what became of the last one, which the script report and the status line show.
 #pragma once
 

@@ -1,6 +1,6 @@
 // The viewer's ImGui panels: menu bar (from the command table), the timeline with the observed
 // band and the horizon scrubber, the three linked plots, the sequence list, the info panel, the
-// error panel, the open dialog and the help overlay (the Export dialog is viewer_export.cpp).
+// error panel, the open dialog and the help overlay (the Export dialog is export_dialog.cpp).
 //
 // [SECTION] layout
 // [SECTION] menu bar
@@ -86,9 +86,9 @@ struct ViewerPanels {
         }
         ImGui::EndMenu();
       }
-      if (!v.status_.empty()) {
-        ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(v.status_.c_str()).x - 20);
-        ImGui::TextDisabled("%s", v.status_.c_str());
+      if (!v.state().status.empty()) {
+        ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(v.state().status.c_str()).x - 20);
+        ImGui::TextDisabled("%s", v.state().status.c_str());
       }
       height = ImGui::GetWindowSize().y;
       ImGui::EndMainMenuBar();
@@ -134,7 +134,7 @@ struct ViewerPanels {
 
   static void timeline(Viewer& v) {
     Session& s = v.session();
-    if (ImGui::Button(v.playing() ? "Pause" : "Play", ImVec2(64, 0))) v.togglePlay();
+    if (ImGui::Button(v.state().playing ? "Pause" : "Play", ImVec2(64, 0))) v.togglePlay();
     ImGui::SameLine();
     ImGui::Checkbox("loop", &v.settings().loop);
     ImGui::SameLine();
@@ -225,16 +225,17 @@ struct ViewerPanels {
     ImGui::SameLine();
     // Rolling-forecast error over the whole clip, with the current start.
     ImGui::BeginChild("rolling-plot", ImVec2(0, 0), true);
-    if (v.forecastTotal_ > 0 && v.forecastDone_ < v.forecastTotal_)
+    const ForecastProgress progress = v.forecastProgress();
+    if (progress.total > 0 && !progress.finished())
       ImGui::Text("error over the clip (mean over the horizon)  computing %d/%d",
-                  v.forecastDone_.load(), v.forecastTotal_.load());
+                  progress.done, progress.total);
     else
       ImGui::Text("error over the clip (mean over the horizon)");
     LinePlotSpec rs;
     rs.id = "rolling";
     rs.height = ImGui::GetContentRegionAvail().y - 4;
     rs.cursor = s.windowStart();
-    rs.cache = &v.rollingPlotTexture_;
+    rs.cache = &v.rollingPlot();
     rs.xUnit = "";
     for (int k = 0; k <= s.lastStart(); ++k) rs.xLabels.push_back(float(k + s.inputN()));
     if (auto clicked = linePlot(rs, rollingSeries)) s.setWindowStart(*clicked);
@@ -274,11 +275,7 @@ struct ViewerPanels {
       if (ImGui::SmallButton("x")) remove = int(t);
       ImGui::PopID();
     }
-    if (remove >= 0) {
-      v.stopForecasts();
-      s.removeTrack(size_t(remove));
-      v.restartForecasts();
-    }
+    if (remove >= 0) v.removeTrack(size_t(remove));
     if (v.pendingModels() > 0) ImGui::TextDisabled("loading %d model(s)...", v.pendingModels());
     if (ImGui::Button("Open...")) v.openDialog();
     ImGui::SameLine();
@@ -389,19 +386,19 @@ struct ViewerPanels {
   }
 
   static void messages(Viewer& v) {
-    if (v.messages_.empty()) return;
+    if (v.state().messages.empty()) return;
     ImGui::Spacing();
-    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f), "Problems (%zu)", v.messages_.size());
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f), "Problems (%zu)", v.state().messages.size());
     ImGui::Separator();
-    for (const std::string& m : v.messages_) ImGui::TextWrapped("%s", m.c_str());
-    if (ImGui::SmallButton("clear")) v.messages_.clear();
+    for (const std::string& m : v.state().messages) ImGui::TextWrapped("%s", m.c_str());
+    if (ImGui::SmallButton("clear")) v.state().messages.clear();
   }
 
   // [SECTION] dialogs and overlays
   // -----------------------------------------------------------------
   static void openDialog(Viewer& v) {
-    if (v.showOpenDialog_) ImGui::OpenPopup("Open");
-    v.showOpenDialog_ = false;
+    if (v.state().openDialogShown) ImGui::OpenPopup("Open");
+    v.state().openDialogShown = false;
     ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
     if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
       ImGui::TextWrapped(
@@ -409,9 +406,9 @@ struct ViewerPanels {
           "drop files on the window.");
       ImGui::SetNextItemWidth(-1);
       if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-      bool go = ImGui::InputText("##path", &v.openBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+      bool go = ImGui::InputText("##path", &v.state().openPathText, ImGuiInputTextFlags_EnterReturnsTrue);
       if (ImGui::Button("Open") || go) {
-        v.openPath(v.openBuffer_);
+        v.openPath(v.state().openPathText);
         ImGui::CloseCurrentPopup();
       }
       ImGui::SameLine();
@@ -430,12 +427,12 @@ struct ViewerPanels {
   }
 
   static void help(Viewer& v) {
-    if (!v.showHelp_) return;
+    if (!v.state().helpShown) return;
     ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
                             ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.92f);
-    ImGui::Begin("Shortcuts (H to close)", &v.showHelp_,
+    ImGui::Begin("Shortcuts (H to close)", &v.state().helpShown,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
     if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg)) {
       for (const ViewerCommand& c : viewerCommands()) {
@@ -459,22 +456,22 @@ struct ViewerPanels {
   static void overlay(Viewer& v) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     ImGuiIO& io = ImGui::GetIO();
-    float top = io.DisplaySize.y - float(v.sceneY_ + v.sceneH_);
+    float top = io.DisplaySize.y - float(v.state().scene.y + v.state().scene.height);
     ViewSettings vs = v.viewSettings();
-    render::drawLegend(dl, buildLegend(v.session_, vs), float(v.sceneX_), top);
-    render::drawCaption(dl, captionText(v.session_, v.session_.horizon()), float(v.sceneX_), top,
-                        float(v.sceneW_), float(v.sceneH_));
+    render::drawLegend(dl, buildLegend(v.session(), vs), float(v.state().scene.x), top);
+    render::drawCaption(dl, captionText(v.session(), v.session().horizon()), float(v.state().scene.x), top,
+                        float(v.state().scene.width), float(v.state().scene.height));
     if (v.layout() == Layout::SideBySide) {
       std::vector<const Track*> visible;
-      for (const Track& t : v.session_.tracks())
+      for (const Track& t : v.session().tracks())
         if (t.visible) visible.push_back(&t);
       for (size_t i = 0; i < visible.size() && visible.size() > 1; ++i) {
-        float x = float(v.sceneX_) + float(v.sceneW_) * float(i) / float(visible.size());
-        dl->AddText(ImVec2(x + 10, top + float(v.sceneH_) - 50),
+        float x = float(v.state().scene.x) + float(v.state().scene.width) * float(i) / float(visible.size());
+        dl->AddText(ImVec2(x + 10, top + float(v.state().scene.height) - 50),
                     ImGui::ColorConvertFloat4ToU32(toImVec4(visible[i]->color)),
                     visible[i]->name.c_str());
         if (i > 0)
-          dl->AddLine(ImVec2(x, top), ImVec2(x, top + float(v.sceneH_)), IM_COL32(0, 0, 0, 200),
+          dl->AddLine(ImVec2(x, top), ImVec2(x, top + float(v.state().scene.height)), IM_COL32(0, 0, 0, 200),
                       2.0f);
       }
     }
@@ -520,10 +517,10 @@ void Viewer::drawPanels() {
   // The 3D area in framebuffer pixels (GL origin at the bottom left).
   const float fx = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
   const float fy = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1.0f;
-  sceneX_ = 0;
-  sceneY_ = int(bottomHeight * fy);
-  sceneW_ = std::max(1, int((size.x - sideWidth) * fx));
-  sceneH_ = std::max(1, int((size.y - menuHeight - bottomHeight) * fy));
+  state_.scene.x = 0;
+  state_.scene.y = int(bottomHeight * fy);
+  state_.scene.width = std::max(1, int((size.x - sideWidth) * fx));
+  state_.scene.height = std::max(1, int((size.y - menuHeight - bottomHeight) * fy));
   ViewerPanels::overlay(*this);
 }
 

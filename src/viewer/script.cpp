@@ -1,4 +1,4 @@
-// Scripted viewer input (see viewer_script.h).
+// Scripted viewer input (see script.h).
 #include "viewer/script.h"
 
 #include <chrono>
@@ -24,7 +24,7 @@ Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path
   nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
   if (j.is_discarded() || !(j.is_array() || (j.is_object() && j.contains("steps"))))
     return makeError(path, 0, 0, "a viewer script is a JSON list of steps (or {\"steps\": [...]})",
-                     "see src/app/viewer_script.h for the step kinds");
+                     "see src/viewer/script.h for the step kinds");
   auto s = std::make_unique<ViewerScript>();
   s->path_ = path;
   s->steps_ = j.is_array() ? j : j["steps"];
@@ -129,11 +129,11 @@ void ViewerScript::step(Viewer& viewer) {
     } else if (s.contains("wait_export")) {
       const auto& w = s["wait_export"];
       const bool running = viewer.lastExport().state == "running";
-      const bool enough = w.is_object() && viewer.exporter().done() >= w.value("done", 0);
+      const bool enough = w.is_object() && viewer.exportWorker().done() >= w.value("done", 0);
       if (stillWaiting(!running || enough, 300, "the export")) return;
       if (!running) exports_.push_back(exportJson(viewer.lastExport()));
     } else if (s.contains("wait_forecasts")) {
-      if (stillWaiting(viewer.forecastDone_ >= viewer.forecastTotal_, 900, "the forecasts")) return;
+      if (stillWaiting(viewer.forecastProgress().finished(), 900, "the forecasts")) return;
     }
     ++next_;
     if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());
@@ -181,16 +181,16 @@ void ViewerScript::step(Viewer& viewer) {
         fail("horizon is " + std::to_string(viewer.session().horizon()));
       if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
         fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
-      if (e.contains("playing") && e["playing"].get<bool>() != viewer.playing())
+      if (e.contains("playing") && e["playing"].get<bool>() != viewer.state().playing)
         fail("playing differs");
       if (e.contains("export_dialog") &&
-          e["export_dialog"].get<bool>() != viewer.exportDialogShown())
+          e["export_dialog"].get<bool>() != viewer.state().exportDialogShown)
         fail("the Export dialog is not as expected");
       if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
         fail("export is " + viewer.lastExport().state +
              (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
-      if (e.contains("messages") && e["messages"].get<size_t>() != viewer.messages_.size())
-        fail("messages: " + std::to_string(viewer.messages_.size()));
+      if (e.contains("messages") && e["messages"].get<size_t>() != viewer.state().messages.size())
+        fail("messages: " + std::to_string(viewer.state().messages.size()));
     }
     if (s.contains("key")) {
       pressKey_ = keyCode(s["key"].get<std::string>());
@@ -238,16 +238,16 @@ void ViewerScript::injectInput(Viewer& viewer) {
     pressKey_ = 0;
   }
   if (dragFrames_ > 0) {
-    float cx = float(viewer.sceneX_) + viewer.sceneW_ * 0.5f;
-    float cy = io.DisplaySize.y - (float(viewer.sceneY_) + viewer.sceneH_ * 0.5f);
+    float cx = float(viewer.state().scene.x) + viewer.state().scene.width * 0.5f;
+    float cy = io.DisplaySize.y - (float(viewer.state().scene.y) + viewer.state().scene.height * 0.5f);
     int done = 6 - dragFrames_;
     io.MousePos = ImVec2(cx + dragX_ * done / 5.0f, cy + dragY_ * done / 5.0f);
     io.MouseDown[0] = dragFrames_ > 1;
     --dragFrames_;
   }
   if (scroll_ != 0.0f) {
-    float cx = float(viewer.sceneX_) + viewer.sceneW_ * 0.5f;
-    float cy = io.DisplaySize.y - (float(viewer.sceneY_) + viewer.sceneH_ * 0.5f);
+    float cx = float(viewer.state().scene.x) + viewer.state().scene.width * 0.5f;
+    float cy = io.DisplaySize.y - (float(viewer.state().scene.y) + viewer.state().scene.height * 0.5f);
     io.MousePos = ImVec2(cx, cy);
     io.MouseWheel = scroll_;
     scroll_ = 0.0f;
@@ -268,7 +268,7 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
       {"steps_run", next_},
       {"gl_errors", glErrors},
       {"failures", failures_},
-      {"messages", viewer.messages_},
+      {"messages", viewer.state().messages},
       {"state",
        {{"layout", viewer.settings().layout},
         {"heat", viewer.settings().heat},
@@ -277,8 +277,8 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"horizon", viewer.session().horizon()},
         {"units", clipUnits(viewer)},
         {"up", clipUp(viewer)},
-        {"camera_yaw", viewer.camera_.yawDegrees},
-        {"camera_distance", viewer.camera_.distance}}},
+        {"camera_yaw", viewer.camera().yawDegrees},
+        {"camera_distance", viewer.camera().distance}}},
       {"export", exportJson(viewer.lastExport())},
       {"exports", exports_},
       {"timing",

@@ -1,4 +1,4 @@
-// Viewer settings persistence (see viewer_settings.h).
+// Viewer settings persistence (see settings.h).
 #include "viewer/settings.h"
 
 #include <algorithm>

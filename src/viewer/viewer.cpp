@@ -45,7 +45,7 @@ namespace fs = std::filesystem;
 Viewer::Viewer() = default;
 
 Viewer::~Viewer() {
-  exporter_.stop();
+  exportWorker_.stop();
   stopForecasts();
   for (std::thread& t : loaders_)
     if (t.joinable()) t.join();
@@ -81,7 +81,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // mocast keeps its own settings (viewer_settings.h)
+  io.IniFilename = nullptr;  // mocast keeps its own settings (viewer/settings.h)
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 4.0f;
   // Anti-aliased lines from geometry, not from the font texture: it may be sampled NEAREST.
@@ -108,7 +108,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   for (const std::string& f : options_.files) openPath(f);
 
   auto last = std::chrono::steady_clock::now();
-  while (!glfwWindowShouldClose(window_->window()) && !quit_) {
+  while (!glfwWindowShouldClose(window_->window()) && !state_.quitRequested) {
     // A whole frame (events reach ImGui here too) under the UI gate: an export's worker draws its
     // legend with ImGui and loads GL between our frames, never during one.
     std::lock_guard<render::UiGate> gate(render::uiGate());
@@ -119,7 +119,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     frame(std::min(dt, 0.25));
     if (script_ && script_->finished()) break;
   }
-  exporter_.stop();  // outside the gate: the worker may be waiting for it
+  exportWorker_.stop();  // outside the gate: the worker may be waiting for it
   pollExport();
   int status = 0;
   if (script_) status = script_->report(*this, options_.scriptReport);
@@ -138,7 +138,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
 // [SECTION] opening things -----------------------------------------------------------------------
 
 void Viewer::message(const std::string& text) {
-  messages_.push_back(text);
+  state_.messages.push_back(text);
   std::fprintf(stderr, "%s\n", text.c_str());
 }
 
@@ -160,7 +160,7 @@ void Viewer::openPath(const std::string& path) {
   settings_.addRecent(path);
   cameraFramed_ = false;
   session_.setPredictionStart(std::max(session_.inputN(), session_.frameCount() / 3));
-  status_ = "opened " + path;
+  state_.status = "opened " + path;
   restartForecasts();
 }
 
@@ -192,7 +192,7 @@ void Viewer::setClipUnits(const std::string& units, const std::string& up) {
     session_.setPredictionStart(start);
     session_.setHorizon(horizon);
     cameraFramed_ = false;  // the figure changed size
-    status_ = "units " + std::string(motion::unitsName(session_.clip().units.units)) +
+    state_.status = "units " + std::string(motion::unitsName(session_.clip().units.units)) +
               ", up axis " + std::string(motion::upAxisName(session_.clip().up));
   }
   restartForecasts();
@@ -210,6 +210,12 @@ void Viewer::openDemo() {
     message("demo: no checkpoints found under assets/checkpoints; showing zero-velocity only");
     addZeroVelocity();
   }
+}
+
+void Viewer::removeTrack(size_t index) {
+  stopForecasts();
+  session_.removeTrack(index);
+  restartForecasts();
 }
 
 void Viewer::addZeroVelocity() {
@@ -276,7 +282,7 @@ void Viewer::adoptLoadedModels() {
       continue;
     }
     session_.tracks().back().color = palette().modelColor(name, int(session_.tracks().size()) - 1);
-    status_ = "loaded " + name;
+    state_.status = "loaded " + name;
   }
   restartForecasts();
 }
@@ -314,7 +320,7 @@ void Viewer::waitForEvents() {
     return;
   }
   double timeout = forecastDone_ < forecastTotal_ ? 0.05 : 0.5;
-  if (playing_ && session_.hasClip() && settings_.speed > 0) {
+  if (state_.playing && session_.hasClip() && settings_.speed > 0) {
     // Playback moves in whole clip frames: between them a new frame would show the same picture.
     const double untilNextFrame =
         (session_.realFrameMs() / 1000.0 - playClock_) / double(settings_.speed);
@@ -355,7 +361,7 @@ void Viewer::frame(double dt) {
   ImGui::NewFrame();
   handleShortcuts();
   handleMouse(dt);
-  if (playing_ && session_.hasClip()) {
+  if (state_.playing && session_.hasClip()) {
     playClock_ += dt * settings_.speed;
     double frameSeconds = session_.realFrameMs() / 1000.0;
     while (playClock_ >= frameSeconds) {
@@ -368,7 +374,7 @@ void Viewer::frame(double dt) {
       } else if (settings_.loop) {
         session_.setHorizon(1);
       } else {
-        playing_ = false;
+        state_.playing = false;
       }
     }
   }
@@ -391,8 +397,8 @@ void Viewer::frame(double dt) {
 void Viewer::drawScene() {
   int fbw = 0, fbh = 0;
   window_->framebufferSize(fbw, fbh);
-  render::Scene scene = buildScene(session_, viewSettings(), session_.horizon(), sceneW_, sceneH_);
-  for (render::View& v : scene.views) v.viewport.x += sceneX_, v.viewport.y += sceneY_;
+  render::Scene scene = buildScene(session_, viewSettings(), session_.horizon(), state_.scene.width, state_.scene.height);
+  for (render::View& v : scene.views) v.viewport.x += state_.scene.x, v.viewport.y += state_.scene.y;
   renderer_->render(scene, 0, fbw, fbh);
 }
 
@@ -415,7 +421,7 @@ void Viewer::saveScreenshot() {
   }
   Status s = render::savePng(img, path);
   if (s.ok())
-    status_ = "screenshot: " + path;
+    state_.status = "screenshot: " + path;
   else
     message(s.error().format());
 }
@@ -430,7 +436,7 @@ void Viewer::handleShortcuts() {
     if (c.shortcut.shift != io.KeyShift || c.shortcut.ctrl != io.KeyCtrl) continue;
     c.run(*this);
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) showHelp_ = false, showOpenDialog_ = false;
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) state_.helpShown = false, state_.openDialogShown = false;
 }
 
 void Viewer::handleMouse(double) {
@@ -441,7 +447,7 @@ void Viewer::handleMouse(double) {
     camera_.orbit(io.MouseDelta.x * 0.4f, io.MouseDelta.y * 0.4f);
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
       ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
-    camera_.pan(io.MouseDelta.x * scale, io.MouseDelta.y * scale, float(sceneH_));
+    camera_.pan(io.MouseDelta.x * scale, io.MouseDelta.y * scale, float(state_.scene.height));
     settings_.followRoot = false;
   }
   if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);

@@ -3,10 +3,10 @@
 // already on screen), one fills the forecast cache for every start frame, one runs an export on
 // a snapshot of the session.
 //
-// Files: viewer.cpp (loop, input, threads), viewer_panels.cpp (ImGui panels and plots),
-// viewer_export.cpp (the Export dialog),
-// viewer_commands.cpp (the command table behind menus, shortcuts and the help overlay),
-// viewer_script.cpp (scripted input for tests).
+// Files: viewer.cpp (loop, input, threads), panels.cpp (ImGui panels and plots),
+// export_dialog.cpp (the Export dialog), commands.cpp (the command table behind menus, shortcuts
+// and the help overlay), script.cpp (scripted input for tests). The panels, commands and script
+// use the actions below and ViewerState (viewer_state.h), never the Viewer's private members.
 #pragma once
 
 #include <atomic>
@@ -25,6 +25,7 @@
 #include "session/session.h"
 #include "viewer/export_dialog.h"
 #include "viewer/settings.h"
+#include "viewer/viewer_state.h"
 #include "render/renderer.h"
 #include "render/window_context.h"
 
@@ -56,7 +57,8 @@ class Viewer {
   // prediction start, and remembers the choice for that file.
   void setClipUnits(const std::string& units, const std::string& up);
   void addZeroVelocity();
-  void togglePlay() { playing_ = !playing_; }
+  void removeTrack(size_t index);  // its forecasts stop first, the others' start again
+  void togglePlay() { state_.playing = !state_.playing; }
   void stepHorizon(int delta);
   void stepStart(int delta);
   void goToStart(bool last);
@@ -64,12 +66,12 @@ class Viewer {
   void toggleHeat() { settings_.heat = !settings_.heat; }
   void resetCamera();
   void requestScreenshot(const std::string& path = "");
-  void toggleHelp() { showHelp_ = !showHelp_; }
-  void openDialog() { showOpenDialog_ = true; }
-  void openExportDialog() { showExportDialog_ = true; }
+  void toggleHelp() { state_.helpShown = !state_.helpShown; }
+  void openDialog() { state_.openDialogShown = true; }
+  void openExportDialog() { state_.exportDialogShown = true; }
   void startExport();   // the Export dialog's form, on a worker thread
   void cancelExport();  // nothing is left at the output path
-  void quit() { quit_ = true; }
+  void quit() { state_.quitRequested = true; }
   void changeSpeed(float factor);
   void message(const std::string& text);
 
@@ -78,21 +80,21 @@ class Viewer {
   const Session& session() const { return session_; }
   ViewerSettings& settings() { return settings_; }
   const ViewerSettings& settings() const { return settings_; }
-  bool playing() const { return playing_; }
-  bool helpShown() const { return showHelp_; }
+  ViewerState& state() { return state_; }
+  const ViewerState& state() const { return state_; }
   Layout layout() const {
     return settings_.layout == "side-by-side" ? Layout::SideBySide : Layout::Overlay;
   }
   int pendingModels() const;
+  ViewSettings viewSettings() const;  // what the scene shows now, from the settings and layout
   ExportForm& exportForm() { return exportForm_; }
-  const ExportRunner& exporter() const { return exporter_; }
+  const ExportWorker& exportWorker() const { return exportWorker_; }
   const ExportOutcome& lastExport() const { return lastExport_; }
-  bool& exportDialogShown() { return showExportDialog_; }
+  ForecastProgress forecastProgress() const { return {forecastDone_, forecastTotal_}; }
+  const render::OrbitCamera& camera() const { return camera_; }
+  PlotTexture& rollingPlot() { return rollingPlotTexture_; }  // the error-over-the-clip series
 
  private:
-  friend struct ViewerPanels;
-  friend class ViewerScript;
-
   void frame(double dt);
   void handleShortcuts();
   void handleMouse(double dt);
@@ -107,7 +109,6 @@ class Viewer {
   void loadCheckpointAsync(const std::string& path);
   void saveScreenshot();
   void pollExport();
-  ViewSettings viewSettings() const;
   motion::LoadOptions loadOptionsFor(const std::string& path) const;
 
   std::unique_ptr<render::WindowContext> window_;
@@ -118,19 +119,11 @@ class Viewer {
   render::OrbitCamera camera_;
   bool cameraFramed_ = false;
 
-  bool playing_ = false;
+  ViewerState state_;
   double playClock_ = 0.0;
-  bool showHelp_ = false;
-  bool showOpenDialog_ = false;
-  bool quit_ = false;
-  std::string openBuffer_;
   std::string pendingScreenshot_;
   bool screenshotRequested_ = false;
-  std::vector<std::string> messages_;
-  std::string status_;
-  PlotTexture rollingPlotTexture_;  // the error-over-the-clip plot's series
-  int sceneX_ = 0, sceneY_ = 0, sceneW_ = 1,
-      sceneH_ = 1;  // 3D area in framebuffer pixels (GL origin)
+  PlotTexture rollingPlotTexture_;
 
   // Checkpoints loading in the background.
   struct Loaded {
@@ -150,18 +143,16 @@ class Viewer {
 
   // The export behind the Export dialog.
   ExportForm exportForm_;
-  ExportRunner exporter_;
+  ExportWorker exportWorker_;
   ExportOutcome lastExport_;
-  bool showExportDialog_ = false;
   // GIF/PNG export renders through OSMesa on the worker, reloading glad's global GL pointers;
   // that is safe only when the window's GL is Mesa too (both then dispatch through libglapi).
   bool windowGlIsMesa_ = false;
 
   std::unique_ptr<ViewerScript> script_;
   int frameIndex_ = 0;
-  int settleFrames_ = 0;
-  bool fontNearest_ = false;  // the font texture's filter (matchFontFilter)  // frames still to
-                              // draw after the last input (waitForEvents)
+  int settleFrames_ = 0;  // frames still to draw after the last input (waitForEvents)
+  bool fontNearest_ = false;  // the font texture's filter (matchFontFilter)
 };
 
 }  // namespace mocast::app
