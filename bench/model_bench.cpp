@@ -25,7 +25,7 @@
 
 #include "model/bvh_collection.h"
 #include "model/gcn_predictor.h"
-#include "model/heap_policy.h"
+#include "base/heap_policy.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
 #include "model/train_config.h"
@@ -334,7 +334,7 @@ int benchBvh(const Options& o) {
 int main(int argc, char** argv) {
   // The heap policy and tensor cache of `mocast train` and `mocast eval` (the plugin installs the
   // cache), whose speed this measures.
-  mocast::model::keepFreedMemoryInTheHeap();
+  mocast::setHeapUse(mocast::HeapUse::Batch);
   mocast::model::installTensorCache();
   Options o;
   for (int i = 1; i < argc; ++i) {

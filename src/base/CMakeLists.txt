@@ -2,6 +2,7 @@
 # writing. Every other room builds on it; it knows none of them.
 add_library(mocast_base STATIC
   file_io.cpp
+  heap_policy.cpp
   result.cpp
   user_error.cpp
 )

@@ -82,3 +82,14 @@ inline Status okStatus() {
     auto&& mocast_try_result_ = (expr);                              \
     if (!mocast_try_result_.ok()) return mocast_try_result_.error(); \
   } while (0)
+
+// Declares (or assigns) `lhs` from an expression returning Result<T>, or returns its error:
+//   MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path));
+#define MOCAST_ASSIGN_OR_RETURN(lhs, expr) \
+  MOCAST_ASSIGN_OR_RETURN_IMPL_(MOCAST_RESULT_NAME_(__LINE__), lhs, expr)
+#define MOCAST_RESULT_NAME_(line) MOCAST_RESULT_NAME_JOIN_(mocast_result_, line)
+#define MOCAST_RESULT_NAME_JOIN_(a, b) a##b
+#define MOCAST_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
+  auto tmp = (expr);                                  \
+  if (!tmp.ok()) return tmp.error();                  \
+  lhs = std::move(tmp).value()

@@ -22,7 +22,7 @@
 #include "model/bvh_collection.h"
 #include "model/checkpoint_meta.h"
 #include "model/evaluate.h"
-#include "model/heap_policy.h"
+#include "base/heap_policy.h"
 #include "model/protocol.h"
 #include "base/file_io.h"
 
@@ -170,7 +170,7 @@ void printRow(const TableWidths& w, const std::string& action, const std::string
 }
 
 int runEval(EvalOptions& o) {
-  model::keepFreedMemoryInTheHeap();  // a batch command: batch after batch of tensors
+  setHeapUse(HeapUse::Batch);  // a batch command: batch after batch of tensors
   if (o.protocol != "ltd8" && o.protocol != "hri256")
     return reportError(usageError("--protocol must be ltd8 or hri256",
                                   "ltd8: LearnTrajDep's 8 windows per action; hri256: 256"));

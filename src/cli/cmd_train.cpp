@@ -49,7 +49,9 @@ CommandRun setupTrainCommand(CLI::App* cmd) {
     if (!api) return reportError(api.error());
     o->request.commandLine = recordedCommandLine();
     o->request.jointMapsDir = jointMapsDir();
-    return (*api)->train(o->request);
+    auto outcome = (*api)->train(o->request);
+    if (!outcome) return reportError(outcome.error());
+    return outcome->interrupted ? 130 : 0;  // 128 + SIGINT, as a shell reports an interruption
   };
 }
 

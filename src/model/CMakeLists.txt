@@ -12,7 +12,6 @@ add_library(mocast_model_core STATIC
   dataset.cpp
   dct.cpp
   evaluate.cpp
-  heap_policy.cpp
   joint_set_meta.cpp
   model_spec.cpp
   numpy_random.cpp
@@ -35,7 +34,9 @@ if(MOCAST_WITH_TORCH)
     plugin.cpp
     tensor_cache.cpp
     thread_budget.cpp
+    train_progress.cpp
     trainer.cpp
+    training_data.cpp
   )
   # oneDNN is the library LibTorch itself runs bfloat16 GEMMs with (the same libdnnl.so.2);
   # mocast calls it directly to keep packed weights and primitives between calls.

@@ -24,6 +24,12 @@ struct TrainRequest {
   std::string jointMapsDir;  // the joint maps a BVH-collection config's map is found among
 };
 
+struct TrainOutcome {
+  std::string outDir;        // the checkpoint folder
+  int epochsDone = 0;        // complete epochs in it
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM before the last epoch
+};
+
 struct ImportRequest {
   std::string arch;    // "ltd" | "dense"
   std::string preset;  // h36m-3d-10-10 | h36m-3d-10-25 | cmu-3d-10-25
@@ -39,7 +45,8 @@ class ModelApi {
   virtual ~ModelApi() = default;
   virtual Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& checkpointDir,
                                                            Precision precision) = 0;
-  virtual int train(const TrainRequest& request) = 0;  // prints progress; returns an exit status
+  // Prints progress on stderr (and JSON lines on stdout when asked).
+  virtual Result<TrainOutcome> train(const TrainRequest& request) = 0;
   virtual Status importPytorch(const ImportRequest& request) = 0;
   // Copies a checkpoint's meta.json and weights (optionally as float16) to `outDir`.
   virtual Status packCheckpoint(const std::string& inDir, const std::string& outDir, bool half) = 0;

@@ -10,7 +10,7 @@
 #include <ATen/Parallel.h>
 
 #include "model/gcn_predictor.h"
-#include "model/heap_policy.h"
+#include "base/heap_policy.h"
 #include "model/model_api.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
@@ -145,8 +145,8 @@ class TorchModelApi final : public ModelApi {
     if (!p) return p.error();
     return std::unique_ptr<Predictor>(std::move(*p));
   }
-  int train(const TrainRequest& request) override {
-    keepFreedMemoryInTheHeap();
+  Result<TrainOutcome> train(const TrainRequest& request) override {
+    setHeapUse(HeapUse::Batch);
     return runTraining(request);
   }
   Status importPytorch(const ImportRequest& request) override { return importPytorchFile(request); }

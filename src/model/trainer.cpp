@@ -1,186 +1,48 @@
-// `mocast train`: LearnTrajDep's schedule for either architecture (docs/models.md §4.2–§4.4). Adam at
+// `mocast train` (see trainer.h): a Trainer whose steps are named after what they do. Adam at
 // 5e-4, ×0.96 every 2 epochs, gradient-norm clip 1, the loss over all window frames on the used
-// joints; a checkpoint after every epoch (atomic, resumable), a progress bar with ETA, and the
-// validation and test errors each epoch. Deterministic for a seed and a thread count.
+// joints (docs/models.md §4.2–§4.4).
 //
-// [SECTION] data: windows over the loaded sequences
-// [SECTION] progress and interruption
-// [SECTION] the loop
+// [SECTION] helpers
+// [SECTION] the trainer: config, data, model, resume
+// [SECTION] the trainer: epoch, validate, test, write
 #include "model/trainer.h"
 
-#include <unistd.h>
-
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 
 #include <torch/torch.h>
 
+#include "base/file_io.h"
+#include "base/user_error.h"
 #include "model/bvh_collection.h"
 #include "model/evaluate.h"
 #include "model/gcn_predictor.h"
 #include "model/protocol.h"
-#include "base/file_io.h"
+#include "model/train_config.h"
+#include "model/train_progress.h"
+#include "model/training_data.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {
 
 namespace fs = std::filesystem;
 
-// [SECTION] data ---------------------------------------------------------------------------------
+// clang-format off
+// [SECTION] helpers ------------------------------------------------------------------------------
+// clang-format on
 
 namespace {
 
-struct NodeSequence {
-  std::vector<float> nodes;  // frames × nodeCount
-  int frames = 0;
-};
-
-struct Window {
-  int sequence, start;
-};
-
-NodeSequence toNodes(const motion::Positions& p, const motion::JointSet& set) {
-  NodeSequence s;
-  s.frames = p.frames;
-  const int n = set.nodeCount();
-  s.nodes.resize(size_t(p.frames) * n);
-  for (int f = 0; f < p.frames; ++f)
-    for (size_t k = 0; k < set.used.size(); ++k) {
-      const float* q = p.at(f, set.used[k]);
-      float* o = &s.nodes[size_t(f) * n + 3 * k];
-      o[0] = q[0], o[1] = q[1], o[2] = q[2];
-    }
-  return s;
-}
-
-struct TrainData {
-  std::vector<NodeSequence> sequences;
-  std::vector<Window> train, validation;
-  std::string validationKind;  // "S11", "holdout 10% of each training file", "none"
-  int trainFiles = 0, validationFiles = 0;
-  std::vector<std::string> notes;
-  std::string mapUsed;  // BVH collections: the joint map every file went through
-};
-
-// Every file a BVH collection's splits name is in its folder.
-Status checkBvhSplits(const TrainConfig& c) {
-  auto listed = listBvhFolder(c.dataDir);
-  if (!listed) return listed.error();
-  for (const auto* split : {&c.trainFiles, &c.validationFiles, &c.testFiles})
-    for (const std::string& name : *split)
-      if (std::find(listed->begin(), listed->end(), name) == listed->end())
-        return makeError((fs::path(c.dataDir) / name).string(), 0, 0,
-                         "a split names this file, which is not in data_dir",
-                         "splits name .bvh files of data_dir, e.g. " + listed->front());
-  return okStatus();
-}
-
-// Training (and validation) sequences of a BVH collection, through one joint map or by name.
-Status loadBvhFiles(const TrainConfig& c, const std::vector<motion::JointMap>& maps,
-                    const motion::JointSet& set, TrainData& d) {
-  MOCAST_TRY(checkBvhSplits(c));
-  auto train = loadBvhSplit(c.dataDir, c.trainFiles, set, maps, c.jointMap, &d.mapUsed);
-  if (!train) return train.error();
-  for (const auto& p : train->sequences) d.sequences.push_back(toNodes(p, set));
-  if (!c.validationFiles.empty()) {
-    auto validation = loadBvhSplit(c.dataDir, c.validationFiles, set, maps, d.mapUsed);
-    if (!validation) return validation.error();
-    for (const auto& p : validation->sequences) d.sequences.push_back(toNodes(p, set));
-  }
-  d.trainFiles = int(c.trainFiles.size());
-  return okStatus();
-}
-
-Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::JointMap>& maps,
-                                const motion::JointSet& set) {
-  TrainData d;
-  const int T = c.spec.seqLen();
-  auto addWindows = [&](int seq, int from, int to, std::vector<Window>& out, int stride) {
-    for (int s = from; s + T <= to; s += stride) out.push_back({seq, s});
-  };
-  FileListing trainFiles, validationFiles;
-  if (c.dataset == Dataset::H36m) {
-    for (int subject : c.trainSubjects) {
-      FileListing l = listH36m(c.dataDir, {subject});
-      if (l.files.empty())
-        d.notes.push_back("S" + std::to_string(subject) + " is not in the data folder");
-      trainFiles.files.insert(trainFiles.files.end(), l.files.begin(), l.files.end());
-    }
-    for (int subject : c.validationSubjects) {
-      FileListing l = listH36m(c.dataDir, {subject});
-      if (l.files.empty())
-        d.notes.push_back("validation subject S" + std::to_string(subject) +
-                          " is not in the data folder");
-      validationFiles.files.insert(validationFiles.files.end(), l.files.begin(), l.files.end());
-    }
-  } else if (c.dataset == Dataset::Cmu) {
-    trainFiles = listCmu(c.dataDir, "train");
-  }
-  if (c.dataset != Dataset::Bvh && trainFiles.files.empty())
-    return makeError(c.dataDir, 0, 0, "no training files found",
-                     c.dataset == Dataset::H36m
-                         ? "data_dir must hold S1/, S6/, ... with <action>_<n>.txt"
-                         : "data_dir must hold train/<action>/<action>_<n>.txt");
-  auto loadAll = [&](const FileListing& l) -> Status {
-    for (const SequenceFile& f : l.files) {
-      auto p = loadDatasetSequence(f.path);
-      if (!p) return p.error();
-      d.sequences.push_back(toNodes(*p, set));
-    }
-    return okStatus();
-  };
-  if (c.dataset == Dataset::Bvh) {
-    MOCAST_TRY(loadBvhFiles(c, maps, set, d));
-  } else {
-    MOCAST_TRY(loadAll(trainFiles));
-    d.trainFiles = int(trainFiles.files.size());
-  }
-  const bool namedValidation = !validationFiles.files.empty() || !c.validationFiles.empty();
-  const bool holdoutAsked = c.dataset != Dataset::Cmu || c.source.contains("holdout_fraction");
-  bool holdout = holdoutAsked && !namedValidation && c.holdoutFraction > 0;
-  for (int i = 0; i < d.trainFiles; ++i) {
-    int frames = d.sequences[i].frames;
-    int cut = holdout ? int(frames * (1.0 - c.holdoutFraction)) : frames;
-    addWindows(i, 0, cut, d.train, 1);
-    if (holdout) addWindows(i, cut, frames, d.validation, c.validationStride);
-  }
-  if (holdout) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "the last %.0f%% of each training file",
-                  c.holdoutFraction * 100);
-    d.validationKind = buf;
-    d.validationFiles = d.trainFiles;
-  } else if (namedValidation) {
-    if (c.dataset != Dataset::Bvh) MOCAST_TRY(loadAll(validationFiles));
-    d.validationFiles = int(d.sequences.size()) - d.trainFiles;
-    for (int i = d.trainFiles; i < int(d.sequences.size()); ++i)
-      addWindows(i, 0, d.sequences[i].frames, d.validation, c.validationStride);
-    if (c.dataset == Dataset::Bvh) {
-      d.validationKind = "files";
-      for (const std::string& f : c.validationFiles) d.validationKind += " " + f;
-    } else {
-      d.validationKind = "subjects";
-      for (int s : c.validationSubjects) d.validationKind += " S" + std::to_string(s);
-    }
-  } else {
-    d.validationKind = "none (the test protocol is reported instead)";
-  }
-  return d;
-}
-
-void fillBatch(const TrainData& d, const std::vector<Window>& windows, size_t from, int batch,
-               int T, int n, float* out) {
-  for (int b = 0; b < batch; ++b) {
-    const Window& w = windows[from + b];
-    const float* src = &d.sequences[w.sequence].nodes[size_t(w.start) * n];
-    std::memcpy(out + size_t(b) * T * n, src, sizeof(float) * size_t(T) * n);
-  }
+std::atomic<bool> gInterrupted{false};
+extern "C" void onInterrupt(int) {
+  gInterrupted = true;
 }
 
 // LTD's mpjpe_error_p3d: mean over batch, frames and used joints of the L2 distance.
@@ -188,64 +50,6 @@ torch::Tensor trajectoryLoss(const torch::Tensor& predicted, const torch::Tensor
   auto diff = (predicted - target).reshape({predicted.size(0), predicted.size(1), -1, 3});
   return diff.norm(2, 3).mean();
 }
-
-// [SECTION] progress and interruption -----------------------------------------------------------
-
-std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) {
-  gInterrupted = true;
-}
-
-std::string clock(double seconds) {
-  int s = int(seconds + 0.5);
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%d:%02d", s / 60, s % 60);
-  return buf;
-}
-
-class ProgressBar {
- public:
-  ProgressBar(int epoch, int epochs, int total, double secondsPerEpochSoFar)
-      : epoch_(epoch),
-        epochs_(epochs),
-        total_(total),
-        previousEpochSeconds_(secondsPerEpochSoFar),
-        tty_(isatty(2)),
-        start_(std::chrono::steady_clock::now()) {}
-
-  void update(int done, double loss) {
-    auto now = std::chrono::steady_clock::now();
-    double elapsed = std::chrono::duration<double>(now - start_).count();
-    double sinceLast = std::chrono::duration<double>(now - last_).count();
-    bool finalUpdate = done == total_;
-    if (!finalUpdate && sinceLast < (tty_ ? 0.25 : 30.0)) return;
-    last_ = now;
-    double rate = done / std::max(elapsed, 1e-9);
-    double epochEta = (total_ - done) / std::max(rate, 1e-9);
-    double perEpoch =
-        previousEpochSeconds_ > 0 ? previousEpochSeconds_ : total_ / std::max(rate, 1e-9);
-    double totalEta = epochEta + perEpoch * (epochs_ - epoch_ - 1);
-    const int width = 24;
-    int filled = total_ ? int(double(done) / total_ * width) : width;
-    std::string bar(size_t(filled), '#');
-    bar += std::string(size_t(width - filled), '.');
-    std::fprintf(stderr,
-                 "%sepoch %d/%d [%s] %d/%d batches  loss %.2f mm  %.1f batch/s  ETA %s (all %s)%s",
-                 tty_ ? "\r" : "", epoch_ + 1, epochs_, bar.c_str(), done, total_, loss, rate,
-                 clock(epochEta).c_str(), clock(totalEta).c_str(), tty_ ? "\033[K" : "\n");
-    if (finalUpdate && tty_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  int epoch_, epochs_, total_;
-  double previousEpochSeconds_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_, last_{};
-};
 
 std::string gitRevision() {
   std::FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r");
@@ -273,348 +77,455 @@ nlohmann::json tableToJson(const EvalTable& t) {
           {"incomplete_actions", t.incomplete}};
 }
 
-// runs/NAME → runs/NAME-best
+// runs/NAME → runs/NAME-best: the lowest-validation epoch, which LTD keeps. A sibling, because
+// each epoch's write replaces DIR whole.
 std::string bestCheckpointFolder(const std::string& outDir) {
   std::string dir = fs::path(outDir).lexically_normal().string();
   while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
   return dir + "-best";
 }
 
+bool isAdjacency(const std::string& parameterName) {
+  return parameterName == "att" || fs::path(parameterName).extension() == ".att";
+}
+
+// What one epoch measured.
+struct EpochResult {
+  double trainLossMm = 0;
+  std::optional<double> validationMm;
+  EvalTable test;
+  double seconds = 0;
+};
+
+// Restores the signal handlers when training ends, however it ends.
+class InterruptScope {
+ public:
+  InterruptScope() : previous_(std::signal(SIGINT, onInterrupt)) {
+    std::signal(SIGTERM, onInterrupt);
+    gInterrupted = false;
+  }
+  ~InterruptScope() {
+    std::signal(SIGINT, previous_);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+
+ private:
+  void (*previous_)(int);
+};
+
+class Trainer {
+ public:
+  explicit Trainer(const TrainRequest& request) : request_(request), revision_(gitRevision()) {}
+  Result<TrainOutcome> run();
+
+ private:
+  Status readConfig();
+  Status readResumeState();
+  Status chooseJointSet();
+  Status loadData();
+  void makeModel();
+  Status resume();
+  void printSummary() const;
+  double trainEpoch(int epoch);
+  std::optional<double> validate();
+  EvalTable test();
+  nlohmann::json epochRecord(int epoch, const EpochResult& r) const;
+  void printEpoch(int epoch, const EpochResult& r, const nlohmann::json& record) const;
+  CheckpointMeta checkpointMeta(int epoch, const EpochResult& r, const nlohmann::json& record) const;
+  Status write(int epoch, const EpochResult& r, const nlohmann::json& record);
+
+  const TrainRequest& request_;
+  // The revision of the tree when training starts: the code that runs (HEAD may move on while
+  // a long run goes, and its later epochs would otherwise name commits that never trained it).
+  const std::string revision_;
+  TrainConfig config_;
+  std::string configDir_;  // relative paths in the config are taken from here
+  std::string resumeDir_, outDir_;
+  nlohmann::json resumeState_;
+  motion::JointSet set_;
+  std::vector<motion::JointMap> maps_;
+  TrainData data_;
+  std::optional<TestSet> testSet_;
+  std::shared_ptr<GcnNet> net_;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  DctBasis dct_;
+  PredictorInfo info_;
+  int firstEpoch_ = 0;
+  double lr_ = 0;
+  double wallBefore_ = 0;
+  double bestValidation_ = 1e30;  // the -best checkpoint's validation error
+  double lastEpochSeconds_ = 0;
+  nlohmann::json history_ = nlohmann::json::array();
+};
+
 }  // namespace
 
-// [SECTION] the loop -----------------------------------------------------------------------------
+// clang-format off
+// [SECTION] the trainer: config, data, model, resume ---------------------------------------------
+// clang-format on
 
-int runTraining(const TrainRequest& request) {
-  // The revision of the tree when training starts: the code that runs (HEAD may move on while a
-  // long run goes, and its later epochs would otherwise name commits that never trained it).
-  const std::string revision = gitRevision();
-  // Configuration: the file, or the one recorded in the checkpoint being resumed.
-  TrainConfig config;
-  std::string configDir;  // relative paths in the config are taken from here
-  nlohmann::json resumeState;
-  std::string resumeDir =
-      request.resumeDir.empty() ? "" : resolveCheckpointFolder(request.resumeDir);
-  if (!request.configPath.empty()) {
-    auto c = readTrainConfig(request.configPath);
-    if (!c) return std::fprintf(stderr, "%s\n", c.error().format().c_str()), 2;
-    config = std::move(*c);
-    configDir = fs::absolute(fs::path(request.configPath)).parent_path().string();
-  } else if (!resumeDir.empty()) {
-    auto meta = readMeta(resumeDir);
-    if (!meta) return std::fprintf(stderr, "%s\n", meta.error().format().c_str()), 2;
-    if (!meta->training.contains("config") || !meta->training.contains("config_dir") ||
-        !meta->training["config_dir"].is_string()) {
-      std::fprintf(stderr,
-                   "%s/meta.json:0:0: error: this checkpoint records no training config\nhint: "
-                   "pass --config too\n",
-                   resumeDir.c_str());
-      return 2;
-    }
-    configDir = meta->training["config_dir"].get<std::string>();
-    auto c = trainConfigFromJson(meta->training["config"], resumeDir + "/meta.json", configDir);
-    if (!c) return std::fprintf(stderr, "%s\n", c.error().format().c_str()), 2;
-    config = std::move(*c);
+namespace {
+
+// The config file, or the one recorded in the checkpoint being resumed; flags override it.
+Status Trainer::readConfig() {
+  resumeDir_ = request_.resumeDir.empty() ? "" : resolveCheckpointFolder(request_.resumeDir);
+  if (!request_.configPath.empty()) {
+    MOCAST_ASSIGN_OR_RETURN(config_, readTrainConfig(request_.configPath));
+    configDir_ = fs::absolute(fs::path(request_.configPath)).parent_path().string();
+  } else if (!resumeDir_.empty()) {
+    MOCAST_ASSIGN_OR_RETURN(CheckpointMeta meta, readMeta(resumeDir_));
+    if (!meta.training.contains("config") || !meta.training.contains("config_dir") ||
+        !meta.training["config_dir"].is_string())
+      return makeError(resumeDir_ + "/meta.json", 0, 0, "this checkpoint records no training config",
+                       "pass --config too");
+    configDir_ = meta.training["config_dir"].get<std::string>();
+    MOCAST_ASSIGN_OR_RETURN(config_, trainConfigFromJson(meta.training["config"],
+                                                         resumeDir_ + "/meta.json", configDir_));
   } else {
-    std::fprintf(stderr,
-                 "command-line:1:0: error: mocast train needs --config or --resume\nhint: mocast "
-                 "train --config configs/train/NAME.json\n");
-    return 2;
+    return usageError("mocast train needs --config or --resume",
+                      "mocast train --config configs/train/NAME.json");
   }
-  if (request.epochs > 0) config.epochs = request.epochs;
-  if (request.threads > 0) config.threads = request.threads;
-  std::string outDir = !request.outDir.empty() ? request.outDir
-                       : !resumeDir.empty()    ? request.resumeDir
-                                               : "runs/" + config.name;
-  if (!resumeDir.empty()) {
-    auto text = readWholeFile(resumeDir + "/train_state.json", 64 << 20);
-    if (!text) return std::fprintf(stderr, "%s\n", text.error().format().c_str()), 2;
-    try {
-      resumeState = nlohmann::json::parse(*text);
-    } catch (const std::exception&) {
-      std::fprintf(stderr,
-                   "%s/train_state.json:0:0: error: not valid JSON\nhint: resume from an intact "
-                   "checkpoint\n",
-                   resumeDir.c_str());
-      return 2;
-    }
-  }
+  if (request_.epochs > 0) config_.epochs = request_.epochs;
+  if (request_.threads > 0) config_.threads = request_.threads;
+  outDir_ = !request_.outDir.empty() ? request_.outDir
+            : !resumeDir_.empty()    ? request_.resumeDir
+                                     : "runs/" + config_.name;
+  return readResumeState();
+}
 
-  torch::manual_seed(config.seed);
-  at::set_num_threads(config.threads);
-  // A shipped set, or a collection's own: the first training file's joints.
-  motion::JointSet set;
-  if (config.spec.jointSet == motion::kCollectionJointSet) {
-    Status splits = checkBvhSplits(config);
-    if (!splits.ok()) return std::fprintf(stderr, "%s\n", splits.error().format().c_str()), 2;
-    auto own = collectionJointSet(config.dataDir, config.trainFiles.front());
-    if (!own) return std::fprintf(stderr, "%s\n", own.error().format().c_str()), 2;
-    set = std::move(*own);
-    config.spec.nodeCount = set.nodeCount();
-  } else {
-    set = *motion::findJointSet(config.spec.jointSet);
+Status Trainer::readResumeState() {
+  if (resumeDir_.empty()) return okStatus();
+  MOCAST_ASSIGN_OR_RETURN(std::string text,
+                          readWholeFile(resumeDir_ + "/train_state.json", 64 << 20));
+  try {
+    resumeState_ = nlohmann::json::parse(text);
+  } catch (const std::exception&) {
+    return makeError(resumeDir_ + "/train_state.json", 0, 0, "not valid JSON",
+                     "resume from an intact checkpoint");
   }
+  return okStatus();
+}
 
-  std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config.dataset).c_str(),
-               config.dataDir.c_str());
-  std::vector<motion::JointMap> maps;
-  if (config.dataset == Dataset::Bvh) {
-    auto loaded = motion::loadJointMaps(request.jointMapsDir.empty() ? "configs/jointmaps"
-                                                                     : request.jointMapsDir);
-    if (!loaded) return std::fprintf(stderr, "%s\n", loaded.error().format().c_str()), 2;
-    maps = std::move(*loaded);
+// A shipped set, or a collection's own: the first training file's joints.
+Status Trainer::chooseJointSet() {
+  if (config_.spec.jointSet != motion::kCollectionJointSet) {
+    set_ = *motion::findJointSet(config_.spec.jointSet);
+    return okStatus();
   }
-  auto data = loadTrainData(config, maps, set);
-  if (!data) return std::fprintf(stderr, "%s\n", data.error().format().c_str()), 2;
-  for (const std::string& note : data->notes) std::fprintf(stderr, "note: %s\n", note.c_str());
-  if (set.own)
+  MOCAST_TRY(checkBvhSplits(config_));
+  MOCAST_ASSIGN_OR_RETURN(set_, collectionJointSet(config_.dataDir, config_.trainFiles.front()));
+  config_.spec.nodeCount = set_.nodeCount();
+  return okStatus();
+}
+
+// The training and validation windows, and the test set the epochs are scored on.
+Status Trainer::loadData() {
+  std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config_.dataset).c_str(),
+               config_.dataDir.c_str());
+  if (config_.dataset == Dataset::Bvh) {
+    const std::string dir =
+        request_.jointMapsDir.empty() ? "configs/jointmaps" : request_.jointMapsDir;
+    MOCAST_ASSIGN_OR_RETURN(maps_, motion::loadJointMaps(dir));
+  }
+  MOCAST_ASSIGN_OR_RETURN(data_, loadTrainData(config_, maps_, set_));
+  for (const std::string& note : data_.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  if (set_.own)
     std::fprintf(stderr,
                  "joint set: the collection's own %d joints below %s (%zu predicted), matched by "
                  "name\n",
-                 set.skeletonJoints, set.own->joints.front().name.c_str(), set.used.size());
-  else if (!data->mapUsed.empty())
-    std::fprintf(stderr, "joint map: %s\n", data->mapUsed.c_str());
-  auto testSet = config.dataset == Dataset::H36m
-                     ? buildTestSet(Dataset::H36m, config.dataDir, Protocol::Ltd8,
-                                    config.spec.inputN, config.spec.outputN, config.testSubject)
-                 : config.dataset == Dataset::Cmu
-                     ? buildTestSet(Dataset::Cmu, config.dataDir, Protocol::Ltd8,
-                                    config.spec.inputN, config.spec.outputN)
-                     : buildBvhTestSet(config.dataDir, config.testFiles, set, maps, data->mapUsed,
-                                       config.spec.inputN);
-  if (!testSet) return std::fprintf(stderr, "%s\n", testSet.error().format().c_str()), 2;
+                 set_.skeletonJoints, set_.own->joints.front().name.c_str(), set_.used.size());
+  else if (!data_.mapUsed.empty())
+    std::fprintf(stderr, "joint map: %s\n", data_.mapUsed.c_str());
+  const ModelSpec& s = config_.spec;
+  auto testSet =
+      config_.dataset == Dataset::H36m
+          ? buildTestSet(Dataset::H36m, config_.dataDir, Protocol::Ltd8, s.inputN, s.outputN,
+                         config_.testSubject)
+      : config_.dataset == Dataset::Cmu
+          ? buildTestSet(Dataset::Cmu, config_.dataDir, Protocol::Ltd8, s.inputN, s.outputN)
+          : buildBvhTestSet(config_.dataDir, config_.testFiles, set_, maps_, data_.mapUsed,
+                            s.inputN);
+  if (!testSet) return testSet.error();
+  testSet_ = std::move(*testSet);
+  return okStatus();
+}
 
-  auto net = makeNet(config.spec);
-  net->seeds.step = config.seed;
-  if (config.attIdentityInit) {
+// The net from the seed (the adjacencies from the identity if asked) and its optimizer.
+void Trainer::makeModel() {
+  net_ = makeNet(config_.spec);
+  net_->seeds.step = config_.seed;
+  if (config_.attIdentityInit) {
     torch::NoGradGuard guard;
-    for (auto& p : net->named_parameters())
-      if (fs::path(p.key()).extension() == ".att" || p.key() == "att")
-        p.value().add_(torch::eye(p.value().size(0)));
+    for (auto& p : net_->named_parameters())
+      if (isAdjacency(p.key())) p.value().add_(torch::eye(p.value().size(0)));
   }
-  torch::optim::Adam optimizer(net->parameters(),
-                               torch::optim::AdamOptions(config.lr).weight_decay(config.weightDecay));
-  int firstEpoch = 0;
-  double lr = config.lr;
-  double wallBefore = 0;
-  double bestValidation = 1e30;  // the best/ checkpoint's validation error (LTD keeps that epoch)
-  nlohmann::json history = nlohmann::json::array();
-  if (!resumeDir.empty()) {
-    auto weights = readStateDict(resumeDir + "/weights.pt");
-    if (!weights) return std::fprintf(stderr, "%s\n", weights.error().format().c_str()), 2;
-    Status applied = applyStateDict(*net, *weights, resumeDir + "/weights.pt");
-    if (!applied.ok()) return std::fprintf(stderr, "%s\n", applied.error().format().c_str()), 2;
-    try {
-      torch::serialize::InputArchive archive;
-      archive.load_from(resumeDir + "/optimizer.pt");
-      optimizer.load(archive);
-      firstEpoch = resumeState.at("epochs_done").get<int>();
-      lr = resumeState.at("lr").get<double>();
-      net->seeds.step = resumeState.at("dropout_seed").get<std::uint64_t>();
-      wallBefore = resumeState.value("wall_time_s", 0.0);
-      bestValidation = resumeState.value("best_validation_mm", bestValidation);
-      history = resumeState.value("history", nlohmann::json::array());
-    } catch (const std::exception& e) {
-      std::fprintf(
-          stderr,
-          "%s:0:0: error: cannot resume: %s\nhint: resume from a folder written by mocast train\n",
-          resumeDir.c_str(), e.what());
-      return 2;
-    }
-    for (auto& group : optimizer.param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-    std::fprintf(stderr, "resuming after epoch %d (lr %.6g)\n", firstEpoch, lr);
-  }
+  optimizer_ = std::make_unique<torch::optim::Adam>(
+      net_->parameters(), torch::optim::AdamOptions(config_.lr).weight_decay(config_.weightDecay));
+  lr_ = config_.lr;
+  dct_ = DctBasis::make(config_.spec.seqLen(), config_.spec.dctN);
+  info_.name = config_.name;
+  info_.spec = config_.spec;
+  info_.jointSet = set_;
+  // BVH collections are sampled at the rate prediction feeds the set's models (MappedMotion).
+  info_.fps = config_.dataset == Dataset::Bvh ? motion::trainingFramesHz(set_) : 25.0;
+}
 
-  const int T = config.spec.seqLen(), n = set.nodeCount(), B = config.batchSize;
-  const DctBasis dct = DctBasis::make(T, config.spec.dctN);
+// Weights, optimizer state and the schedule where the resumed run stopped.
+Status Trainer::resume() {
+  if (resumeDir_.empty()) return okStatus();
+  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(resumeDir_ + "/weights.pt"));
+  MOCAST_TRY(applyStateDict(*net_, weights, resumeDir_ + "/weights.pt"));
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(resumeDir_ + "/optimizer.pt");
+    optimizer_->load(archive);
+    firstEpoch_ = resumeState_.at("epochs_done").get<int>();
+    lr_ = resumeState_.at("lr").get<double>();
+    net_->seeds.step = resumeState_.at("dropout_seed").get<std::uint64_t>();
+    wallBefore_ = resumeState_.value("wall_time_s", 0.0);
+    bestValidation_ = resumeState_.value("best_validation_mm", bestValidation_);
+    history_ = resumeState_.value("history", nlohmann::json::array());
+  } catch (const std::exception& e) {
+    return makeError(resumeDir_, 0, 0, std::string("cannot resume: ") + e.what(),
+                     "resume from a folder written by mocast train");
+  }
+  for (auto& group : optimizer_->param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
+  std::fprintf(stderr, "resuming after epoch %d (lr %.6g)\n", firstEpoch_, lr_);
+  return okStatus();
+}
+
+void Trainer::printSummary() const {
   std::fprintf(stderr,
                "%s: %s, %lld parameters, %zu training windows from %d files, validation: %s (%zu "
                "windows), %d threads\n",
-               config.name.c_str(), archName(config.spec.arch).c_str(), parameterCount(config.spec),
-               data->train.size(), data->trainFiles, data->validationKind.c_str(),
-               data->validation.size(), config.threads);
+               config_.name.c_str(), archName(config_.spec.arch).c_str(),
+               parameterCount(config_.spec), data_.train.size(), data_.trainFiles,
+               data_.validationKind.c_str(), data_.validation.size(), config_.threads);
+}
 
-  auto previousHandler = std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
-  gInterrupted = false;
-  PredictorInfo info;
-  info.name = config.name;
-  info.spec = config.spec;
-  info.jointSet = set;
-  // BVH collections are sampled at the rate prediction feeds the set's models (MappedMotion).
-  info.fps = config.dataset == Dataset::Bvh ? motion::trainingFramesHz(set) : 25.0;
-  double lastEpochSeconds = 0;
-  int status = 0;
-  for (int epoch = firstEpoch; epoch < config.epochs; ++epoch) {
-    auto epochStart = std::chrono::steady_clock::now();
-    if ((epoch + 1) % config.lrDecayEvery == 0) {  // LTD: decay at the start of every 2nd epoch
-      lr *= config.lrGamma;
-      for (auto& group : optimizer.param_groups())
-        static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-    }
-    std::vector<Window> order = data->train;
-    std::mt19937_64 shuffleRng(config.seed * 1000003ull + std::uint64_t(epoch));
-    std::shuffle(order.begin(), order.end(), shuffleRng);
-    if (config.maxTrainWindows > 0 && int(order.size()) > config.maxTrainWindows)
-      order.resize(size_t(config.maxTrainWindows));
-    int batches = int(order.size() / size_t(B)) + (order.size() % size_t(B) > 1 ? 1 : 0);
-    net->train();
-    ProgressBar bar(epoch, config.epochs, batches, lastEpochSeconds);
-    double lossSum = 0;
-    int lossCount = 0;
-    std::vector<float> buffer(size_t(B) * T * n);
-    for (int k = 0; k < batches && !gInterrupted; ++k) {
-      size_t from = size_t(k) * B;
-      int batch = int(std::min(size_t(B), order.size() - from));
-      if (batch < 2) continue;  // LTD skips batches of one (BatchNorm needs two)
-      fillBatch(*data, order, from, batch, T, n, buffer.data());
-      auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
-      auto observed = target.slice(1, 0, config.spec.inputN);
-      auto out = net->forward(toCoefficients(padObserved(observed, config.spec.outputN), dct));
-      auto loss = trajectoryLoss(toTrajectories(out, dct), target);
-      optimizer.zero_grad();
-      loss.backward();
-      torch::nn::utils::clip_grad_norm_(net->parameters(), config.maxNorm);
-      optimizer.step();
-      lossSum += loss.item<double>() * batch;
-      lossCount += batch;
-      bar.update(k + 1, lossSum / std::max(lossCount, 1));
-    }
+}  // namespace
+
+// clang-format off
+// [SECTION] the trainer: epoch, validate, test, write --------------------------------------------
+// clang-format on
+
+namespace {
+
+// One pass over this epoch's shuffled windows (or the first max_train_windows of them); the mean
+// training loss. Stops early, leaving gInterrupted set, on SIGINT or SIGTERM.
+double Trainer::trainEpoch(int epoch) {
+  if ((epoch + 1) % config_.lrDecayEvery == 0) {  // LTD: decay at the start of every 2nd epoch
+    lr_ *= config_.lrGamma;
+    for (auto& group : optimizer_->param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
+  }
+  std::vector<Window> order = data_.train;
+  std::mt19937_64 shuffleRng(config_.seed * 1000003ull + std::uint64_t(epoch));
+  std::shuffle(order.begin(), order.end(), shuffleRng);
+  if (config_.maxTrainWindows > 0 && int(order.size()) > config_.maxTrainWindows)
+    order.resize(size_t(config_.maxTrainWindows));
+  const int T = config_.spec.seqLen(), n = set_.nodeCount(), B = config_.batchSize;
+  int batches = int(order.size() / size_t(B)) + (order.size() % size_t(B) > 1 ? 1 : 0);
+  net_->train();
+  ProgressBar bar(epoch, config_.epochs, batches, lastEpochSeconds_);
+  double lossSum = 0;
+  int lossCount = 0;
+  std::vector<float> buffer(size_t(B) * T * n);
+  for (int k = 0; k < batches && !gInterrupted; ++k) {
+    size_t from = size_t(k) * B;
+    int batch = int(std::min(size_t(B), order.size() - from));
+    if (batch < 2) continue;  // LTD skips batches of one (BatchNorm needs two)
+    fillBatch(data_, order, from, batch, T, n, buffer.data());
+    auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
+    auto observed = target.slice(1, 0, config_.spec.inputN);
+    auto out = net_->forward(toCoefficients(padObserved(observed, config_.spec.outputN), dct_));
+    auto loss = trajectoryLoss(toTrajectories(out, dct_), target);
+    optimizer_->zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(net_->parameters(), config_.maxNorm);
+    optimizer_->step();
+    lossSum += loss.item<double>() * batch;
+    lossCount += batch;
+    bar.update(k + 1, lossSum / std::max(lossCount, 1));
+  }
+  return lossSum / std::max(lossCount, 1);
+}
+
+// LTD's val: the training loss over every validation window, in eval mode.
+std::optional<double> Trainer::validate() {
+  net_->eval();
+  const int T = config_.spec.seqLen(), n = set_.nodeCount();
+  double sum = 0;
+  size_t count = 0;
+  torch::NoGradGuard guard;
+  std::vector<float> buffer(size_t(256) * T * n);
+  for (size_t from = 0; from < data_.validation.size(); from += 256) {
+    int batch = int(std::min<size_t>(256, data_.validation.size() - from));
+    fillBatch(data_, data_.validation, from, batch, T, n, buffer.data());
+    auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
+    auto out = net_->forward(toCoefficients(
+        padObserved(target.slice(1, 0, config_.spec.inputN), config_.spec.outputN), dct_));
+    sum += trajectoryLoss(toTrajectories(out, dct_), target).item<double>() * batch;
+    count += size_t(batch);
+  }
+  if (count == 0) return std::nullopt;
+  return sum / double(count);
+}
+
+// The test protocol's table (ltd8 on the test subject or files), as `mocast eval` prints it.
+EvalTable Trainer::test() {
+  GcnPredictor predictor(net_, info_);
+  EvalTable table = evaluate({&predictor}, *testSet_);
+  net_->train();
+  return table;
+}
+
+nlohmann::json Trainer::epochRecord(int epoch, const EpochResult& r) const {
+  nlohmann::json test = nlohmann::json::array();
+  for (const auto& v : r.test.rows.back().mpjpe)
+    test.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
+  return {{"epoch", epoch + 1},
+          {"lr", lr_},
+          {"train_loss_mm", r.trainLossMm},
+          {"validation_mm", r.validationMm ? nlohmann::json(*r.validationMm) : nlohmann::json(nullptr)},
+          {"test_mpjpe_mm", test},
+          {"seconds", r.seconds}};
+}
+
+void Trainer::printEpoch(int epoch, const EpochResult& r, const nlohmann::json& record) const {
+  std::string testText, horizons;
+  for (const auto& v : r.test.rows.back().mpjpe) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%s%.1f", testText.empty() ? "" : "/", v ? *v : 0.0);
+    testText += buf;
+  }
+  for (int ms : r.test.horizonsMs) horizons += (horizons.empty() ? "" : "/") + std::to_string(ms);
+  const std::string validation =
+      r.validationMm ? std::to_string(*r.validationMm).substr(0, 6) + " mm" : "-";
+  std::fprintf(stderr, "epoch %d/%d  lr %.6f  train %.2f mm  val %s  test %s mm (%s ms)  %s\n",
+               epoch + 1, config_.epochs, lr_, r.trainLossMm, validation.c_str(), testText.c_str(),
+               horizons.c_str(), clockText(r.seconds).c_str());
+  if (request_.json) std::printf("%s\n", record.dump().c_str()), std::fflush(stdout);
+}
+
+CheckpointMeta Trainer::checkpointMeta(int epoch, const EpochResult& r,
+                                       const nlohmann::json& record) const {
+  CheckpointMeta meta;
+  meta.name = config_.name;
+  meta.spec = config_.spec;
+  meta.jointSet = set_;
+  meta.dataset = datasetName(config_.dataset);
+  meta.skeleton = meta.dataset;
+  meta.skeletonJoints = set_.skeletonJoints;
+  if (config_.dataset == Dataset::Cmu)
+    meta.fpsConvention =
+        "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
+  if (config_.dataset == Dataset::Bvh) {
+    meta.skeleton = set_.own ? "bvh" : set_.skeleton == motion::Format::H36m ? "h36m" : "cmu";
+    meta.fps = info_.fps;
+    meta.fpsConvention =
+        (set_.own ? std::string("BVH clips by joint name (the collection's own joints)")
+                  : "BVH clips through joint map " + data_.mapUsed) +
+        ", resampled to the set's training rate";
+  }
+  meta.training = {{"command", request_.commandLine},
+                   {"config", config_.source},
+                   {"config_dir", configDir_},
+                   {"epochs", epoch + 1},
+                   {"wall_time_s", wallBefore_},
+                   {"threads", config_.threads},
+                   {"seed", config_.seed},
+                   {"batch_size", config_.batchSize},
+                   {"git_revision", revision_},
+                   {"train_files", data_.trainFiles},
+                   {"train_windows", data_.train.size()},
+                   {"validation", data_.validationKind},
+                   {"validation_windows", data_.validation.size()},
+                   {"notes", data_.notes},
+                   {"final_validation_mpjpe_mm", record["validation_mm"]},
+                   {"final_test_mpjpe_mm", record["test_mpjpe_mm"]},
+                   {"history", history_}};
+  if (config_.dataset == Dataset::Bvh)
+    meta.training["bvh"] = {{"folder", fs::absolute(config_.dataDir).lexically_normal().string()},
+                            {"joint_set", set_.name},
+                            {"joint_map", data_.mapUsed},
+                            {"train_files", config_.trainFiles},
+                            {"validation_files", config_.validationFiles},
+                            {"test_files", config_.testFiles}};
+  meta.evaluation = tableToJson(r.test);
+  return meta;
+}
+
+// The epoch's checkpoint (weights, optimizer, schedule state) and, when its validation error is
+// the lowest so far, the -best copy.
+Status Trainer::write(int epoch, const EpochResult& r, const nlohmann::json& record) {
+  CheckpointMeta meta = checkpointMeta(epoch, r, record);
+  std::ostringstream optimizerBytes;
+  {
+    torch::serialize::OutputArchive archive;
+    optimizer_->save(archive);
+    archive.save_to(optimizerBytes);
+  }
+  const bool isBest = r.validationMm && *r.validationMm < bestValidation_;
+  if (isBest) bestValidation_ = *r.validationMm;
+  nlohmann::json state = {{"epochs_done", epoch + 1},
+                          {"lr", lr_},
+                          {"dropout_seed", net_->seeds.step},
+                          {"wall_time_s", wallBefore_},
+                          {"best_validation_mm", bestValidation_},
+                          {"history", history_},
+                          {"config_dir", configDir_}};
+  MOCAST_TRY(saveCheckpoint(
+      outDir_, *net_, meta, false,
+      {{"optimizer.pt", optimizerBytes.str()}, {"train_state.json", state.dump(2)}}));
+  if (!isBest) return okStatus();
+  meta.training["kept_epoch"] = "the lowest validation error of the epochs so far";
+  return saveCheckpoint(bestCheckpointFolder(outDir_), *net_, meta, false);
+}
+
+Result<TrainOutcome> Trainer::run() {
+  MOCAST_TRY(readConfig());
+  torch::manual_seed(config_.seed);
+  at::set_num_threads(config_.threads);
+  MOCAST_TRY(chooseJointSet());
+  MOCAST_TRY(loadData());
+  makeModel();
+  MOCAST_TRY(resume());
+  printSummary();
+  InterruptScope interrupts;
+  TrainOutcome outcome{outDir_, firstEpoch_, false};
+  for (int epoch = firstEpoch_; epoch < config_.epochs; ++epoch) {
+    auto start = std::chrono::steady_clock::now();
+    EpochResult r;
+    r.trainLossMm = trainEpoch(epoch);
     if (gInterrupted) {
       std::fprintf(stderr,
                    "\ninterrupted: epoch %d was not finished; the checkpoint in %s holds %d "
-                   "complete epochs.\n"
-                   "hint: continue with mocast train --resume %s\n",
-                   epoch + 1, outDir.c_str(), epoch, outDir.c_str());
-      status = 130;
-      break;
+                   "complete epochs.\nhint: continue with mocast train --resume %s\n",
+                   epoch + 1, outDir_.c_str(), epoch, outDir_.c_str());
+      outcome.interrupted = true;
+      return outcome;
     }
-    // Validation: LTD's val (the training loss over every validation window, eval mode).
-    net->eval();
-    double valSum = 0;
-    size_t valCount = 0;
-    {
-      torch::NoGradGuard guard;
-      std::vector<float> vbuf(size_t(256) * T * n);
-      for (size_t from = 0; from < data->validation.size(); from += 256) {
-        int batch = int(std::min<size_t>(256, data->validation.size() - from));
-        fillBatch(*data, data->validation, from, batch, T, n, vbuf.data());
-        auto target = torch::from_blob(vbuf.data(), {batch, T, n}, torch::kFloat32);
-        auto out = net->forward(toCoefficients(
-            padObserved(target.slice(1, 0, config.spec.inputN), config.spec.outputN), dct));
-        valSum += trajectoryLoss(toTrajectories(out, dct), target).item<double>() * batch;
-        valCount += size_t(batch);
-      }
-    }
-    GcnPredictor predictor(net, info);
-    EvalTable table = evaluate({&predictor}, *testSet);
-    net->train();
-    const EvalRow& average = table.rows.back();
-    double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - epochStart).count();
-    lastEpochSeconds = seconds;
-    wallBefore += seconds;
-    nlohmann::json test = nlohmann::json::array();
-    std::string testText;
-    for (const auto& v : average.mpjpe) {
-      test.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "%s%.1f", testText.empty() ? "" : "/", v ? *v : 0.0);
-      testText += buf;
-    }
-    nlohmann::json record = {
-        {"epoch", epoch + 1},
-        {"lr", lr},
-        {"train_loss_mm", lossSum / std::max(lossCount, 1)},
-        {"validation_mm", valCount ? nlohmann::json(valSum / valCount) : nlohmann::json(nullptr)},
-        {"test_mpjpe_mm", test},
-        {"seconds", seconds}};
-    history.push_back(record);
-    std::string horizons;
-    for (int ms : table.horizonsMs) horizons += (horizons.empty() ? "" : "/") + std::to_string(ms);
-    std::fprintf(stderr, "epoch %d/%d  lr %.6f  train %.2f mm  val %s  test %s mm (%s ms)  %s\n",
-                 epoch + 1, config.epochs, lr, lossSum / std::max(lossCount, 1),
-                 valCount ? (std::to_string(valSum / valCount).substr(0, 6) + " mm").c_str() : "-",
-                 testText.c_str(), horizons.c_str(), clock(seconds).c_str());
-    if (request.json) std::printf("%s\n", record.dump().c_str()), std::fflush(stdout);
-
-    CheckpointMeta meta;
-    meta.name = config.name;
-    meta.spec = config.spec;
-    meta.jointSet = set;
-    meta.dataset = datasetName(config.dataset);
-    meta.skeleton = meta.dataset;
-    meta.skeletonJoints = set.skeletonJoints;
-    if (config.dataset == Dataset::Cmu)
-      meta.fpsConvention =
-          "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
-    if (config.dataset == Dataset::Bvh) {
-      meta.skeleton = set.own ? "bvh" : set.skeleton == motion::Format::H36m ? "h36m" : "cmu";
-      meta.fps = info.fps;
-      meta.fpsConvention =
-          (set.own ? std::string("BVH clips by joint name (the collection's own joints)")
-                   : "BVH clips through joint map " + data->mapUsed) +
-          ", resampled to the set's training rate";
-    }
-    meta.training = {{"command", request.commandLine},
-                     {"config", config.source},
-                     {"config_dir", configDir},
-                     {"epochs", epoch + 1},
-                     {"wall_time_s", wallBefore},
-                     {"threads", config.threads},
-                     {"seed", config.seed},
-                     {"batch_size", config.batchSize},
-                     {"git_revision", revision},
-                     {"train_files", data->trainFiles},
-                     {"train_windows", data->train.size()},
-                     {"validation", data->validationKind},
-                     {"validation_windows", data->validation.size()},
-                     {"notes", data->notes},
-                     {"final_validation_mpjpe_mm", record["validation_mm"]},
-                     {"final_test_mpjpe_mm", test},
-                     {"history", history}};
-    if (config.dataset == Dataset::Bvh)
-      meta.training["bvh"] = {{"folder", fs::absolute(config.dataDir).lexically_normal().string()},
-                              {"joint_set", set.name},
-                              {"joint_map", data->mapUsed},
-                              {"train_files", config.trainFiles},
-                              {"validation_files", config.validationFiles},
-                              {"test_files", config.testFiles}};
-    meta.evaluation = tableToJson(table);
-    std::ostringstream optimizerBytes;
-    {
-      torch::serialize::OutputArchive archive;
-      optimizer.save(archive);
-      archive.save_to(optimizerBytes);
-    }
-    const bool isBest = valCount && valSum / valCount < bestValidation;
-    if (isBest) bestValidation = valSum / valCount;
-    nlohmann::json state = {{"epochs_done", epoch + 1},
-                            {"lr", lr},
-                            {"dropout_seed", net->seeds.step},
-                            {"wall_time_s", wallBefore},
-                            {"best_validation_mm", bestValidation},
-                            {"history", history},
-                            {"config_dir", meta.training["config_dir"]}};
-    Status saved = saveCheckpoint(
-        outDir, *net, meta, false,
-        {{"optimizer.pt", optimizerBytes.str()}, {"train_state.json", state.dump(2)}});
-    // DIR-best: the epoch with the lowest validation error so far, which LTD keeps. A sibling,
-    // because each epoch's write replaces DIR whole.
-    if (saved.ok() && isBest) {
-      meta.training["kept_epoch"] = "the lowest validation error of the epochs so far";
-      saved = saveCheckpoint(bestCheckpointFolder(outDir), *net, meta, false);
-    }
-    if (!saved.ok()) {
-      std::fprintf(stderr, "%s\n", saved.error().format().c_str());
-      status = 2;
-      break;
-    }
+    r.validationMm = validate();
+    r.test = test();
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    lastEpochSeconds_ = r.seconds;
+    wallBefore_ += r.seconds;
+    nlohmann::json record = epochRecord(epoch, r);
+    history_.push_back(record);
+    printEpoch(epoch, r, record);
+    MOCAST_TRY(write(epoch, r, record));
+    outcome.epochsDone = epoch + 1;
   }
-  std::signal(SIGINT, previousHandler);
-  std::signal(SIGTERM, SIG_DFL);
-  if (status == 0) std::fprintf(stderr, "done: %s\n", outDir.c_str());
-  return status;
+  std::fprintf(stderr, "done: %s\n", outDir_.c_str());
+  return outcome;
+}
+
+}  // namespace
+
+Result<TrainOutcome> runTraining(const TrainRequest& request) {
+  return Trainer(request).run();
 }
 
 }  // namespace mocast::model

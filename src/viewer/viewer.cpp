@@ -15,15 +15,14 @@
 #include <ctime>
 #include <filesystem>
 
-#include <malloc.h>
-
-#include "render/gl.h"
+#include "render/gl.h"  // before GLFW: glad's GL declarations first
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "base/heap_policy.h"
 #include "session/demo.h"
 #include "viewer/flat_fills.h"
 #include "session/model_plugin.h"
@@ -52,16 +51,8 @@ Viewer::~Viewer() {
 }
 
 int Viewer::run(ViewerOptions options, ViewerSettings settings) {
-  // The models free megabyte tensors between thousands of small, long-lived forecasts. Under
-  // glibc's dynamic mmap threshold those tensors come from the heap, and the holes they leave
-  // between forecasts stay resident: 2.9 GB for a 4,000-frame clip and one model, measured. A
-  // fixed threshold maps them and hands them back on free (380 MB the same run).
-  mallopt(M_MMAP_THRESHOLD, 128 << 10);
-  // A fixed mmap threshold also fixes the trim threshold at 128 KB: every frame would then give
-  // the top of the heap back with brk and fault it in again (two thirds of the GUI thread's time,
-  // measured). Keep a few MB.
-  mallopt(M_TRIM_THRESHOLD, 8 << 20);
-  mallopt(M_TOP_PAD, 4 << 20);
+  // The models free megabyte tensors between thousands of small, long-lived forecasts.
+  setHeapUse(HeapUse::Interactive);
   options_ = std::move(options);
   settings_ = std::move(settings);
   auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
@@ -250,9 +241,9 @@ void Viewer::loadCheckpointAsync(const std::string& path) {
       else
         l.error = p.error().format();
     }
-    // Reading a checkpoint goes through ~20 MB of temporaries in this thread's own malloc arena,
+    // Reading a checkpoint goes through megabytes of temporaries in this thread's own malloc arena,
     // which glibc keeps resident after the thread ends unless asked.
-    malloc_trim(0);
+    returnFreedMemory();
     std::lock_guard<std::mutex> lock(loadMutex_);
     loaded_.push_back(std::move(l));
   });
@@ -515,7 +506,7 @@ void Viewer::restartForecasts() {
     forecastDone_ = forecastTotal_.load();
     // The batches' temporaries: LibTorch's cached blocks, then whatever glibc still holds.
     if (model::ModelApi* api = loadedModelApi()) api->releaseCachedMemory();
-    malloc_trim(0);
+    returnFreedMemory();
   });
 }
 
