@@ -16,9 +16,6 @@
 #include "cli/precision_option.h"
 #include "session/predictors.h"
 #include "session/session.h"
-#include "motion/fk.h"
-#include "motion/load.h"
-#include "motion/metrics.h"
 
 namespace mocast::app {
 
@@ -51,155 +48,99 @@ nlohmann::json framesJson(const motion::Positions& p) {
   return out;
 }
 
-// A BVH clip: the session maps it to the model's joint set and brings the forecast back.
-int runMappedPredict(const PredictOptions& o) {
-  auto load = o.clipOptions.toLoadOptions();
-  if (!load) return reportError(load.error());
-  auto mapping = o.clipOptions.toMappingOptions();
-  if (!mapping) return reportError(mapping.error());
-  Session session;
-  if (Status s = session.openClip(o.clip, *load, *mapping); !s.ok()) return reportError(s.error());
-  auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint,
-                                 datasetHint(motion::Format::Bvh), nullptr, o.precision);
-  if (!predictor) return reportError(predictor.error());
-  std::string name = (*predictor)->info().name;
-  if (Status s =
-          session.addTrack(std::move(*predictor), o.zeroVelocity ? kZeroVelocity : o.checkpoint);
-      !s.ok())
-    return reportError(s.error());
-  const motion::MappedMotion& m = *session.mapped();
-  if (o.start < 0 || o.start > session.lastStart())
-    return reportError(usageError(
-        "--start " + std::to_string(o.start) + " is outside the clip: at its " +
-            std::to_string(int(session.fps())) + " fps it has " +
-            std::to_string(session.frameCount()) + " frames, so the window (" +
-            std::to_string(session.inputN()) + " observed + " + std::to_string(session.outputN()) +
-            " shown) can start at 0 to " + std::to_string(session.lastStart()),
-        "pick a start in that range (BVH starts count the clip's own frames)"));
-  auto f = session.forecast(0, o.start);
+// The ground truth of the frames `f` predicts.
+motion::Positions truthOf(const Session& session, const Forecast& f) {
   const motion::Positions& all = session.truth();
   motion::Positions truth;
-  truth.resize(f->predicted.frames, all.joints);
-  for (int t = 0; t < truth.frames; ++t)
-    std::memcpy(truth.at(t, 0), all.at(f->predicted.frameIndex[size_t(t)], 0),
+  truth.resize(f.predicted.frames, all.joints);
+  truth.fps = all.fps;
+  for (int t = 0; t < truth.frames; ++t) {
+    std::memcpy(truth.at(t, 0), all.at(f.predicted.frameIndex[size_t(t)], 0),
                 sizeof(float) * 3 * all.joints);
-  const motion::MapBinding& b = m.binding();
-  std::vector<std::string> scored;
-  for (int k : m.scoredJoints()) scored.push_back(session.jointNames()[size_t(k)]);
-  if (o.json) {
-    nlohmann::json errors = nlohmann::json::array();
-    for (float e : f->mpjpe) errors.push_back(std::round(double(e) * 1e4) / 1e4);
-    std::cout << nlohmann::json{{"start", o.start},
-                                {"model", name},
-                                {"fps", session.fps()},
-                                {"model_fps", m.modelFps()},
-                                {"input_n", session.inputN()},
-                                {"map", b.map.name},
-                                {"bone_scale", m.scaleBones()},
-                                {"frames", f->predicted.frameIndex},
-                                {"joint_names", session.jointNames()},
-                                {"scored_joints", scored},
-                                {"predicted_mm", framesJson(f->predicted)},
-                                {"ground_truth_mm", framesJson(truth)},
-                                {"mpjpe_mm", errors}}
-                     .dump()
-              << "\n";
-    return 0;
+    truth.frameIndex[size_t(t)] = f.predicted.frameIndex[size_t(t)];
   }
-  std::printf("%s on %s through %s (%s), observed frames %d-%d at %g fps, model at %g Hz\n",
-              name.c_str(), o.clip.c_str(), b.map.name.c_str(),
-              m.scaleBones() ? "scaled to the model's bones" : "own bone lengths", o.start,
-              o.start + session.inputN() - 1, session.fps(), m.modelFps());
-  std::printf("  frame   ms   MPJPE (mm, %zu mapped joints)\n", scored.size());
-  for (int t = 0; t < f->predicted.frames; ++t)
-    std::printf("  %5d %5d   %.2f\n", f->predicted.frameIndex[size_t(t)],
-                int(std::lround((t + 1) * 1000.0 / session.fps())), f->mpjpe[size_t(t)]);
-  return 0;
+  return truth;
 }
 
+// The session with the clip and the one model, and the start checked against the clip.
+Status openPredictSession(const PredictOptions& o, Session& session) {
+  MOCAST_ASSIGN_OR_RETURN(motion::LoadOptions load, o.clipOptions.toLoadOptions());
+  MOCAST_ASSIGN_OR_RETURN(motion::MappingOptions mapping, o.clipOptions.toMappingOptions());
+  MOCAST_TRY(session.openClip(o.clip, load, mapping));
+  const std::string source = o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint;
+  MOCAST_ASSIGN_OR_RETURN(auto predictor, openPredictor(source, datasetHint(session.clip().format),
+                                                        nullptr, o.precision));
+  MOCAST_TRY(session.addTrack(std::move(predictor), source));
+  if (o.start >= 0 && o.start <= session.lastStart()) return okStatus();
+  const bool bvh = session.mapped() != nullptr;
+  return usageError("--start " + std::to_string(o.start) + " is outside the clip: at " +
+                        std::to_string(int(session.fps())) + " fps it has " +
+                        std::to_string(session.frameCount()) + " frames, so the window (" +
+                        std::to_string(session.inputN()) + " observed + " +
+                        std::to_string(session.outputN()) + " predicted) can start at 0 to " +
+                        std::to_string(session.lastStart()),
+                    bvh ? "pick a start in that range (BVH starts count the clip's own frames)"
+                        : "pick a start in that range");
+}
+
+nlohmann::json predictJson(const PredictOptions& o, const Session& session, const Forecast& f) {
+  nlohmann::json errors = nlohmann::json::array();
+  for (float e : f.mpjpe) errors.push_back(std::round(double(e) * 1e4) / 1e4);
+  nlohmann::json out = {{"start", o.start},
+                        {"model", session.tracks().front().name},
+                        {"fps", session.fps()},
+                        {"input_n", session.inputN()},
+                        {"frames", f.predicted.frameIndex},
+                        {"joint_names", session.jointNames()},
+                        {"predicted_mm", framesJson(f.predicted)},
+                        {"ground_truth_mm", framesJson(truthOf(session, f))},
+                        {"mpjpe_mm", errors}};
+  if (const motion::MappedMotion* m = session.mapped()) {
+    std::vector<std::string> scored;
+    for (int k : m->scoredJoints()) scored.push_back(session.jointNames()[size_t(k)]);
+    out["model_fps"] = m->modelFps();
+    out["map"] = m->binding().map.name;
+    out["bone_scale"] = m->scaleBones();
+    out["scored_joints"] = scored;
+  }
+  return out;
+}
+
+void printPredictText(const PredictOptions& o, const Session& session, const Forecast& f) {
+  const std::string& name = session.tracks().front().name;
+  const motion::MappedMotion* m = session.mapped();
+  std::printf("%s on %s", name.c_str(), o.clip.c_str());
+  if (m)
+    std::printf(" through %s (%s)", m->binding().map.name.c_str(),
+                m->scaleBones() ? "scaled to the model's bones" : "own bone lengths");
+  std::printf(", observed frames %d-%d at %g fps", o.start, o.start + session.inputN() - 1,
+              session.fps());
+  if (m) std::printf(", model at %g Hz", m->modelFps());
+  std::printf("\n");
+  if (m)
+    std::printf("  frame   ms   MPJPE (mm, %zu mapped joints)\n", m->scoredJoints().size());
+  else
+    std::printf("  frame   ms   MPJPE (mm, %d joints)\n", session.truth().joints);
+  for (int t = 0; t < f.predicted.frames; ++t)
+    std::printf("  %5d %5d   %.2f\n", f.predicted.frameIndex[size_t(t)],
+                int(std::lround((t + 1) * 1000.0 / session.fps())), f.mpjpe[size_t(t)]);
+}
+
+// One window through the session, as the viewer computes it: a BVH clip goes through its joint
+// map and comes back on its own skeleton.
 int runPredict(const PredictOptions& o) {
   if (o.checkpoint.empty() == !o.zeroVelocity)
     return reportError(
         usageError("predict needs exactly one of --checkpoint DIR and --zero-velocity",
                    "e.g. mocast predict --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 --clip "
                    "FILE --start 100"));
-  auto load = o.clipOptions.toLoadOptions();
-  if (!load) return reportError(load.error());
-  auto clip = motion::loadClip(o.clip, *load);
-  if (!clip) return reportError(clip.error());
-  if (clip->format == motion::Format::Bvh) return runMappedPredict(o);
-  std::string datasetHint = clip->format == motion::Format::H36m  ? "h36m"
-                            : clip->format == motion::Format::Cmu ? "cmu"
-                                                                  : "";
-  auto predictor = openPredictor(o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint,
-                                 datasetHint, nullptr, o.precision);
-  if (!predictor) return reportError(predictor.error());
-  const model::PredictorInfo& info = (*predictor)->info();
-  const motion::JointSet& set = info.jointSet;
-  auto clipSet = motion::jointSetFor(clip->format);
-  if (!clipSet || clipSet->name != set.name) {
-    std::string gives =
-        clipSet ? clipSet->name
-                : "a BVH skeleton of " + std::to_string(clip->skeleton.jointCount()) + " joints";
-    return reportError(makeError(o.clip, 0, 0,
-                                 "checkpoint expects " + std::to_string(set.nodeCount()) +
-                                     " nodes (" + set.name + "); this clip gives " + gives,
-                                 "use a checkpoint trained on this clip's dataset"));
-  }
-  motion::FkOptions fk;
-  fk.zeroRoot = true;
-  fk.datasetRate = true;
-  motion::Positions all = motion::forwardKinematics(*clip, fk);
-  const int inN = info.spec.inputN, outN = info.spec.outputN;
-  int lastStart = all.frames - inN - outN;
-  if (o.start < 0 || o.start > lastStart)
-    return reportError(usageError(
-        "--start " + std::to_string(o.start) + " is outside the clip: at " +
-            std::to_string(int(info.fps)) + " fps it has " + std::to_string(all.frames) +
-            " frames, so the window (" + std::to_string(inN) + " observed + " +
-            std::to_string(outN) + " future) can start at 0 to " + std::to_string(lastStart),
-        "pick a start in that range"));
-  std::vector<float> observed(size_t(inN) * set.nodeCount()),
-      future(size_t(outN) * set.nodeCount());
-  for (int t = 0; t < inN; ++t)
-    for (size_t k = 0; k < set.used.size(); ++k)
-      std::memcpy(&observed[size_t(t) * set.nodeCount() + 3 * k], all.at(o.start + t, set.used[k]),
-                  3 * sizeof(float));
-  (*predictor)->predictNodes(observed.data(), 1, future.data());
-  motion::Positions truth, predicted;
-  truth.resize(outN, all.joints);
-  predicted.resize(outN, all.joints);
-  truth.fps = predicted.fps = info.fps;
-  for (int t = 0; t < outN; ++t) {
-    int frame = o.start + inN + t;
-    std::memcpy(truth.at(t, 0), all.at(frame, 0), sizeof(float) * 3 * all.joints);
-    std::memcpy(predicted.at(t, 0), all.at(frame, 0), sizeof(float) * 3 * all.joints);
-    model::scatterNodes(set, &future[size_t(t) * set.nodeCount()], predicted.at(t, 0));
-    truth.frameIndex[t] = predicted.frameIndex[t] = frame;
-  }
-  std::vector<float> mpjpe = motion::mpjpePerFrame(predicted, truth);
-  if (o.json) {
-    nlohmann::json errors = nlohmann::json::array();
-    for (float e : mpjpe) errors.push_back(std::round(double(e) * 1e4) / 1e4);
-    std::cout << nlohmann::json{{"start", o.start},
-                                {"model", info.name},
-                                {"fps", info.fps},
-                                {"input_n", inN},
-                                {"frames", predicted.frameIndex},
-                                {"joint_names", clip->skeleton.names()},
-                                {"predicted_mm", framesJson(predicted)},
-                                {"ground_truth_mm", framesJson(truth)},
-                                {"mpjpe_mm", errors}}
-                     .dump()
-              << "\n";
-    return 0;
-  }
-  std::printf("%s on %s, observed frames %d-%d at %g fps\n", info.name.c_str(), o.clip.c_str(),
-              o.start, o.start + inN - 1, info.fps);
-  std::printf("  frame   ms   MPJPE (mm, %d joints)\n", all.joints);
-  for (int t = 0; t < outN; ++t)
-    std::printf("  %5d %5d   %.2f\n", predicted.frameIndex[t],
-                int(std::lround((t + 1) * 1000.0 / info.fps)), mpjpe[t]);
+  Session session;
+  if (Status s = openPredictSession(o, session); !s.ok()) return reportError(s.error());
+  std::shared_ptr<const Forecast> f = session.forecast(0, o.start);
+  if (o.json)
+    std::cout << predictJson(o, session, *f).dump() << "\n";
+  else
+    printPredictText(o, session, *f);
   return 0;
 }
 
