@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-# The PyTorch peer of bench_model: the same measurements on tests/reference/gcn_reference.py's
-# LtdGCN and DenseGCN (imported, not copied) under Debian's python3-torch, with the same data,
+# The PyTorch peer of bench_model: the same measurements on python/mocast_torch's LtdGCN and
+# DenseGCN (the package the C++ tests use as their reference; imported, not copied) under Debian's python3-torch, with the same data,
 # batches and thread count. One JSON object per measurement, the same fields as bench_model.
 #   model_peer.py --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
 import argparse
@@ -11,8 +11,9 @@ import time
 
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "reference"))
-import gcn_reference as ref  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from mocast_torch import dct as ref_dct, models as ref_models  # noqa: E402
+from mocast_torch.dct import ltd_loss  # noqa: E402
 
 CLIP_FRAMES = 1500
 ROLLING_BATCH = 256
@@ -63,15 +64,15 @@ def bench_one(args, arch, preset):
     spec = dict(arch=arch, hidden=256, num_stage=12, dropout=0.5, first_layer="bottleneck",
                 growth=128, leaky_slope=0.01, **p)
     torch.manual_seed(1)
-    model = ref.build(spec)
+    model = ref_models.build(spec)
     n, inn, outn = p["node_n"], p["input_n"], p["output_n"]
     seq = inn + outn
     clip = synthetic_clip(CLIP_FRAMES, n)
-    # DCT matrices made once, as LTD's training script does (ref.to_dct rebuilds them per call).
-    dct_m, idct_m = ref.get_dct_matrix(seq)
+    # DCT matrices made once, as LTD's training script does (dct.to_dct rebuilds them per call).
+    dct_m, idct_m = ref_dct.get_dct_matrix(seq)
     dct = torch.from_numpy(dct_m[:p["dct_n"]]).float()
     idct = torch.from_numpy(idct_m[:, :p["dct_n"]]).float()
-    pad = ref.pad_indices(inn, outn)
+    pad = ref_dct.pad_indices(inn, outn)
 
     def forward(observed):  # [B, inn, N] → trajectories [B, seq, N]
         coeffs = torch.matmul(dct, observed[:, pad]).transpose(1, 2)
@@ -93,7 +94,7 @@ def bench_one(args, arch, preset):
         observed = target[:, :inn]
 
         def step():
-            loss = ref.ltd_loss(forward(observed), target)
+            loss = ltd_loss(forward(observed), target)
             optimizer.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
