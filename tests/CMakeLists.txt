@@ -38,3 +38,4 @@ add_subdirectory(app)
 add_subdirectory(export)  # mocast export: GIF, glTF/GLB, BVH, PNG frames
 add_subdirectory(fuzz/replay)  # replays tests/fuzz/regressions (the fuzz targets: MOCAST_FUZZ)
 add_subdirectory(render)   # golden images and the viewer under Xvfb
+add_subdirectory(python)   # mocast_torch (python/): DDP training, eval and forecasts against mocast
