@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-# Turns the JSON lines of bench_model and bench/model_peer.py (all rounds of one scripts/bench
-# model run) into the table it prints and bench/results/model.json: medians over rounds per
+# Turns the JSON lines of bench_model, bench/model_peer.py and bench/ddp_bench.py (all rounds of
+# one scripts/bench model run) into the table it prints and bench/results/model.json: medians over rounds per
 # (threads, preset, arch, measure), mocast/PyTorch ratios, the issue 3 §6 targets and the machine.
 #   model_report.py RAW.jsonl --out bench/results/model.json [--rounds N --min-seconds S ...]
 import argparse
@@ -21,7 +21,10 @@ KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500",
          "rolling_1500_both", "rolling_1500_both_bf16",
          # BVH collection (bench_model --bvh-config; mocast only): its load, frames/s at 25 Hz,
          # and training on its real windows.
-         "bvh_load", "train_bvh_b16"]
+         "bvh_load", "train_bvh_b16",
+         # One capped epoch of a committed config (bench/ddp_bench.py): `mocast train` on T
+         # threads beside mocast_torch under torchrun, T gloo processes of one thread.
+         "train_epoch_ddp"]
 TARGET_TRAIN_RATIO = 2.0      # training samples/s >= 2x PyTorch
 TARGET_LATENCY_MS = 2.5       # eval latency at batch 1
 TARGET_ROLLING_S = 3.0        # every window of a 1,500-frame clip
@@ -35,8 +38,10 @@ def side(rs):
     cpu = [r["cpu_seconds"] for r in rs]
     med = statistics.median(seconds)
     samples = rs[0]["samples"]
+    known = None not in cpu  # mocast train's loop CPU time is not measured (ddp_bench.py)
     return {"seconds_median": med, "seconds_per_round": seconds,
-            "cpu_seconds_median": statistics.median(cpu), "cpu_seconds_per_round": cpu,
+            "cpu_seconds_median": statistics.median(cpu) if known else None,
+            "cpu_seconds_per_round": cpu,
             "iterations_per_round": [r["iterations"] for r in rs],
             "samples_per_s": samples / med, "ms": 1000 * med}
 
@@ -59,7 +64,8 @@ def rows(records):
                "speedup": p["seconds_median"] / m["seconds_median"] if m and p else None,
                # The same on process CPU time (all threads): what the work costs, without the
                # waits for a core that a loaded machine adds to the wall time.
-               "speedup_cpu": p["cpu_seconds_median"] / m["cpu_seconds_median"] if m and p else None}
+               "speedup_cpu": p["cpu_seconds_median"] / m["cpu_seconds_median"]
+               if m and p and p["cpu_seconds_median"] and m["cpu_seconds_median"] else None}
         out.append(row)
     for row in out:
         if row["arch"] == "both" and row["pytorch"] is None and row["mocast"]:
@@ -175,6 +181,7 @@ def print_table(result):
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--area", default="model", help="the area name in the JSON (model, model-ddp)")
     ap.add_argument("raw")
     ap.add_argument("--out", required=True)
     ap.add_argument("--rounds", type=int)
@@ -190,7 +197,7 @@ def main():
     machine = machine_info(args)
     machine.pop("node", None)
     result = {
-        "area": "model",
+        "area": args.area,
         "machine": machine,
         "method": {
             "rounds": args.rounds,
@@ -227,6 +234,15 @@ def main():
                       "has grown to a step's peak, steps fault fresh pages in), then calls until "
                       "min_seconds pass (at least 5/1 training steps at batch 16/256, 20/1 eval "
                       "calls at batch 1/256)",
+            "train_epoch_ddp": "bench/ddp_bench.py: one epoch of configs/train/cmu-ltd-3d-10-25.json "
+                               "capped at 1,024 windows (max_train_windows), batch 16, on T cores: "
+                               "mocast = `mocast train --threads T` (samples / training-loop time "
+                               "from its progress bar's final batch/s, 0.1 batch/s resolution; no "
+                               "CPU time); pytorch = mocast_torch under torchrun with T gloo "
+                               "processes of one thread each, --split-batch for T > 1 (so the same "
+                               "global batch 16 and the same steps; 8 windows per rank), loop time "
+                               "between barriers on rank 0; data loading, validation and the test "
+                               "eval left out on both sides",
             "rolling_1500_both": "with 2+ threads: both models at once, each on a thread of its own "
                                  "with half the threads (model/thread_budget.h), as the viewer "
                                  "forecasts; the rolling targets use it where measured, the "
