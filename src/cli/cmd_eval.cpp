@@ -169,164 +169,208 @@ void printRow(const TableWidths& w, const std::string& action, const std::string
   std::printf("\n");
 }
 
-int runEval(EvalOptions& o) {
-  setHeapUse(HeapUse::Batch);  // a batch command: batch after batch of tensors
+// The data folder's dataset and the protocol named by --protocol, which must suit it.
+Status checkDataAndProtocol(const EvalOptions& o, model::Dataset& dataset,
+                            model::Protocol& protocol) {
   if (o.protocol != "ltd8" && o.protocol != "hri256")
-    return reportError(usageError("--protocol must be ltd8 or hri256",
-                                  "ltd8: LearnTrajDep's 8 windows per action; hri256: 256"));
-  auto dataset = datasetOfFolder(o.data);
-  if (!dataset) return reportError(dataset.error());
-  std::string datasetName = model::datasetName(*dataset);
-  model::Protocol protocol = o.protocol == "ltd8" ? model::Protocol::Ltd8 : model::Protocol::Hri256;
+    return usageError("--protocol must be ltd8 or hri256",
+                      "ltd8: LearnTrajDep's 8 windows per action; hri256: 256");
+  protocol = o.protocol == "ltd8" ? model::Protocol::Ltd8 : model::Protocol::Hri256;
+  MOCAST_ASSIGN_OR_RETURN(dataset, datasetOfFolder(o.data));
+  if (dataset == model::Dataset::Bvh && protocol != model::Protocol::Ltd8)
+    return usageError("the hri256 protocol is defined for H3.6M only",
+                      "use --protocol ltd8 for BVH folders");
+  return okStatus();
+}
 
-  if (*dataset == model::Dataset::Bvh && protocol != model::Protocol::Ltd8)
-    return reportError(usageError("the hri256 protocol is defined for H3.6M only",
-                                  "use --protocol ltd8 for BVH folders"));
-  if (o.listWindows) {
-    auto set = *dataset == model::Dataset::Bvh
-                   ? bvhTestSet(o.data, o.checkpoints, motion::h36m22(), o.inputN)
-                   : model::buildTestSet(*dataset, o.data, protocol, o.inputN, 0);
-    if (!set) return reportError(set.error());
-    nlohmann::json windows = nlohmann::json::array();
+// --list-windows: the test windows the protocol draws, without any model.
+int listTestWindows(const EvalOptions& o, model::Dataset dataset, model::Protocol protocol) {
+  auto set = dataset == model::Dataset::Bvh
+                 ? bvhTestSet(o.data, o.checkpoints, motion::h36m22(), o.inputN)
+                 : model::buildTestSet(dataset, o.data, protocol, o.inputN, 0);
+  if (!set) return reportError(set.error());
+  if (!o.json) {
     for (const auto& w : set->windows)
-      windows.push_back({{"action", w.action},
-                         {"subaction", w.subaction},
-                         {"file", w.file},
-                         {"first_frame", w.firstFrame}});
-    if (o.json) {
-      std::cout << nlohmann::json{{"protocol", o.protocol},
-                                  {"dataset", datasetName},
-                                  {"input_n", o.inputN},
-                                  {"windows", windows},
-                                  {"incomplete_actions", set->incomplete}}
-                       .dump(1)
-                << "\n";
-    } else {
-      for (const auto& w : set->windows)
-        std::printf("%-18s %d %6d  %s\n", w.action.c_str(), w.subaction, w.firstFrame,
-                    w.file.c_str());
-      if (!set->incomplete.empty()) {
-        std::printf("incomplete (not evaluated):");
-        for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
-        std::printf("\n");
-      }
+      std::printf("%-18s %d %6d  %s\n", w.action.c_str(), w.subaction, w.firstFrame,
+                  w.file.c_str());
+    if (!set->incomplete.empty()) {
+      std::printf("incomplete (not evaluated):");
+      for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
+      std::printf("\n");
     }
     return 0;
   }
-  if (o.checkpoints.empty() && !o.zeroVelocity)
-    return reportError(
-        usageError("eval needs at least one --checkpoint or --zero-velocity",
-                   "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 "
-                   "--zero-velocity --data ../shared/data/cmu"));
-  if (o.threads > 0 && !o.checkpoints.empty()) {
-    auto api = modelApi();
-    if (!api) return reportError(api.error());
-    (*api)->setThreads(o.threads);
-  }
-  auto predictors = openPredictors(o.checkpoints, o.zeroVelocity, datasetName, o.precision);
-  if (!predictors) return reportError(predictors.error());
+  nlohmann::json windows = nlohmann::json::array();
+  for (const auto& w : set->windows)
+    windows.push_back({{"action", w.action},
+                       {"subaction", w.subaction},
+                       {"file", w.file},
+                       {"first_frame", w.firstFrame}});
+  std::cout << nlohmann::json{{"protocol", o.protocol},
+                              {"dataset", model::datasetName(dataset)},
+                              {"input_n", o.inputN},
+                              {"windows", windows},
+                              {"incomplete_actions", set->incomplete}}
+                   .dump(1)
+            << "\n";
+  return 0;
+}
+
+// Every model predicts the data's joint set (BVH: the first model's) and observes as many frames
+// as the others; returns them with that input length.
+Result<std::vector<model::Predictor*>> checkModels(
+    const std::vector<std::unique_ptr<model::Predictor>>& predictors, model::Dataset dataset,
+    int& inputN) {
   std::vector<model::Predictor*> models;
-  int inputN = -1;
-  for (auto& p : *predictors) {
+  inputN = -1;
+  for (const auto& p : predictors) {
     const auto& info = p->info();
-    std::string expected = *dataset == model::Dataset::H36m  ? "h36m-22"
-                           : *dataset == model::Dataset::Cmu ? "cmu-25"
+    const std::string where = info.checkpoint.empty() ? info.name : info.checkpoint;
+    const bool bvh = dataset == model::Dataset::Bvh;
+    std::string expected = dataset == model::Dataset::H36m ? "h36m-22"
+                           : dataset == model::Dataset::Cmu ? "cmu-25"
                            : models.empty() ? info.jointSet.name  // BVH: any set, one for all
                                             : models.front()->info().jointSet.name;
-    const bool same = *dataset == model::Dataset::Bvh && !models.empty()
+    const bool same = bvh && !models.empty()
                           ? motion::sameJointSet(info.jointSet, models.front()->info().jointSet)
                           : info.jointSet.name == expected;
-    if (!same && *dataset == model::Dataset::Bvh)
-      return reportError(makeError(
-          info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
-          "checkpoint predicts " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
-              info.jointSet.name + "), other joints than the first model's (" + expected + ")",
-          "evaluate models of one joint set together"));
+    const std::string nodes =
+        std::to_string(info.jointSet.nodeCount()) + " nodes (" + info.jointSet.name + ")";
+    if (!same && bvh)
+      return makeError(where, 0, 0,
+                       "checkpoint predicts " + nodes + ", other joints than the first model's (" +
+                           expected + ")",
+                       "evaluate models of one joint set together");
     if (!same)
-      return reportError(makeError(info.checkpoint.empty() ? info.name : info.checkpoint, 0, 0,
-                                   "checkpoint expects " +
-                                       std::to_string(info.jointSet.nodeCount()) + " nodes (" +
-                                       info.jointSet.name + "); this data gives " + expected,
-                                   "evaluate it on the dataset it was trained on"));
+      return makeError(where, 0, 0, "checkpoint expects " + nodes + "; this data gives " + expected,
+                       "evaluate it on the dataset it was trained on");
     if (inputN >= 0 && info.spec.inputN != inputN)
-      return reportError(usageError("models observe different numbers of frames (" +
-                                        std::to_string(inputN) + " and " +
-                                        std::to_string(info.spec.inputN) + ")",
-                                    "evaluate models with the same input_n together"));
+      return usageError("models observe different numbers of frames (" + std::to_string(inputN) +
+                            " and " + std::to_string(info.spec.inputN) + ")",
+                        "evaluate models with the same input_n together");
     inputN = info.spec.inputN;
     models.push_back(p.get());
   }
-  auto set = *dataset == model::Dataset::Bvh
-                 ? bvhTestSet(o.data, o.checkpoints, models.front()->info().jointSet, inputN)
-                 : model::buildTestSet(*dataset, o.data, protocol, inputN, 0);
-  if (!set) return reportError(set.error());
-  model::EvalTable table = model::evaluate(models, *set);
-  auto published = publishedRows(datasetName, o.protocol, table.horizonsMs, set->actions);
-  std::string note = "MPJPE in mm averaged over all " +
-                     std::to_string(models.front()->info().jointSet.skeletonJoints) +
-                     " skeleton joints (LearnTrajDep's convention); " +
-                     std::to_string(set->windows.size()) + " test windows";
-  // What the GCNs ran in (zero-velocity has no arithmetic to speak of).
-  model::Precision used = model::Precision::Float32;
-  for (const model::Predictor* m : models)
-    if (!m->info().checkpoint.empty()) used = m->info().precision;
-  if (used != model::Precision::Float32)
-    note += "; GCN matrix products in " + std::string(model::precisionName(used));
-  if (o.json) {
-    nlohmann::json rows = nlohmann::json::array(), pub = nlohmann::json::array();
-    for (const auto& r : table.rows)
-      rows.push_back({{"model", r.model},
-                      {"action", r.action},
-                      {"mpjpe_mm", valuesJson(r.mpjpe)},
-                      {"windows", r.windows}});
-    for (const auto& r : published)
-      pub.push_back({{"model", r.model}, {"action", r.action}, {"mpjpe_mm", valuesJson(r.mpjpe)}});
-    std::cout << nlohmann::json{{"protocol", o.protocol},
-                                {"dataset", datasetName},
-                                {"horizons_ms", table.horizonsMs},
-                                {"rows", rows},
-                                {"published", pub},
-                                {"actions", set->actions},
-                                {"incomplete_actions", set->incomplete},
-                                {"missing_files", set->missingFiles},
-                                {"precision", model::precisionName(used)},
-                                {"note", note}}
-                     .dump(1)
-              << "\n";
-    return 0;
-  }
-  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), datasetName.c_str(),
-              o.data.c_str(), note.c_str());
-  if (!set->incomplete.empty()) {
+  return models;
+}
+
+// What eval prints, in either form.
+struct EvalReport {
+  std::string dataset;
+  model::TestSet set;
+  model::EvalTable table;
+  std::vector<PublishedRow> published;
+  model::Precision precision = model::Precision::Float32;  // what the GCNs ran in
+  std::string note;
+};
+
+void printEvalJson(const EvalOptions& o, const EvalReport& r) {
+  nlohmann::json rows = nlohmann::json::array(), pub = nlohmann::json::array();
+  for (const auto& row : r.table.rows)
+    rows.push_back({{"model", row.model},
+                    {"action", row.action},
+                    {"mpjpe_mm", valuesJson(row.mpjpe)},
+                    {"windows", row.windows}});
+  for (const auto& row : r.published)
+    pub.push_back(
+        {{"model", row.model}, {"action", row.action}, {"mpjpe_mm", valuesJson(row.mpjpe)}});
+  std::cout << nlohmann::json{{"protocol", o.protocol},
+                              {"dataset", r.dataset},
+                              {"horizons_ms", r.table.horizonsMs},
+                              {"rows", rows},
+                              {"published", pub},
+                              {"actions", r.set.actions},
+                              {"incomplete_actions", r.set.incomplete},
+                              {"missing_files", r.set.missingFiles},
+                              {"precision", model::precisionName(r.precision)},
+                              {"note", r.note}}
+                   .dump(1)
+            << "\n";
+}
+
+void printEvalText(const EvalOptions& o, const EvalReport& r) {
+  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), r.dataset.c_str(),
+              o.data.c_str(), r.note.c_str());
+  if (!r.set.incomplete.empty()) {
     std::printf("not evaluated, files missing from the data:");
-    for (const auto& a : set->incomplete) std::printf(" %s", a.c_str());
+    for (const auto& a : r.set.incomplete) std::printf(" %s", a.c_str());
     std::printf(
-        "\n(averages below cover the %zu evaluated actions; compare them with the published 'same "
-        "actions' rows)\n",
-        set->actions.size());
+        "\n(averages below cover the %zu evaluated actions; compare them with the published "
+        "'same actions' rows)\n",
+        r.set.actions.size());
   }
-  std::vector<std::string> actions = set->actions;
+  std::vector<std::string> actions = r.set.actions;
   actions.push_back("average");
   // Published labels ("average (as published, all actions)"), BVH file stems and meta.json
   // names can be long.
   TableWidths widths;
   for (const auto& a : actions) widths.action = std::max(widths.action, int(a.size()));
-  for (const auto& r : published) {
-    widths.action = std::max(widths.action, int(r.action.size()));
-    widths.model = std::max(widths.model, int(r.model.size()));
+  for (const auto& row : r.published) {
+    widths.action = std::max(widths.action, int(row.action.size()));
+    widths.model = std::max(widths.model, int(row.model.size()));
   }
-  for (const auto& r : table.rows) widths.model = std::max(widths.model, int(r.model.size()));
+  for (const auto& row : r.table.rows) widths.model = std::max(widths.model, int(row.model.size()));
   std::printf("\n%-*s %-*s", widths.action, "action", widths.model, "model");
-  for (int ms : table.horizonsMs) std::printf(" %5dms", ms);
+  for (int ms : r.table.horizonsMs) std::printf(" %5dms", ms);
   std::printf("\n");
   for (const std::string& action : actions) {
-    for (const auto& r : table.rows)
-      if (r.action == action) printRow(widths, action, r.model, r.mpjpe);
-    for (const auto& r : published)
-      if (r.action == action || (action == "average" && r.action.rfind("average", 0) == 0))
-        printRow(widths, r.action, r.model, r.mpjpe);
+    for (const auto& row : r.table.rows)
+      if (row.action == action) printRow(widths, action, row.model, row.mpjpe);
+    for (const auto& row : r.published)
+      if (row.action == action || (action == "average" && row.action.rfind("average", 0) == 0))
+        printRow(widths, row.action, row.model, row.mpjpe);
     std::printf("\n");
   }
+}
+
+// The models named, checked, scored on the protocol's test set, beside the published rows.
+Result<EvalReport> evaluateModels(const EvalOptions& o, model::Dataset dataset,
+                                  model::Protocol protocol) {
+  if (o.threads > 0 && !o.checkpoints.empty()) {
+    MOCAST_ASSIGN_OR_RETURN(model::ModelApi * api, modelApi());
+    api->setThreads(o.threads);
+  }
+  EvalReport r;
+  r.dataset = model::datasetName(dataset);
+  MOCAST_ASSIGN_OR_RETURN(auto predictors,
+                          openPredictors(o.checkpoints, o.zeroVelocity, r.dataset, o.precision));
+  int inputN = 0;
+  MOCAST_ASSIGN_OR_RETURN(std::vector<model::Predictor*> models,
+                          checkModels(predictors, dataset, inputN));
+  MOCAST_ASSIGN_OR_RETURN(
+      r.set, dataset == model::Dataset::Bvh
+                 ? bvhTestSet(o.data, o.checkpoints, models.front()->info().jointSet, inputN)
+                 : model::buildTestSet(dataset, o.data, protocol, inputN, 0));
+  r.table = model::evaluate(models, r.set);
+  r.published = publishedRows(r.dataset, o.protocol, r.table.horizonsMs, r.set.actions);
+  r.note = "MPJPE in mm averaged over all " +
+           std::to_string(models.front()->info().jointSet.skeletonJoints) +
+           " skeleton joints (LearnTrajDep's convention); " + std::to_string(r.set.windows.size()) +
+           " test windows";
+  for (const model::Predictor* m : models)  // zero-velocity has no arithmetic to speak of
+    if (!m->info().checkpoint.empty()) r.precision = m->info().precision;
+  if (r.precision != model::Precision::Float32)
+    r.note += "; GCN matrix products in " + std::string(model::precisionName(r.precision));
+  return r;
+}
+
+int runEval(EvalOptions& o) {
+  setHeapUse(HeapUse::Batch);  // a batch command: batch after batch of tensors
+  model::Dataset dataset{};
+  model::Protocol protocol{};
+  if (Status s = checkDataAndProtocol(o, dataset, protocol); !s.ok()) return reportError(s.error());
+  if (o.listWindows) return listTestWindows(o, dataset, protocol);
+  if (o.checkpoints.empty() && !o.zeroVelocity)
+    return reportError(
+        usageError("eval needs at least one --checkpoint or --zero-velocity",
+                   "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 "
+                   "--zero-velocity --data ../shared/data/cmu"));
+  auto report = evaluateModels(o, dataset, protocol);
+  if (!report) return reportError(report.error());
+  if (o.json)
+    printEvalJson(o, *report);
+  else
+    printEvalText(o, *report);
   return 0;
 }
 

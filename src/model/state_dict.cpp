@@ -10,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <zip.h>
 
@@ -342,8 +343,9 @@ class Unpickler {
     return push(o);
   }
 
-  Status step(std::uint8_t op) {
-    using K = PyObj::Kind;
+  // Each group handles its opcodes (pickletools' names) and returns nothing for the others.
+  // PROTO, FRAME and STOP.
+  std::optional<Status> framingOp(std::uint8_t op) {
     switch (op) {
       case 0x80:
         if (!need(1)) return fail("truncated PROTO");
@@ -353,15 +355,17 @@ class Unpickler {
         if (!need(8)) return fail("truncated FRAME");
         p_ += 8;
         return okStatus();
-      case '}':
-        return push(make(K::Dict));
-      case ']':
-        return push(make(K::List));
-      case ')':
-        return push(make(K::Tuple));
-      case '(':
-        marks_.push_back(stack_.size());
+      case '.':
+        done_ = true;
         return okStatus();
+      default:
+        return std::nullopt;
+    }
+  }
+
+  // The memo: BINPUT, LONG_BINPUT, MEMOIZE, BINGET and LONG_BINGET.
+  std::optional<Status> memoOp(std::uint8_t op) {
+    switch (op) {
       case 'q':
         if (!need(1)) return fail("truncated BINPUT");
         return memoPut(readLE(1));
@@ -376,6 +380,98 @@ class Unpickler {
       case 'j':
         if (!need(4)) return fail("truncated LONG_BINGET");
         return memoGet(readLE(4));
+      default:
+        return std::nullopt;
+    }
+  }
+
+  // Dicts, lists and tuples: the empty ones, MARK and those built from the stack, APPEND(S)
+  // and SETITEM(S).
+  std::optional<Status> containerOp(std::uint8_t op) {
+    using K = PyObj::Kind;
+    switch (op) {
+      case '}':
+        return push(make(K::Dict));
+      case ']':
+        return push(make(K::List));
+      case ')':
+        return push(make(K::Tuple));
+      case '(':
+        marks_.push_back(stack_.size());
+        return okStatus();
+      case 't':
+      case 'l': {
+        auto items = popToMark();
+        if (!items) return items.error();
+        PyRef v = make(op == 't' ? K::Tuple : K::List);
+        v->items = std::move(*items);
+        return push(v);
+      }
+      case 'd': {
+        auto items = popToMark();
+        if (!items) return items.error();
+        if (items->size() % 2) return fail("odd DICT");
+        PyRef v = make(K::Dict);
+        for (size_t k = 0; k < items->size(); k += 2)
+          v->entries.push_back({(*items)[k], (*items)[k + 1]});
+        return push(v);
+      }
+      case 0x85:
+      case 0x86:
+      case 0x87: {
+        size_t n = size_t(op - 0x84);
+        PyRef v = make(K::Tuple);
+        v->items.resize(n);
+        for (size_t k = n; k-- > 0;) {
+          auto x = pop();
+          if (!x) return x.error();
+          v->items[k] = *x;
+        }
+        return push(v);
+      }
+      case 'a': {
+        auto x = pop();
+        if (!x) return x.error();
+        if (stack_.empty() || stack_.back()->kind != K::List) return fail("APPEND to a non-list");
+        stack_.back()->items.push_back(*x);
+        return okStatus();
+      }
+      case 'e': {
+        auto items = popToMark();
+        if (!items) return items.error();
+        if (stack_.empty() || stack_.back()->kind != K::List) return fail("APPENDS to a non-list");
+        for (auto& x : *items) stack_.back()->items.push_back(x);
+        return okStatus();
+      }
+      case 's': {
+        auto value = pop();
+        if (!value) return value.error();
+        auto key = pop();
+        if (!key) return key.error();
+        if (stack_.empty() || stack_.back()->kind != K::Dict) return fail("SETITEM on a non-dict");
+        stack_.back()->entries.push_back({*key, *value});
+        return okStatus();
+      }
+      case 'u': {
+        auto items = popToMark();
+        if (!items) return items.error();
+        if (items->size() % 2) return fail("odd SETITEMS");
+        if (stack_.empty()) return fail("SETITEMS on an empty stack");
+        PyRef target = stack_.back();
+        if (target->kind != K::Dict) return okStatus();  // e.g. an opaque object's state
+        for (size_t k = 0; k < items->size(); k += 2)
+          target->entries.push_back({(*items)[k], (*items)[k + 1]});
+        return okStatus();
+      }
+      default:
+        return std::nullopt;
+    }
+  }
+
+  // Strings, bytes, ints, floats, bools and None.
+  std::optional<Status> scalarOp(std::uint8_t op) {
+    using K = PyObj::Kind;
+    switch (op) {
       case 'X':
         return string(4, K::Str);
       case 0x8c:
@@ -392,40 +488,6 @@ class Unpickler {
         return string(4, K::Bytes);
       case 0x8e:
         return string(8, K::Bytes);
-      case 'c': {
-        auto module = line();
-        if (!module) return module.error();
-        auto name = line();
-        if (!name) return name.error();
-        PyRef g = make(K::Global);
-        g->s = *module + "." + *name;
-        return push(g);
-      }
-      case 0x93: {
-        auto name = pop();
-        if (!name) return name.error();
-        auto module = pop();
-        if (!module) return module.error();
-        PyRef g = make(K::Global);
-        g->s = (*module)->s + "." + (*name)->s;
-        return push(g);
-      }
-      case 'Q': {
-        auto pid = pop();
-        if (!pid) return pid.error();
-        const PyRef& t = *pid;
-        if (!t || t->kind != K::Tuple || t->items.size() < 5 || !t->items[1] ||
-            t->items[1]->kind != K::Global || !t->items[2] || t->items[2]->kind != K::Str ||
-            !t->items[4] || t->items[4]->kind != K::Int)
-          return fail("unsupported persistent id");
-        PyRef s = make(K::Storage);
-        if (!storageDType(t->items[1]->s, s->dtype))
-          return fail("unsupported storage type " + t->items[1]->s);
-        s->s = t->items[2]->s;
-        s->numel = t->items[4]->i;
-        if (s->numel < 0) return fail("negative storage size");
-        return push(s);
-      }
       case 'K': {
         if (!need(1)) return fail("truncated BININT1");
         PyRef v = make(K::Int);
@@ -492,69 +554,48 @@ class Unpickler {
       }
       case 'N':
         return push(make(K::None));
-      case 't':
-      case 'l': {
-        auto items = popToMark();
-        if (!items) return items.error();
-        PyRef v = make(op == 't' ? K::Tuple : K::List);
-        v->items = std::move(*items);
-        return push(v);
+      default:
+        return std::nullopt;
+    }
+  }
+
+  // GLOBAL, STACK_GLOBAL, BINPERSID (a tensor storage), REDUCE, NEWOBJ and BUILD.
+  std::optional<Status> objectOp(std::uint8_t op) {
+    using K = PyObj::Kind;
+    switch (op) {
+      case 'c': {
+        auto module = line();
+        if (!module) return module.error();
+        auto name = line();
+        if (!name) return name.error();
+        PyRef g = make(K::Global);
+        g->s = *module + "." + *name;
+        return push(g);
       }
-      case 'd': {
-        auto items = popToMark();
-        if (!items) return items.error();
-        if (items->size() % 2) return fail("odd DICT");
-        PyRef v = make(K::Dict);
-        for (size_t k = 0; k < items->size(); k += 2)
-          v->entries.push_back({(*items)[k], (*items)[k + 1]});
-        return push(v);
+      case 0x93: {
+        auto name = pop();
+        if (!name) return name.error();
+        auto module = pop();
+        if (!module) return module.error();
+        PyRef g = make(K::Global);
+        g->s = (*module)->s + "." + (*name)->s;
+        return push(g);
       }
-      case 0x85:
-      case 0x86:
-      case 0x87: {
-        size_t n = size_t(op - 0x84);
-        PyRef v = make(K::Tuple);
-        v->items.resize(n);
-        for (size_t k = n; k-- > 0;) {
-          auto x = pop();
-          if (!x) return x.error();
-          v->items[k] = *x;
-        }
-        return push(v);
-      }
-      case 'a': {
-        auto x = pop();
-        if (!x) return x.error();
-        if (stack_.empty() || stack_.back()->kind != K::List) return fail("APPEND to a non-list");
-        stack_.back()->items.push_back(*x);
-        return okStatus();
-      }
-      case 'e': {
-        auto items = popToMark();
-        if (!items) return items.error();
-        if (stack_.empty() || stack_.back()->kind != K::List) return fail("APPENDS to a non-list");
-        for (auto& x : *items) stack_.back()->items.push_back(x);
-        return okStatus();
-      }
-      case 's': {
-        auto value = pop();
-        if (!value) return value.error();
-        auto key = pop();
-        if (!key) return key.error();
-        if (stack_.empty() || stack_.back()->kind != K::Dict) return fail("SETITEM on a non-dict");
-        stack_.back()->entries.push_back({*key, *value});
-        return okStatus();
-      }
-      case 'u': {
-        auto items = popToMark();
-        if (!items) return items.error();
-        if (items->size() % 2) return fail("odd SETITEMS");
-        if (stack_.empty()) return fail("SETITEMS on an empty stack");
-        PyRef target = stack_.back();
-        if (target->kind != K::Dict) return okStatus();  // e.g. an opaque object's state
-        for (size_t k = 0; k < items->size(); k += 2)
-          target->entries.push_back({(*items)[k], (*items)[k + 1]});
-        return okStatus();
+      case 'Q': {
+        auto pid = pop();
+        if (!pid) return pid.error();
+        const PyRef& t = *pid;
+        if (!t || t->kind != K::Tuple || t->items.size() < 5 || !t->items[1] ||
+            t->items[1]->kind != K::Global || !t->items[2] || t->items[2]->kind != K::Str ||
+            !t->items[4] || t->items[4]->kind != K::Int)
+          return fail("unsupported persistent id");
+        PyRef s = make(K::Storage);
+        if (!storageDType(t->items[1]->s, s->dtype))
+          return fail("unsupported storage type " + t->items[1]->s);
+        s->s = t->items[2]->s;
+        s->numel = t->items[4]->i;
+        if (s->numel < 0) return fail("negative storage size");
+        return push(s);
       }
       case 'R': {
         auto args = pop();
@@ -578,6 +619,14 @@ class Unpickler {
         if (stack_.empty()) return fail("BUILD on an empty stack");
         return okStatus();
       }
+      default:
+        return std::nullopt;
+    }
+  }
+
+  // POP, POP_MARK and DUP.
+  std::optional<Status> stackOp(std::uint8_t op) {
+    switch (op) {
       case '0': {
         auto x = pop();
         if (!x) return x.error();
@@ -591,15 +640,19 @@ class Unpickler {
       case '2':
         if (stack_.empty()) return fail("DUP on an empty stack");
         return push(stack_.back());
-      case '.':
-        done_ = true;
-        return okStatus();
-      default: {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "0x%02x", op);
-        return fail(std::string("unsupported opcode ") + buf);
-      }
+      default:
+        return std::nullopt;
     }
+  }
+
+  // One opcode.
+  Status step(std::uint8_t op) {
+    for (auto group : {&Unpickler::framingOp, &Unpickler::memoOp, &Unpickler::containerOp,
+                       &Unpickler::scalarOp, &Unpickler::objectOp, &Unpickler::stackOp})
+      if (std::optional<Status> s = (this->*group)(op)) return *s;
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "0x%02x", op);
+    return fail(std::string("unsupported opcode ") + buf);
   }
 
   std::string_view d_;

@@ -107,9 +107,9 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
     if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info.jointSet));
   } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
-    if (!set || set->name != info.jointSet.name)
+    if (!set || set->name != info.jointSet.name)  // the clip gives the other joints
       return makeError(
-          source, 0, 0,
+          clip_->path, 0, 0,
           "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
               info.jointSet.name + "); this clip gives " +
               (set ? set->name

@@ -96,7 +96,7 @@ int keyCode(const std::string& k) {
 }
 }  // namespace
 
-void ViewerScript::step(Viewer& viewer) {
+void ViewerScript::recordFrameTimes() {
   stepTimes_.push_back(
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
   timespec cpu{};
@@ -105,121 +105,139 @@ void ViewerScript::step(Viewer& viewer) {
   if (stepTimes_.size() == 2)
     firstFrameUnix_ =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// A wait step holds the script until its condition holds, up to a time limit (not a frame count:
+// frames come faster or slower with the machine); running out is a failure.
+bool ViewerScript::stillWaiting(bool done, int limitSeconds, const std::string& what,
+                                const std::string& where) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!waiting_) waitSince_ = now, waiting_ = true;
+  if (!done && now - waitSince_ < std::chrono::seconds(limitSeconds)) return true;
+  waiting_ = false;
+  if (!done)
+    failures_.push_back(where + ": " + what + " took over " + std::to_string(limitSeconds) + " s");
+  return false;
+}
+
+bool ViewerScript::waitStepHolds(Viewer& viewer, const nlohmann::json& s,
+                                 const std::string& where) {
+  if (s.contains("wait_models"))
+    return stillWaiting(viewer.pendingModels() == 0, 300, "loading the models", where);
+  if (s.contains("wait_export")) {
+    const auto& w = s["wait_export"];
+    const bool running = viewer.lastExport().state == "running";
+    const bool enough = w.is_object() && viewer.exportWorker().done() >= w.value("done", 0);
+    if (stillWaiting(!running || enough, 300, "the export", where)) return true;
+    if (!running) exports_.push_back(exportJson(viewer.lastExport()));
+    return false;
+  }
+  if (s.contains("wait_forecasts"))
+    return stillWaiting(viewer.forecastProgress().finished(), 900, "the forecasts", where);
+  return false;
+}
+
+// Steps that act at once: open, command, export, set_*, toggle_track, screenshot.
+void ViewerScript::runActions(Viewer& viewer, const nlohmann::json& s, const std::string& where) {
+  if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());
+  if (s.contains("command")) {
+    if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>()))
+      c->run(viewer);
+    else
+      failures_.push_back(where + ": unknown command " + s["command"].dump());
+  }
+  if (s.contains("export")) {
+    if (std::string error = fillExportForm(viewer, s["export"]); !error.empty())
+      failures_.push_back(where + ": " + error);
+    else
+      viewer.startExport();
+  }
+  if (s.contains("cancel_export")) viewer.cancelExport();
+  if (s.contains("set_start")) viewer.session().setPredictionStart(s["set_start"].get<int>());
+  if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
+  if (s.contains("set_units")) {  // {"set_units": {"units": "mm", "up": ""}}, "" = detected
+    const auto& u = s["set_units"];
+    viewer.setClipUnits(u.value("units", std::string()), u.value("up", std::string()));
+  }
+  if (s.contains("toggle_track")) {
+    size_t i = s["toggle_track"].get<size_t>();
+    if (i < viewer.session().tracks().size())
+      viewer.session().tracks()[i].visible = !viewer.session().tracks()[i].visible;
+    else
+      failures_.push_back(where + ": no track " + std::to_string(i));
+  }
+  if (s.contains("screenshot")) viewer.requestScreenshot(s["screenshot"].get<std::string>());
+}
+
+void ViewerScript::checkExpectations(const Viewer& viewer, const nlohmann::json& e,
+                                     const std::string& where) {
+  auto fail = [&](const std::string& what) { failures_.push_back(where + ": " + what); };
+  const Session& session = viewer.session();
+  if (e.contains("layout") && e["layout"].get<std::string>() != viewer.settings().layout)
+    fail("layout is " + viewer.settings().layout);
+  if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat) fail("heat differs");
+  if (e.contains("tracks") && e["tracks"].get<size_t>() != session.tracks().size())
+    fail("tracks: " + std::to_string(session.tracks().size()));
+  if (e.contains("units") && e["units"].get<std::string>() != clipUnits(viewer))
+    fail("units are " + clipUnits(viewer));
+  if (e.contains("up") && e["up"].get<std::string>() != clipUp(viewer))
+    fail("up axis is " + clipUp(viewer));
+  if (e.contains("horizon") && e["horizon"].get<int>() != session.horizon())
+    fail("horizon is " + std::to_string(session.horizon()));
+  if (e.contains("start") && e["start"].get<int>() != session.predictionStart())
+    fail("prediction start is " + std::to_string(session.predictionStart()));
+  if (e.contains("playing") && e["playing"].get<bool>() != viewer.state().playing)
+    fail("playing differs");
+  if (e.contains("export_dialog") &&
+      e["export_dialog"].get<bool>() != viewer.state().exportDialogShown)
+    fail("the Export dialog is not as expected");
+  if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
+    fail("export is " + viewer.lastExport().state +
+         (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
+  if (e.contains("messages") && e["messages"].get<size_t>() != viewer.state().messages.size())
+    fail("messages: " + std::to_string(viewer.state().messages.size()));
+}
+
+// Steps that take frames: key, drag, scroll, frames, screenshot. True when this one does.
+bool ViewerScript::startInput(const nlohmann::json& s, const std::string& where) {
+  if (s.contains("key")) {
+    pressKey_ = keyCode(s["key"].get<std::string>());
+    if (!pressKey_) failures_.push_back(where + ": unknown key " + s["key"].dump());
+    shift_ = s.value("shift", false);
+    ctrl_ = s.value("ctrl", false);
+    waitFrames_ = 1;
+  } else if (s.contains("drag")) {
+    dragX_ = s["drag"][0].get<float>();
+    dragY_ = s["drag"][1].get<float>();
+    dragFrames_ = 6;
+    waitFrames_ = 7;
+  } else if (s.contains("scroll")) {
+    scroll_ = s["scroll"].get<float>();
+    waitFrames_ = 1;
+  } else if (s.contains("frames")) {
+    waitFrames_ = s["frames"].get<int>();
+  } else if (s.contains("screenshot")) {
+    waitFrames_ = 1;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void ViewerScript::step(Viewer& viewer) {
+  recordFrameTimes();
   if (waitFrames_ > 0) {
     --waitFrames_;
     return;
   }
   while (next_ < steps_.size()) {
     const nlohmann::json& s = steps_[next_];
-    std::string where = path_ + " step " + std::to_string(next_ + 1);
-    // A wait step holds the script until its condition holds, up to a time limit (not a frame
-    // count: frames come faster or slower with the machine); running out is a failure.
-    auto stillWaiting = [&](bool done, int limitSeconds, const char* what) {
-      const auto now = std::chrono::steady_clock::now();
-      if (!waiting_) waitSince_ = now, waiting_ = true;
-      if (!done && now - waitSince_ < std::chrono::seconds(limitSeconds)) return true;
-      waiting_ = false;
-      if (!done)
-        failures_.push_back(where + ": " + what + " took over " + std::to_string(limitSeconds) +
-                            " s");
-      return false;
-    };
-    if (s.contains("wait_models")) {
-      if (stillWaiting(viewer.pendingModels() == 0, 300, "loading the models")) return;
-    } else if (s.contains("wait_export")) {
-      const auto& w = s["wait_export"];
-      const bool running = viewer.lastExport().state == "running";
-      const bool enough = w.is_object() && viewer.exportWorker().done() >= w.value("done", 0);
-      if (stillWaiting(!running || enough, 300, "the export")) return;
-      if (!running) exports_.push_back(exportJson(viewer.lastExport()));
-    } else if (s.contains("wait_forecasts")) {
-      if (stillWaiting(viewer.forecastProgress().finished(), 900, "the forecasts")) return;
-    }
+    const std::string where = path_ + " step " + std::to_string(next_ + 1);
+    if (waitStepHolds(viewer, s, where)) return;
     ++next_;
-    if (s.contains("open")) viewer.openPath(s["open"].get<std::string>());
-    if (s.contains("command")) {
-      if (const ViewerCommand* c = findViewerCommand(s["command"].get<std::string>()))
-        c->run(viewer);
-      else
-        failures_.push_back(where + ": unknown command " + s["command"].dump());
-    }
-    if (s.contains("export")) {
-      if (std::string error = fillExportForm(viewer, s["export"]); !error.empty())
-        failures_.push_back(where + ": " + error);
-      else
-        viewer.startExport();
-    }
-    if (s.contains("cancel_export")) viewer.cancelExport();
-    if (s.contains("set_start")) viewer.session().setPredictionStart(s["set_start"].get<int>());
-    if (s.contains("set_horizon")) viewer.session().setHorizon(s["set_horizon"].get<int>());
-    if (s.contains("set_units")) {  // {"set_units": {"units": "mm", "up": ""}}, "" = detected
-      const auto& u = s["set_units"];
-      viewer.setClipUnits(u.value("units", std::string()), u.value("up", std::string()));
-    }
-    if (s.contains("toggle_track")) {
-      size_t i = s["toggle_track"].get<size_t>();
-      if (i < viewer.session().tracks().size())
-        viewer.session().tracks()[i].visible = !viewer.session().tracks()[i].visible;
-      else
-        failures_.push_back(where + ": no track " + std::to_string(i));
-    }
-    if (s.contains("screenshot")) viewer.requestScreenshot(s["screenshot"].get<std::string>());
-    if (s.contains("expect")) {
-      const auto& e = s["expect"];
-      auto fail = [&](const std::string& what) { failures_.push_back(where + ": " + what); };
-      if (e.contains("layout") && e["layout"].get<std::string>() != viewer.settings().layout)
-        fail("layout is " + viewer.settings().layout);
-      if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat)
-        fail("heat differs");
-      if (e.contains("tracks") && e["tracks"].get<size_t>() != viewer.session().tracks().size())
-        fail("tracks: " + std::to_string(viewer.session().tracks().size()));
-      if (e.contains("units") && e["units"].get<std::string>() != clipUnits(viewer))
-        fail("units are " + clipUnits(viewer));
-      if (e.contains("up") && e["up"].get<std::string>() != clipUp(viewer))
-        fail("up axis is " + clipUp(viewer));
-      if (e.contains("horizon") && e["horizon"].get<int>() != viewer.session().horizon())
-        fail("horizon is " + std::to_string(viewer.session().horizon()));
-      if (e.contains("start") && e["start"].get<int>() != viewer.session().predictionStart())
-        fail("prediction start is " + std::to_string(viewer.session().predictionStart()));
-      if (e.contains("playing") && e["playing"].get<bool>() != viewer.state().playing)
-        fail("playing differs");
-      if (e.contains("export_dialog") &&
-          e["export_dialog"].get<bool>() != viewer.state().exportDialogShown)
-        fail("the Export dialog is not as expected");
-      if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
-        fail("export is " + viewer.lastExport().state +
-             (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
-      if (e.contains("messages") && e["messages"].get<size_t>() != viewer.state().messages.size())
-        fail("messages: " + std::to_string(viewer.state().messages.size()));
-    }
-    if (s.contains("key")) {
-      pressKey_ = keyCode(s["key"].get<std::string>());
-      if (!pressKey_) failures_.push_back(where + ": unknown key " + s["key"].dump());
-      shift_ = s.value("shift", false);
-      ctrl_ = s.value("ctrl", false);
-      waitFrames_ = 1;
-      return;
-    }
-    if (s.contains("drag")) {
-      dragX_ = s["drag"][0].get<float>();
-      dragY_ = s["drag"][1].get<float>();
-      dragFrames_ = 6;
-      waitFrames_ = 7;
-      return;
-    }
-    if (s.contains("scroll")) {
-      scroll_ = s["scroll"].get<float>();
-      waitFrames_ = 1;
-      return;
-    }
-    if (s.contains("frames")) {
-      waitFrames_ = s["frames"].get<int>();
-      return;
-    }
-    if (s.contains("screenshot")) {
-      waitFrames_ = 1;
-      return;
-    }
+    runActions(viewer, s, where);
+    if (s.contains("expect")) checkExpectations(viewer, s["expect"], where);
+    if (startInput(s, where)) return;
   }
 }
 

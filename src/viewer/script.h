@@ -41,6 +41,15 @@ class ViewerScript {
   int report(Viewer& viewer, const std::string& path);
 
  private:
+  void recordFrameTimes();
+  bool stillWaiting(bool done, int limitSeconds, const std::string& what,
+                    const std::string& where);
+  bool waitStepHolds(Viewer& viewer, const nlohmann::json& step, const std::string& where);
+  void runActions(Viewer& viewer, const nlohmann::json& step, const std::string& where);
+  void checkExpectations(const Viewer& viewer, const nlohmann::json& expect,
+                         const std::string& where);
+  bool startInput(const nlohmann::json& step, const std::string& where);
+
   std::string path_;
   nlohmann::json steps_;
   size_t next_ = 0;
