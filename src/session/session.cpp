@@ -128,12 +128,10 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
   t.name = info.name;
   t.source = source;
   t.predictor = std::move(predictor);
-  tracks_.push_back(std::move(t));
-  predictorMutex_.push_back(std::make_shared<std::mutex>());
+  t.predictorMutex_ = std::make_shared<std::mutex>();
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  cache_.emplace_back(size_t(std::max(0, lastStart() + 1)));
-  rolling_.emplace_back(size_t(std::max(0, lastStart() + 1)), std::nanf(""));
-  resident_.push_back(0);
+  tracks_.push_back(std::move(t));
+  clearForecasts(tracks_.back());
   horizon_ = std::clamp(horizon_, 1, outputN());
   windowStart_ = std::clamp(windowStart_.load(), 0, lastStart());
   return okStatus();
@@ -143,29 +141,25 @@ void Session::removeTrack(size_t index) {
   if (index >= tracks_.size()) return;
   std::lock_guard<std::mutex> lock(cacheMutex_);
   tracks_.erase(tracks_.begin() + long(index));
-  cache_.erase(cache_.begin() + long(index));
-  rolling_.erase(rolling_.begin() + long(index));
-  resident_.erase(resident_.begin() + long(index));
-  predictorMutex_.erase(predictorMutex_.begin() + long(index));
 }
 
 std::unique_ptr<Session> Session::snapshot() const {
   auto s = std::make_unique<Session>();
   if (clip_) s->clip_ = std::make_unique<motion::Clip>(*clip_);
+  s->mapping_ = mapping_;
+  s->mapped_ = mapped_;  // a BVH clip's forecasts go through the same map
   s->truth_ = truth_;
   s->parents_ = parents_;
   s->jointNames_ = jointNames_;
   s->floorY_ = floorY_;
   s->hiddenJoints_ = hiddenJoints_;
   s->followJoint_ = followJoint_;
-  s->tracks_ = tracks_;
-  s->predictorMutex_ = predictorMutex_;
   s->windowStart_ = windowStart_.load();
   s->horizon_ = horizon_;
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  s->cache_ = cache_;  // forecasts are immutable once made: sharing the pointers is safe
-  s->rolling_ = rolling_;
-  s->resident_ = resident_;
+  // The predictors and their locks are shared; forecasts are immutable once made, so sharing
+  // the cached pointers is safe too.
+  s->tracks_ = tracks_;
   return s;
 }
 
@@ -214,22 +208,28 @@ void Session::setHorizon(int h) {
 
 void Session::resetCache() {
   std::lock_guard<std::mutex> lock(cacheMutex_);
+  for (Track& t : tracks_) clearForecasts(t);
+}
+
+void Session::clearForecasts(Track& t) const {
   const size_t starts = size_t(std::max(0, lastStart() + 1));
-  cache_.assign(tracks_.size(), std::vector<std::shared_ptr<const Forecast>>(starts));
-  rolling_.assign(tracks_.size(), std::vector<float>(starts, std::nanf("")));
-  resident_.assign(tracks_.size(), 0);
+  t.cache_.assign(starts, nullptr);
+  t.rolling_.assign(starts, std::nanf(""));
+  t.resident_ = 0;
 }
 
 std::shared_ptr<const Forecast> Session::cachedForecast(size_t track, int start) const {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  if (track >= cache_.size() || start < 0 || size_t(start) >= cache_[track].size()) return nullptr;
-  return cache_[track][size_t(start)];
+  if (track >= tracks_.size() || start < 0 || size_t(start) >= tracks_[track].cache_.size())
+    return nullptr;
+  return tracks_[track].cache_[size_t(start)];
 }
 
 bool Session::isComputed(size_t track, int start) const {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  return track < rolling_.size() && start >= 0 && size_t(start) < rolling_[track].size() &&
-         !std::isnan(rolling_[track][size_t(start)]);
+  if (track >= tracks_.size() || start < 0) return false;
+  const std::vector<float>& rolling = tracks_[track].rolling_;
+  return size_t(start) < rolling.size() && !std::isnan(rolling[size_t(start)]);
 }
 
 std::shared_ptr<const Forecast> Session::forecast(size_t track, int start) {
@@ -257,7 +257,7 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts, bool ke
         std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
                     truth_.at(starts[b] + t, set.used[k]), 3 * sizeof(float));
   {
-    std::lock_guard<std::mutex> lock(*predictorMutex_[track]);
+    std::lock_guard<std::mutex> lock(*tracks_[track].predictorMutex_);
     p.predictNodes(in.data(), batch, out.data());
   }
   std::vector<std::shared_ptr<const Forecast>> made;
@@ -284,34 +284,35 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts, bool ke
 void Session::store(size_t track, const std::vector<int>& starts,
                     const std::vector<std::shared_ptr<const Forecast>>& made, bool keep) {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  if (track >= cache_.size()) return;
-  std::vector<std::shared_ptr<const Forecast>>& cache = cache_[track];
+  if (track >= tracks_.size()) return;
+  Track& record = tracks_[track];
+  std::vector<std::shared_ptr<const Forecast>>& cache = record.cache_;
   const int here = windowStart_.load(), radius = kResidentForecasts / 2;
   for (size_t b = 0; b < made.size(); ++b) {
     const size_t s = size_t(starts[b]);
     if (s >= cache.size()) continue;
     double sum = 0;
     for (float e : made[b]->mpjpe) sum += e;
-    rolling_[track][s] =
+    record.rolling_[s] =
         made[b]->mpjpe.empty() ? std::nanf("") : float(sum / made[b]->mpjpe.size());
     // The current window is always kept: it is what the caller is about to show.
     if (!keep && std::abs(int(s) - here) > radius && int(s) != here) continue;
-    if (!cache[s]) ++resident_[track];
+    if (!cache[s]) ++record.resident_;
     cache[s] = made[b];
   }
-  if (resident_[track] <= kResidentForecasts) return;
+  if (record.resident_ <= kResidentForecasts) return;
   auto justMade = [&](size_t s) {
     return keep && std::find(starts.begin(), starts.end(), int(s)) != starts.end();
   };
   for (size_t s = 0; s < cache.size(); ++s)
     if (cache[s] && std::abs(int(s) - here) > radius && !justMade(s))
-      cache[s].reset(), --resident_[track];
+      cache[s].reset(), --record.resident_;
 }
 
 std::vector<float> Session::rollingError(size_t track) const {
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  if (track >= rolling_.size()) return {};
-  return rolling_[track];
+  if (track >= tracks_.size()) return {};
+  return tracks_[track].rolling_;
 }
 
 namespace {

@@ -32,12 +32,22 @@ struct Forecast {
   std::vector<float> mpjpe;     // per predicted frame, averaged over every skeleton joint
 };
 
+class Session;
+
 struct Track {
   std::string name;    // meta.json name, or "zero-velocity"
   std::string source;  // checkpoint folder, or "zero-velocity"
   glm::vec4 color{1.0f};
   bool visible = true;
   std::shared_ptr<model::Predictor> predictor;
+
+ private:
+  friend class Session;
+  // The session's record of this track's forecasts, read and written under its cache lock.
+  std::vector<std::shared_ptr<const Forecast>> cache_;  // [start]; null: evicted or not made
+  std::vector<float> rolling_;  // [start]: mean error over the horizon, NaN until made
+  int resident_ = 0;            // non-null entries of cache_
+  std::shared_ptr<std::mutex> predictorMutex_;  // one call of the model at a time, snapshots too
 };
 
 // How Session::computeAll spreads the tracks over threads: `count` threads take the next track
@@ -131,6 +141,8 @@ class Session {
   // `keep`: cache all of these, however far from the current start (asked for on demand).
   void computeBatch(size_t track, const std::vector<int>& starts, bool keep);
   void computeMappedBatch(size_t track, const std::vector<int>& starts, bool keep);
+  // Empty forecast records for every window start of the clip.
+  void clearForecasts(Track& track) const;
   // Records the rolling errors of `made` (one per start), caches those near the current start
   // (or all, with `keep`), and evicts the ones farthest from it beyond kResidentForecasts.
   void store(size_t track, const std::vector<int>& starts,
@@ -152,11 +164,7 @@ class Session {
   std::vector<Track> tracks_;
   std::atomic<int> windowStart_{0};  // read by the forecasting thread
   int horizon_ = 1;
-  mutable std::mutex cacheMutex_;
-  std::vector<std::vector<std::shared_ptr<const Forecast>>> cache_;  // [track][start]
-  std::vector<std::vector<float>> rolling_;                          // [track][start]
-  std::vector<int> resident_;                                        // [track] cached count
-  std::vector<std::shared_ptr<std::mutex>> predictorMutex_;          // shared with snapshots
+  mutable std::mutex cacheMutex_;  // guards each track's forecast record
   std::vector<std::string> messages_;
 };
 

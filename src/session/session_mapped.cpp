@@ -37,7 +37,7 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, b
     }
   }
   {
-    std::lock_guard<std::mutex> lock(*predictorMutex_[track]);
+    std::lock_guard<std::mutex> lock(*tracks_[track].predictorMutex_);
     p.predictNodes(in.data(), batch, out.data());
   }
 

@@ -119,3 +119,26 @@ TEST(MappedSession, AStaticRootIsHiddenAndTheCameraFollowsThePelvis) {
 
 }  // namespace
 }  // namespace mocast::testing
+
+namespace mocast::testing {
+namespace {
+
+// The viewer's export forecasts on a snapshot: a window the original never computed must come
+// out of the snapshot through the same joint map, so equal to the original's own forecast.
+TEST(MappedSession, ASnapshotForecastsThroughTheSameMap) {
+  app::Session s;
+  ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai1_walk_normal_001.bvh").ok());
+  ASSERT_TRUE(
+      s.addTrack(app::openPredictor(app::kZeroVelocity, "h36m").value(), app::kZeroVelocity).ok());
+  std::unique_ptr<app::Session> copy = s.snapshot();
+  ASSERT_NE(copy->mapped(), nullptr);
+  const int start = s.lastStart() / 2;
+  auto made = copy->forecast(0, start), own = s.forecast(0, start);
+  ASSERT_TRUE(made && own);
+  ASSERT_EQ(made->predicted.xyz.size(), own->predicted.xyz.size());
+  for (size_t i = 0; i < own->predicted.xyz.size(); ++i)
+    ASSERT_EQ(made->predicted.xyz[i], own->predicted.xyz[i]) << i;
+}
+
+}  // namespace
+}  // namespace mocast::testing
