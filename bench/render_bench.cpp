@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const std::string& m : models) {
-    auto p = app::openPredictor(m, dataset);
+    auto p = app::openPredictor(m, model::kDatasetNames.parse(dataset).value_or(model::Dataset::Cmu));
     if (!p) {
       std::fprintf(stderr, "%s\n", p.error().format().c_str());
       return 1;

@@ -53,13 +53,11 @@ Result<motion::LoadOptions> ClipOptions::toLoadOptions() const {
   if (sourceFps < 0 || sourceFps > 10000)
     return usageError("--source-fps must be between 0 and 10000", "e.g. --source-fps 120");
   o.fps = sourceFps;
-  if (nonRootPositions == "replace")
-    o.nonRootPositions = motion::NonRootPositions::Replace;
-  else if (nonRootPositions == "add")
-    o.nonRootPositions = motion::NonRootPositions::Add;
-  else
-    return usageError("--non-root-positions must be replace or add",
+  auto positions = motion::kNonRootPositionsNames.parse(nonRootPositions);
+  if (!positions)
+    return usageError("--non-root-positions must be " + motion::kNonRootPositionsNames.choices(),
                       "e.g. --non-root-positions add");
+  o.nonRootPositions = *positions;
   if (skipFrames < 0) return usageError("--skip-frames must be 0 or more", "e.g. --skip-frames 1");
   o.skipFrames = skipFrames;
   return o;

@@ -256,7 +256,7 @@ Result<std::vector<model::Predictor*>> checkModels(
 
 // What eval prints, in either form.
 struct EvalReport {
-  std::string dataset;
+  std::string dataset;  // its name
   model::TestSet set;
   model::EvalTable table;
   std::vector<PublishedRow> published;
@@ -331,9 +331,9 @@ Result<EvalReport> evaluateModels(const EvalOptions& o, model::Dataset dataset,
     api->setThreads(o.threads);
   }
   EvalReport r;
-  r.dataset = model::datasetName(dataset);
+  r.dataset = std::string(model::datasetName(dataset));
   MOCAST_ASSIGN_OR_RETURN(auto predictors,
-                          openPredictors(o.checkpoints, o.zeroVelocity, r.dataset, o.precision));
+                          openPredictors(o.checkpoints, o.zeroVelocity, dataset, o.precision));
   int inputN = 0;
   MOCAST_ASSIGN_OR_RETURN(std::vector<model::Predictor*> models,
                           checkModels(predictors, dataset, inputN));

@@ -46,7 +46,7 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
   if (clip.empty()) return reportError(usageError("no clip to show", "name a clip file"));
   if (Status s = session.openClip(clip, options.load, options.mapping); !s.ok())
     return reportError(s.error());
-  std::string hint = datasetHint(session.clip().format);
+  const model::Dataset hint = datasetHint(session.clip().format);
   auto models = openPredictors(checkpoints, true, hint, options.precision);
   if (!models) return reportError(models.error());
   int index = 0;
@@ -106,9 +106,9 @@ CommandRun setupViewCommand(CLI::App* cmd) {
     if (!mapping) return reportError(mapping.error());
     o->viewer.load = *load;
     o->viewer.mapping = *mapping;
-    if (o->settings.layout != "overlay" && o->settings.layout != "side-by-side")
-      return reportError(
-          usageError("--layout must be overlay or side-by-side", "e.g. --layout side-by-side"));
+    if (!kLayoutNames.parse(o->settings.layout))
+      return reportError(usageError("--layout must be " + kLayoutNames.choices(),
+                                    "e.g. --layout side-by-side"));
     auto precision = model::parsePrecision(o->settings.precision);
     if (!precision)
       return reportError(usageError("--precision must be auto, float32 or bfloat16",

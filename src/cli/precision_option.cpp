@@ -11,9 +11,11 @@ void addPrecisionOption(CLI::App* cmd, model::Precision& precision) {
          [&precision](const std::string& text) {
            precision = model::parsePrecision(text).value_or(precision);
          },
-         std::string(model::kPrecisionHelp) + " (default " + model::precisionName(precision) + ")")
+         std::string(model::kPrecisionHelp) + " (default " +
+             std::string(model::precisionName(precision)) + ")")
       ->check([](const std::string& text) {
-        return model::parsePrecision(text) ? std::string() : "must be auto, float32 or bfloat16";
+        return model::parsePrecision(text) ? std::string()
+                                           : "must be " + model::kPrecisionNames.choices();
       });
 }
 

@@ -48,7 +48,7 @@ Status ViewOptions::openSession(Session& session) const {
   auto mapping = clipOptions.toMappingOptions();
   if (!mapping) return mapping.error();
   MOCAST_TRY(session.openClip(clip, *load, *mapping));
-  std::string hint = datasetHint(session.clip().format);
+  const model::Dataset hint = datasetHint(session.clip().format);
   auto models = openPredictors(checkpoints, zeroVelocity, hint, precision);
   if (!models) return models.error();
   int index = 0;

@@ -9,12 +9,16 @@
 
 #include <glm/vec4.hpp>
 
+#include "base/enum_names.h"
 #include "session/session.h"
 #include "motion/positions.h"
 
 namespace mocast::app {
 
-enum class ExportRange { Window, Clip };
+enum class ExportRange { Window, Clip };  // the current window, or every frame of the clip
+inline constexpr EnumNames<ExportRange, 2> kExportRangeNames{{"window", "clip"}};
+static_assert(kExportRangeNames.size() == std::size_t(ExportRange::Clip) + 1,
+              "a name per ExportRange");
 
 struct ExportSequence {
   std::string name;    // "ground truth" or the model's name, as the legend shows it

@@ -285,7 +285,7 @@ Status writeGltf(const ExportFrames& frames, const std::vector<std::string>& joi
               {"source", meta.source},
               {"sourceFps", meta.sourceFps},
               {"fps", frames.fps},
-              {"range", frames.range == ExportRange::Window ? "window" : "clip"},
+              {"range", kExportRangeNames[frames.range]},
               {"windowStart", meta.windowStart},
               {"predictionStart", meta.predictionStart},
               {"inputN", meta.inputN},

@@ -190,29 +190,6 @@ Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& f
 
 }  // namespace
 
-std::optional<ExportFormat> parseExportFormat(const std::string& name) {
-  for (ExportFormat f : {ExportFormat::Gif, ExportFormat::Gltf, ExportFormat::Glb,
-                         ExportFormat::Bvh, ExportFormat::PngSeq})
-    if (name == exportFormatName(f)) return f;
-  return std::nullopt;
-}
-
-const char* exportFormatName(ExportFormat f) {
-  switch (f) {
-    case ExportFormat::Gif:
-      return "gif";
-    case ExportFormat::Gltf:
-      return "gltf";
-    case ExportFormat::Glb:
-      return "glb";
-    case ExportFormat::Bvh:
-      return "bvh";
-    case ExportFormat::PngSeq:
-      return "png-seq";
-  }
-  return "?";
-}
-
 std::vector<int> resampleFrames(int frames, double sourceFps, double fps) {
   std::vector<int> out;
   if (frames <= 0) return out;
@@ -260,7 +237,7 @@ Status checkExportRequest(const ExportRequest& r) {
   }
   if (r.out.empty()) return usageError("--out is empty", "name the file to write");
   if (want && fs::path(r.out).extension() != want)
-    return usageError(std::string("--format ") + exportFormatName(r.format) + " writes a " + want +
+    return usageError(std::string("--format ") + std::string(exportFormatName(r.format)) + " writes a " + want +
                           " file; --out is '" + r.out + "'",
                       std::string("e.g. --out forecast") + want);
   if (!std::isfinite(r.fps) || r.fps < 0 || r.fps > 100)

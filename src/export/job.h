@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.h"
 #include "export/frames.h"
 #include "scene/offscreen_frames.h"
 #include "scene/scene_builder.h"
@@ -17,9 +18,16 @@
 namespace mocast::app {
 
 enum class ExportFormat { Gif, Gltf, Glb, Bvh, PngSeq };
-
-std::optional<ExportFormat> parseExportFormat(const std::string& name);  // gif|gltf|glb|bvh|png-seq
-const char* exportFormatName(ExportFormat f);
+inline constexpr EnumNames<ExportFormat, 5> kExportFormatNames{
+    {"gif", "gltf", "glb", "bvh", "png-seq"}};
+static_assert(kExportFormatNames.size() == std::size_t(ExportFormat::PngSeq) + 1,
+              "a name per ExportFormat");
+inline std::string_view exportFormatName(ExportFormat f) {
+  return kExportFormatNames[f];
+}
+inline std::optional<ExportFormat> parseExportFormat(std::string_view name) {
+  return kExportFormatNames.parse(name);
+}
 
 struct ExportRequest {
   ExportFormat format = ExportFormat::Gif;

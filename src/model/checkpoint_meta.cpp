@@ -16,7 +16,7 @@ nlohmann::json metaToJson(const CheckpointMeta& m) {
   const ModelSpec& s = m.spec;
   nlohmann::json hyper = {{"hidden", s.hidden}, {"num_stage", s.numStage}, {"dropout", s.dropout}};
   if (s.arch == Arch::Dense) {
-    hyper["first_layer"] = s.firstLayer == DenseFirstLayer::Keep ? "keep" : "bottleneck";
+    hyper["first_layer"] = kDenseFirstLayerNames[s.firstLayer];
     hyper["growth"] = s.growth;
     hyper["leaky_slope"] = s.leakySlope;
   }
@@ -88,12 +88,9 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   std::string arch;
   MOCAST_TRY(r.get(j, "name", m.name, "must be a string"));
   MOCAST_TRY(r.get(j, "arch", arch, "must be a string"));
-  if (arch == "ltd")
-    m.spec.arch = Arch::Ltd;
-  else if (arch == "dense")
-    m.spec.arch = Arch::Dense;
-  else
-    return r.bad("arch", "is '" + arch + "'; expected ltd or dense");
+  std::optional<Arch> parsedArch = parseTrainableArch(arch);
+  if (!parsedArch) return r.bad("arch", "is '" + arch + "'; expected ltd or dense");
+  m.spec.arch = *parsedArch;
   MOCAST_TRY(r.get(j, "node_n", m.spec.nodeCount, "must be an integer"));
   MOCAST_TRY(r.get(j, "dct_n", m.spec.dctN, "must be an integer"));
   MOCAST_TRY(r.get(j, "input_n", m.spec.inputN, "must be an integer"));
@@ -108,12 +105,9 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   if (m.spec.arch == Arch::Dense) {
     std::string first;
     MOCAST_TRY(r.get(h, "first_layer", first, "must be a string"));
-    if (first == "keep")
-      m.spec.firstLayer = DenseFirstLayer::Keep;
-    else if (first == "bottleneck")
-      m.spec.firstLayer = DenseFirstLayer::Bottleneck;
-    else
-      return r.bad("hyper.first_layer", "must be keep or bottleneck");
+    std::optional<DenseFirstLayer> parsedFirst = kDenseFirstLayerNames.parse(first);
+    if (!parsedFirst) return r.bad("hyper.first_layer", "must be keep or bottleneck");
+    m.spec.firstLayer = *parsedFirst;
     MOCAST_TRY(r.get(h, "growth", m.spec.growth, "must be an integer"));
     MOCAST_TRY(r.get(h, "leaky_slope", m.spec.leakySlope, "must be a number"));
   }

@@ -11,10 +11,6 @@ namespace mocast::model {
 
 namespace fs = std::filesystem;
 
-std::string datasetName(Dataset d) {
-  return d == Dataset::H36m ? "h36m" : d == Dataset::Cmu ? "cmu" : "bvh";
-}
-
 const std::vector<std::string>& h36mActions() {
   static const std::vector<std::string> a = {
       "walking",     "eating",      "smoking", "discussion", "directions",

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.h"
 #include "motion/clip.h"
 #include "motion/positions.h"
 #include "base/result.h"
@@ -13,7 +14,11 @@
 namespace mocast::model {
 
 enum class Dataset { H36m, Cmu, Bvh };  // Bvh: a folder of BVH files (bvh_collection.h)
-std::string datasetName(Dataset d);
+inline constexpr EnumNames<Dataset, 3> kDatasetNames{{"h36m", "cmu", "bvh"}};
+static_assert(kDatasetNames.size() == std::size_t(Dataset::Bvh) + 1, "a name per Dataset");
+inline std::string_view datasetName(Dataset d) {
+  return kDatasetNames[d];
+}
 
 const std::vector<std::string>& h36mActions();  // LTD's order: walking, eating, smoking, ...
 const std::vector<std::string>& cmuActions();   // basketball, basketball_signal, ...

@@ -3,18 +3,6 @@
 
 namespace mocast::model {
 
-std::string archName(Arch a) {
-  switch (a) {
-    case Arch::Ltd:
-      return "ltd";
-    case Arch::Dense:
-      return "dense";
-    case Arch::ZeroVelocity:
-      return "zero-velocity";
-  }
-  return "?";
-}
-
 bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* dataset) {
   if (preset == "h36m-3d-10-10") {
     spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 10,

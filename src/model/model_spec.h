@@ -3,14 +3,32 @@
 // set it predicts. Stored in each checkpoint's meta.json and checked on load.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
+
+#include "base/enum_names.h"
 
 namespace mocast::model {
 
 enum class Arch { Ltd, Dense, ZeroVelocity };
-std::string archName(Arch a);  // "ltd", "dense", "zero-velocity"
+inline constexpr EnumNames<Arch, 3> kArchNames{{"ltd", "dense", "zero-velocity"}};
+static_assert(kArchNames.size() == std::size_t(Arch::ZeroVelocity) + 1, "a name per Arch");
+inline std::string_view archName(Arch a) {
+  return kArchNames[a];
+}
+
+// The architectures a checkpoint can hold (a config trains, import-pytorch reads): not
+// zero-velocity, which has no weights.
+inline std::optional<Arch> parseTrainableArch(std::string_view name) {
+  std::optional<Arch> a = kArchNames.parse(name);
+  return a == Arch::ZeroVelocity ? std::nullopt : a;
+}
 
 enum class DenseFirstLayer { Keep, Bottleneck };
+inline constexpr EnumNames<DenseFirstLayer, 2> kDenseFirstLayerNames{{"keep", "bottleneck"}};
+static_assert(kDenseFirstLayerNames.size() == std::size_t(DenseFirstLayer::Bottleneck) + 1,
+              "a name per DenseFirstLayer");
 
 struct ModelSpec {
   Arch arch = Arch::Ltd;

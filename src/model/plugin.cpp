@@ -11,6 +11,7 @@
 
 #include "model/gcn_predictor.h"
 #include "base/heap_policy.h"
+#include "base/user_error.h"
 #include "model/model_api.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
@@ -92,15 +93,12 @@ Result<std::string> convertLegacyFile(const std::string& file) {
 Status importPytorchFile(const ImportRequest& r) {
   ModelSpec spec;
   std::string dataset;
-  if (r.arch == "ltd")
-    spec.arch = Arch::Ltd;
-  else if (r.arch == "dense")
-    spec.arch = Arch::Dense;
-  else
-    return makeError("command-line", 1, 0, "--arch must be ltd or dense", "e.g. --arch ltd");
+  std::optional<Arch> arch = parseTrainableArch(r.arch);
+  if (!arch) return usageError("--arch must be ltd or dense", "e.g. --arch ltd");
+  spec.arch = *arch;
   if (!applyPreset(r.preset, spec, &dataset))
-    return makeError("command-line", 1, 0, "unknown --preset '" + r.preset + "'",
-                     "use h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
+    return usageError("unknown --preset '" + r.preset + "'",
+                      "use h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
   auto bytes = readWholeFile(r.file, size_t(2) << 30);
   if (!bytes) return bytes.error();
   std::string converted;

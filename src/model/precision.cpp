@@ -7,24 +7,6 @@
 
 namespace mocast::model {
 
-std::optional<Precision> parsePrecision(std::string_view text) {
-  for (Precision p : kAllPrecisions)
-    if (text == precisionName(p)) return p;
-  return std::nullopt;
-}
-
-const char* precisionName(Precision precision) {
-  switch (precision) {
-    case Precision::Auto:
-      return "auto";
-    case Precision::Float32:
-      return "float32";
-    case Precision::BFloat16:
-      return "bfloat16";
-  }
-  return "float32";
-}
-
 bool cpuHasNativeBfloat16() {
 #if defined(__x86_64__) || defined(__i386__)
   // __builtin_cpu_supports checks that the OS enabled the AVX-512 register state as well.

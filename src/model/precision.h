@@ -7,19 +7,25 @@
 #include <optional>
 #include <string_view>
 
+#include "base/enum_names.h"
+
 namespace mocast::model {
 
 enum class Precision { Auto, Float32, BFloat16 };
-inline constexpr Precision kAllPrecisions[] = {Precision::Auto, Precision::Float32,
-                                               Precision::BFloat16};
+// Exactly these spellings, for the flag, the settings file and errors.
+inline constexpr EnumNames<Precision, 3> kPrecisionNames{{"auto", "float32", "bfloat16"}};
+static_assert(kPrecisionNames.size() == std::size_t(Precision::BFloat16) + 1,
+              "a name per Precision");
+inline std::string_view precisionName(Precision precision) {
+  return kPrecisionNames[precision];
+}
+inline std::optional<Precision> parsePrecision(std::string_view text) {
+  return kPrecisionNames.parse(text);
+}
 
 inline constexpr const char* kPrecisionHelp =
     "model arithmetic: float32, bfloat16 (matrix products only) or auto (bfloat16 where the CPU "
     "has native bfloat16 dot products, AVX512_BF16)";
-
-// Exactly the names precisionName gives: one spelling for the flag, the settings file and errors.
-std::optional<Precision> parsePrecision(std::string_view text);
-const char* precisionName(Precision precision);  // "auto", "float32", "bfloat16"
 
 // AVX512_BF16 (CPUID leaf 7, sub-leaf 1, EAX bit 5) with the OS saving AVX-512 state.
 bool cpuHasNativeBfloat16();

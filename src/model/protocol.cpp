@@ -11,10 +11,6 @@ namespace {
 constexpr std::uint32_t kSeed = 1234567890;
 }
 
-std::string protocolName(Protocol p) {
-  return p == Protocol::Ltd8 ? "ltd8" : "hri256";
-}
-
 std::vector<int> h36mWindowStarts(int frames1, int frames2, int draws, int inputN) {
   NumpyRandomState rng(kSeed);
   std::vector<int> first, second;

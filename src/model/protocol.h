@@ -11,7 +11,11 @@
 namespace mocast::model {
 
 enum class Protocol { Ltd8, Hri256 };
-std::string protocolName(Protocol p);
+inline constexpr EnumNames<Protocol, 2> kProtocolNames{{"ltd8", "hri256"}};
+static_assert(kProtocolNames.size() == std::size_t(Protocol::Hri256) + 1, "a name per Protocol");
+inline std::string_view protocolName(Protocol p) {
+  return kProtocolNames[p];
+}
 
 struct TestWindow {
   std::string action;

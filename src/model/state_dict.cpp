@@ -18,32 +18,6 @@
 
 namespace mocast::model {
 
-std::string dtypeName(DType d) {
-  switch (d) {
-    case DType::Float32:
-      return "float32";
-    case DType::Float16:
-      return "float16";
-    case DType::Float64:
-      return "float64";
-    case DType::BFloat16:
-      return "bfloat16";
-    case DType::Int64:
-      return "int64";
-    case DType::Int32:
-      return "int32";
-    case DType::Int16:
-      return "int16";
-    case DType::Int8:
-      return "int8";
-    case DType::UInt8:
-      return "uint8";
-    case DType::Bool:
-      return "bool";
-  }
-  return "?";
-}
-
 std::int64_t TensorData::numel() const {
   std::int64_t n = 1;
   for (auto s : shape) n *= s;

@@ -60,22 +60,13 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
   c.source = j;
   try {
     c.name = j.value("name", std::string());
-    std::string arch = j.value("arch", std::string("ltd"));
-    if (arch == "ltd")
-      c.spec.arch = Arch::Ltd;
-    else if (arch == "dense")
-      c.spec.arch = Arch::Dense;
-    else
-      return bad("arch", "must be ltd or dense");
-    std::string dataset = j.value("dataset", std::string("h36m"));
-    if (dataset == "h36m")
-      c.dataset = Dataset::H36m;
-    else if (dataset == "cmu")
-      c.dataset = Dataset::Cmu;
-    else if (dataset == "bvh")
-      c.dataset = Dataset::Bvh;
-    else
-      return bad("dataset", "must be h36m, cmu or bvh");
+    std::optional<Arch> arch = parseTrainableArch(j.value("arch", std::string("ltd")));
+    if (!arch) return bad("arch", "must be ltd or dense");
+    c.spec.arch = *arch;
+    const std::string dataset = j.value("dataset", std::string("h36m"));
+    std::optional<Dataset> parsedDataset = kDatasetNames.parse(dataset);
+    if (!parsedDataset) return bad("dataset", "must be " + kDatasetNames.choices());
+    c.dataset = *parsedDataset;
     const bool bvh = c.dataset == Dataset::Bvh;
     for (const std::string& key : kBvhKeys)
       if (!bvh && j.contains(key)) return bad(key, "is for \"dataset\": \"bvh\" only");
@@ -114,13 +105,10 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
     c.spec.hidden = j.value("hidden", c.spec.hidden);
     c.spec.numStage = j.value("num_stage", c.spec.numStage);
     c.spec.dropout = j.value("dropout", c.spec.dropout);
-    std::string first = j.value("first_layer", std::string("bottleneck"));
-    if (first == "keep")
-      c.spec.firstLayer = DenseFirstLayer::Keep;
-    else if (first == "bottleneck")
-      c.spec.firstLayer = DenseFirstLayer::Bottleneck;
-    else
-      return bad("first_layer", "must be keep or bottleneck");
+    std::optional<DenseFirstLayer> first =
+        kDenseFirstLayerNames.parse(j.value("first_layer", std::string("bottleneck")));
+    if (!first) return bad("first_layer", "must be " + kDenseFirstLayerNames.choices());
+    c.spec.firstLayer = *first;
     c.spec.growth = j.value("growth", c.spec.growth);
     c.spec.leakySlope = j.value("leaky_slope", c.spec.leakySlope);
     c.lr = j.value("lr", c.lr);

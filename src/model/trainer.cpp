@@ -220,7 +220,7 @@ Status Trainer::chooseJointSet() {
 
 // The training and validation windows, and the test set the epochs are scored on.
 Status Trainer::loadData() {
-  std::fprintf(stderr, "loading %s data from %s ...\n", datasetName(config_.dataset).c_str(),
+  std::fprintf(stderr, "loading %s data from %s ...\n", std::string(datasetName(config_.dataset)).c_str(),
                config_.dataDir.c_str());
   if (config_.dataset == Dataset::Bvh) {
     const std::string dir =
@@ -299,7 +299,7 @@ void Trainer::printSummary() const {
   std::fprintf(stderr,
                "%s: %s, %lld parameters, %zu training windows from %d files, validation: %s (%zu "
                "windows), %d threads\n",
-               config_.name.c_str(), archName(config_.spec.arch).c_str(),
+               config_.name.c_str(), std::string(archName(config_.spec.arch)).c_str(),
                parameterCount(config_.spec), data_.train.size(), data_.trainFiles,
                data_.validationKind.c_str(), data_.validation.size(), config_.threads);
 }

@@ -38,13 +38,10 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+// The six BVH channel keywords, in any case (docs/viewer.md §2.8).
 bool parseChannelName(std::string_view s, Channel& out) {
-  static constexpr std::pair<std::string_view, Channel> kNames[] = {
-      {"Xposition", Channel::Xposition}, {"Yposition", Channel::Yposition},
-      {"Zposition", Channel::Zposition}, {"Xrotation", Channel::Xrotation},
-      {"Yrotation", Channel::Yrotation}, {"Zrotation", Channel::Zrotation}};
-  for (auto& [name, c] : kNames)
-    if (iequals(s, name)) return out = c, true;
+  for (Channel c : kChannelNames.values())
+    if (c <= Channel::Zrotation && iequals(s, channelName(c))) return out = c, true;
   return false;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.h"
 #include "base/result.h"
 #include "motion/skeleton.h"
 #include "motion/units.h"
@@ -13,7 +14,11 @@
 namespace mocast::motion {
 
 enum class Format { Bvh, H36m, Cmu };
-std::string_view formatName(Format f);  // "bvh", "h36m", "cmu"
+inline constexpr EnumNames<Format, 3> kFormatNames{{"bvh", "h36m", "cmu"}};
+static_assert(kFormatNames.size() == std::size_t(Format::Cmu) + 1, "a name per Format");
+inline std::string_view formatName(Format f) {
+  return kFormatNames[f];
+}
 
 struct Warning {
   int line = 0;  // 1-based line in the source file, 0 when it concerns the whole file

@@ -5,18 +5,6 @@
 
 namespace mocast::motion {
 
-std::string_view formatName(Format f) {
-  switch (f) {
-    case Format::Bvh:
-      return "bvh";
-    case Format::H36m:
-      return "h36m";
-    case Format::Cmu:
-      return "cmu";
-  }
-  return "?";
-}
-
 void finishClip(Clip& clip, const LoadOptions& options) {
   if (options.fps > 0) {
     clip.fps = options.fps;

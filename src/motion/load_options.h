@@ -4,11 +4,15 @@
 
 #include <optional>
 
+#include "base/enum_names.h"
 #include "motion/units.h"
 
 namespace mocast::motion {
 
 enum class NonRootPositions { Replace, Add };  // Replace: the channel replaces that OFFSET value
+inline constexpr EnumNames<NonRootPositions, 2> kNonRootPositionsNames{{"replace", "add"}};
+static_assert(kNonRootPositionsNames.size() == std::size_t(NonRootPositions::Add) + 1,
+              "a name per NonRootPositions");
 
 struct LoadOptions {
   NonRootPositions nonRootPositions = NonRootPositions::Replace;

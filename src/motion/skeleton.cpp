@@ -3,30 +3,6 @@
 
 namespace mocast::motion {
 
-std::string_view channelName(Channel c) {
-  switch (c) {
-    case Channel::Xposition:
-      return "Xposition";
-    case Channel::Yposition:
-      return "Yposition";
-    case Channel::Zposition:
-      return "Zposition";
-    case Channel::Xrotation:
-      return "Xrotation";
-    case Channel::Yrotation:
-      return "Yrotation";
-    case Channel::Zrotation:
-      return "Zrotation";
-    case Channel::ExpmapX:
-      return "Xexpmap";
-    case Channel::ExpmapY:
-      return "Yexpmap";
-    case Channel::ExpmapZ:
-      return "Zexpmap";
-  }
-  return "?";
-}
-
 int Skeleton::find(std::string_view name) const {
   for (int i = 0; i < jointCount(); ++i)
     if (joints[i].name == name) return i;

@@ -10,6 +10,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "base/enum_names.h"
+
 namespace mocast::motion {
 
 enum class Channel : std::uint8_t {
@@ -24,7 +26,14 @@ enum class Channel : std::uint8_t {
   ExpmapZ,
 };
 
-std::string_view channelName(Channel c);
+// BVH's channel keywords; the exp-map channels have names of that form for info and errors.
+inline constexpr EnumNames<Channel, 9> kChannelNames{{"Xposition", "Yposition", "Zposition",
+                                                      "Xrotation", "Yrotation", "Zrotation",
+                                                      "Xexpmap", "Yexpmap", "Zexpmap"}};
+static_assert(kChannelNames.size() == std::size_t(Channel::ExpmapZ) + 1, "a name per Channel");
+inline std::string_view channelName(Channel c) {
+  return kChannelNames[c];
+}
 inline bool isPosition(Channel c) {
   return c <= Channel::Zposition;
 }

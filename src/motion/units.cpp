@@ -3,6 +3,7 @@
 #include "motion/units.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -84,30 +85,6 @@ double boneSpan(const Skeleton& s, const std::vector<glm::dvec3>& offsets) {
 }
 }  // namespace
 
-std::string_view unitsName(Units u) {
-  switch (u) {
-    case Units::Millimetre:
-      return "mm";
-    case Units::Centimetre:
-      return "cm";
-    case Units::Metre:
-      return "m";
-    case Units::Inch:
-      return "in";
-    case Units::Foot:
-      return "ft";
-    case Units::CmuUnit:
-      return "cmu";
-  }
-  return "?";
-}
-
-std::optional<Units> parseUnits(std::string_view s) {
-  for (Units u : kAllUnits)
-    if (unitsName(u) == s) return u;
-  return std::nullopt;
-}
-
 double millimetresPer(Units u) {
   switch (u) {
     case Units::Millimetre:
@@ -126,14 +103,9 @@ double millimetresPer(Units u) {
   return 1.0;
 }
 
-std::string_view upAxisName(UpAxis a) {
-  return a == UpAxis::Y ? "y" : "z";
-}
-
 std::optional<UpAxis> parseUpAxis(std::string_view s) {
-  if (s == "y" || s == "Y") return UpAxis::Y;
-  if (s == "z" || s == "Z") return UpAxis::Z;
-  return std::nullopt;
+  if (s.size() != 1) return std::nullopt;
+  return kUpAxisNames.parse(std::string(1, char(std::tolower(static_cast<unsigned char>(s[0])))));
 }
 
 UpAxis detectUpAxis(const Clip& clip) {
@@ -166,7 +138,7 @@ UnitsDecision detectUnits(const Clip& clip) {
     return d;
   }
   double best = 1e300;
-  for (Units u : kAllUnits) {
+  for (Units u : kUnitsNames.values()) {
     double miss = std::fabs(std::log(d.figureHeight * millimetresPer(u) / kTypicalHeightMm));
     if (miss < best) best = miss, d.units = u;
   }

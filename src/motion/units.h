@@ -6,19 +6,30 @@
 #include <string>
 #include <string_view>
 
+#include "base/enum_names.h"
+
 namespace mocast::motion {
 
 struct Clip;
 
 enum class Units { Millimetre, Centimetre, Metre, Inch, Foot, CmuUnit };
-inline constexpr Units kAllUnits[] = {Units::Millimetre, Units::Centimetre, Units::Metre,
-                                      Units::Inch,       Units::Foot,       Units::CmuUnit};
-enum class UpAxis { Y, Z };
-
-std::string_view unitsName(Units u);  // "mm", "cm", "m", "in", "ft", "cmu"
-std::optional<Units> parseUnits(std::string_view s);
+inline constexpr EnumNames<Units, 6> kUnitsNames{{"mm", "cm", "m", "in", "ft", "cmu"}};
+static_assert(kUnitsNames.size() == std::size_t(Units::CmuUnit) + 1, "a name per Units");
+inline std::string_view unitsName(Units u) {
+  return kUnitsNames[u];
+}
+inline std::optional<Units> parseUnits(std::string_view s) {
+  return kUnitsNames.parse(s);
+}
 double millimetresPer(Units u);
-std::string_view upAxisName(UpAxis a);  // "y", "z"
+
+enum class UpAxis { Y, Z };
+inline constexpr EnumNames<UpAxis, 2> kUpAxisNames{{"y", "z"}};
+static_assert(kUpAxisNames.size() == std::size_t(UpAxis::Z) + 1, "a name per UpAxis");
+inline std::string_view upAxisName(UpAxis a) {
+  return kUpAxisNames[a];
+}
+// "y" or "z", either case.
 std::optional<UpAxis> parseUpAxis(std::string_view s);
 
 struct UnitsDecision {

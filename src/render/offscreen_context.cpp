@@ -6,6 +6,7 @@
 
 #include <GL/osmesa.h>
 
+#include "base/user_error.h"
 #include "render/ui_gate.h"
 
 namespace mocast::render {
@@ -16,8 +17,7 @@ OffscreenContext::~OffscreenContext() {
 
 Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create(int width, int height) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
-    return makeError(
-        "command-line", 1, 0,
+    return usageError(
         "image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range",
         "use a size from 16x16 to 8192x8192, e.g. --size 640x480");
   const int attribs[] = {OSMESA_FORMAT,

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "base/enum_names.h"
 #include "session/session.h"
 #include "render/overlay.h"
 #include "render/scene.h"
@@ -12,6 +13,8 @@
 namespace mocast::app {
 
 enum class Layout { Overlay, SideBySide };
+inline constexpr EnumNames<Layout, 2> kLayoutNames{{"overlay", "side-by-side"}};
+static_assert(kLayoutNames.size() == std::size_t(Layout::SideBySide) + 1, "a name per Layout");
 
 struct ViewSettings {
   Layout layout = Layout::Overlay;

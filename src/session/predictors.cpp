@@ -7,12 +7,12 @@
 
 namespace mocast::app {
 
-std::string datasetHint(motion::Format format) {
-  return format == motion::Format::H36m ? "h36m" : "cmu";
+model::Dataset datasetHint(motion::Format format) {
+  return format == motion::Format::H36m ? model::Dataset::H36m : model::Dataset::Cmu;
 }
 
 Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
-                                                        const std::string& datasetHint,
+                                                        model::Dataset datasetHint,
                                                         const model::Predictor* like,
                                                         model::Precision precision) {
   if (name == kZeroVelocity) {
@@ -20,8 +20,9 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
       const auto& info = like->info();
       return model::makeZeroVelocity(info.jointSet, info.spec.inputN, info.spec.outputN, info.fps);
     }
-    if (datasetHint == "cmu") return model::makeZeroVelocity(motion::cmu25(), 10, 25);
-    if (datasetHint == "h36m") return model::makeZeroVelocity(motion::h36m22(), 10, 10);
+    if (datasetHint == model::Dataset::Cmu) return model::makeZeroVelocity(motion::cmu25(), 10, 25);
+    if (datasetHint == model::Dataset::H36m)
+      return model::makeZeroVelocity(motion::h36m22(), 10, 10);
     return usageError("zero-velocity needs to know the dataset",
                       "add a --checkpoint, or name the data folder");
   }
@@ -31,7 +32,7 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
 }
 
 Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
-    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint,
+    const std::vector<std::string>& checkpoints, bool zeroVelocity, model::Dataset datasetHint,
     model::Precision precision) {
   std::vector<std::unique_ptr<model::Predictor>> out;
   for (const std::string& c : checkpoints) {

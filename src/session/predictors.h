@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/dataset.h"
 #include "model/precision.h"
 #include "model/predictor.h"
 #include "motion/clip.h"
@@ -17,18 +18,18 @@ inline constexpr const char* kZeroVelocity = "zero-velocity";
 
 // The dataset whose defaults zero-velocity takes for a clip: its own for H3.6M and CMU clips;
 // "cmu" for BVH clips, which reach cmu-25 through their joint map (the cgspeed skeleton's set).
-std::string datasetHint(motion::Format format);
+model::Dataset datasetHint(motion::Format format);
 
 // `name` is a checkpoint folder or "zero-velocity". Zero-velocity takes its joint set and
 // window from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).
 // `precision` is the GCN's arithmetic (model/precision.h).
 Result<std::unique_ptr<model::Predictor>> openPredictor(
-    const std::string& name, const std::string& datasetHint, const model::Predictor* like = nullptr,
+    const std::string& name, model::Dataset datasetHint, const model::Predictor* like = nullptr,
     model::Precision precision = model::Precision::Float32);
 
 // The models of a command line: each --checkpoint, then zero-velocity if asked for.
 Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
-    const std::vector<std::string>& checkpoints, bool zeroVelocity, const std::string& datasetHint,
+    const std::vector<std::string>& checkpoints, bool zeroVelocity, model::Dataset datasetHint,
     model::Precision precision = model::Precision::Float32);
 
 }  // namespace mocast::app

@@ -16,9 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr ExportFormat kFormats[] = {ExportFormat::Gif, ExportFormat::Gltf, ExportFormat::Glb,
-                                     ExportFormat::Bvh, ExportFormat::PngSeq};
-
 bool rendersFrames(ExportFormat f) {
   return f == ExportFormat::Gif || f == ExportFormat::PngSeq;
 }
@@ -28,7 +25,7 @@ bool rendersFrames(ExportFormat f) {
 std::string withExportExtension(const std::string& out, ExportFormat format) {
   fs::path p(out.empty() ? "forecast" : out);
   p.replace_extension(format == ExportFormat::PngSeq ? ""
-                                                     : std::string(".") + exportFormatName(format));
+                                                     : "." + std::string(exportFormatName(format)));
   return p.string();
 }
 
@@ -53,7 +50,7 @@ void Viewer::startExport() {
                   "run `mocast export` from the command line, or export glTF/GLB/BVH here");
   if (!s.ok()) {
     lastExport_ = ExportOutcome{};
-    lastExport_.state = "failed";
+    lastExport_.state = ExportState::Failed;
     lastExport_.format = exportFormatName(r.format);
     lastExport_.out = r.out;
     lastExport_.error = s.error().formatForDisplay();
@@ -65,7 +62,7 @@ void Viewer::startExport() {
   for (size_t t = copy->tracks().size(); t-- > 0;)
     if (t < f.tracks.size() && !f.tracks[t]) copy->removeTrack(t);
   lastExport_ = ExportOutcome{};
-  lastExport_.state = "running";
+  lastExport_.state = ExportState::Running;
   lastExport_.format = exportFormatName(r.format);
   lastExport_.out = r.out;
   state_.status = "exporting " + r.out;
@@ -77,26 +74,26 @@ void Viewer::cancelExport() {
 }
 
 void Viewer::pollExport() {
-  if (lastExport_.state != "running") return;
+  if (lastExport_.state != ExportState::Running) return;
   ++lastExport_.framesDrawn;
   auto result = exportWorker_.takeResult();
   if (!result) {
-    if (!exportWorker_.busy()) lastExport_.state = "cancelled";  // stopped with the viewer
+    if (!exportWorker_.busy()) lastExport_.state = ExportState::Cancelled;  // stopped with the viewer
     state_.status = "exporting " + std::to_string(exportWorker_.done()) + "/" +
               std::to_string(exportWorker_.total()) +
               (exportWorker_.cancelRequested() ? ", cancelling" : "");
     return;
   }
   if (result->ok()) {
-    lastExport_.state = "done";
+    lastExport_.state = ExportState::Done;
     lastExport_.written = (*result)->written;
     state_.status = "exported " + lastExport_.out;
     if (!(*result)->notes.empty()) state_.status += " (" + (*result)->notes.front() + ")";
   } else if (result->error().what == "export cancelled") {
-    lastExport_.state = "cancelled";
+    lastExport_.state = ExportState::Cancelled;
     state_.status = "export cancelled: nothing written";
   } else {
-    lastExport_.state = "failed";
+    lastExport_.state = ExportState::Failed;
     lastExport_.error = result->error().formatForDisplay();
     message(lastExport_.error);
   }
@@ -119,9 +116,9 @@ void drawExportDialog(Viewer& v) {
   ImGui::PushItemWidth(300);
 
   ImGui::BeginDisabled(busy);
-  if (ImGui::BeginCombo("format", exportFormatName(f.format))) {
-    for (ExportFormat k : kFormats)
-      if (ImGui::Selectable(exportFormatName(k), k == f.format)) {
+  if (ImGui::BeginCombo("format", std::string(exportFormatName(f.format)).c_str())) {
+    for (ExportFormat k : kExportFormatNames.values())
+      if (ImGui::Selectable(std::string(exportFormatName(k)).c_str(), k == f.format)) {
         f.format = k;
         f.out = withExportExtension(f.out, k);
       }
@@ -169,11 +166,11 @@ void drawExportDialog(Viewer& v) {
     if (ImGui::Button("Export", ImVec2(100, 0))) v.startExport();
     const ExportOutcome& last = v.lastExport();
     ImGui::SameLine();
-    if (last.state == "done")
+    if (last.state == ExportState::Done)
       ImGui::TextWrapped("wrote %s", last.out.c_str());
-    else if (last.state == "failed")
+    else if (last.state == ExportState::Failed)
       ImGui::TextDisabled("failed: see Problems");
-    else if (last.state == "cancelled")
+    else if (last.state == ExportState::Cancelled)
       ImGui::TextDisabled("cancelled: nothing written");
   }
   ImGui::PopItemWidth();

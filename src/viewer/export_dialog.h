@@ -24,9 +24,15 @@ struct ExportForm {
   std::vector<bool> tracks;  // per session track: exported or not (resized to the tracks)
 };
 
+enum class ExportState { None, Running, Done, Cancelled, Failed };
+inline constexpr EnumNames<ExportState, 5> kExportStateNames{
+    {"none", "running", "done", "cancelled", "failed"}};
+static_assert(kExportStateNames.size() == std::size_t(ExportState::Failed) + 1,
+              "a name per ExportState");
+
 // What happened to the last export started from the viewer.
 struct ExportOutcome {
-  std::string state = "none";  // none, running, done, cancelled, failed
+  ExportState state = ExportState::None;
   std::string format, out;
   std::vector<std::string> written;
   std::string error;

@@ -300,7 +300,7 @@ struct ViewerPanels {
     std::string autoUnits = "auto: " + name(c.units.detected);
     if (ImGui::BeginCombo("##units", units.empty() ? autoUnits.c_str() : units.c_str())) {
       if (ImGui::Selectable(autoUnits.c_str(), units.empty())) units.clear(), changed = true;
-      for (motion::Units u : motion::kAllUnits)
+      for (motion::Units u : motion::kUnitsNames.values())
         if (ImGui::Selectable(name(u).c_str(), units == name(u))) units = name(u), changed = true;
       ImGui::EndCombo();
     }
@@ -371,7 +371,7 @@ struct ViewerPanels {
       const auto& info = t.predictor->info();
       ImGui::Spacing();
       ImGui::TextColored(toImVec4(t.color), "%s", t.name.c_str());
-      ImGui::Text("%s, %d -> %d frames, %s", model::archName(info.spec.arch).c_str(),
+      ImGui::Text("%s, %d -> %d frames, %s", std::string(model::archName(info.spec.arch)).c_str(),
                   info.spec.inputN, info.spec.outputN, info.jointSet.name.c_str());
       if (info.spec.arch != model::Arch::ZeroVelocity)
         ImGui::Text("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,

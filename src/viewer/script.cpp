@@ -75,7 +75,7 @@ std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
 }
 
 nlohmann::json exportJson(const ExportOutcome& e) {
-  return {{"state", e.state},     {"format", e.format}, {"out", e.out},
+  return {{"state", kExportStateNames[e.state]},     {"format", e.format}, {"out", e.out},
           {"written", e.written}, {"error", e.error},   {"frames_drawn", e.framesDrawn}};
 }
 
@@ -126,7 +126,7 @@ bool ViewerScript::waitStepHolds(Viewer& viewer, const nlohmann::json& s,
     return stillWaiting(viewer.pendingModels() == 0, 300, "loading the models", where);
   if (s.contains("wait_export")) {
     const auto& w = s["wait_export"];
-    const bool running = viewer.lastExport().state == "running";
+    const bool running = viewer.lastExport().state == ExportState::Running;
     const bool enough = w.is_object() && viewer.exportWorker().done() >= w.value("done", 0);
     if (stillWaiting(!running || enough, 300, "the export", where)) return true;
     if (!running) exports_.push_back(exportJson(viewer.lastExport()));
@@ -191,8 +191,9 @@ void ViewerScript::checkExpectations(const Viewer& viewer, const nlohmann::json&
   if (e.contains("export_dialog") &&
       e["export_dialog"].get<bool>() != viewer.state().exportDialogShown)
     fail("the Export dialog is not as expected");
-  if (e.contains("export") && e["export"].get<std::string>() != viewer.lastExport().state)
-    fail("export is " + viewer.lastExport().state +
+  const std::string exportState(kExportStateNames[viewer.lastExport().state]);
+  if (e.contains("export") && e["export"].get<std::string>() != exportState)
+    fail("export is " + exportState +
          (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
   if (e.contains("messages") && e["messages"].get<size_t>() != viewer.state().messages.size())
     fail("messages: " + std::to_string(viewer.state().messages.size()));

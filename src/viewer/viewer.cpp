@@ -213,7 +213,7 @@ void Viewer::addZeroVelocity() {
   if (!session_.hasClip()) return message("open a clip before adding a model");
   for (const Track& t : session_.tracks())
     if (t.source == kZeroVelocity) return;
-  std::string hint = datasetHint(session_.clip().format);
+  const model::Dataset hint = datasetHint(session_.clip().format);
   const model::Predictor* like =
       session_.tracks().empty() ? nullptr : session_.tracks().front().predictor.get();
   auto p = openPredictor(kZeroVelocity, hint, like);
@@ -304,7 +304,7 @@ void Viewer::matchFontFilter() {
 // meanwhile blocks nobody.
 void Viewer::waitForEvents() {
   const bool scripted = script_ && !script_->waiting();
-  const bool busy = scripted || pendingModels() > 0 || lastExport_.state == "running";
+  const bool busy = scripted || pendingModels() > 0 || lastExport_.state == ExportState::Running;
   if (busy || settleFrames_ > 0) {
     if (!busy) --settleFrames_;
     glfwPollEvents();
@@ -454,7 +454,7 @@ void Viewer::goToStart(bool last) {
   session_.setWindowStart(last ? session_.lastStart() : 0);
 }
 void Viewer::setLayout(Layout l) {
-  settings_.layout = l == Layout::SideBySide ? "side-by-side" : "overlay";
+  settings_.layout = kLayoutNames[l];
 }
 void Viewer::changeSpeed(float factor) {
   settings_.speed = std::clamp(settings_.speed * factor, 0.0625f, 8.0f);

@@ -83,7 +83,7 @@ class Viewer {
   ViewerState& state() { return state_; }
   const ViewerState& state() const { return state_; }
   Layout layout() const {
-    return settings_.layout == "side-by-side" ? Layout::SideBySide : Layout::Overlay;
+    return kLayoutNames.parse(settings_.layout).value_or(Layout::Overlay);
   }
   int pendingModels() const;
   ViewSettings viewSettings() const;  // what the scene shows now, from the settings and layout

@@ -79,9 +79,9 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
   for (const std::string& checkpoint : checkpoints) {
     app::Session s;
     ASSERT_TRUE(s.openClip(clip).ok());
-    auto model = app::openPredictor(checkpoint, "cmu");
+    auto model = app::openPredictor(checkpoint, model::Dataset::Cmu);
     ASSERT_TRUE(model.ok()) << model.error().format();
-    auto zero = app::openPredictor(app::kZeroVelocity, "cmu", model->get());
+    auto zero = app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu, model->get());
     ASSERT_TRUE(zero.ok());
     std::string name = (*model)->info().name;
     ASSERT_TRUE(s.addTrack(std::move(*model), checkpoint).ok());

@@ -81,15 +81,15 @@ TEST(MappedSession, ModelsOfAnotherJointSetAreRefused) {
   app::Session s;
   ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai1_run_happy_001.bvh").ok());
   ASSERT_TRUE(
-      s.addTrack(app::openPredictor(app::kZeroVelocity, "cmu").value(), app::kZeroVelocity).ok());
+      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu).value(), app::kZeroVelocity).ok());
   Status other =
-      s.addTrack(app::openPredictor(app::kZeroVelocity, "h36m").value(), app::kZeroVelocity);
+      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(), app::kZeroVelocity);
   ASSERT_FALSE(other.ok());
   EXPECT_NE(other.error().what.find("mapped to cmu-25"), std::string::npos) << other.error().what;
   // With the models gone, the clip maps to the next model's set.
   s.removeTrack(0);
   ASSERT_TRUE(
-      s.addTrack(app::openPredictor(app::kZeroVelocity, "h36m").value(), app::kZeroVelocity).ok());
+      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(), app::kZeroVelocity).ok());
   EXPECT_EQ(s.mapped()->binding().map.name, "bandai-h36m-22");
 }
 
@@ -129,7 +129,7 @@ TEST(MappedSession, ASnapshotForecastsThroughTheSameMap) {
   app::Session s;
   ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai1_walk_normal_001.bvh").ok());
   ASSERT_TRUE(
-      s.addTrack(app::openPredictor(app::kZeroVelocity, "h36m").value(), app::kZeroVelocity).ok());
+      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(), app::kZeroVelocity).ok());
   std::unique_ptr<app::Session> copy = s.snapshot();
   ASSERT_NE(copy->mapped(), nullptr);
   const int start = s.lastStart() / 2;

@@ -23,11 +23,11 @@ void openWithModels(app::Session& s) {
   ASSERT_TRUE(s.openClip(sharedData() + "/h36m/S5/greeting_1.txt").ok());
   const std::string dir = envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints/";
   for (const char* name : {"ltd-h36m-3d-10-10", "dense-h36m-3d-10-10"}) {
-    auto model = app::openPredictor(dir + name, "h36m");
+    auto model = app::openPredictor(dir + name, model::Dataset::H36m);
     ASSERT_TRUE(model.ok()) << model.error().format();
     ASSERT_TRUE(s.addTrack(std::move(*model), dir + name).ok());
   }
-  auto zero = app::openPredictor(app::kZeroVelocity, "h36m", s.tracks()[0].predictor.get());
+  auto zero = app::openPredictor(app::kZeroVelocity, model::Dataset::H36m, s.tracks()[0].predictor.get());
   ASSERT_TRUE(zero.ok());
   ASSERT_TRUE(s.addTrack(std::move(*zero), app::kZeroVelocity).ok());
 }

@@ -28,7 +28,7 @@ CheckpointMeta cmuMeta(Arch arch) {
   CheckpointMeta m;
   m.spec.arch = arch;
   EXPECT_TRUE(applyPreset("cmu-3d-10-25", m.spec, &m.dataset));
-  m.name = archName(arch) + "-cmu-3d-10-25";
+  m.name = std::string(archName(arch)) + "-cmu-3d-10-25";
   m.skeleton = "cmu";
   m.skeletonJoints = 38;
   m.parameters = parameterCount(m.spec);

@@ -60,7 +60,7 @@ const std::string& fixtureDir() {
 // Compares evaluate() and windowErrors() for both predictors with the reference's numbers.
 void expectScoresMatch(Dataset dataset, const std::string& dataDir, int outputN, double tolerance) {
   const motion::JointSet& set = dataset == Dataset::H36m ? motion::h36m22() : motion::cmu25();
-  std::string name = datasetName(dataset);
+  std::string name(datasetName(dataset));
   nlohmann::json ref =
       runReferenceJson("protocol_reference.py",
                        "score " + shellQuote(dataDir) + " " + name + " " + std::to_string(outputN));

@@ -61,7 +61,7 @@ TEST(Overfit, OneRealCmuBatchIsLearnedByBothArchitectures) {
     OverfitResult r = overfit(narrow(arch), 300);
     std::printf(
         "[ measured ] overfit %s: loss %.2f -> %.2f mm (eval mode %.2f mm) in 300 steps, %.1f s\n",
-        archName(arch).c_str(), r.start, r.end, r.evalEnd, r.seconds);
+        std::string(archName(arch)).c_str(), r.start, r.end, r.evalEnd, r.seconds);
     EXPECT_GT(r.start, 10.0);  // real motion: the padded observation is far from the truth
     EXPECT_LT(r.end, 0.2 * r.start) << archName(arch);
     EXPECT_LT(r.evalEnd, 0.2 * r.start) << archName(arch);

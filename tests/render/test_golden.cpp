@@ -42,7 +42,8 @@ TEST_P(Golden, MatchesTheCommittedImage) {
   Session session;
   ASSERT_TRUE(session.openClip(testing::sharedData() + "/" + c.clip).ok());
   for (int i = 0; i < c.zeroVelocityTracks; ++i) {
-    std::string hint = session.clip().format == motion::Format::Cmu ? "cmu" : "h36m";
+    model::Dataset hint =
+        session.clip().format == motion::Format::Cmu ? model::Dataset::Cmu : model::Dataset::H36m;
     auto p = openPredictor(kZeroVelocity, hint);
     ASSERT_TRUE(p.ok());
     ASSERT_TRUE(session.addTrack(std::move(*p), kZeroVelocity).ok());

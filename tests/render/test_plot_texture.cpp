@@ -31,7 +31,7 @@ constexpr int kWidth = 420, kHeight = 160;
 std::vector<float> rollingErrorOfARealClip() {
   Session session;
   EXPECT_TRUE(session.openClip(testing::sharedData() + "/cmu/test/walking/walking_1.txt").ok());
-  auto predictor = openPredictor(kZeroVelocity, "cmu");
+  auto predictor = openPredictor(kZeroVelocity, model::Dataset::Cmu);
   EXPECT_TRUE(predictor.ok());
   EXPECT_TRUE(session.addTrack(std::move(*predictor), kZeroVelocity).ok());
   session.computeAll();
