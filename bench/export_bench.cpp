@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "export/job.h"
 #include "export/gif_writer.h"
+#include "export/job.h"
 #include "render/image.h"
 
 namespace fs = std::filesystem;

@@ -23,9 +23,9 @@
 
 #include <torch/torch.h>
 
+#include "base/heap_policy.h"
 #include "model/bvh_collection.h"
 #include "model/gcn_predictor.h"
-#include "base/heap_policy.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
 #include "model/train_config.h"

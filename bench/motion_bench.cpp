@@ -17,9 +17,9 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include "base/file_io.h"
 #include "motion/bvh_reader.h"
 #include "motion/expmap_reader.h"
-#include "base/file_io.h"
 #include "motion/fk.h"
 
 namespace {

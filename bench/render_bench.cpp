@@ -16,8 +16,8 @@
 #include <time.h>
 
 #include "scene/offscreen_frames.h"
-#include "session/predictors.h"
 #include "scene/scene_builder.h"
+#include "session/predictors.h"
 #include "session/session.h"
 
 namespace {
@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const std::string& m : models) {
-    auto p = app::openPredictor(m, model::kDatasetNames.parse(dataset).value_or(model::Dataset::Cmu));
+    auto p =
+        app::openPredictor(m, model::kDatasetNames.parse(dataset).value_or(model::Dataset::Cmu));
     if (!p) {
       std::fprintf(stderr, "%s\n", p.error().format().c_str());
       return 1;

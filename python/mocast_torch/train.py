@@ -8,13 +8,18 @@ convention); --split-batch divides it across the ranks instead, so that the glob
 steps per epoch are those of `mocast train`. The learning rate is never scaled.
 """
 import argparse
+import faulthandler
+import gc
 import json
 import os
 import shlex
+import signal
 import socket
 import subprocess
 import sys
 import time
+import traceback
+import weakref
 
 import torch
 import torch.distributed as dist
@@ -107,6 +112,20 @@ def say(rank, text):
         print(text, file=sys.stderr, flush=True)
 
 
+def leave_group(ddp_alive, rank):
+    """Destroys the process group once DDP is gone (ddp_alive: a weak reference to it).
+
+    DDP's C++ Reducer holds the process group. Were the Reducer the last holder, freeing DDP
+    would destroy the group with the GIL held: ProcessGroupGloo then joins its worker threads,
+    and a worker that is still freeing the last collective's tensors waits for the GIL, so the
+    rank never exits. Destroyed from Python, the group is torn down with the GIL released."""
+    gc.collect()  # DDP's reference cycles, if any, so that the Reducer goes now
+    if ddp_alive() is not None:
+        print(f"warning: rank {rank}: DistributedDataParallel is still referenced; the process "
+              "group may outlive destroy_process_group", file=sys.stderr, flush=True)
+    dist.destroy_process_group()
+
+
 def load_resume(resume_dir, config_path):
     """Rank 0: the config (the file, or the one the checkpoint records) and the saved state."""
     folder = checkpoint.resolve_folder(resume_dir)
@@ -137,6 +156,8 @@ def validation_loss(model, window, nodes, offsets, rows, device):
 
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    if hasattr(signal, "SIGUSR1"):  # a stuck rank tells where it is: kill -USR1 PID
+        faulthandler.register(signal.SIGUSR1, all_threads=True)
     if not args.config and not args.resume:
         sys.exit("command-line:1:0: error: mocast_torch.train needs --config or --resume\n"
                  "hint: torchrun --nproc_per_node 2 -m mocast_torch.train --config configs/train/NAME.json")
@@ -304,8 +325,18 @@ def main(argv=None):
             checkpoint.save(os.path.normpath(out_dir) + "-best", model, meta)
     dist.barrier()
     say(rank, f"done: {out_dir} ({time.time() - started:.1f} s)")
-    dist.destroy_process_group()
+    ddp_alive = weakref.ref(ddp)
+    del ddp  # first, so that the Reducer does not take the process group with it (leave_group)
+    leave_group(ddp_alive, rank)
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except Exception:
+        # A failed rank must exit for torchrun to stop the others, and unwinding would free DDP
+        # with the process group inside it, which can hang as leave_group says.
+        traceback.print_exc()
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(1)

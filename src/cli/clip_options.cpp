@@ -32,9 +32,8 @@ Result<motion::MappingOptions> ClipOptions::toMappingOptions() const {
   if (modelFps < 0 || modelFps > 1000)
     return usageError("--model-fps must be between 0 and 1000", "e.g. --model-fps 25");
   o.modelFps = modelFps;
-  auto load = toLoadOptions();
-  if (!load) return load.error();
-  o.nonRootPositions = load->nonRootPositions;
+  MOCAST_ASSIGN_OR_RETURN(auto load, toLoadOptions());
+  o.nonRootPositions = load.nonRootPositions;
   return o;
 }
 

@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/result.h"
 #include "motion/load_options.h"
 #include "motion/mapped_motion.h"
-#include "base/result.h"
 
 namespace mocast::app {
 

@@ -13,18 +13,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/file_io.h"
+#include "base/heap_policy.h"
 #include "cli/command_table.h"
-#include "session/joint_maps.h"
-#include "session/model_plugin.h"
 #include "cli/precision_option.h"
-#include "session/predictors.h"
-#include "session/resources.h"
 #include "model/bvh_collection.h"
 #include "model/checkpoint_meta.h"
 #include "model/evaluate.h"
-#include "base/heap_policy.h"
 #include "model/protocol.h"
-#include "base/file_io.h"
+#include "session/joint_maps.h"
+#include "session/model_plugin.h"
+#include "session/predictors.h"
+#include "session/resources.h"
 
 namespace mocast::app {
 
@@ -65,9 +65,8 @@ Result<model::Dataset> datasetOfFolder(const std::string& dir) {
 Result<model::TestSet> bvhTestSet(const std::string& folder,
                                   const std::vector<std::string>& checkpoints,
                                   const motion::JointSet& set, int inputN) {
-  auto listed = model::listBvhFolder(folder);
-  if (!listed) return listed.error();
-  std::vector<std::string> files = *listed;
+  MOCAST_ASSIGN_OR_RETURN(auto listed, model::listBvhFolder(folder));
+  std::vector<std::string> files = listed;
   std::string map;
   for (const std::string& c : checkpoints) {
     auto meta = model::readMeta(c);
@@ -76,7 +75,7 @@ Result<model::TestSet> bvhTestSet(const std::string& folder,
     auto test = b.value("test_files", std::vector<std::string>{});
     bool all = !test.empty();
     for (const auto& f : test)
-      all = all && std::find(listed->begin(), listed->end(), f) != listed->end();
+      all = all && std::find(listed.begin(), listed.end(), f) != listed.end();
     if (all)
       files = test, map = b.value("joint_map", std::string());
     else
@@ -84,9 +83,8 @@ Result<model::TestSet> bvhTestSet(const std::string& folder,
                    c.c_str(), folder.c_str());
     break;
   }
-  auto maps = shippedJointMaps();
-  if (!maps) return maps.error();
-  return model::buildBvhTestSet(folder, files, set, *maps, map, inputN);
+  MOCAST_ASSIGN_OR_RETURN(auto maps, shippedJointMaps());
+  return model::buildBvhTestSet(folder, files, set, maps, map, inputN);
 }
 
 struct PublishedRow {
@@ -227,7 +225,7 @@ Result<std::vector<model::Predictor*>> checkModels(
     const auto& info = p->info();
     const std::string where = info.checkpoint.empty() ? info.name : info.checkpoint;
     const bool bvh = dataset == model::Dataset::Bvh;
-    std::string expected = dataset == model::Dataset::H36m ? "h36m-22"
+    std::string expected = dataset == model::Dataset::H36m  ? "h36m-22"
                            : dataset == model::Dataset::Cmu ? "cmu-25"
                            : models.empty() ? info.jointSet.name  // BVH: any set, one for all
                                             : models.front()->info().jointSet.name;
@@ -289,8 +287,8 @@ void printEvalJson(const EvalOptions& o, const EvalReport& r) {
 }
 
 void printEvalText(const EvalOptions& o, const EvalReport& r) {
-  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), r.dataset.c_str(),
-              o.data.c_str(), r.note.c_str());
+  std::printf("protocol %s on %s (%s)\n%s\n", o.protocol.c_str(), r.dataset.c_str(), o.data.c_str(),
+              r.note.c_str());
   if (!r.set.incomplete.empty()) {
     std::printf("not evaluated, files missing from the data:");
     for (const auto& a : r.set.incomplete) std::printf(" %s", a.c_str());

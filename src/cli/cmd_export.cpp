@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "cli/command_table.h"
-#include "export/job.h"
 #include "cli/view_options.h"
+#include "export/job.h"
 
 namespace mocast::app {
 

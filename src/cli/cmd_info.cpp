@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/command_table.h"
 #include "cli/clip_options.h"
-#include "session/joint_maps.h"
+#include "cli/command_table.h"
 #include "motion/load.h"
+#include "session/joint_maps.h"
 
 namespace mocast::app {
 

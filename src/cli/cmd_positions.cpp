@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/command_table.h"
 #include "cli/clip_options.h"
+#include "cli/command_table.h"
 #include "cli/frame_range.h"
 #include "motion/fk.h"
 #include "motion/load.h"

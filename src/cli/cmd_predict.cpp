@@ -1,7 +1,7 @@
 // `mocast predict --checkpoint DIR --clip FILE --start S [--json]`: the forecast of one window
 // whose first observed frame is S (at the model's rate), for the whole skeleton in mm: twin joints
-// filled, constant joints from the ground truth (docs/models.md §6.1); with the ground truth and the
-// MPJPE of each predicted frame. A BVH clip goes through its joint map (the session does it): S
+// filled, constant joints from the ground truth (docs/models.md §6.1); with the ground truth and
+// the MPJPE of each predicted frame. A BVH clip goes through its joint map (the session does it): S
 // and the frames are then the clip's own, and the MPJPE covers the mapped joints.
 #include <cmath>
 #include <cstdio>
@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/command_table.h"
 #include "cli/clip_options.h"
+#include "cli/command_table.h"
 #include "cli/precision_option.h"
 #include "session/predictors.h"
 #include "session/session.h"

@@ -8,8 +8,8 @@
 
 #include "cli/command_table.h"
 #include "cli/frame_range.h"
-#include "scene/offscreen_frames.h"
 #include "cli/view_options.h"
+#include "scene/offscreen_frames.h"
 
 namespace mocast::app {
 

@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/command_table.h"
 #include "cli/clip_options.h"
-#include "session/demo.h"
+#include "cli/command_table.h"
+#include "render/window_context.h"
 #include "scene/offscreen_frames.h"
 #include "scene/palette.h"
+#include "session/demo.h"
 #include "session/predictors.h"
 #include "viewer/viewer.h"
-#include "render/window_context.h"
 
 namespace mocast::app {
 
@@ -107,8 +107,8 @@ CommandRun setupViewCommand(CLI::App* cmd) {
     o->viewer.load = *load;
     o->viewer.mapping = *mapping;
     if (!kLayoutNames.parse(o->settings.layout))
-      return reportError(usageError("--layout must be " + kLayoutNames.choices(),
-                                    "e.g. --layout side-by-side"));
+      return reportError(
+          usageError("--layout must be " + kLayoutNames.choices(), "e.g. --layout side-by-side"));
     auto precision = model::parsePrecision(o->settings.precision);
     if (!precision)
       return reportError(usageError("--precision must be auto, float32 or bfloat16",

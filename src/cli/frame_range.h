@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "motion/fk.h"
 #include "base/result.h"
+#include "motion/fk.h"
 
 namespace mocast::app {
 

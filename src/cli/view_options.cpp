@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "cli/command_table.h"
-#include "scene/palette.h"
 #include "cli/precision_option.h"
+#include "scene/palette.h"
 #include "session/predictors.h"
 
 namespace mocast::app {
@@ -43,16 +43,13 @@ Result<std::pair<int, int>> ViewOptions::parsedSize() const {
 Status ViewOptions::openSession(Session& session) const {
   if (overlay && sideBySide)
     return usageError("--overlay and --side-by-side exclude each other", "pick one layout");
-  auto load = clipOptions.toLoadOptions();
-  if (!load) return load.error();
-  auto mapping = clipOptions.toMappingOptions();
-  if (!mapping) return mapping.error();
-  MOCAST_TRY(session.openClip(clip, *load, *mapping));
+  MOCAST_ASSIGN_OR_RETURN(auto load, clipOptions.toLoadOptions());
+  MOCAST_ASSIGN_OR_RETURN(auto mapping, clipOptions.toMappingOptions());
+  MOCAST_TRY(session.openClip(clip, load, mapping));
   const model::Dataset hint = datasetHint(session.clip().format);
-  auto models = openPredictors(checkpoints, zeroVelocity, hint, precision);
-  if (!models) return models.error();
+  MOCAST_ASSIGN_OR_RETURN(auto models, openPredictors(checkpoints, zeroVelocity, hint, precision));
   int index = 0;
-  for (auto& m : *models) {
+  for (auto& m : models) {
     std::string source = m->info().checkpoint.empty() ? m->info().name : m->info().checkpoint;
     MOCAST_TRY(session.addTrack(std::move(m), source));
     session.tracks().back().color = palette().modelColor(session.tracks().back().name, index++);

@@ -8,9 +8,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/clip_options.h"
+#include "model/precision.h"
 #include "scene/scene_builder.h"
 #include "session/session.h"
-#include "model/precision.h"
 
 namespace mocast::app {
 

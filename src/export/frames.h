@@ -10,8 +10,8 @@
 #include <glm/vec4.hpp>
 
 #include "base/enum_names.h"
-#include "session/session.h"
 #include "motion/positions.h"
+#include "session/session.h"
 
 namespace mocast::app {
 

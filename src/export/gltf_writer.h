@@ -1,6 +1,6 @@
-// glTF 2.0 output (.gltf + .bin, or .glb) of exported frames, following docs/viewer.md §4.2: per sequence
-// one joint-node tree, one skin and a rigidly skinned stick figure; one animation for them all;
-// metres, +Y up, times in seconds; legend colours in materials; metadata in extras.
+// glTF 2.0 output (.gltf + .bin, or .glb) of exported frames, following docs/viewer.md §4.2: per
+// sequence one joint-node tree, one skin and a rigidly skinned stick figure; one animation for them
+// all; metres, +Y up, times in seconds; legend colours in materials; metadata in extras.
 #pragma once
 
 #include <string>

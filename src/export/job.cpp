@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "base/file_io.h"
 #include "base/user_error.h"
 #include "export/gif_writer.h"
 #include "export/gltf_writer.h"
-#include "scene/palette.h"
 #include "motion/bvh_from_positions.h"
 #include "motion/bvh_writer.h"
-#include "base/file_io.h"
+#include "scene/palette.h"
 
 namespace mocast::app {
 
@@ -44,8 +44,7 @@ Error cancelled(const std::string& out) {
 Status renderFrames(Session& session, const ExportRequest& r, const ExportFrames& frames,
                     const ExportProgress& progress,
                     const std::function<Status(const render::Image&, int index, int total)>& sink) {
-  auto renderer = OffscreenFrames::create(r.width, r.height);
-  if (!renderer) return renderer.error();
+  MOCAST_ASSIGN_OR_RETURN(auto renderer, OffscreenFrames::create(r.width, r.height));
   const double fps = r.fps > 0 ? r.fps : frames.fps;
   std::vector<int> pick = resampleFrames(int(frames.frames.size()), frames.fps, fps);
   const int keepStart = session.windowStart();
@@ -53,7 +52,7 @@ Status renderFrames(Session& session, const ExportRequest& r, const ExportFrames
     if (progress && !progress(int(k), int(pick.size()))) return cancelled(r.out);
     const ExportFrame& f = frames.frames[size_t(pick[k])];
     session.setWindowStart(f.windowStart);
-    render::Image img = (*renderer)->render(session, r.view, f.step, r.overlay);
+    render::Image img = renderer->render(session, r.view, f.step, r.overlay);
     MOCAST_TRY(sink(img, int(k), int(pick.size())));
   }
   session.setWindowStart(keepStart);
@@ -174,16 +173,16 @@ Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& f
     return usageError("a BVH holds one prediction; this export has " +
                           std::to_string(frames.sequences.size() - 1) + " models",
                       "name exactly one model: one --checkpoint, or --zero-velocity");
-  auto fit = motion::fitRotations(session.clip(), frames.sequences[1].positions);
-  if (!fit) return fit.error();
-  MOCAST_TRY(motion::saveBvh(fit->clip, r.out));
+  MOCAST_ASSIGN_OR_RETURN(auto fit,
+                          motion::fitRotations(session.clip(), frames.sequences[1].positions));
+  MOCAST_TRY(motion::saveBvh(fit.clip, r.out));
   result.written.push_back(r.out);
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "bone-length deviation of the prediction: max %.3f mm, mean %.3f mm; "
                 "fitted joints off the prediction: max %.3f mm, mean %.3f mm",
-                fit->maxBoneDeviationMm, fit->meanBoneDeviationMm, fit->maxPositionErrorMm,
-                fit->meanPositionErrorMm);
+                fit.maxBoneDeviationMm, fit.meanBoneDeviationMm, fit.maxPositionErrorMm,
+                fit.meanPositionErrorMm);
   result.notes.push_back(buf);
   return okStatus();
 }
@@ -237,8 +236,8 @@ Status checkExportRequest(const ExportRequest& r) {
   }
   if (r.out.empty()) return usageError("--out is empty", "name the file to write");
   if (want && fs::path(r.out).extension() != want)
-    return usageError(std::string("--format ") + std::string(exportFormatName(r.format)) + " writes a " + want +
-                          " file; --out is '" + r.out + "'",
+    return usageError(std::string("--format ") + std::string(exportFormatName(r.format)) +
+                          " writes a " + want + " file; --out is '" + r.out + "'",
                       std::string("e.g. --out forecast") + want);
   if (!std::isfinite(r.fps) || r.fps < 0 || r.fps > 100)
     return usageError("--fps must lie in (0, 100]",
@@ -260,30 +259,29 @@ Result<ExportResult> runExport(Session& session, const ExportRequest& r,
                                const ExportProgress& progress) {
   MOCAST_TRY(checkExportRequest(r));
   int horizon = r.horizon > 0 ? r.horizon : session.outputN();
-  auto frames = collectExportFrames(session, r.range, horizon);
-  if (!frames) return frames.error();
+  MOCAST_ASSIGN_OR_RETURN(auto frames, collectExportFrames(session, r.range, horizon));
   ExportResult result;
   switch (r.format) {
     case ExportFormat::Gif:
-      MOCAST_TRY(exportGif(session, r, *frames, progress, result));
+      MOCAST_TRY(exportGif(session, r, frames, progress, result));
       break;
     case ExportFormat::PngSeq:
-      MOCAST_TRY(exportPngs(session, r, *frames, progress, result));
+      MOCAST_TRY(exportPngs(session, r, frames, progress, result));
       break;
     case ExportFormat::Gltf:
     case ExportFormat::Glb:
-      MOCAST_TRY(exportGltf(session, r, *frames, result));
+      MOCAST_TRY(exportGltf(session, r, frames, result));
       break;
     case ExportFormat::Bvh:
-      MOCAST_TRY(exportBvh(session, r, *frames, result));
+      MOCAST_TRY(exportBvh(session, r, frames, result));
       break;
   }
-  for (size_t s = 1; s < frames->sequences.size(); ++s) {
+  for (size_t s = 1; s < frames.sequences.size(); ++s) {
     int predicted = 0;
-    for (float e : frames->sequences[s].mpjpe) predicted += !std::isnan(e);
+    for (float e : frames.sequences[s].mpjpe) predicted += !std::isnan(e);
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: mean MPJPE %.2f mm over %d predicted frames",
-                  frames->sequences[s].name.c_str(), frames->sequences[s].meanMpjpe(), predicted);
+                  frames.sequences[s].name.c_str(), frames.sequences[s].meanMpjpe(), predicted);
     result.notes.push_back(buf);
   }
   return result;

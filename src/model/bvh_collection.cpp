@@ -33,9 +33,8 @@ Result<std::vector<std::string>> listBvhFolder(const std::string& folder) {
 namespace {
 
 Result<motion::Clip> loadBvh(const std::string& path) {
-  auto clip = motion::loadClip(path);
-  if (!clip) return clip.error();
-  if (clip->format != motion::Format::Bvh)
+  MOCAST_ASSIGN_OR_RETURN(auto clip, motion::loadClip(path));
+  if (clip.format != motion::Format::Bvh)
     return makeError(path, 0, 0, "not a BVH file", "a BVH collection holds .bvh files only");
   return clip;
 }
@@ -53,9 +52,8 @@ bool sameHierarchy(const motion::Skeleton& a, const motion::Skeleton& b) {
 }  // namespace
 
 Result<motion::JointSet> collectionJointSet(const std::string& folder, const std::string& file) {
-  auto clip = loadBvh((fs::path(folder) / file).string());
-  if (!clip) return clip.error();
-  return motion::ownJointSet(*clip);
+  MOCAST_ASSIGN_OR_RETURN(auto clip, loadBvh((fs::path(folder) / file).string()));
+  return motion::ownJointSet(clip);
 }
 
 Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<std::string>& files,
@@ -67,18 +65,17 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
   std::string firstPath, chosen = map;
   for (const std::string& name : files) {
     std::string path = (fs::path(folder) / name).string();
-    auto clip = loadBvh(path);
-    if (!clip) return clip.error();
+    MOCAST_ASSIGN_OR_RETURN(auto clip, loadBvh(path));
     if (!first)
-      first = clip->skeleton, firstPath = path;
-    else if (!sameHierarchy(*first, clip->skeleton))
+      first = clip.skeleton, firstPath = path;
+    else if (!sameHierarchy(*first, clip.skeleton))
       return makeError(
           path, 0, 0,
           "this file's skeleton differs from " + fs::path(firstPath).filename().string() + "'s",
           "a collection's files must share one skeleton (same joint names and tree); split the "
           "folder");
-    auto binding = set.own ? motion::bindOwnJoints(set, clip->skeleton, path)
-                           : motion::chooseJointMap(maps, clip->skeleton, set, chosen, path);
+    auto binding = set.own ? motion::bindOwnJoints(set, clip.skeleton, path)
+                           : motion::chooseJointMap(maps, clip.skeleton, set, chosen, path);
     if (!binding && set.own) return binding.error();
     if (!binding) {
       // A collection names its map in the config, not with --map.
@@ -90,15 +87,15 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
     }
     chosen = binding->map.name;  // every file goes through the first file's map
     // The conversion prediction uses, with its defaults (bone scaling on, the set's rate).
-    auto mapped = motion::MappedMotion::make(*clip, std::move(*binding), motion::MappingOptions{});
-    if (!mapped) return mapped.error();
-    const double fm = mapped->modelFps(), seconds = (mapped->clipFrames() - 1) / mapped->clipFps();
+    MOCAST_ASSIGN_OR_RETURN(auto mapped, motion::MappedMotion::make(clip, std::move(*binding),
+                                                                    motion::MappingOptions{}));
+    const double fm = mapped.modelFps(), seconds = (mapped.clipFrames() - 1) / mapped.clipFps();
     const int frames = int(std::floor(seconds * fm + 1e-9)) + 1;
     motion::Positions p;
     p.resize(frames, set.skeletonJoints);
     p.fps = fm;
     for (int f = 0; f < frames; ++f) {
-      motion::MappedSample s = mapped->sample(f / fm);
+      motion::MappedSample s = mapped.sample(f / fm);
       for (int j = 0; j < set.skeletonJoints; ++j)
         for (int a = 0; a < 3; ++a) p.at(f, j)[a] = float(s.dataset[size_t(j)][a]);
       p.frameIndex[size_t(f)] = f;
@@ -116,9 +113,8 @@ Result<TestSet> buildBvhTestSet(const std::string& folder, const std::vector<std
                                 int inputN) {
   TestSet t;
   t.dataset = Dataset::Bvh;
-  auto split = loadBvhSplit(folder, files, set, maps, map);
-  if (!split) return split.error();
-  t.split = std::move(*split);
+  MOCAST_ASSIGN_OR_RETURN(auto split, loadBvhSplit(folder, files, set, maps, map));
+  t.split = std::move(split);
   for (size_t i = 0; i < t.split.sequences.size(); ++i) {
     const SequenceFile& f = t.split.listing.files[i];
     int n = t.split.sequences[i].frames;

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/joint_set_meta.h"
 #include "base/file_io.h"
+#include "model/joint_set_meta.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {
@@ -124,9 +124,9 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   MOCAST_TRY(limits("hyper.num_stage", m.spec.numStage, 0, 256));
   if (m.spec.arch == Arch::Dense) MOCAST_TRY(limits("hyper.growth", m.spec.growth, 1, 8192));
   if (m.spec.jointSet == motion::kCollectionJointSet) {
-    auto own = ownJointsFromJson(j.contains("joints") ? j["joints"] : nlohmann::json(), path);
-    if (!own) return own.error();
-    m.jointSet = std::move(*own);
+    MOCAST_ASSIGN_OR_RETURN(
+        auto own, ownJointsFromJson(j.contains("joints") ? j["joints"] : nlohmann::json(), path));
+    m.jointSet = std::move(own);
     m.skeleton = "bvh";
   } else if (auto set = motion::findJointSet(m.spec.jointSet)) {
     m.jointSet = *set;
@@ -175,11 +175,10 @@ Result<CheckpointMeta> readMeta(const std::string& checkpointDir) {
         checkpointDir, 0, 0, "checkpoint folder not found",
         "a checkpoint is a folder with meta.json and weights.pt (see assets/checkpoints/)");
   std::string path = dir + "/meta.json";
-  auto text = readWholeFile(path, 64 << 20);
-  if (!text) return text.error();
+  MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 64 << 20));
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(*text);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     return makeError(path, 0, int(e.byte), "meta.json is not valid JSON",
                      "re-create the checkpoint");

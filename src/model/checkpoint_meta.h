@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/result.h"
 #include "model/model_spec.h"
 #include "motion/joint_set.h"
-#include "base/result.h"
 
 namespace mocast::model {
 

@@ -69,24 +69,22 @@ FileListing listCmu(const std::string& dataDir, const std::string& split,
 }
 
 Result<motion::Positions> loadDatasetSequence(const std::string& path) {
-  auto clip = motion::loadClip(path);
-  if (!clip) return clip.error();
-  if (clip->format == motion::Format::Bvh)
+  MOCAST_ASSIGN_OR_RETURN(auto clip, motion::loadClip(path));
+  if (clip.format == motion::Format::Bvh)
     return makeError(path, 0, 0, "expected an H3.6M or CMU exp-map file",
                      "dataset folders hold .txt exp-map clips");
   motion::FkOptions fk;
   fk.zeroRoot = true;
   fk.datasetRate = true;
-  return motion::forwardKinematics(*clip, fk);
+  return motion::forwardKinematics(clip, fk);
 }
 
 Result<LoadedSplit> loadSplit(const FileListing& listing) {
   LoadedSplit out;
   out.listing = listing;
   for (const SequenceFile& f : listing.files) {
-    auto seq = loadDatasetSequence(f.path);
-    if (!seq) return seq.error();
-    out.sequences.push_back(std::move(*seq));
+    MOCAST_ASSIGN_OR_RETURN(auto seq, loadDatasetSequence(f.path));
+    out.sequences.push_back(std::move(seq));
   }
   return out;
 }

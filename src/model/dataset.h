@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "base/enum_names.h"
+#include "base/result.h"
 #include "motion/clip.h"
 #include "motion/positions.h"
-#include "base/result.h"
 
 namespace mocast::model {
 

@@ -156,19 +156,17 @@ void GcnPredictor::predictNodes(const float* observed, int batch, float* future)
 
 Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkpointDir,
                                                        Precision precision) {
-  auto meta = readMeta(checkpointDir);
-  if (!meta) return meta.error();
+  MOCAST_ASSIGN_OR_RETURN(auto meta, readMeta(checkpointDir));
   std::string dir = resolveCheckpointFolder(checkpointDir);
-  std::string weightsPath = dir + "/" + meta->weightsFile;
-  auto weights = readStateDict(weightsPath);
-  if (!weights) return weights.error();
-  auto net = makeNet(meta->spec);
-  MOCAST_TRY(applyStateDict(*net, *weights, weightsPath));
+  std::string weightsPath = dir + "/" + meta.weightsFile;
+  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(weightsPath));
+  auto net = makeNet(meta.spec);
+  MOCAST_TRY(applyStateDict(*net, weights, weightsPath));
   PredictorInfo info;
-  info.name = meta->name;
-  info.spec = meta->spec;
-  info.jointSet = meta->jointSet;
-  info.fps = meta->fps;
+  info.name = meta.name;
+  info.spec = meta.spec;
+  info.jointSet = meta.jointSet;
+  info.fps = meta.fps;
   info.checkpoint = checkpointDir;
   info.precision = precision;  // resolved by the predictor
   return std::make_unique<GcnPredictor>(net, std::move(info));

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "motion/joint_set.h"
 #include "base/result.h"
+#include "motion/joint_set.h"
 
 namespace mocast::model {
 

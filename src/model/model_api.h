@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "model/predictor.h"
 #include "base/result.h"
+#include "model/predictor.h"
 
 namespace mocast::model {
 

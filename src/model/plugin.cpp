@@ -9,14 +9,14 @@
 
 #include <ATen/Parallel.h>
 
-#include "model/gcn_predictor.h"
+#include "base/file_io.h"
 #include "base/heap_policy.h"
 #include "base/user_error.h"
+#include "model/gcn_predictor.h"
 #include "model/model_api.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
 #include "model/trainer.h"
-#include "base/file_io.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {
@@ -99,21 +99,18 @@ Status importPytorchFile(const ImportRequest& r) {
   if (!applyPreset(r.preset, spec, &dataset))
     return usageError("unknown --preset '" + r.preset + "'",
                       "use h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
-  auto bytes = readWholeFile(r.file, size_t(2) << 30);
-  if (!bytes) return bytes.error();
+  MOCAST_ASSIGN_OR_RETURN(auto bytes, readWholeFile(r.file, size_t(2) << 30));
   std::string converted;
   std::string source = r.file;
-  if (sniffCheckpointFile(*bytes) == CheckpointFileKind::LegacyPickle) {
+  if (sniffCheckpointFile(bytes) == CheckpointFileKind::LegacyPickle) {
     // Legacy files need PyTorch itself; Debian's python3-torch converts them when present.
-    auto convertedBytes = convertLegacyFile(r.file);
-    if (!convertedBytes) return convertedBytes.error();
-    *bytes = std::move(*convertedBytes);
+    MOCAST_ASSIGN_OR_RETURN(auto convertedBytes, convertLegacyFile(r.file));
+    bytes = std::move(convertedBytes);
     source = r.file + " (converted from the legacy format)";
   }
-  auto weights = readStateDictBytes(*bytes, r.file);
-  if (!weights) return weights.error();
+  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDictBytes(bytes, r.file));
   auto net = makeNet(spec);
-  MOCAST_TRY(applyStateDict(*net, *weights, r.file));
+  MOCAST_TRY(applyStateDict(*net, weights, r.file));
   CheckpointMeta meta;
   meta.name = r.name.empty() ? r.arch + "-" + r.preset + "-imported" : r.name;
   meta.spec = spec;
@@ -122,26 +119,23 @@ Status importPytorchFile(const ImportRequest& r) {
   meta.skeleton = dataset;
   meta.skeletonJoints = set->skeletonJoints;
   meta.training = {
-      {"command", r.commandLine}, {"imported_from", source}, {"layout", weights->layout}};
+      {"command", r.commandLine}, {"imported_from", source}, {"layout", weights.layout}};
   return saveCheckpoint(r.outDir, *net, meta, r.half);
 }
 
 Status pack(const std::string& inDir, const std::string& outDir, bool half) {
-  auto meta = readMeta(inDir);
-  if (!meta) return meta.error();
-  auto predictor = loadGcnPredictor(inDir);
-  if (!predictor) return predictor.error();
-  CheckpointMeta m = *meta;
-  return saveCheckpoint(outDir, (*predictor)->net(), m, half);
+  MOCAST_ASSIGN_OR_RETURN(auto meta, readMeta(inDir));
+  MOCAST_ASSIGN_OR_RETURN(auto predictor, loadGcnPredictor(inDir));
+  CheckpointMeta m = meta;
+  return saveCheckpoint(outDir, predictor->net(), m, half);
 }
 
 class TorchModelApi final : public ModelApi {
  public:
   Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& dir,
                                                    Precision precision) override {
-    auto p = loadGcnPredictor(dir, precision);
-    if (!p) return p.error();
-    return std::unique_ptr<Predictor>(std::move(*p));
+    MOCAST_ASSIGN_OR_RETURN(auto p, loadGcnPredictor(dir, precision));
+    return std::unique_ptr<Predictor>(std::move(p));
   }
   Result<TrainOutcome> train(const TrainRequest& request) override {
     setHeapUse(HeapUse::Batch);

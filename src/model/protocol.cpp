@@ -51,9 +51,8 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
       used.files.push_back(all.files[it->second[1]]);
       used.files.push_back(all.files[it->second[2]]);
     }
-    auto split = loadSplit(used);
-    if (!split) return split.error();
-    set.split = std::move(*split);
+    MOCAST_ASSIGN_OR_RETURN(auto split, loadSplit(used));
+    set.split = std::move(split);
     int draws = protocol == Protocol::Ltd8 ? 4 : 128;
     for (size_t a = 0; a < set.actions.size(); ++a) {
       int s1 = int(2 * a), s2 = int(2 * a + 1);
@@ -79,9 +78,8 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
       for (const auto& f : test.files) found = found || f.action == a;
       (found ? set.actions : set.incomplete).push_back(a);
     }
-    auto split = loadSplit(test);
-    if (!split) return split.error();
-    set.split = std::move(*split);
+    MOCAST_ASSIGN_OR_RETURN(auto split, loadSplit(test));
+    set.split = std::move(split);
     for (size_t i = 0; i < set.split.sequences.size(); ++i) {
       int n = set.split.sequences[i].frames;
       if (n <= 75)

@@ -375,19 +375,16 @@ class Unpickler {
         return okStatus();
       case 't':
       case 'l': {
-        auto items = popToMark();
-        if (!items) return items.error();
+        MOCAST_ASSIGN_OR_RETURN(auto items, popToMark());
         PyRef v = make(op == 't' ? K::Tuple : K::List);
-        v->items = std::move(*items);
+        v->items = std::move(items);
         return push(v);
       }
       case 'd': {
-        auto items = popToMark();
-        if (!items) return items.error();
-        if (items->size() % 2) return fail("odd DICT");
+        MOCAST_ASSIGN_OR_RETURN(auto items, popToMark());
+        if (items.size() % 2) return fail("odd DICT");
         PyRef v = make(K::Dict);
-        for (size_t k = 0; k < items->size(); k += 2)
-          v->entries.push_back({(*items)[k], (*items)[k + 1]});
+        for (size_t k = 0; k < items.size(); k += 2) v->entries.push_back({items[k], items[k + 1]});
         return push(v);
       }
       case 0x85:
@@ -397,44 +394,38 @@ class Unpickler {
         PyRef v = make(K::Tuple);
         v->items.resize(n);
         for (size_t k = n; k-- > 0;) {
-          auto x = pop();
-          if (!x) return x.error();
-          v->items[k] = *x;
+          MOCAST_ASSIGN_OR_RETURN(auto x, pop());
+          v->items[k] = x;
         }
         return push(v);
       }
       case 'a': {
-        auto x = pop();
-        if (!x) return x.error();
+        MOCAST_ASSIGN_OR_RETURN(auto x, pop());
         if (stack_.empty() || stack_.back()->kind != K::List) return fail("APPEND to a non-list");
-        stack_.back()->items.push_back(*x);
+        stack_.back()->items.push_back(x);
         return okStatus();
       }
       case 'e': {
-        auto items = popToMark();
-        if (!items) return items.error();
+        MOCAST_ASSIGN_OR_RETURN(auto items, popToMark());
         if (stack_.empty() || stack_.back()->kind != K::List) return fail("APPENDS to a non-list");
-        for (auto& x : *items) stack_.back()->items.push_back(x);
+        for (auto& x : items) stack_.back()->items.push_back(x);
         return okStatus();
       }
       case 's': {
-        auto value = pop();
-        if (!value) return value.error();
-        auto key = pop();
-        if (!key) return key.error();
+        MOCAST_ASSIGN_OR_RETURN(auto value, pop());
+        MOCAST_ASSIGN_OR_RETURN(auto key, pop());
         if (stack_.empty() || stack_.back()->kind != K::Dict) return fail("SETITEM on a non-dict");
-        stack_.back()->entries.push_back({*key, *value});
+        stack_.back()->entries.push_back({key, value});
         return okStatus();
       }
       case 'u': {
-        auto items = popToMark();
-        if (!items) return items.error();
-        if (items->size() % 2) return fail("odd SETITEMS");
+        MOCAST_ASSIGN_OR_RETURN(auto items, popToMark());
+        if (items.size() % 2) return fail("odd SETITEMS");
         if (stack_.empty()) return fail("SETITEMS on an empty stack");
         PyRef target = stack_.back();
         if (target->kind != K::Dict) return okStatus();  // e.g. an opaque object's state
-        for (size_t k = 0; k < items->size(); k += 2)
-          target->entries.push_back({(*items)[k], (*items)[k + 1]});
+        for (size_t k = 0; k < items.size(); k += 2)
+          target->entries.push_back({items[k], items[k + 1]});
         return okStatus();
       }
       default:
@@ -496,15 +487,14 @@ class Unpickler {
         return push(v);
       }
       case 'I': {
-        auto s = line();
-        if (!s) return s.error();
+        MOCAST_ASSIGN_OR_RETURN(auto s, line());
         PyRef v = make(K::Int);
-        if (*s == "01")
+        if (s == "01")
           v->kind = K::Bool, v->i = 1;
-        else if (*s == "00")
+        else if (s == "00")
           v->kind = K::Bool, v->i = 0;
         else
-          v->i = std::strtoll(s->c_str(), nullptr, 10);
+          v->i = std::strtoll(s.c_str(), nullptr, 10);
         return push(v);
       }
       case 'G': {
@@ -538,27 +528,22 @@ class Unpickler {
     using K = PyObj::Kind;
     switch (op) {
       case 'c': {
-        auto module = line();
-        if (!module) return module.error();
-        auto name = line();
-        if (!name) return name.error();
+        MOCAST_ASSIGN_OR_RETURN(auto module, line());
+        MOCAST_ASSIGN_OR_RETURN(auto name, line());
         PyRef g = make(K::Global);
-        g->s = *module + "." + *name;
+        g->s = module + "." + name;
         return push(g);
       }
       case 0x93: {
-        auto name = pop();
-        if (!name) return name.error();
-        auto module = pop();
-        if (!module) return module.error();
+        MOCAST_ASSIGN_OR_RETURN(auto name, pop());
+        MOCAST_ASSIGN_OR_RETURN(auto module, pop());
         PyRef g = make(K::Global);
-        g->s = (*module)->s + "." + (*name)->s;
+        g->s = module->s + "." + name->s;
         return push(g);
       }
       case 'Q': {
-        auto pid = pop();
-        if (!pid) return pid.error();
-        const PyRef& t = *pid;
+        MOCAST_ASSIGN_OR_RETURN(auto pid, pop());
+        const PyRef& t = pid;
         if (!t || t->kind != K::Tuple || t->items.size() < 5 || !t->items[1] ||
             t->items[1]->kind != K::Global || !t->items[2] || t->items[2]->kind != K::Str ||
             !t->items[4] || t->items[4]->kind != K::Int)
@@ -572,24 +557,19 @@ class Unpickler {
         return push(s);
       }
       case 'R': {
-        auto args = pop();
-        if (!args) return args.error();
-        auto callable = pop();
-        if (!callable) return callable.error();
-        return reduce(*callable, *args);
+        MOCAST_ASSIGN_OR_RETURN(auto args, pop());
+        MOCAST_ASSIGN_OR_RETURN(auto callable, pop());
+        return reduce(callable, args);
       }
       case 0x81: {  // NEWOBJ
-        auto args = pop();
-        if (!args) return args.error();
-        auto cls = pop();
-        if (!cls) return cls.error();
+        MOCAST_ASSIGN_OR_RETURN(auto args, pop());
+        MOCAST_ASSIGN_OR_RETURN(auto cls, pop());
         PyRef o = make(K::Opaque);
-        o->s = (*cls)->s;
+        o->s = cls->s;
         return push(o);
       }
       case 'b': {  // BUILD: object state (OrderedDict._metadata, numpy dtype, ...) is not needed
-        auto state = pop();
-        if (!state) return state.error();
+        MOCAST_ASSIGN_OR_RETURN(auto state, pop());
         if (stack_.empty()) return fail("BUILD on an empty stack");
         return okStatus();
       }
@@ -602,13 +582,11 @@ class Unpickler {
   std::optional<Status> stackOp(std::uint8_t op) {
     switch (op) {
       case '0': {
-        auto x = pop();
-        if (!x) return x.error();
+        MOCAST_ASSIGN_OR_RETURN(auto x, pop());
         return okStatus();
       }
       case '1': {
-        auto x = popToMark();
-        if (!x) return x.error();
+        MOCAST_ASSIGN_OR_RETURN(auto x, popToMark());
         return okStatus();
       }
       case '2':
@@ -734,14 +712,12 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
       prefix = n.substr(0, slash + 1);
   }
   if (prefix.empty()) return ZipArchive::fail(path, "the archive has no data.pkl");
-  auto pkl = zip.read(prefix + "data.pkl", path, size_t(256) << 20);
-  if (!pkl) return pkl.error();
-  Unpickler unpickler(*pkl, path);  // outlives everything read from `root` below
-  auto root = unpickler.run();
-  if (!root) return root.error();
+  MOCAST_ASSIGN_OR_RETURN(auto pkl, zip.read(prefix + "data.pkl", path, size_t(256) << 20));
+  Unpickler unpickler(pkl, path);  // outlives everything read from `root` below
+  MOCAST_ASSIGN_OR_RETURN(auto root, unpickler.run());
 
   StateDict out;
-  PyRef dict = *root;
+  PyRef dict = root;
   if (!dict || dict->kind != PyObj::Kind::Dict)
     return makeError(path, 0, 0, "the checkpoint holds no dict of tensors",
                      "save a state dict: torch.save(model.state_dict(), FILE)");
@@ -781,9 +757,9 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
       return ZipArchive::fail(path, "tensor " + td.name + " reaches past its storage");
     auto& raw = storageCache[t.storage->s];
     if (raw.empty()) {
-      auto rec = zip.read(prefix + "data/" + t.storage->s, path, size_t(4) << 30);
-      if (!rec) return rec.error();
-      raw = std::move(*rec);
+      MOCAST_ASSIGN_OR_RETURN(auto rec,
+                              zip.read(prefix + "data/" + t.storage->s, path, size_t(4) << 30));
+      raw = std::move(rec);
     }
     size_t esize = dtypeSize(t.storage->dtype);
     if (raw.size() < size_t(t.storage->numel) * esize)
@@ -813,9 +789,8 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
 }
 
 Result<StateDict> readStateDict(const std::string& path) {
-  auto bytes = readWholeFile(path, size_t(2) << 30);
-  if (!bytes) return bytes.error();
-  return readStateDictBytes(*bytes, path);
+  MOCAST_ASSIGN_OR_RETURN(auto bytes, readWholeFile(path, size_t(2) << 30));
+  return readStateDictBytes(bytes, path);
 }
 
 }  // namespace mocast::model

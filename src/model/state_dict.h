@@ -8,17 +8,18 @@
 #include <cstdint>
 #include <string>
 
-#include "base/enum_names.h"
 #include <string_view>
 #include <vector>
+#include "base/enum_names.h"
 
 #include "base/result.h"
 
 namespace mocast::model {
 
 enum class DType { Float32, Float16, Float64, BFloat16, Int64, Int32, Int16, Int8, UInt8, Bool };
-inline constexpr EnumNames<DType, 10> kDTypeNames{{"float32", "float16", "float64", "bfloat16", "int64",
-                                                  "int32", "int16", "int8", "uint8", "bool"}};
+inline constexpr EnumNames<DType, 10> kDTypeNames{{"float32", "float16", "float64", "bfloat16",
+                                                   "int64", "int32", "int16", "int8", "uint8",
+                                                   "bool"}};
 static_assert(kDTypeNames.size() == std::size_t(DType::Bool) + 1, "a name per DType");
 inline std::string_view dtypeName(DType d) {
   return kDTypeNames[d];

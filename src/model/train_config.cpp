@@ -169,11 +169,10 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
 }
 
 Result<TrainConfig> readTrainConfig(const std::string& path) {
-  auto text = readWholeFile(path, 16 << 20);
-  if (!text) return text.error();
+  MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 16 << 20));
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(*text);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     return makeError(path, 0, int(e.byte), std::string("config is not valid JSON: ") + e.what(),
                      "check for a missing comma or quote near that position");

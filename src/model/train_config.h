@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/result.h"
 #include "model/dataset.h"
 #include "model/model_spec.h"
-#include "base/result.h"
 
 namespace mocast::model {
 
@@ -23,15 +23,15 @@ struct TrainConfig {
   // "joint_set" a shipped set reached through a joint map or "collection" (the first training
   // file's own joints, spec.nodeCount 0 until the trainer reads it), splits are file names in
   // data_dir.
-  std::string jointMap;                           // "joint_map": a map name; "" picks the best one
-  std::vector<std::string> trainFiles;            // "train_files"
-  std::vector<std::string> validationFiles;       // "validation_files": none = holdout_fraction
-  std::vector<std::string> testFiles;             // "test_files"
-  double lr = 5e-4;                               // "lr"
-  int lrDecayEvery = 2;                           // "lr_decay_every" (epochs)
-  double lrGamma = 0.96;                          // "lr_gamma"
-  double maxNorm = 1.0;                           // "max_norm": gradient clip
-  double weightDecay = 0;                         // "weight_decay": Adam's L2 term (LTD: 0)
+  std::string jointMap;                      // "joint_map": a map name; "" picks the best one
+  std::vector<std::string> trainFiles;       // "train_files"
+  std::vector<std::string> validationFiles;  // "validation_files": none = holdout_fraction
+  std::vector<std::string> testFiles;        // "test_files"
+  double lr = 5e-4;                          // "lr"
+  int lrDecayEvery = 2;                      // "lr_decay_every" (epochs)
+  double lrGamma = 0.96;                     // "lr_gamma"
+  double maxNorm = 1.0;                      // "max_norm": gradient clip
+  double weightDecay = 0;                    // "weight_decay": Adam's L2 term (LTD: 0)
   // "att_init": "uniform" (LTD: the adjacency from U(±1/sqrt(out)) like the weights) or
   // "identity" (the same plus the identity, so every layer starts close to a per-node map).
   bool attIdentityInit = false;

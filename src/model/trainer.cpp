@@ -131,7 +131,8 @@ class Trainer {
   EvalTable test();
   nlohmann::json epochRecord(int epoch, const EpochResult& r) const;
   void printEpoch(int epoch, const EpochResult& r, const nlohmann::json& record) const;
-  CheckpointMeta checkpointMeta(int epoch, const EpochResult& r, const nlohmann::json& record) const;
+  CheckpointMeta checkpointMeta(int epoch, const EpochResult& r,
+                                const nlohmann::json& record) const;
   Status write(int epoch, const EpochResult& r, const nlohmann::json& record);
 
   const TrainRequest& request_;
@@ -176,8 +177,8 @@ Status Trainer::readConfig() {
     MOCAST_ASSIGN_OR_RETURN(CheckpointMeta meta, readMeta(resumeDir_));
     if (!meta.training.contains("config") || !meta.training.contains("config_dir") ||
         !meta.training["config_dir"].is_string())
-      return makeError(resumeDir_ + "/meta.json", 0, 0, "this checkpoint records no training config",
-                       "pass --config too");
+      return makeError(resumeDir_ + "/meta.json", 0, 0,
+                       "this checkpoint records no training config", "pass --config too");
     configDir_ = meta.training["config_dir"].get<std::string>();
     MOCAST_ASSIGN_OR_RETURN(config_, trainConfigFromJson(meta.training["config"],
                                                          resumeDir_ + "/meta.json", configDir_));
@@ -220,8 +221,8 @@ Status Trainer::chooseJointSet() {
 
 // The training and validation windows, and the test set the epochs are scored on.
 Status Trainer::loadData() {
-  std::fprintf(stderr, "loading %s data from %s ...\n", std::string(datasetName(config_.dataset)).c_str(),
-               config_.dataDir.c_str());
+  std::fprintf(stderr, "loading %s data from %s ...\n",
+               std::string(datasetName(config_.dataset)).c_str(), config_.dataDir.c_str());
   if (config_.dataset == Dataset::Bvh) {
     const std::string dir =
         request_.jointMapsDir.empty() ? "configs/jointmaps" : request_.jointMapsDir;
@@ -385,12 +386,13 @@ nlohmann::json Trainer::epochRecord(int epoch, const EpochResult& r) const {
   nlohmann::json test = nlohmann::json::array();
   for (const auto& v : r.test.rows.back().mpjpe)
     test.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
-  return {{"epoch", epoch + 1},
-          {"lr", lr_},
-          {"train_loss_mm", r.trainLossMm},
-          {"validation_mm", r.validationMm ? nlohmann::json(*r.validationMm) : nlohmann::json(nullptr)},
-          {"test_mpjpe_mm", test},
-          {"seconds", r.seconds}};
+  return {
+      {"epoch", epoch + 1},
+      {"lr", lr_},
+      {"train_loss_mm", r.trainLossMm},
+      {"validation_mm", r.validationMm ? nlohmann::json(*r.validationMm) : nlohmann::json(nullptr)},
+      {"test_mpjpe_mm", test},
+      {"seconds", r.seconds}};
 }
 
 void Trainer::printEpoch(int epoch, const EpochResult& r, const nlohmann::json& record) const {

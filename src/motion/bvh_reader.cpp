@@ -12,8 +12,8 @@
 
 #include <sys/mman.h>
 
-#include "motion/clip_finish.h"
 #include "base/file_io.h"
+#include "motion/clip_finish.h"
 #include "motion/text_scanner.h"
 
 namespace mocast::motion {
@@ -521,9 +521,8 @@ Result<Clip> parseBvh(std::string_view path, std::string_view text, const LoadOp
 }
 
 Result<Clip> loadBvh(const std::string& path, const LoadOptions& options) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  return parseBvh(path, *text, options);
+  MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  return parseBvh(path, text, options);
 }
 
 }  // namespace mocast::motion

@@ -148,9 +148,8 @@ Result<std::string> formatBvh(const Clip& clip) {
 }
 
 Status saveBvh(const Clip& clip, const std::string& path) {
-  auto text = formatBvh(clip);
-  if (!text) return text.error();
-  return writeFileAtomic(path, *text);
+  MOCAST_ASSIGN_OR_RETURN(auto text, formatBvh(clip));
+  return writeFileAtomic(path, text);
 }
 
 Clip toEulerClip(const Clip& clip) {

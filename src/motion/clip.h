@@ -34,8 +34,8 @@ struct Clip {
   double frameTime = 0.0;     // as stated by the file (BVH), or 1 / fps
   bool fpsEstimated = false;  // true when the file does not state its rate (CMU exp-map)
 
-  // The dataset convention (docs/data.md §6.1): H3.6M and CMU models see every `datasetStep`-th frame
-  // and label those frames 40 ms apart (25 Hz), whatever the true rate.
+  // The dataset convention (docs/data.md §6.1): H3.6M and CMU models see every `datasetStep`-th
+  // frame and label those frames 40 ms apart (25 Hz), whatever the true rate.
   int datasetStep = 1;
   double datasetFps = 0.0;  // 25 for h36m / cmu; equal to fps for BVH
 

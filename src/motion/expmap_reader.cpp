@@ -8,9 +8,9 @@
 #include <cstring>
 #include <limits>
 
+#include "base/file_io.h"
 #include "motion/clip_finish.h"
 #include "motion/dataset_skeletons.h"
-#include "base/file_io.h"
 #include "motion/text_scanner.h"
 
 namespace mocast::motion {
@@ -154,9 +154,8 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text, std::opti
 
 Result<Clip> loadExpmap(const std::string& path, std::optional<Format> format,
                         const LoadOptions& options) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  return parseExpmap(path, *text, format, options);
+  MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  return parseExpmap(path, text, format, options);
 }
 
 }  // namespace mocast::motion

@@ -9,8 +9,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "motion/dataset_skeletons.h"
 #include "base/file_io.h"
+#include "motion/dataset_skeletons.h"
 
 namespace mocast::motion {
 
@@ -99,15 +99,14 @@ std::vector<int> requiredTargets(const JointSet& set) {
 }
 
 Result<JointMap> parseJointMap(const std::string& path) {
-  auto text = readWholeFile(path, size_t(1) << 20);
-  if (!text) return text.error();
+  MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, size_t(1) << 20));
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(*text);
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     int line = 1, col = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text->size(); ++i)
-      (*text)[i] == '\n' ? (++line, col = 1) : ++col;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i)
+      text[i] == '\n' ? (++line, col = 1) : ++col;
     return makeError(path, line, col, "this joint map is not valid JSON", e.what());
   }
   JointMap m;
@@ -121,7 +120,7 @@ Result<JointMap> parseJointMap(const std::string& path) {
   m.skeleton = doc.value("skeleton", "");
   auto set = findJointSet(m.jointSet);
   if (!set) {
-    auto [line, col] = locate(*text, "joint_set");
+    auto [line, col] = locate(text, "joint_set");
     return makeError(path, line, col, "unknown joint set '" + m.jointSet + "'",
                      "use one of h36m-22, cmu-25");
   }
@@ -130,26 +129,23 @@ Result<JointMap> parseJointMap(const std::string& path) {
     t.targetName = key;
     t.datasetJoint = findDatasetJoint(*set, key);
     if (t.datasetJoint < 0) {
-      auto [line, col] = locate(*text, key);
+      auto [line, col] = locate(text, key);
       return makeError(path, line, col, "'" + key + "' is not a joint of " + m.jointSet,
                        "targets are dataset joint names, e.g. LeftUpLeg, Head_Site");
     }
     if (value.is_object()) {
       if (!value.contains("from") || !value.contains("to") || !value.contains("t") ||
           !value["t"].is_number()) {
-        auto [line, col] = locate(*text, key);
+        auto [line, col] = locate(text, key);
         return makeError(path, line, col, "target '" + key + "' along a bone needs from, to and t",
                          "e.g. {\"from\": \"Foot_L\", \"to\": \"Toes_L\", \"t\": 1.5}");
       }
-      auto from = nameList(value["from"], path, *text, key);
-      if (!from) return from.error();
-      auto to = nameList(value["to"], path, *text, key);
-      if (!to) return to.error();
-      t.from = std::move(*from), t.to = std::move(*to), t.t = value["t"].get<double>();
+      MOCAST_ASSIGN_OR_RETURN(auto from, nameList(value["from"], path, text, key));
+      MOCAST_ASSIGN_OR_RETURN(auto to, nameList(value["to"], path, text, key));
+      t.from = std::move(from), t.to = std::move(to), t.t = value["t"].get<double>();
     } else {
-      auto names = nameList(value, path, *text, key);
-      if (!names) return names.error();
-      t.names = std::move(*names);
+      MOCAST_ASSIGN_OR_RETURN(auto names, nameList(value, path, text, key));
+      t.names = std::move(names);
     }
     m.targets.push_back(std::move(t));
   }
@@ -167,9 +163,8 @@ Result<std::vector<JointMap>> loadJointMaps(const std::string& dir) {
   std::sort(files.begin(), files.end());
   std::vector<JointMap> maps;
   for (const std::string& f : files) {
-    auto m = parseJointMap(f);
-    if (!m) return m.error();
-    maps.push_back(std::move(*m));
+    MOCAST_ASSIGN_OR_RETURN(auto m, parseJointMap(f));
+    maps.push_back(std::move(m));
   }
   return maps;
 }

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "motion/joint_set.h"
 #include "base/result.h"
+#include "motion/joint_set.h"
 #include "motion/skeleton.h"
 
 namespace mocast::motion {

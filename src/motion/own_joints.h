@@ -6,10 +6,10 @@
 
 #include <string>
 
+#include "base/result.h"
 #include "motion/clip.h"
 #include "motion/joint_map.h"
 #include "motion/joint_set.h"
-#include "base/result.h"
 
 namespace mocast::motion {
 

@@ -11,9 +11,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/file_io.h"
 #include "motion/clip_finish.h"
 #include "motion/dataset_skeletons.h"
-#include "base/file_io.h"
 
 namespace mocast::motion {
 

@@ -44,18 +44,17 @@ ShaderProgram::~ShaderProgram() {
 }
 
 Status ShaderProgram::build(const std::string& name) {
-  auto vs = compile(GL_VERTEX_SHADER, name + ".vert.glsl");
-  if (!vs) return vs.error();
+  MOCAST_ASSIGN_OR_RETURN(auto vs, compile(GL_VERTEX_SHADER, name + ".vert.glsl"));
   auto fs = compile(GL_FRAGMENT_SHADER, name + ".frag.glsl");
   if (!fs) {
-    glDeleteShader(*vs);
+    glDeleteShader(vs);
     return fs.error();
   }
   program_ = glCreateProgram();
-  glAttachShader(program_, *vs);
+  glAttachShader(program_, vs);
   glAttachShader(program_, *fs);
   glLinkProgram(program_);
-  glDeleteShader(*vs);
+  glDeleteShader(vs);
   glDeleteShader(*fs);
   GLint ok = 0;
   glGetProgramiv(program_, GL_LINK_STATUS, &ok);

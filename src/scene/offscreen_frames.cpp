@@ -6,10 +6,9 @@
 namespace mocast::app {
 
 Result<std::unique_ptr<OffscreenFrames>> OffscreenFrames::create(int width, int height) {
-  auto context = render::OffscreenContext::create(width, height);
-  if (!context) return context.error();
+  MOCAST_ASSIGN_OR_RETURN(auto context, render::OffscreenContext::create(width, height));
   std::unique_ptr<OffscreenFrames> f(new OffscreenFrames());
-  f->context_ = std::move(*context);
+  f->context_ = std::move(context);
   f->renderer_ = std::make_unique<render::Renderer>();
   MOCAST_TRY(f->renderer_->init());
   f->imgui_ = std::make_unique<render::OffscreenImGui>();

@@ -5,12 +5,12 @@
 
 #include <memory>
 
-#include "scene/scene_builder.h"
-#include "session/session.h"
 #include "render/image.h"
 #include "render/offscreen_context.h"
 #include "render/overlay.h"
 #include "render/renderer.h"
+#include "scene/scene_builder.h"
+#include "session/session.h"
 
 namespace mocast::app {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "session/resources.h"
 #include "base/file_io.h"
+#include "session/resources.h"
 
 namespace mocast::app {
 

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "scene/palette.h"
 #include "motion/metrics.h"
+#include "scene/palette.h"
 
 namespace mocast::app {
 

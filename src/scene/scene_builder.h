@@ -6,9 +6,9 @@
 #include <string>
 
 #include "base/enum_names.h"
-#include "session/session.h"
 #include "render/overlay.h"
 #include "render/scene.h"
+#include "session/session.h"
 
 namespace mocast::app {
 

@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "session/resources.h"
 #include "model/checkpoint_meta.h"
 #include "motion/synthetic_walk.h"
+#include "session/resources.h"
 
 namespace mocast::app {
 

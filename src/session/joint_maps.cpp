@@ -3,8 +3,8 @@
 
 #include <cstdlib>
 
-#include "session/resources.h"
 #include "motion/own_joints.h"
+#include "session/resources.h"
 
 namespace mocast::app {
 
@@ -30,9 +30,8 @@ Result<motion::MapBinding> bindClip(const motion::Clip& clip, const motion::Join
                        "leave out --map: such a model matches the clip's joints by name");
     return motion::bindOwnJoints(set, clip.skeleton, clip.path);
   }
-  auto maps = shippedJointMaps();
-  if (!maps) return maps.error();
-  return motion::chooseJointMap(*maps, clip.skeleton, set, forced, clip.path);
+  MOCAST_ASSIGN_OR_RETURN(auto maps, shippedJointMaps());
+  return motion::chooseJointMap(maps, clip.skeleton, set, forced, clip.path);
 }
 
 }  // namespace mocast::app

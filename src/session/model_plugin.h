@@ -2,8 +2,8 @@
 // commands that need a GCN call this, so the others never pay LibTorch's start-up.
 #pragma once
 
-#include "model/model_api.h"
 #include "base/result.h"
+#include "model/model_api.h"
 
 namespace mocast::app {
 

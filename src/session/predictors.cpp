@@ -2,8 +2,8 @@
 #include "session/predictors.h"
 
 #include "base/user_error.h"
-#include "session/model_plugin.h"
 #include "motion/joint_set.h"
+#include "session/model_plugin.h"
 
 namespace mocast::app {
 
@@ -26,9 +26,8 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
     return usageError("zero-velocity needs to know the dataset",
                       "add a --checkpoint, or name the data folder");
   }
-  auto api = modelApi();
-  if (!api) return api.error();
-  return (*api)->loadPredictor(name, precision);
+  MOCAST_ASSIGN_OR_RETURN(auto api, modelApi());
+  return api->loadPredictor(name, precision);
 }
 
 Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
@@ -36,17 +35,17 @@ Result<std::vector<std::unique_ptr<model::Predictor>>> openPredictors(
     model::Precision precision) {
   std::vector<std::unique_ptr<model::Predictor>> out;
   for (const std::string& c : checkpoints) {
-    auto p = openPredictor(c, datasetHint, out.empty() ? nullptr : out.front().get(), precision);
-    if (!p) return p.error();
-    out.push_back(std::move(*p));
+    MOCAST_ASSIGN_OR_RETURN(
+        auto p,
+        openPredictor(c, datasetHint, out.empty() ? nullptr : out.front().get(), precision));
+    out.push_back(std::move(p));
   }
   if (zeroVelocity) {
     const model::Predictor* like = nullptr;
     for (const auto& p : out)
       if (!like || p->info().spec.outputN > like->info().spec.outputN) like = p.get();
-    auto z = openPredictor(kZeroVelocity, datasetHint, like);
-    if (!z) return z.error();
-    out.push_back(std::move(*z));
+    MOCAST_ASSIGN_OR_RETURN(auto z, openPredictor(kZeroVelocity, datasetHint, like));
+    out.push_back(std::move(z));
   }
   return out;
 }

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "model/dataset.h"
 #include "model/precision.h"
 #include "model/predictor.h"
 #include "motion/clip.h"
-#include "base/result.h"
 
 namespace mocast::app {
 

@@ -7,11 +7,11 @@
 #include <mutex>
 #include <thread>
 
-#include "session/joint_maps.h"
 #include "motion/fk.h"
 #include "motion/joint_set.h"
 #include "motion/load.h"
 #include "motion/metrics.h"
+#include "session/joint_maps.h"
 
 namespace mocast::app {
 
@@ -20,28 +20,25 @@ Session::~Session() = default;
 
 Status Session::openClip(const std::string& path, const motion::LoadOptions& options,
                          const motion::MappingOptions& mapping) {
-  auto clip = motion::loadClip(path, options);
-  if (!clip) return clip.error();
+  MOCAST_ASSIGN_OR_RETURN(auto clip, motion::loadClip(path, options));
   std::optional<motion::MappedMotion> mapped;
   motion::MappingOptions m = mapping;
   m.nonRootPositions = options.nonRootPositions;
   for (const Track& t : tracks_) {
     const motion::JointSet& want = t.predictor->info().jointSet;
-    if (clip->format == motion::Format::Bvh) {
+    if (clip.format == motion::Format::Bvh) {
       if (mapped) continue;  // every track predicts the same joint set (addTrack checks)
-      auto b = bindClip(*clip, want, m.map);
-      if (!b) return b.error();
-      auto made = motion::MappedMotion::make(*clip, std::move(*b), m);
-      if (!made) return made.error();
-      mapped = std::move(*made);
-    } else if (auto set = motion::jointSetFor(clip->format); !set || set->name != want.name) {
+      MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(clip, want, m.map));
+      MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(clip, std::move(b), m));
+      mapped = std::move(made);
+    } else if (auto set = motion::jointSetFor(clip.format); !set || set->name != want.name) {
       return makeError(path, 0, 0,
                        "model " + t.name + " expects " + want.name + "; this clip gives " +
                            (set ? set->name : "another joint set"),
                        "remove the model first, or open a clip of its dataset");
     }
   }
-  clip_ = std::make_unique<motion::Clip>(std::move(*clip));
+  clip_ = std::make_unique<motion::Clip>(std::move(clip));
   mapping_ = m;
   mapped_ = std::move(mapped);
   motion::FkOptions fk;
@@ -170,11 +167,9 @@ double Session::realFrameMs() const {
 
 Status Session::mapClipTo(const motion::JointSet& set) {
   if (!clip_ || clip_->format != motion::Format::Bvh) return okStatus();
-  auto b = bindClip(*clip_, set, mapping_.map);
-  if (!b) return b.error();
-  auto made = motion::MappedMotion::make(*clip_, std::move(*b), mapping_);
-  if (!made) return made.error();
-  mapped_ = std::move(*made);
+  MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(*clip_, set, mapping_.map));
+  MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(*clip_, std::move(b), mapping_));
+  mapped_ = std::move(made);
   return okStatus();
 }
 
@@ -269,7 +264,8 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts, bool ke
     truth.resize(outN, truth_.joints);
     for (int t = 0; t < outN; ++t) {
       int frame = std::min(starts[b] + inN + t, truth_.frames - 1);
-      // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (docs/models.md §6.1).
+      // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (docs/models.md
+      // §6.1).
       std::memcpy(f->predicted.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
       std::memcpy(truth.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);
       model::scatterNodes(set, &out[(size_t(b) * outN + t) * nodes], f->predicted.at(t, 0));

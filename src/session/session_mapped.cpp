@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstring>
 
-#include "session/session.h"
 #include "model/predictor.h"
 #include "motion/metrics.h"
+#include "session/session.h"
 
 namespace mocast::app {
 

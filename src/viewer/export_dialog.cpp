@@ -78,10 +78,11 @@ void Viewer::pollExport() {
   ++lastExport_.framesDrawn;
   auto result = exportWorker_.takeResult();
   if (!result) {
-    if (!exportWorker_.busy()) lastExport_.state = ExportState::Cancelled;  // stopped with the viewer
+    if (!exportWorker_.busy())
+      lastExport_.state = ExportState::Cancelled;  // stopped with the viewer
     state_.status = "exporting " + std::to_string(exportWorker_.done()) + "/" +
-              std::to_string(exportWorker_.total()) +
-              (exportWorker_.cancelRequested() ? ", cancelling" : "");
+                    std::to_string(exportWorker_.total()) +
+                    (exportWorker_.cancelRequested() ? ", cancelling" : "");
     return;
   }
   if (result->ok()) {

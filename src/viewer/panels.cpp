@@ -17,12 +17,12 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "model/model_spec.h"
+#include "render/overlay.h"
+#include "viewer/commands.h"
 #include "viewer/flat_fills.h"
 #include "viewer/plot_widgets.h"
 #include "viewer/viewer.h"
-#include "viewer/commands.h"
-#include "model/model_spec.h"
-#include "render/overlay.h"
 
 namespace mocast::app {
 
@@ -87,7 +87,8 @@ struct ViewerPanels {
         ImGui::EndMenu();
       }
       if (!v.state().status.empty()) {
-        ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(v.state().status.c_str()).x - 20);
+        ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(v.state().status.c_str()).x -
+                        20);
         ImGui::TextDisabled("%s", v.state().status.c_str());
       }
       height = ImGui::GetWindowSize().y;
@@ -227,8 +228,8 @@ struct ViewerPanels {
     ImGui::BeginChild("rolling-plot", ImVec2(0, 0), true);
     const ForecastProgress progress = v.forecastProgress();
     if (progress.total > 0 && !progress.finished())
-      ImGui::Text("error over the clip (mean over the horizon)  computing %d/%d",
-                  progress.done, progress.total);
+      ImGui::Text("error over the clip (mean over the horizon)  computing %d/%d", progress.done,
+                  progress.total);
     else
       ImGui::Text("error over the clip (mean over the horizon)");
     LinePlotSpec rs;
@@ -267,9 +268,9 @@ struct ViewerPanels {
         const auto& info = track.predictor->info();
         if (info.checkpoint.empty())
           ImGui::SetTooltip("%s", track.source.c_str());
-        else  // the arithmetic too: bfloat16 forecasts differ from float32 ones by ~0.1 mm
+        else  // the arithmetic too: bfloat16 forecasts differ slightly from float32 ones
           ImGui::SetTooltip("%s\n%s arithmetic (--precision)", track.source.c_str(),
-                            model::precisionName(info.precision));
+                            std::string(model::precisionName(info.precision)).c_str());
       }
       ImGui::SameLine(ImGui::GetContentRegionAvail().x + ImGui::GetCursorPosX() - 20);
       if (ImGui::SmallButton("x")) remove = int(t);
@@ -388,7 +389,8 @@ struct ViewerPanels {
   static void messages(Viewer& v) {
     if (v.state().messages.empty()) return;
     ImGui::Spacing();
-    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f), "Problems (%zu)", v.state().messages.size());
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f), "Problems (%zu)",
+                       v.state().messages.size());
     ImGui::Separator();
     for (const std::string& m : v.state().messages) ImGui::TextWrapped("%s", m.c_str());
     if (ImGui::SmallButton("clear")) v.state().messages.clear();
@@ -406,7 +408,8 @@ struct ViewerPanels {
           "drop files on the window.");
       ImGui::SetNextItemWidth(-1);
       if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-      bool go = ImGui::InputText("##path", &v.state().openPathText, ImGuiInputTextFlags_EnterReturnsTrue);
+      bool go =
+          ImGui::InputText("##path", &v.state().openPathText, ImGuiInputTextFlags_EnterReturnsTrue);
       if (ImGui::Button("Open") || go) {
         v.openPath(v.state().openPathText);
         ImGui::CloseCurrentPopup();
@@ -459,20 +462,22 @@ struct ViewerPanels {
     float top = io.DisplaySize.y - float(v.state().scene.y + v.state().scene.height);
     ViewSettings vs = v.viewSettings();
     render::drawLegend(dl, buildLegend(v.session(), vs), float(v.state().scene.x), top);
-    render::drawCaption(dl, captionText(v.session(), v.session().horizon()), float(v.state().scene.x), top,
-                        float(v.state().scene.width), float(v.state().scene.height));
+    render::drawCaption(dl, captionText(v.session(), v.session().horizon()),
+                        float(v.state().scene.x), top, float(v.state().scene.width),
+                        float(v.state().scene.height));
     if (v.layout() == Layout::SideBySide) {
       std::vector<const Track*> visible;
       for (const Track& t : v.session().tracks())
         if (t.visible) visible.push_back(&t);
       for (size_t i = 0; i < visible.size() && visible.size() > 1; ++i) {
-        float x = float(v.state().scene.x) + float(v.state().scene.width) * float(i) / float(visible.size());
+        float x = float(v.state().scene.x) +
+                  float(v.state().scene.width) * float(i) / float(visible.size());
         dl->AddText(ImVec2(x + 10, top + float(v.state().scene.height) - 50),
                     ImGui::ColorConvertFloat4ToU32(toImVec4(visible[i]->color)),
                     visible[i]->name.c_str());
         if (i > 0)
-          dl->AddLine(ImVec2(x, top), ImVec2(x, top + float(v.state().scene.height)), IM_COL32(0, 0, 0, 200),
-                      2.0f);
+          dl->AddLine(ImVec2(x, top), ImVec2(x, top + float(v.state().scene.height)),
+                      IM_COL32(0, 0, 0, 200), 2.0f);
       }
     }
   }

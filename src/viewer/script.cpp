@@ -11,17 +11,16 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "viewer/viewer.h"
-#include "viewer/commands.h"
 #include "base/file_io.h"
 #include "render/gl_check.h"
+#include "viewer/commands.h"
+#include "viewer/viewer.h"
 
 namespace mocast::app {
 
 Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path) {
-  auto text = readWholeFile(path, 1 << 20);
-  if (!text) return text.error();
-  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 1 << 20));
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !(j.is_array() || (j.is_object() && j.contains("steps"))))
     return makeError(path, 0, 0, "a viewer script is a JSON list of steps (or {\"steps\": [...]})",
                      "see src/viewer/script.h for the step kinds");
@@ -75,8 +74,12 @@ std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
 }
 
 nlohmann::json exportJson(const ExportOutcome& e) {
-  return {{"state", kExportStateNames[e.state]},     {"format", e.format}, {"out", e.out},
-          {"written", e.written}, {"error", e.error},   {"frames_drawn", e.framesDrawn}};
+  return {{"state", kExportStateNames[e.state]},
+          {"format", e.format},
+          {"out", e.out},
+          {"written", e.written},
+          {"error", e.error},
+          {"frames_drawn", e.framesDrawn}};
 }
 
 int keyCode(const std::string& k) {
@@ -258,7 +261,8 @@ void ViewerScript::injectInput(Viewer& viewer) {
   }
   if (dragFrames_ > 0) {
     float cx = float(viewer.state().scene.x) + viewer.state().scene.width * 0.5f;
-    float cy = io.DisplaySize.y - (float(viewer.state().scene.y) + viewer.state().scene.height * 0.5f);
+    float cy =
+        io.DisplaySize.y - (float(viewer.state().scene.y) + viewer.state().scene.height * 0.5f);
     int done = 6 - dragFrames_;
     io.MousePos = ImVec2(cx + dragX_ * done / 5.0f, cy + dragY_ * done / 5.0f);
     io.MouseDown[0] = dragFrames_ > 1;
@@ -266,7 +270,8 @@ void ViewerScript::injectInput(Viewer& viewer) {
   }
   if (scroll_ != 0.0f) {
     float cx = float(viewer.state().scene.x) + viewer.state().scene.width * 0.5f;
-    float cy = io.DisplaySize.y - (float(viewer.state().scene.y) + viewer.state().scene.height * 0.5f);
+    float cy =
+        io.DisplaySize.y - (float(viewer.state().scene.y) + viewer.state().scene.height * 0.5f);
     io.MousePos = ImVec2(cx, cy);
     io.MouseWheel = scroll_;
     scroll_ = 0.0f;

@@ -42,8 +42,7 @@ class ViewerScript {
 
  private:
   void recordFrameTimes();
-  bool stillWaiting(bool done, int limitSeconds, const std::string& what,
-                    const std::string& where);
+  bool stillWaiting(bool done, int limitSeconds, const std::string& what, const std::string& where);
   bool waitStepHolds(Viewer& viewer, const nlohmann::json& step, const std::string& where);
   void runActions(Viewer& viewer, const nlohmann::json& step, const std::string& where);
   void checkExpectations(const Viewer& viewer, const nlohmann::json& expect,

@@ -23,17 +23,17 @@
 #include <imgui_impl_opengl3.h>
 
 #include "base/heap_policy.h"
-#include "session/demo.h"
-#include "viewer/flat_fills.h"
-#include "session/model_plugin.h"
-#include "scene/palette.h"
-#include "session/predictors.h"
-#include "viewer/commands.h"
-#include "viewer/script.h"
 #include "render/gl_check.h"
 #include "render/image.h"
 #include "render/overlay.h"
 #include "render/ui_gate.h"
+#include "scene/palette.h"
+#include "session/demo.h"
+#include "session/model_plugin.h"
+#include "session/predictors.h"
+#include "viewer/commands.h"
+#include "viewer/flat_fills.h"
+#include "viewer/script.h"
 
 namespace mocast::app {
 
@@ -184,7 +184,7 @@ void Viewer::setClipUnits(const std::string& units, const std::string& up) {
     session_.setHorizon(horizon);
     cameraFramed_ = false;  // the figure changed size
     state_.status = "units " + std::string(motion::unitsName(session_.clip().units.units)) +
-              ", up axis " + std::string(motion::upAxisName(session_.clip().up));
+                    ", up axis " + std::string(motion::upAxisName(session_.clip().up));
   }
   restartForecasts();
 }
@@ -388,8 +388,10 @@ void Viewer::frame(double dt) {
 void Viewer::drawScene() {
   int fbw = 0, fbh = 0;
   window_->framebufferSize(fbw, fbh);
-  render::Scene scene = buildScene(session_, viewSettings(), session_.horizon(), state_.scene.width, state_.scene.height);
-  for (render::View& v : scene.views) v.viewport.x += state_.scene.x, v.viewport.y += state_.scene.y;
+  render::Scene scene = buildScene(session_, viewSettings(), session_.horizon(), state_.scene.width,
+                                   state_.scene.height);
+  for (render::View& v : scene.views)
+    v.viewport.x += state_.scene.x, v.viewport.y += state_.scene.y;
   renderer_->render(scene, 0, fbw, fbh);
 }
 
@@ -427,7 +429,8 @@ void Viewer::handleShortcuts() {
     if (c.shortcut.shift != io.KeyShift || c.shortcut.ctrl != io.KeyCtrl) continue;
     c.run(*this);
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) state_.helpShown = false, state_.openDialogShown = false;
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE))
+    state_.helpShown = false, state_.openDialogShown = false;
 }
 
 void Viewer::handleMouse(double) {

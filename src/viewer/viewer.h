@@ -20,14 +20,14 @@
 #include <nlohmann/json.hpp>
 
 #include "export/worker.h"
-#include "viewer/plot_texture.h"
+#include "render/renderer.h"
+#include "render/window_context.h"
 #include "scene/scene_builder.h"
 #include "session/session.h"
 #include "viewer/export_dialog.h"
+#include "viewer/plot_texture.h"
 #include "viewer/settings.h"
 #include "viewer/viewer_state.h"
-#include "render/renderer.h"
-#include "render/window_context.h"
 
 namespace mocast::app {
 
@@ -82,9 +82,7 @@ class Viewer {
   const ViewerSettings& settings() const { return settings_; }
   ViewerState& state() { return state_; }
   const ViewerState& state() const { return state_; }
-  Layout layout() const {
-    return kLayoutNames.parse(settings_.layout).value_or(Layout::Overlay);
-  }
+  Layout layout() const { return kLayoutNames.parse(settings_.layout).value_or(Layout::Overlay); }
   int pendingModels() const;
   ViewSettings viewSettings() const;  // what the scene shows now, from the settings and layout
   ExportForm& exportForm() { return exportForm_; }
@@ -151,7 +149,7 @@ class Viewer {
 
   std::unique_ptr<ViewerScript> script_;
   int frameIndex_ = 0;
-  int settleFrames_ = 0;  // frames still to draw after the last input (waitForEvents)
+  int settleFrames_ = 0;      // frames still to draw after the last input (waitForEvents)
   bool fontNearest_ = false;  // the font texture's filter (matchFontFilter)
 };
 

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
+#include "motion/fk.h"
 #include "session/predictors.h"
 #include "session/session.h"
-#include "motion/fk.h"
 #include "test_support.h"
 
 namespace mocast::testing {
@@ -80,16 +80,18 @@ TEST(MappedSession, ZeroVelocityIsTheLastPoseCarriedByTheTrueRoot) {
 TEST(MappedSession, ModelsOfAnotherJointSetAreRefused) {
   app::Session s;
   ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai1_run_happy_001.bvh").ok());
-  ASSERT_TRUE(
-      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu).value(), app::kZeroVelocity).ok());
-  Status other =
-      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(), app::kZeroVelocity);
+  ASSERT_TRUE(s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu).value(),
+                         app::kZeroVelocity)
+                  .ok());
+  Status other = s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(),
+                            app::kZeroVelocity);
   ASSERT_FALSE(other.ok());
   EXPECT_NE(other.error().what.find("mapped to cmu-25"), std::string::npos) << other.error().what;
   // With the models gone, the clip maps to the next model's set.
   s.removeTrack(0);
-  ASSERT_TRUE(
-      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(), app::kZeroVelocity).ok());
+  ASSERT_TRUE(s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(),
+                         app::kZeroVelocity)
+                  .ok());
   EXPECT_EQ(s.mapped()->binding().map.name, "bandai-h36m-22");
 }
 
@@ -128,8 +130,9 @@ namespace {
 TEST(MappedSession, ASnapshotForecastsThroughTheSameMap) {
   app::Session s;
   ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai1_walk_normal_001.bvh").ok());
-  ASSERT_TRUE(
-      s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(), app::kZeroVelocity).ok());
+  ASSERT_TRUE(s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::H36m).value(),
+                         app::kZeroVelocity)
+                  .ok());
   std::unique_ptr<app::Session> copy = s.snapshot();
   ASSERT_NE(copy->mapped(), nullptr);
   const int start = s.lastStart() / 2;

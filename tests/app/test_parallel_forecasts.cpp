@@ -27,7 +27,8 @@ void openWithModels(app::Session& s) {
     ASSERT_TRUE(model.ok()) << model.error().format();
     ASSERT_TRUE(s.addTrack(std::move(*model), dir + name).ok());
   }
-  auto zero = app::openPredictor(app::kZeroVelocity, model::Dataset::H36m, s.tracks()[0].predictor.get());
+  auto zero =
+      app::openPredictor(app::kZeroVelocity, model::Dataset::H36m, s.tracks()[0].predictor.get());
   ASSERT_TRUE(zero.ok());
   ASSERT_TRUE(s.addTrack(std::move(*zero), app::kZeroVelocity).ok());
 }

@@ -14,10 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "export/job.h"
-#include "export/gif_writer.h"
 #include "cli/view_options.h"
 #include "cli_run.h"
+#include "export/gif_writer.h"
+#include "export/job.h"
 #include "motion/fk.h"
 #include "motion/load.h"
 #include "render/image.h"

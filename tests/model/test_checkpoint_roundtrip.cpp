@@ -117,7 +117,8 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
     trainBriefly(*net, spec, 8, 24);
     const std::string full = root + "/" + std::string(archName(arch)), half = full + "-half";
     ASSERT_TRUE(
-        saveCheckpoint(full, *net, metaFor(spec, std::string(archName(arch)) + "-cmu-brief"), false).ok());
+        saveCheckpoint(full, *net, metaFor(spec, std::string(archName(arch)) + "-cmu-brief"), false)
+            .ok());
     auto packed = runProcess(shellQuote(mocastBinary()) + " pack-checkpoint " + shellQuote(full) +
                              " --out " + shellQuote(half) + " --half");
     ASSERT_EQ(packed.status, 0) << packed.err;
@@ -142,8 +143,9 @@ TEST(CheckpointRoundTrip, HalfPackingKeepsCmuTestMpjpeWithin0p05mm) {
         "[ measured ] %s CMU test, float16 vs float32: average MPJPE %.3f vs %.3f mm at 80 ms, "
         "%.3f vs %.3f "
         "at 1000 ms; max change %.4f mm per table cell, %.4f mm per window\n",
-        std::string(archName(arch)).c_str(), *tb.rows.back().mpjpe.front(), *ta.rows.back().mpjpe.front(),
-        *tb.rows.back().mpjpe.back(), *ta.rows.back().mpjpe.back(), worstCell, worstWindow);
+        std::string(archName(arch)).c_str(), *tb.rows.back().mpjpe.front(),
+        *ta.rows.back().mpjpe.front(), *tb.rows.back().mpjpe.back(), *ta.rows.back().mpjpe.back(),
+        worstCell, worstWindow);
     EXPECT_LT(worstCell, 0.05);
     EXPECT_GT(worstWindow, 0.0);  // the packing really changed the weights
   }

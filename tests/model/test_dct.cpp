@@ -1,5 +1,5 @@
-// The DCT side of the model (dct.h, docs/models.md §3): the basis against LTD's get_dct_matrix (numpy,
-// tests/reference/protocol_reference.py), its orthonormality, exact round trips and the
+// The DCT side of the model (dct.h, docs/models.md §3): the basis against LTD's get_dct_matrix
+// (numpy, tests/reference/protocol_reference.py), its orthonormality, exact round trips and the
 // projection property on real trajectories, and LTD's padding indices.
 #include <cmath>
 #include <numeric>

@@ -1,7 +1,8 @@
-// LTD-style scoring (evaluate.h, docs/models.md §6.1) against protocol_reference.py, which computes the
-// same numbers with numpy from docs/models.md: a tiny synthetic dataset with known motion (H3.6M
-// 10 → 10 and 10 → 25, CMU 10 → 25) scored with zero velocity and constant velocity (which makes
-// the twin copy and the 32/38-joint averaging visible), and zero velocity on the real CMU test set.
+// LTD-style scoring (evaluate.h, docs/models.md §6.1) against protocol_reference.py, which computes
+// the same numbers with numpy from docs/models.md: a tiny synthetic dataset with known motion
+// (H3.6M 10 → 10 and 10 → 25, CMU 10 → 25) scored with zero velocity and constant velocity (which
+// makes the twin copy and the 32/38-joint averaging visible), and zero velocity on the real CMU
+// test set.
 #include <cmath>
 #include <cstring>
 

@@ -1,7 +1,7 @@
 // Training works end to end: a few hundred Adam steps on one fixed batch of real CMU windows drive
-// LTD's loss (docs/models.md §4.2) far down for both architectures, through the fused op's backward,
-// and the BatchNorm running statistics follow, so the eval-mode loss on that batch falls too.
-// Narrow nets (the real 75 nodes, dct 30, 10 → 25, but hidden 64 and 2 blocks) keep it to
+// LTD's loss (docs/models.md §4.2) far down for both architectures, through the fused op's
+// backward, and the BatchNorm running statistics follow, so the eval-mode loss on that batch falls
+// too. Narrow nets (the real 75 nodes, dct 30, 10 → 25, but hidden 64 and 2 blocks) keep it to
 // seconds on a loaded machine.
 #include <chrono>
 #include <cstdio>

@@ -1,6 +1,7 @@
-// BVH fixtures generated in code: one per row of the docs/viewer.md §2 policy table (the names at the
-// docs/viewer.md §2.20), and a table of malformed inputs with the exact error each must give. Shared by the
-// motion tests, the CLI tests and the fuzz seed dumper, so that no data file lives in the repo.
+// BVH fixtures generated in code: one per row of the docs/viewer.md §2 policy table (the names at
+// the docs/viewer.md §2.20), and a table of malformed inputs with the exact error each must give.
+// Shared by the motion tests, the CLI tests and the fuzz seed dumper, so that no data file lives in
+// the repo.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
-// One test per row of the docs/viewer.md §2 policy table, on the fixtures of bvh_fixtures.h. Where a
-// policy is about geometry the expected positions are derived by hand in the fixture's comment.
+// One test per row of the docs/viewer.md §2 policy table, on the fixtures of bvh_fixtures.h. Where
+// a policy is about geometry the expected positions are derived by hand in the fixture's comment.
 #include <cmath>
 
 #include "bvh_fixtures.h"
@@ -266,7 +266,8 @@ TEST(BvhPolicy, RootZeroChannels) {
   EXPECT_EQ(s.joints[2].firstChannel, 1);
   EXPECT_EQ(s.joints[2].channels, (std::vector<Channel>{Channel::Xposition, Channel::Yrotation}));
   EXPECT_TRUE(s.joints[3].channels.empty());
-  EXPECT_FALSE(s.joints[3].endSite);  // a childless joint without an End Site (docs/viewer.md §2.14)
+  EXPECT_FALSE(
+      s.joints[3].endSite);  // a childless joint without an End Site (docs/viewer.md §2.14)
   motion::Positions p = fileUnits(clip);
   EXPECT_POSITION(p, 0, 0, 1, 2, 3);
   EXPECT_POSITION(p, 0, 1, 1, 12, 3);

@@ -4,10 +4,10 @@
 // covers is refused with the missing joints named.
 #include <glm/glm.hpp>
 
+#include "base/file_io.h"
 #include "motion/bvh_reader.h"
 #include "motion/dataset_skeletons.h"
 #include "motion/expmap_reader.h"
-#include "base/file_io.h"
 #include "motion/joint_map.h"
 #include "motion/mapped_motion.h"
 #include "motion_test_util.h"

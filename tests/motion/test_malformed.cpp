@@ -6,11 +6,11 @@
 #include <limits>
 #include <set>
 
+#include "base/file_io.h"
 #include "bvh_fixtures.h"
 #include "motion/bvh_reader.h"
 #include "motion/bvh_writer.h"
 #include "motion/expmap_reader.h"
-#include "base/file_io.h"
 #include "motion_test_util.h"
 
 namespace mocast::testing {

@@ -53,9 +53,9 @@ TEST(RealData, BandaiCollectionAsTheReadmeSays) {
   // README §3: 167 clips named dataset-1_<content>_<style>_<n>.bvh, "same skeleton, rate and
   // channel layout as the bandai1_* files" (22 joints, 132 channels, 30 Hz), with these contents.
   const std::map<std::string, int> contents = {
-      {"walk", 28},      {"bow", 15},      {"bye", 15},        {"byebye", 15}, {"guide", 15},
+      {"walk", 28},      {"bow", 15},       {"bye", 15},        {"byebye", 15}, {"guide", 15},
       {"walk-back", 15}, {"walk-left", 15}, {"walk-right", 15}, {"dash", 14},   {"run", 14},
-      {"call", 2},       {"slash", 2},     {"punch", 1},       {"respond", 1}};
+      {"call", 2},       {"slash", 2},      {"punch", 1},       {"respond", 1}};
   std::map<std::string, int> seen;
   for (const std::string& path : filesUnder(sharedData() + "/bvh/bandai-dataset-1", ".bvh")) {
     SCOPED_TRACE(path);
@@ -158,8 +158,8 @@ TEST(RealData, BvhChannelOrdersAsTheReadmeSays) {
   motion::Clip cgspeed = loadOrFail(dir + "cmu_01_01_playground_forward_jumps.bvh");
   for (const motion::Joint& j : cgspeed.skeleton.joints)
     if (!j.endSite) EXPECT_EQ(rotations(j), zyx) << j.name;
-  // The 3dsMax-friendly 131_01 mixes orders inside one file (docs/viewer.md §2.1): as many joints of each
-  // order as the raw text has CHANNELS lines ending in that order.
+  // The 3dsMax-friendly 131_01 mixes orders inside one file (docs/viewer.md §2.1): as many joints
+  // of each order as the raw text has CHANNELS lines ending in that order.
   const std::string mixedPath = dir + "cmu_131_01_mj_style_start_walk_stop.bvh";
   std::ifstream in(mixedPath, std::ios::binary);
   std::stringstream raw;

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include "render/gl_check.h"
 #include "scene/offscreen_frames.h"
 #include "scene/palette.h"
 #include "session/predictors.h"
 #include "session/session.h"
-#include "render/gl_check.h"
 #include "test_support.h"
 
 namespace mocast::app {

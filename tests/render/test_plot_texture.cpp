@@ -11,17 +11,17 @@
 
 #include <imgui.h>
 
-#include "viewer/flat_fills.h"
-#include "viewer/plot_texture.h"
-#include "viewer/plot_widgets.h"
-#include "session/predictors.h"
-#include "session/session.h"
 #include "render/gl_check.h"
 #include "render/image.h"
 #include "render/offscreen_context.h"
 #include "render/overlay.h"
 #include "render/renderer.h"
+#include "session/predictors.h"
+#include "session/session.h"
 #include "test_support.h"
+#include "viewer/flat_fills.h"
+#include "viewer/plot_texture.h"
+#include "viewer/plot_widgets.h"
 
 namespace mocast::app {
 namespace {
