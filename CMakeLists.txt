@@ -1,6 +1,7 @@
-# mocast: human motion prediction viewer and toolkit. One CMake target per source folder; the
-# boundaries (no LibTorch in motion/render/app-core, no GL in motion/model) are enforced here by
-# what each target links. Dependencies are Debian packages only (scripts/packages.txt).
+# mocast: human motion prediction viewer and toolkit. One folder of src/ per concern (a room),
+# one CMake target each, linked in one direction; cmake/rooms.cmake fails the build when a room
+# includes one it may not (README.md, Layout). Dependencies are Debian packages only
+# (scripts/packages.txt).
 cmake_minimum_required(VERSION 3.18)
 project(mocast VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -18,7 +19,11 @@ option(MOCAST_SANITIZE "Build with ASan+UBSan" OFF)
 option(MOCAST_WITH_TORCH "Build the LibTorch model library" ON)
 option(MOCAST_BENCH "Build the benchmarks that scripts/bench runs" ON)
 
+option(MOCAST_WERROR "Treat warnings as errors (on in CI: the build has no warnings)" ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(MOCAST_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(MOCAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -34,9 +34,7 @@ namespace mocast::model {
 
 namespace fs = std::filesystem;
 
-// clang-format off
 // [SECTION] helpers ------------------------------------------------------------------------------
-// clang-format on
 
 namespace {
 
@@ -161,9 +159,7 @@ class Trainer {
 
 }  // namespace
 
-// clang-format off
 // [SECTION] the trainer: config, data, model, resume ---------------------------------------------
-// clang-format on
 
 namespace {
 
@@ -307,9 +303,7 @@ void Trainer::printSummary() const {
 
 }  // namespace
 
-// clang-format off
 // [SECTION] the trainer: epoch, validate, test, write --------------------------------------------
-// clang-format on
 
 namespace {
 

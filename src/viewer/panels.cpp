@@ -97,10 +97,10 @@ struct ViewerPanels {
     return height;
   }
 
-  // [SECTION] timeline
-  // ----------------------------------------------------------------------------- A clip scrubber:
-  // the whole clip, the observed band before the prediction start and the predicted span after it;
-  // dragging sets the prediction start.
+  // [SECTION] timeline ----------------------------------------------------------------------------
+
+  // A clip scrubber: the whole clip, the observed band before the prediction start and the
+  // predicted span after it; dragging sets the prediction start.
   static void clipScrubber(Viewer& v) {
     Session& s = v.session();
     const int frames = std::max(1, s.frameCount());
