@@ -12,134 +12,184 @@ namespace mocast::model {
 
 namespace fs = std::filesystem;
 
-Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::string& path,
-                                        const std::string& baseDir) {
-  auto bad = [&](const std::string& key, const std::string& what) {
-    return makeError(path, 0, 0, "config '" + key + "' " + what,
+namespace {
+
+// Every key a config may hold, and those only a BVH collection's may.
+const std::set<std::string> kKeys = {"name",
+                                     "arch",
+                                     "preset",
+                                     "dataset",
+                                     "data_dir",
+                                     "input_n",
+                                     "output_n",
+                                     "dct_n",
+                                     "hidden",
+                                     "num_stage",
+                                     "dropout",
+                                     "first_layer",
+                                     "growth",
+                                     "leaky_slope",
+                                     "lr",
+                                     "lr_decay_every",
+                                     "lr_gamma",
+                                     "max_norm",
+                                     "weight_decay",
+                                     "att_init",
+                                     "batch_size",
+                                     "epochs",
+                                     "seed",
+                                     "threads",
+                                     "train_subjects",
+                                     "validation_subjects",
+                                     "test_subject",
+                                     "holdout_fraction",
+                                     "max_train_windows",
+                                     "validation_stride",
+                                     "half_weights",
+                                     "comment"};
+const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files", "validation_files",
+                                        "test_files"};
+
+// Reads one config in steps: keys, the model, the schedule, the data, then the checks across
+// them. nlohmann's type errors are caught once, around the reading steps.
+class ConfigReader {
+ public:
+  ConfigReader(const nlohmann::json& j, const std::string& path, const std::string& baseDir)
+      : j_(j), path_(path), baseDir_(baseDir) {}
+  Result<TrainConfig> read();
+
+ private:
+  Error bad(const std::string& key, const std::string& what) const {
+    return makeError(path_, 0, 0, "config '" + key + "' " + what,
                      "see configs/train/*.json for examples");
-  };
-  if (!j.is_object()) return bad("(top level)", "must be a JSON object");
-  static const std::set<std::string> kKeys = {"name",
-                                              "arch",
-                                              "preset",
-                                              "dataset",
-                                              "data_dir",
-                                              "input_n",
-                                              "output_n",
-                                              "dct_n",
-                                              "hidden",
-                                              "num_stage",
-                                              "dropout",
-                                              "first_layer",
-                                              "growth",
-                                              "leaky_slope",
-                                              "lr",
-                                              "lr_decay_every",
-                                              "lr_gamma",
-                                              "max_norm",
-                                              "weight_decay",
-                                              "att_init",
-                                              "batch_size",
-                                              "epochs",
-                                              "seed",
-                                              "threads",
-                                              "train_subjects",
-                                              "validation_subjects",
-                                              "test_subject",
-                                              "holdout_fraction",
-                                              "max_train_windows",
-                                              "validation_stride",
-                                              "half_weights",
-                                              "comment"};
-  static const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files",
-                                                 "validation_files", "test_files"};
-  for (auto it = j.begin(); it != j.end(); ++it)
+  }
+  Status checkKeys() const;
+  Status readModel();
+  Status readJointSet();
+  Status readPreset();
+  Status readSchedule();
+  Status readData();
+  Status checkValues() const;
+
+  const nlohmann::json& j_;
+  const std::string& path_;
+  const std::string& baseDir_;
+  TrainConfig c_;
+  bool ownJoints_ = false;  // "joint_set": "collection"
+};
+
+Status ConfigReader::checkKeys() const {
+  if (!j_.is_object()) return bad("(top level)", "must be a JSON object");
+  for (auto it = j_.begin(); it != j_.end(); ++it)
     if (!kKeys.count(it.key()) && !kBvhKeys.count(it.key()))
       return bad(it.key(), "is not a known setting");
-  TrainConfig c;
-  c.source = j;
-  try {
-    c.name = j.value("name", std::string());
-    std::optional<Arch> arch = parseTrainableArch(j.value("arch", std::string("ltd")));
-    if (!arch) return bad("arch", "must be ltd or dense");
-    c.spec.arch = *arch;
-    const std::string dataset = j.value("dataset", std::string("h36m"));
-    std::optional<Dataset> parsedDataset = kDatasetNames.parse(dataset);
-    if (!parsedDataset) return bad("dataset", "must be " + kDatasetNames.choices());
-    c.dataset = *parsedDataset;
-    const bool bvh = c.dataset == Dataset::Bvh;
-    for (const std::string& key : kBvhKeys)
-      if (!bvh && j.contains(key)) return bad(key, "is for \"dataset\": \"bvh\" only");
-    c.spec.jointSet = bvh                          ? j.value("joint_set", std::string("h36m-22"))
-                      : c.dataset == Dataset::H36m ? "h36m-22"
+  return okStatus();
+}
+
+// The architecture, the dataset and the joint set, the window and the layer sizes.
+Status ConfigReader::readModel() {
+  c_.name = j_.value("name", std::string());
+  std::optional<Arch> arch = parseTrainableArch(j_.value("arch", std::string("ltd")));
+  if (!arch) return bad("arch", "must be ltd or dense");
+  c_.spec.arch = *arch;
+  std::optional<Dataset> dataset = kDatasetNames.parse(j_.value("dataset", std::string("h36m")));
+  if (!dataset) return bad("dataset", "must be " + kDatasetNames.choices());
+  c_.dataset = *dataset;
+  MOCAST_TRY(readJointSet());
+  MOCAST_TRY(readPreset());
+  c_.spec.nodeCount = ownJoints_ ? 0 : motion::findJointSet(c_.spec.jointSet)->nodeCount();
+  c_.spec.inputN = j_.value("input_n", c_.spec.inputN);
+  c_.spec.outputN = j_.value("output_n", c_.spec.outputN);
+  c_.spec.dctN = j_.value("dct_n", c_.spec.dctN);
+  c_.spec.hidden = j_.value("hidden", c_.spec.hidden);
+  c_.spec.numStage = j_.value("num_stage", c_.spec.numStage);
+  c_.spec.dropout = j_.value("dropout", c_.spec.dropout);
+  std::optional<DenseFirstLayer> first =
+      kDenseFirstLayerNames.parse(j_.value("first_layer", std::string("bottleneck")));
+  if (!first) return bad("first_layer", "must be " + kDenseFirstLayerNames.choices());
+  c_.spec.firstLayer = *first;
+  c_.spec.growth = j_.value("growth", c_.spec.growth);
+  c_.spec.leakySlope = j_.value("leaky_slope", c_.spec.leakySlope);
+  return okStatus();
+}
+
+Status ConfigReader::readJointSet() {
+  const bool bvh = c_.dataset == Dataset::Bvh;
+  for (const std::string& key : kBvhKeys)
+    if (!bvh && j_.contains(key)) return bad(key, "is for \"dataset\": \"bvh\" only");
+  c_.spec.jointSet = bvh                           ? j_.value("joint_set", std::string("h36m-22"))
+                     : c_.dataset == Dataset::H36m ? "h36m-22"
                                                    : "cmu-25";
-    // "collection": the first training file's own joints (motion/own_joints.h); its node count
-    // is known once that file is read (the trainer fills it in).
-    const bool own = bvh && c.spec.jointSet == motion::kCollectionJointSet;
-    if (!own && !motion::findJointSet(c.spec.jointSet))
-      return bad("joint_set", bvh ? "must be h36m-22, cmu-25 or collection (the files' own joints)"
-                                  : "must be h36m-22 or cmu-25");
-    if (own && j.contains("joint_map"))
-      return bad("joint_map",
-                 "is for the shipped joint sets; \"joint_set\": \"collection\" uses the files' "
-                 "own joints, matched by name");
-    if (j.contains("preset")) {
-      std::string presetDataset, set = c.spec.jointSet;
-      if (!applyPreset(j["preset"].get<std::string>(), c.spec, &presetDataset))
-        return bad("preset", "must be h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
-      if (own)
-        c.spec.jointSet = set;  // the preset gives the window and the DCT only
-      else if (bvh && c.spec.jointSet != set)
-        return bad("preset", "is for " + c.spec.jointSet + ", not " + set);
-      if (!bvh && presetDataset != dataset)
-        return bad("preset", "is for " + presetDataset + ", not " + dataset);
-    }
-    c.jointMap = j.value("joint_map", c.jointMap);
-    c.trainFiles = j.value("train_files", c.trainFiles);
-    c.validationFiles = j.value("validation_files", c.validationFiles);
-    c.testFiles = j.value("test_files", c.testFiles);
-    c.spec.nodeCount = own ? 0 : motion::findJointSet(c.spec.jointSet)->nodeCount();
-    c.spec.inputN = j.value("input_n", c.spec.inputN);
-    c.spec.outputN = j.value("output_n", c.spec.outputN);
-    c.spec.dctN = j.value("dct_n", c.spec.dctN);
-    c.spec.hidden = j.value("hidden", c.spec.hidden);
-    c.spec.numStage = j.value("num_stage", c.spec.numStage);
-    c.spec.dropout = j.value("dropout", c.spec.dropout);
-    std::optional<DenseFirstLayer> first =
-        kDenseFirstLayerNames.parse(j.value("first_layer", std::string("bottleneck")));
-    if (!first) return bad("first_layer", "must be " + kDenseFirstLayerNames.choices());
-    c.spec.firstLayer = *first;
-    c.spec.growth = j.value("growth", c.spec.growth);
-    c.spec.leakySlope = j.value("leaky_slope", c.spec.leakySlope);
-    c.lr = j.value("lr", c.lr);
-    c.lrDecayEvery = j.value("lr_decay_every", c.lrDecayEvery);
-    c.lrGamma = j.value("lr_gamma", c.lrGamma);
-    c.maxNorm = j.value("max_norm", c.maxNorm);
-    c.weightDecay = j.value("weight_decay", c.weightDecay);
-    std::string attInit = j.value("att_init", std::string("uniform"));
-    if (attInit != "uniform" && attInit != "identity")
-      return bad("att_init", "must be uniform or identity");
-    c.attIdentityInit = attInit == "identity";
-    c.batchSize = j.value("batch_size", c.batchSize);
-    c.epochs = j.value("epochs", c.epochs);
-    c.seed = j.value("seed", c.seed);
-    c.threads = j.value("threads", c.threads);
-    c.trainSubjects = j.value("train_subjects", c.trainSubjects);
-    c.validationSubjects = j.value("validation_subjects", c.validationSubjects);
-    c.testSubject = j.value("test_subject", c.testSubject);
-    c.holdoutFraction = j.value("holdout_fraction", c.holdoutFraction);
-    c.maxTrainWindows = j.value("max_train_windows", c.maxTrainWindows);
-    c.validationStride = j.value("validation_stride", c.validationStride);
-    c.halfWeights = j.value("half_weights", c.halfWeights);
-    std::string dataDir = j.value("data_dir", std::string());
-    if (dataDir.empty()) return bad("data_dir", "is missing");
-    c.dataDir = fs::path(dataDir).is_absolute()
-                    ? dataDir
-                    : (fs::path(baseDir) / dataDir).lexically_normal().string();
-  } catch (const nlohmann::json::exception& e) {
-    return makeError(path, 0, 0, std::string("config has a value of the wrong type: ") + e.what(),
-                     "numbers are numbers, names are strings; see configs/train/*.json");
-  }
+  // "collection": the first training file's own joints (motion/own_joints.h); its node count is
+  // known once that file is read (the trainer fills it in).
+  ownJoints_ = bvh && c_.spec.jointSet == motion::kCollectionJointSet;
+  if (!ownJoints_ && !motion::findJointSet(c_.spec.jointSet))
+    return bad("joint_set", bvh ? "must be h36m-22, cmu-25 or collection (the files' own joints)"
+                                : "must be h36m-22 or cmu-25");
+  if (ownJoints_ && j_.contains("joint_map"))
+    return bad("joint_map",
+               "is for the shipped joint sets; \"joint_set\": \"collection\" uses the files' "
+               "own joints, matched by name");
+  return okStatus();
+}
+
+// A preset gives the window and the DCT; it must be one for the config's dataset and set.
+Status ConfigReader::readPreset() {
+  if (!j_.contains("preset")) return okStatus();
+  const bool bvh = c_.dataset == Dataset::Bvh;
+  const std::string dataset(datasetName(c_.dataset));
+  std::string presetDataset, set = c_.spec.jointSet;
+  if (!applyPreset(j_["preset"].get<std::string>(), c_.spec, &presetDataset))
+    return bad("preset", "must be h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
+  if (ownJoints_)
+    c_.spec.jointSet = set;
+  else if (bvh && c_.spec.jointSet != set)
+    return bad("preset", "is for " + c_.spec.jointSet + ", not " + set);
+  if (!bvh && presetDataset != dataset)
+    return bad("preset", "is for " + presetDataset + ", not " + dataset);
+  return okStatus();
+}
+
+Status ConfigReader::readSchedule() {
+  c_.lr = j_.value("lr", c_.lr);
+  c_.lrDecayEvery = j_.value("lr_decay_every", c_.lrDecayEvery);
+  c_.lrGamma = j_.value("lr_gamma", c_.lrGamma);
+  c_.maxNorm = j_.value("max_norm", c_.maxNorm);
+  c_.weightDecay = j_.value("weight_decay", c_.weightDecay);
+  std::string attInit = j_.value("att_init", std::string("uniform"));
+  if (attInit != "uniform" && attInit != "identity")
+    return bad("att_init", "must be uniform or identity");
+  c_.attIdentityInit = attInit == "identity";
+  c_.batchSize = j_.value("batch_size", c_.batchSize);
+  c_.epochs = j_.value("epochs", c_.epochs);
+  c_.seed = j_.value("seed", c_.seed);
+  c_.threads = j_.value("threads", c_.threads);
+  c_.halfWeights = j_.value("half_weights", c_.halfWeights);
+  return okStatus();
+}
+
+// Where the data is and how it splits: subjects (H3.6M), files (BVH), hold-out and sampling.
+Status ConfigReader::readData() {
+  c_.jointMap = j_.value("joint_map", c_.jointMap);
+  c_.trainFiles = j_.value("train_files", c_.trainFiles);
+  c_.validationFiles = j_.value("validation_files", c_.validationFiles);
+  c_.testFiles = j_.value("test_files", c_.testFiles);
+  c_.trainSubjects = j_.value("train_subjects", c_.trainSubjects);
+  c_.validationSubjects = j_.value("validation_subjects", c_.validationSubjects);
+  c_.testSubject = j_.value("test_subject", c_.testSubject);
+  c_.holdoutFraction = j_.value("holdout_fraction", c_.holdoutFraction);
+  c_.maxTrainWindows = j_.value("max_train_windows", c_.maxTrainWindows);
+  c_.validationStride = j_.value("validation_stride", c_.validationStride);
+  std::string dataDir = j_.value("data_dir", std::string());
+  if (dataDir.empty()) return bad("data_dir", "is missing");
+  c_.dataDir = fs::path(dataDir).is_absolute()
+                   ? dataDir
+                   : (fs::path(baseDir_) / dataDir).lexically_normal().string();
+  return okStatus();
+}
+
+Status ConfigReader::checkValues() const {
+  const TrainConfig& c = c_;
   if (c.name.empty()) return bad("name", "is missing");
   if (c.spec.dctN < 1 || c.spec.dctN > c.spec.seqLen())
     return bad("dct_n", "must be 1 to input_n + output_n");
@@ -152,20 +202,39 @@ Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::stri
   if (c.holdoutFraction < 0 || c.holdoutFraction >= 1)
     return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");
-  if (c.dataset == Dataset::Bvh) {
-    if (c.trainFiles.empty())
-      return bad("train_files", "must name at least one .bvh file in data_dir");
-    if (c.testFiles.empty())
-      return bad("test_files", "must name at least one .bvh file in data_dir");
-    std::set<std::string> train(c.trainFiles.begin(), c.trainFiles.end());
-    for (const auto& f : c.testFiles)
-      if (train.count(f))
-        return bad("test_files", "names " + f + ", which is also a training file");
-    for (const auto& f : c.validationFiles)
-      if (train.count(f))
-        return bad("validation_files", "names " + f + ", which is also a training file");
+  if (c.dataset != Dataset::Bvh) return okStatus();
+  if (c.trainFiles.empty())
+    return bad("train_files", "must name at least one .bvh file in data_dir");
+  if (c.testFiles.empty()) return bad("test_files", "must name at least one .bvh file in data_dir");
+  std::set<std::string> train(c.trainFiles.begin(), c.trainFiles.end());
+  for (const auto& f : c.testFiles)
+    if (train.count(f)) return bad("test_files", "names " + f + ", which is also a training file");
+  for (const auto& f : c.validationFiles)
+    if (train.count(f))
+      return bad("validation_files", "names " + f + ", which is also a training file");
+  return okStatus();
+}
+
+Result<TrainConfig> ConfigReader::read() {
+  MOCAST_TRY(checkKeys());
+  c_.source = j_;
+  try {
+    MOCAST_TRY(readModel());
+    MOCAST_TRY(readSchedule());
+    MOCAST_TRY(readData());
+  } catch (const nlohmann::json::exception& e) {
+    return makeError(path_, 0, 0, std::string("config has a value of the wrong type: ") + e.what(),
+                     "numbers are numbers, names are strings; see configs/train/*.json");
   }
-  return c;
+  MOCAST_TRY(checkValues());
+  return c_;
+}
+
+}  // namespace
+
+Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::string& path,
+                                        const std::string& baseDir) {
+  return ConfigReader(j, path, baseDir).read();
 }
 
 Result<TrainConfig> readTrainConfig(const std::string& path) {

@@ -147,6 +147,14 @@ class BvhParser {
     return okStatus();
   }
 
+  // What parseHierarchy knows between keywords.
+  struct Hierarchy {
+    std::vector<int> stack;  // open joints
+    int pending = -1;        // declared joint waiting for its '{'
+    std::vector<bool> hasOffset, hasChannels;
+    bool sawRoot = false;
+  };
+
   Status parseHierarchy() {
     sc_.skipWhitespace();
     if (sc_.atEnd()) return makeError(sc_.path(), 1, 1, "file is empty", kBvhHint);
@@ -155,14 +163,8 @@ class BvhParser {
     if (!iequals(kw, "HIERARCHY"))
       return sc_.errorAt(at, "expected HIERARCHY, found " + quoted(kw), kBvhHint);
     warnTrailing("HIERARCHY");
-
-    std::vector<int> stack;  // open joints
-    int pending = -1;        // declared joint waiting for its '{'
-    std::vector<bool> hasOffset;
-    std::vector<bool> hasChannels;
-    bool sawRoot = false;
-
-    for (;;) {
+    Hierarchy h;
+    for (bool motion = false; !motion;) {
       sc_.skipWhitespace();
       if (sc_.atEnd()) {
         return sc_.error("file ends inside the HIERARCHY section",
@@ -170,110 +172,135 @@ class BvhParser {
       }
       at = sc_.pos();
       std::string_view tok = sc_.token();
-
-      if (pending >= 0 && tok != "{")
+      if (h.pending >= 0 && tok != "{")
         return sc_.errorAt(
             at,
-            "expected '{' after joint " + quoted(joint(pending).name) + ", found " + quoted(tok),
+            "expected '{' after joint " + quoted(joint(h.pending).name) + ", found " + quoted(tok),
             "every ROOT, JOINT and End Site is followed by a { ... } block");
-
-      if (iequals(tok, "ROOT") || iequals(tok, "JOINT")) {
-        bool isRoot = iequals(tok, "ROOT");
-        if (isRoot && !stack.empty())
-          return sc_.errorAt(at, "ROOT inside another joint",
-                             "close the previous ROOT with '}' first, or use JOINT");
-        if (!isRoot && stack.empty())
-          return sc_.errorAt(
-              at, sawRoot ? "JOINT after the ROOT block was closed" : "JOINT before any ROOT",
-              "a JOINT must be inside a ROOT's { } block; check the braces");
-        if (!stack.empty() && joint(stack.back()).endSite)
-          return sc_.errorAt(at, "joint inside an End Site", "End Site blocks hold only an OFFSET");
-        if (int(stack.size()) >= kMaxDepth)
-          return sc_.errorAt(at, "joints nest more than " + std::to_string(kMaxDepth) + " deep",
-                             "a real skeleton nests a few dozen joints; this file is malformed");
-        if (clip_.skeleton.jointCount() >= kMaxJoints)
-          return sc_.errorAt(at, "more than " + std::to_string(kMaxJoints) + " joints",
-                             "this file is malformed or not a character skeleton");
-        std::string_view name = trim(sc_.restOfLine());
-        bool braceOnLine = false;
-        if (!name.empty() && name.back() == '{') {
-          name.remove_suffix(1);
-          name = trim(name);
-          braceOnLine = true;
-        }
-        if (name.empty())
-          return sc_.errorAt(at, std::string(isRoot ? "ROOT" : "JOINT") + " has no name",
-                             "write the joint's name after the keyword");
-        sawRoot = sawRoot || isRoot;
-        pending = clip_.skeleton.addJoint(std::string(name), stack.empty() ? -1 : stack.back(),
-                                          glm::dvec3(0.0), {});
-        hasOffset.push_back(false);
-        hasChannels.push_back(false);
-        if (braceOnLine) stack.push_back(pending), pending = -1;
-      } else if (iequals(tok, "End")) {
-        sc_.skipBlanks();
-        const char* siteAt = sc_.pos();
-        std::string_view site = sc_.token();
-        if (!iequals(site, "Site"))
-          return sc_.errorAt(siteAt, "expected 'Site' after 'End', found " + quoted(site),
-                             "End Site blocks are written 'End Site'");
-        if (stack.empty())
-          return sc_.errorAt(at, "End Site outside any joint", "check the braces above this line");
-        if (joint(stack.back()).endSite)
-          return sc_.errorAt(at, "End Site inside an End Site", "check the braces above this line");
-        std::string_view rest = trim(sc_.restOfLine());
-        bool braceOnLine = !rest.empty() && rest.back() == '{';
-        if (braceOnLine) rest = trim(rest.substr(0, rest.size() - 1));
-        if (!rest.empty()) warn("ignored " + quoted(rest) + " after End Site");
-        pending = clip_.skeleton.addJoint(joint(stack.back()).name + "_End", stack.back(),
-                                          glm::dvec3(0.0), {}, true);
-        hasOffset.push_back(false);
-        hasChannels.push_back(false);
-        if (braceOnLine) stack.push_back(pending), pending = -1;
-      } else if (tok == "{") {
-        if (pending < 0)
-          return sc_.errorAt(at, "'{' without a joint",
-                             "a { block must follow ROOT, JOINT or End Site");
-        stack.push_back(pending);
-        pending = -1;
-      } else if (tok == "}") {
-        if (stack.empty())
-          return sc_.errorAt(at, "unmatched '}'",
-                             "remove it, or add the joint it was meant to close");
-        int j = stack.back();
-        if (!hasOffset[j])
-          return sc_.errorAt(at, "joint " + quoted(joint(j).name) + " has no OFFSET",
-                             "every joint and End Site needs an OFFSET x y z line");
-        stack.pop_back();
-      } else if (iequals(tok, "OFFSET")) {
-        if (stack.empty())
-          return sc_.errorAt(at, "OFFSET outside any joint", "OFFSET belongs inside a joint's { }");
-        int j = stack.back();
-        if (hasOffset[j])
-          return sc_.errorAt(at, "second OFFSET for joint " + quoted(joint(j).name),
-                             "a joint has exactly one OFFSET");
-        double v[3];
-        MOCAST_TRY(expectNumbers(v, 3, "OFFSET"));
-        sc_.skipBlanks();
-        if (!sc_.atEol()) return sc_.error("OFFSET has more than 3 values", "write OFFSET x y z");
-        joint(j).offset = glm::dvec3(v[0], v[1], v[2]);
-        hasOffset[j] = true;
-      } else if (iequals(tok, "CHANNELS")) {
-        MOCAST_TRY(parseChannels(at, stack, hasChannels));
-      } else if (iequals(tok, "MOTION")) {
-        if (!stack.empty())
-          return sc_.errorAt(
-              at, "MOTION before joint " + quoted(joint(stack.back()).name) + " is closed",
-              "a '}' is missing above this line");
-        if (!sawRoot) return sc_.errorAt(at, "MOTION before any ROOT", kBvhHint);
-        warnTrailing("MOTION");
-        break;
-      } else {
-        return sc_.errorAt(at, "unknown keyword " + quoted(tok),
-                           "expected ROOT, JOINT, End Site, OFFSET, CHANNELS, '{', '}' or MOTION");
-      }
+      MOCAST_TRY(hierarchyKeyword(at, tok, h, motion));
     }
     layoutChannels();
+    return okStatus();
+  }
+
+  // One keyword of the HIERARCHY section; `motion` is set at MOTION, which ends it.
+  Status hierarchyKeyword(const char* at, std::string_view tok, Hierarchy& h, bool& motion) {
+    if (iequals(tok, "ROOT") || iequals(tok, "JOINT"))
+      return parseJoint(at, iequals(tok, "ROOT"), h);
+    if (iequals(tok, "End")) return parseEndSite(at, h);
+    if (tok == "{") {
+      if (h.pending < 0)
+        return sc_.errorAt(at, "'{' without a joint",
+                           "a { block must follow ROOT, JOINT or End Site");
+      h.stack.push_back(h.pending);
+      h.pending = -1;
+      return okStatus();
+    }
+    if (tok == "}") return closeJoint(at, h);
+    if (iequals(tok, "OFFSET")) return parseOffset(at, h);
+    if (iequals(tok, "CHANNELS")) return parseChannels(at, h.stack, h.hasChannels);
+    if (iequals(tok, "MOTION")) {
+      if (!h.stack.empty())
+        return sc_.errorAt(
+            at, "MOTION before joint " + quoted(joint(h.stack.back()).name) + " is closed",
+            "a '}' is missing above this line");
+      if (!h.sawRoot) return sc_.errorAt(at, "MOTION before any ROOT", kBvhHint);
+      warnTrailing("MOTION");
+      motion = true;
+      return okStatus();
+    }
+    return sc_.errorAt(at, "unknown keyword " + quoted(tok),
+                       "expected ROOT, JOINT, End Site, OFFSET, CHANNELS, '{', '}' or MOTION");
+  }
+
+  // A declared joint, open at once when its '{' is on the same line.
+  void declareJoint(Hierarchy& h, int joint, bool braceOnLine) {
+    h.pending = joint;
+    h.hasOffset.push_back(false);
+    h.hasChannels.push_back(false);
+    if (braceOnLine) h.stack.push_back(h.pending), h.pending = -1;
+  }
+
+  Status parseJoint(const char* at, bool isRoot, Hierarchy& h) {
+    if (isRoot && !h.stack.empty())
+      return sc_.errorAt(at, "ROOT inside another joint",
+                         "close the previous ROOT with '}' first, or use JOINT");
+    if (!isRoot && h.stack.empty())
+      return sc_.errorAt(
+          at, h.sawRoot ? "JOINT after the ROOT block was closed" : "JOINT before any ROOT",
+          "a JOINT must be inside a ROOT's { } block; check the braces");
+    if (!h.stack.empty() && joint(h.stack.back()).endSite)
+      return sc_.errorAt(at, "joint inside an End Site", "End Site blocks hold only an OFFSET");
+    if (int(h.stack.size()) >= kMaxDepth)
+      return sc_.errorAt(at, "joints nest more than " + std::to_string(kMaxDepth) + " deep",
+                         "a real skeleton nests a few dozen joints; this file is malformed");
+    if (clip_.skeleton.jointCount() >= kMaxJoints)
+      return sc_.errorAt(at, "more than " + std::to_string(kMaxJoints) + " joints",
+                         "this file is malformed or not a character skeleton");
+    std::string_view name = trim(sc_.restOfLine());
+    bool braceOnLine = false;
+    if (!name.empty() && name.back() == '{') {
+      name.remove_suffix(1);
+      name = trim(name);
+      braceOnLine = true;
+    }
+    if (name.empty())
+      return sc_.errorAt(at, std::string(isRoot ? "ROOT" : "JOINT") + " has no name",
+                         "write the joint's name after the keyword");
+    h.sawRoot = h.sawRoot || isRoot;
+    declareJoint(h,
+                 clip_.skeleton.addJoint(std::string(name), h.stack.empty() ? -1 : h.stack.back(),
+                                         glm::dvec3(0.0), {}),
+                 braceOnLine);
+    return okStatus();
+  }
+
+  Status parseEndSite(const char* at, Hierarchy& h) {
+    sc_.skipBlanks();
+    const char* siteAt = sc_.pos();
+    std::string_view site = sc_.token();
+    if (!iequals(site, "Site"))
+      return sc_.errorAt(siteAt, "expected 'Site' after 'End', found " + quoted(site),
+                         "End Site blocks are written 'End Site'");
+    if (h.stack.empty())
+      return sc_.errorAt(at, "End Site outside any joint", "check the braces above this line");
+    if (joint(h.stack.back()).endSite)
+      return sc_.errorAt(at, "End Site inside an End Site", "check the braces above this line");
+    std::string_view rest = trim(sc_.restOfLine());
+    bool braceOnLine = !rest.empty() && rest.back() == '{';
+    if (braceOnLine) rest = trim(rest.substr(0, rest.size() - 1));
+    if (!rest.empty()) warn("ignored " + quoted(rest) + " after End Site");
+    declareJoint(h,
+                 clip_.skeleton.addJoint(joint(h.stack.back()).name + "_End", h.stack.back(),
+                                         glm::dvec3(0.0), {}, true),
+                 braceOnLine);
+    return okStatus();
+  }
+
+  Status closeJoint(const char* at, Hierarchy& h) {
+    if (h.stack.empty())
+      return sc_.errorAt(at, "unmatched '}'", "remove it, or add the joint it was meant to close");
+    int j = h.stack.back();
+    if (!h.hasOffset[j])
+      return sc_.errorAt(at, "joint " + quoted(joint(j).name) + " has no OFFSET",
+                         "every joint and End Site needs an OFFSET x y z line");
+    h.stack.pop_back();
+    return okStatus();
+  }
+
+  Status parseOffset(const char* at, Hierarchy& h) {
+    if (h.stack.empty())
+      return sc_.errorAt(at, "OFFSET outside any joint", "OFFSET belongs inside a joint's { }");
+    int j = h.stack.back();
+    if (h.hasOffset[j])
+      return sc_.errorAt(at, "second OFFSET for joint " + quoted(joint(j).name),
+                         "a joint has exactly one OFFSET");
+    double v[3];
+    MOCAST_TRY(expectNumbers(v, 3, "OFFSET"));
+    sc_.skipBlanks();
+    if (!sc_.atEol()) return sc_.error("OFFSET has more than 3 values", "write OFFSET x y z");
+    joint(j).offset = glm::dvec3(v[0], v[1], v[2]);
+    h.hasOffset[j] = true;
     return okStatus();
   }
 
