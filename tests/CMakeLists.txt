@@ -1,6 +1,6 @@
 # Tests mirror the modules: motion (no LibTorch), model (LibTorch: one process per binary, as
 # LibTorch costs ~0.6 s per process), render and app. Real data is read in place from
-# ../shared/data; a missing folder fails loudly.
+# the shared data folder (MOCAST_SHARED_DATA, docs/data.md §7); a missing folder fails loudly.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

@@ -1,5 +1,5 @@
 // Helpers shared by every test binary: where the real data and the source tree are. A missing
-// ../shared/data is a failure, never a skip.
+// shared data folder is a failure, never a skip.
 #pragma once
 
 #include <cstdlib>
@@ -15,7 +15,7 @@ inline std::string envOr(const char* name, const std::string& fallback) {
   return v && *v ? v : fallback;
 }
 
-// ../shared/data, as the build was configured (MOCAST_SHARED_DATA), checked to exist.
+// The shared data folder, as the build was configured (MOCAST_SHARED_DATA), checked to exist.
 inline std::string sharedData() {
   std::string dir = envOr("MOCAST_SHARED_DATA", MOCAST_DEFAULT_SHARED_DATA);
   if (!std::filesystem::is_directory(dir)) {

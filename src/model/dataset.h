@@ -1,6 +1,7 @@
 // The H3.6M and CMU datasets as LearnTrajDep reads them: which files make up a split, and each
 // file as zero-rooted world positions at the 25 Hz dataset rate, in mm (docs/data.md §6.1). Windows
-// are slices of these sequences; they stream from ../shared/data, nothing is copied.
+// are slices of these sequences; they are read in place from the shared data folder (docs/data.md
+// §7).
 #pragma once
 
 #include <string>

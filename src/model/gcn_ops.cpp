@@ -146,7 +146,7 @@ void forwardTrainNode(const float* x, float* y, Shape s, std::int64_t n, const f
 
 // The per-element pass is templated on the activation and on dropout, and its pointers are
 // restrict-qualified, so that it vectorises across features: with a runtime branch and
-// possibly aliased accumulators it ran scalar, 11% of a 2-thread training step.
+// possibly aliased accumulators it ran scalar (bench model, the training rows).
 template <Activation act, bool masked>
 void backwardNodeAs(const float* __restrict x, const float* __restrict y,
                     const float* __restrict gy, float* __restrict gx, Shape s, std::int64_t n,
@@ -213,8 +213,9 @@ void backwardNode(const float* x, const float* y, const float* gy, float* gx, Sh
 // [SECTION] autograd glue -----------------------------------------------------------------------
 
 // Row-major C = op(A)·op(B) in float32 through oneDNN's JIT GEMM, which has AVX-512 kernels where
-// Debian's OpenBLAS runs its Haswell ones: 1.6x faster on a training step's GEMMs here, except
-// dA = dY·Sᵀ (a long, thin reduction), where OpenBLAS is faster and ATen's mm stays.
+// Debian's OpenBLAS runs its Haswell ones (faster on a training step's GEMMs: bench model, the
+// training rows), except dA = dY·Sᵀ (a long, thin reduction), where OpenBLAS is faster and
+// ATen's mm stays.
 void sgemm(bool transA, bool transB, std::int64_t m, std::int64_t n, std::int64_t k, const float* a,
            std::int64_t lda, const float* b, std::int64_t ldb, float* c, std::int64_t ldc) {
   dnnl_status_t status = dnnl_sgemm(transA ? 'T' : 'N', transB ? 'T' : 'N', m, n, k, 1.0f, a, lda,

@@ -136,8 +136,8 @@ void GcnPredictor::setPrecision(Precision precision) {
   info_.precision = net_->inferencePrecision();
 }
 
-// Windows per forward. A layer's activations for 32 windows (2-8 MB) stay near the cores, so
-// 256 windows ran 7-17% slower per window than 32 on one thread (bench model's rolling batch).
+// Windows per forward. A layer's activations for 32 windows stay near the cores; 256 windows ran
+// slower per window than 32 on one thread (bench model, the rolling rows).
 constexpr int kWindowsPerForward = 32;
 
 void GcnPredictor::predictNodes(const float* observed, int batch, float* future) {

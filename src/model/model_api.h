@@ -1,6 +1,6 @@
 // The door between the LibTorch-free program and the mocast_model plugin (libmocast_model.so).
 // The app loads the plugin with dlopen only when a command needs a GCN, so `mocast info`, the
-// viewer's first frame and every test that needs no LibTorch skip its ~0.6 s start-up.
+// viewer's first frame and every test that needs no LibTorch skip its start-up.
 #pragma once
 
 #include <cstddef>

@@ -23,8 +23,8 @@ using Type = dnnl::memory::data_type;
 constexpr std::size_t kMaxPlans = 6;
 
 // A primitive decides its thread count when it is made. Below this many multiply-adds (X·W of
-// a batch of about 3 windows) a second thread costs more in wake-ups than it saves: at batch 1
-// with 2 threads a forward took 2.5 ms against 2.1 ms on one.
+// a batch of about 3 windows) a second thread costs more in wake-ups than it saves (bench model,
+// the latency rows at batch 1).
 constexpr std::int64_t kSingleThreadMacs = std::int64_t(16) << 20;
 
 dnnl::engine& cpuEngine() {

@@ -1,8 +1,8 @@
 // A graph convolution's two GEMMs, A·(X·W), for inference, run by oneDNN matmul primitives
 // directly. W is reordered once into the layout the primitive prefers, and the primitives are
 // made once per input shape. ATen's bfloat16 mm does both on every call and allocates its
-// buffers each time (two thirds of a batch-1 forward); its float32 mm goes to OpenBLAS, whose
-// Debian build has no AVX-512 kernels (oneDNN's are about 2x faster here).
+// buffers each time (most of a batch-1 forward); its float32 mm goes to OpenBLAS, whose Debian
+// build has no AVX-512 kernels (bench model, the latency rows).
 #pragma once
 
 #include <cstdint>

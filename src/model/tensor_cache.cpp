@@ -19,8 +19,8 @@ namespace {
 constexpr std::size_t kAlignment = 64;  // c10's own CPU alignment (AVX-512 loads)
 constexpr std::size_t kHeader = kAlignment;
 constexpr std::size_t kGranule = 4096;
-// What one forward pass at the viewer's batch keeps alive at once (Dense-GCN CMU at batch 32,
-// float32: ~27 MB), with room for the next batch's sizes.
+// What one forward pass at the viewer's batch keeps alive at once (Dense-GCN CMU at batch 32 in
+// float32, the largest), with room for the next batch's sizes.
 constexpr std::size_t kMaxCachedBytes = std::size_t(40) << 20;
 
 class TensorCache final : public c10::Allocator {

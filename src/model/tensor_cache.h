@@ -1,9 +1,9 @@
 // A CPU allocator for LibTorch tensors that keeps freed blocks for the next tensor of the same
 // size. Every layer of a forecast frees tensors of the sizes the next batch asks for again; the
 // viewer hands large blocks back to the kernel (its mmap threshold is 128 KB, to keep memory low
-// between forecasts), so without this cache each of them was mapped and faulted in anew (40% of a
-// forecasting viewer's samples were the kernel's). The plugin installs it; the viewer empties it
-// when its forecasts are done.
+// between forecasts), so without this cache each of them was mapped and faulted in anew, and a
+// forecasting viewer spent much of its time in the kernel. The plugin installs it; the viewer
+// empties it when its forecasts are done.
 #pragma once
 
 #include <cstddef>

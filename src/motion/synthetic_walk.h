@@ -1,6 +1,6 @@
 // A walking figure that mocast makes itself, on the CMU exp-map skeleton: the built-in demo clip
-// (nothing from ../shared/data is shipped). Gait angles are smooth periodic curves with a little
-// variation, at 120 Hz like the CMU files.
+// (no shared data is shipped, docs/data.md §7). Gait angles are smooth periodic curves with a
+// little variation, at 120 Hz like the CMU files.
 #pragma once
 
 #include <string>

@@ -107,7 +107,7 @@ class TextScanner {
   // end, read to exactly what number() gives: with at most 2^53 as the digits and at most 22
   // decimals, digits / 10^decimals is one correctly rounded division of two exact doubles
   // (Clinger's fast path), so it equals from_chars' result. Anything else returns false with the
-  // cursor unmoved, for number() to read or refuse. About 3x faster than from_chars here.
+  // cursor unmoved, for number() to read or refuse. Faster than from_chars (bench motion).
   bool plainDecimal(double& out) {
     static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,

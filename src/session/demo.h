@@ -1,4 +1,4 @@
-// The built-in demo: a walking clip that mocast generates itself (nothing from ../shared/data is
+// The built-in demo: a walking clip that mocast generates itself (no shared data is
 // shipped) and the committed checkpoints that fit it (assets/checkpoints/*, CMU skeleton).
 #pragma once
 

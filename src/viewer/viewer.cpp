@@ -477,10 +477,10 @@ void Viewer::stopForecasts() {
   cancelForecasts_ = false;
 }
 
-// Each GCN on a thread of its own with its share of the cores. On two cores the two CMU models
-// side by side finished their rolling forecasts in 2.8-3.2 s against 3.0-3.7 s one after the
-// other on both (bench model, three runs), and a busy GUI thread then slows one model down, not
-// an OpenMP team that waits for its slowest thread.
+// Each GCN on a thread of its own with its share of the cores: side by side the models finish
+// their rolling forecasts sooner than one after the other on all cores (bench model, the
+// rolling_1500_both rows), and a busy GUI thread then slows one model down, not an OpenMP team
+// that waits for its slowest thread.
 ForecastWorkers Viewer::forecastWorkers() const {
   int models = 0;
   for (const Track& t : session_.tracks()) models += t.predictor->info().checkpoint.empty() ? 0 : 1;

@@ -1,5 +1,5 @@
 # Model tests, against independent references (tests/reference/*.py, run with Debian's
-# /usr/bin/python3, which has torch and numpy) and real data in ../shared/data.
+# /usr/bin/python3, which has torch and numpy) and real data in the shared data folder.
 #  - test_model_core: DCT, parameter arithmetic, numpy-exact test windows, evaluation, checkpoint
 #    metadata. Links mocast_model_core only: no LibTorch start-up.
 #  - test_model_torch: everything that needs LibTorch, as ONE process (LibTorch costs ~0.6 s per

@@ -1,6 +1,7 @@
-// Every file in ../shared/data parses, with the frame, joint and channel counts that
-// docs/data.md §7 gives, and forward kinematics keeps every bone at its rest length on every frame
-// of every clip. A missing data folder fails (sharedData() adds a failure), it never skips.
+// Every file in the shared data folder (docs/data.md §7) parses, with the frame, joint and channel
+// counts that docs/data.md §7 gives, and forward kinematics keeps every bone at its rest length on
+// every frame of every clip. A missing data folder fails (sharedData() adds a failure), it never
+// skips.
 #include <fstream>
 #include <set>
 #include <sstream>

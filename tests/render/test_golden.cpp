@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 struct GoldenCase {
   const char* name;
-  const char* clip;  // under ../shared/data
+  const char* clip;  // under the shared data folder
   int zeroVelocityTracks;
   int predictionStart;
   int step;
