@@ -13,6 +13,7 @@ add_library(mocast_cli STATIC
   cmd_view.cpp
   command_table.cpp
   frame_range.cpp
+  positions_json.cpp
   precision_option.cpp
   view_options.cpp
 )

@@ -11,6 +11,7 @@
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
 #include "cli/frame_range.h"
+#include "cli/positions_json.h"
 #include "motion/fk.h"
 #include "motion/load.h"
 
@@ -27,10 +28,6 @@ struct PositionsOptions {
   bool yUp = false;
   ClipOptions clip;
 };
-
-double round4(float v) {
-  return std::round(double(v) * 1e4) / 1e4;
-}
 
 int runPositions(const PositionsOptions& o) {
   auto load = o.clip.toLoadOptions();
@@ -61,15 +58,7 @@ int runPositions(const PositionsOptions& o) {
   if (o.json) {
     nlohmann::json frames = p.frameIndex;
     nlohmann::json names = clip->skeleton.names();
-    nlohmann::json positions = nlohmann::json::array();
-    for (int f = 0; f < p.frames; ++f) {
-      nlohmann::json frame = nlohmann::json::array();
-      for (int j = 0; j < p.joints; ++j) {
-        const float* q = p.at(f, j);
-        frame.push_back({round4(q[0]), round4(q[1]), round4(q[2])});
-      }
-      positions.push_back(std::move(frame));
-    }
+    nlohmann::json positions = positionsJson(p, 4);
     nlohmann::json out = {
         {"fps", p.fps}, {"frames", frames}, {"joint_names", names}, {"positions_mm", positions}};
     std::cout << out.dump() << "\n";

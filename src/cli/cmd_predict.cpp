@@ -13,6 +13,7 @@
 
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
+#include "cli/positions_json.h"
 #include "cli/precision_option.h"
 #include "session/predictors.h"
 #include "session/session.h"
@@ -30,23 +31,6 @@ struct PredictOptions {
   model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
 };
-
-double round3(float v) {
-  return std::round(double(v) * 1e3) / 1e3;
-}
-
-nlohmann::json framesJson(const motion::Positions& p) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int f = 0; f < p.frames; ++f) {
-    nlohmann::json frame = nlohmann::json::array();
-    for (int j = 0; j < p.joints; ++j) {
-      const float* q = p.at(f, j);
-      frame.push_back({round3(q[0]), round3(q[1]), round3(q[2])});
-    }
-    out.push_back(std::move(frame));
-  }
-  return out;
-}
 
 // The ground truth of the frames `f` predicts.
 motion::Positions truthOf(const Session& session, const Forecast& f) {
@@ -92,8 +76,8 @@ nlohmann::json predictJson(const PredictOptions& o, const Session& session, cons
                         {"input_n", session.inputN()},
                         {"frames", f.predicted.frameIndex},
                         {"joint_names", session.jointNames()},
-                        {"predicted_mm", framesJson(f.predicted)},
-                        {"ground_truth_mm", framesJson(truthOf(session, f))},
+                        {"predicted_mm", positionsJson(f.predicted, 3)},
+                        {"ground_truth_mm", positionsJson(truthOf(session, f), 3)},
                         {"mpjpe_mm", errors}};
   if (const motion::MappedMotion* m = session.mapped()) {
     std::vector<std::string> scored;
