@@ -96,7 +96,12 @@ std::string placeText(const motion::Skeleton& s, const motion::MapBinding::Place
     std::snprintf(t, sizeof t, "%.3g", p.t);
     return s.joints[size_t(p.from)].name + " -> " + s.joints[size_t(p.to)].name + " at " + t;
   }
+  if (p.frame >= 0) return "fixed in " + s.joints[size_t(p.frame)].name + "'s frame";
   return "-";
+}
+
+bool isSynthesized(const motion::MapBinding& b, int j) {
+  return size_t(j) < b.synthesized.size() && b.synthesized[size_t(j)];
 }
 
 std::string roleOf(const motion::JointSet& set, int j) {
@@ -112,13 +117,14 @@ Result<motion::MapBinding> mappingFor(const motion::Clip& clip, const motion::Jo
 }
 
 nlohmann::json mappingJson(const motion::Clip& clip, const motion::MapBinding& b) {
-  nlohmann::json targets = nlohmann::json::object();
-  for (int j : motion::requiredTargets(b.set))
+  nlohmann::json targets = nlohmann::json::object(), synthesized = nlohmann::json::array();
+  for (int j : motion::requiredTargets(b.set)) {
     targets[motion::datasetJointName(b.set, j)] = placeText(clip.skeleton, b.place[size_t(j)]);
-  return {{"map", b.map.name},
-          {"covered", b.covered},
-          {"required", b.required},
-          {"targets", targets},
+    if (isSynthesized(b, j)) synthesized.push_back(motion::datasetJointName(b.set, j));
+  }
+  return {{"map", b.map.name},     {"by_structure", !b.synthesized.empty()},
+          {"covered", b.covered},  {"required", b.required},
+          {"targets", targets},    {"synthesized", synthesized},
           {"unmapped", b.unmapped}};
 }
 
@@ -132,12 +138,17 @@ void printMapping(const motion::Clip& clip, const motion::MapBinding& b) {
       }
   std::printf("\njoint map for %s: %s, covers %d of the %d joints the model needs\n",
               b.set.name.c_str(), b.map.name.c_str(), b.covered, b.required);
-  if (!others.empty())
+  if (!b.synthesized.empty())
+    std::printf(
+        "  no shipped map covers this skeleton: its parts were found from its structure; "
+        "joints marked * are synthesized (not scored)\n");
+  else if (!others.empty())
     std::printf("  picked as the best cover; the others cover %s\n", others.c_str());
   std::printf("  %-22s %-36s %s\n", "model joint", "source", "role");
   for (int j : motion::requiredTargets(b.set))
-    std::printf("  %-22s %-36s %s\n", motion::datasetJointName(b.set, j).c_str(),
-                placeText(clip.skeleton, b.place[size_t(j)]).c_str(), roleOf(b.set, j).c_str());
+    std::printf("  %-22s %-36s %s%s\n", motion::datasetJointName(b.set, j).c_str(),
+                placeText(clip.skeleton, b.place[size_t(j)]).c_str(), roleOf(b.set, j).c_str(),
+                isSynthesized(b, j) ? " *" : "");
   std::string unmapped;
   for (const std::string& n : b.unmapped) unmapped += (unmapped.empty() ? "" : ", ") + n;
   std::printf("  source joints not mapped (%zu; they follow their nearest mapped parent): %s\n",

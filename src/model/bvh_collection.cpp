@@ -9,6 +9,7 @@
 #include "motion/load.h"
 #include "motion/mapped_motion.h"
 #include "motion/own_joints.h"
+#include "motion/structure_map.h"
 
 namespace mocast::model {
 
@@ -75,7 +76,7 @@ Result<LoadedSplit> loadBvhSplit(const std::string& folder, const std::vector<st
           "a collection's files must share one skeleton (same joint names and tree); split the "
           "folder");
     auto binding = set.own ? motion::bindOwnJoints(set, clip.skeleton, path)
-                           : motion::chooseJointMap(maps, clip.skeleton, set, chosen, path);
+                           : motion::bindClipSkeleton(maps, clip, set, chosen);
     if (!binding && set.own) return binding.error();
     if (!binding) {
       // A collection names its map in the config, not with --map.

@@ -11,6 +11,7 @@ add_library(mocast_motion STATIC
   dataset_skeletons.cpp
   expmap_reader.cpp
   fk.cpp
+  humanoid.cpp
   joint_map.cpp
   joint_set.cpp
   load.cpp
@@ -19,6 +20,7 @@ add_library(mocast_motion STATIC
   metrics.cpp
   own_joints.cpp
   skeleton.cpp
+  structure_map.cpp
   synthetic_walk.cpp
   units.cpp
 )

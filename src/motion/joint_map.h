@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "base/result.h"
 #include "motion/joint_set.h"
 #include "motion/skeleton.h"
@@ -56,11 +58,16 @@ struct MapBinding {
   JointSet set;
   struct Place {
     int joint = -1;          // a single source joint, or
-    int from = -1, to = -1;  // a point along a source bone
+    int from = -1, to = -1;  // a point along a source bone (t beyond 1 extends it), or
     double t = 0.0;
-    bool resolved() const { return joint >= 0 || (from >= 0 && to >= 0); }
+    int frame = -1;          // a fixed point in a source joint's frame: its rest offset from it
+    glm::dvec3 offset{0.0};  // (file units, rest axes)
+    bool resolved() const { return joint >= 0 || (from >= 0 && to >= 0) || frame >= 0; }
   };
-  std::vector<Place> place;           // per dataset joint (skeletonJoints entries)
+  std::vector<Place> place;  // per dataset joint (skeletonJoints entries)
+  // Per dataset joint: placed where the source has no joint of its own (between, beyond or
+  // beside its joints), by a structure binding (structure_map.h). Empty for a shipped map.
+  std::vector<bool> synthesized;
   std::vector<int> datasetOf;         // per source joint: the dataset joint it stands for, or -1
   std::vector<std::string> missing;   // required targets that did not resolve (target names)
   std::vector<std::string> unmapped;  // source joints (not end sites) that stand for no target

@@ -10,10 +10,13 @@ namespace mocast::motion {
 
 namespace {
 
-// Places of the dataset joints on a posed source skeleton: a joint, a point along a bone, or,
-// for an unmapped zero-length joint, its parent's place.
+// Places of the dataset joints on a posed source skeleton: a joint, a point along a bone, a point
+// fixed in a joint's frame (`rotation`: each source joint's, in the frame of `source`; none at
+// rest; `scale`: from file units to those of `source`), or, for an unmapped zero-length joint,
+// its parent's place.
 void placeTargets(const MapBinding& b, const std::vector<glm::dvec3>& source,
-                  std::vector<glm::dvec3>& target) {
+                  std::vector<glm::dvec3>& target, const glm::dquat* rotation = nullptr,
+                  double scale = 1.0) {
   const Skeleton& ds = datasetSkeleton(b.set);
   target.assign(size_t(b.set.skeletonJoints), glm::dvec3(0.0));
   for (int j = 0; j < b.set.skeletonJoints; ++j) {
@@ -23,6 +26,10 @@ void placeTargets(const MapBinding& b, const std::vector<glm::dvec3>& source,
       target[size_t(j)] = source[size_t(p.joint)];
     else if (p.from >= 0 && p.to >= 0)
       target[size_t(j)] = glm::mix(source[size_t(p.from)], source[size_t(p.to)], p.t);
+    else if (p.frame >= 0)
+      target[size_t(j)] =
+          source[size_t(p.frame)] +
+          (rotation ? rotation[size_t(p.frame)] * (p.offset * scale) : p.offset * scale);
     else if (parent >= 0)
       target[size_t(j)] = target[size_t(parent)];
   }
@@ -122,9 +129,12 @@ MappedSample MappedMotion::sample(double seconds) const {
   s.toWorld = global[size_t(pelvis_)] * glm::conjugate(align_);
   glm::dquat toModel = glm::conjugate(s.toWorld);
   s.source.resize(size_t(n));
-  for (int k = 0; k < n; ++k)
+  std::vector<glm::dquat> modelRotation(count);
+  for (int k = 0; k < n; ++k) {
     s.source[size_t(k)] = toModel * (world[size_t(k)] * mmPerUnit_ - s.pelvis);
-  placeTargets(binding_, s.source, s.target);
+    modelRotation[size_t(k)] = toModel * global[size_t(k)];
+  }
+  placeTargets(binding_, s.source, s.target, modelRotation.data(), mmPerUnit_);
 
   const JointSet& set = binding_.set;
   const Skeleton& ds = datasetSkeleton(set);

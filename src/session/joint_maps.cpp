@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "motion/own_joints.h"
+#include "motion/structure_map.h"
 #include "session/resources.h"
 
 namespace mocast::app {
@@ -31,7 +32,7 @@ Result<motion::MapBinding> bindClip(const motion::Clip& clip, const motion::Join
     return motion::bindOwnJoints(set, clip.skeleton, clip.path);
   }
   MOCAST_ASSIGN_OR_RETURN(auto maps, shippedJointMaps());
-  return motion::chooseJointMap(maps, clip.skeleton, set, forced, clip.path);
+  return motion::bindClipSkeleton(maps, clip, set, forced);
 }
 
 }  // namespace mocast::app

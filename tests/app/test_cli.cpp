@@ -356,19 +356,31 @@ TEST(CliJointMaps, InfoMapNamesTheDetectedMapOfEachSet) {
   EXPECT_NE(text.out.find("joint map for h36m-22: asf-h36m-22"), std::string::npos) << text.out;
 }
 
-TEST(CliJointMaps, ClipNoMapCoversIsAUserErrorNamingTheJoints) {
+// A skeleton no shipped map covers is bound by its structure (docs/viewer.md §3.6) and predicted;
+// a map forced with --map still names the joints it cannot find.
+TEST(CliJointMaps, ClipNoShippedMapCoversIsBoundByStructure) {
   std::string renamed = slurp(data("bvh/cmu_131_01_mj_style_start_walk_stop.bvh"));
   size_t at = renamed.find("JOINT LeftKnee");
   ASSERT_NE(at, std::string::npos);
   renamed.replace(at, 14, "JOINT LeftShin");
   const std::string path = scratchDir("cli-unmapped") + "/renamed.bvh";
   std::ofstream(path, std::ios::binary) << renamed;
-  CliRun r = mocast("predict --zero-velocity --clip " + q(path) + " --start 0");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err.rfind(path + ":0:0: error: no joint map covers this skeleton", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find("missing LeftLeg"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("\nhint: "), std::string::npos) << r.err;
+  json j = parseJson(mocast("predict --zero-velocity --clip " + q(path) + " --start 0 --json"));
+  EXPECT_EQ(j["map"], "structure-cmu-25");
+  ASSERT_TRUE(j.contains("mpjpe_mm"));
+  // info --map says how: found by structure, with the joints it synthesized.
+  json info = parseJson(mocast("info " + q(path) + " --map --json"));
+  EXPECT_TRUE(info["joint_maps"]["cmu-25"]["by_structure"].get<bool>());
+  EXPECT_EQ(info["joint_maps"]["cmu-25"]["targets"]["LeftLeg"], "LeftShin");
+  EXPECT_EQ(j["mpjpe_mm"].size(), j["frames"].size());
+  CliRun forced =
+      mocast("predict --zero-velocity --clip " + q(path) + " --start 0 --map cgspeed-cmu-25");
+  EXPECT_EQ(forced.status, 2);
+  EXPECT_TRUE(forced.out.empty());
+  EXPECT_EQ(forced.err.rfind(path + ":0:0: error: no joint map covers this skeleton", 0), 0u)
+      << forced.err;
+  EXPECT_NE(forced.err.find("missing LeftLeg"), std::string::npos) << forced.err;
+  EXPECT_NE(forced.err.find("\nhint: "), std::string::npos) << forced.err;
   // A map name that does not exist.
   CliRun bad = mocast("predict --zero-velocity --clip " +
                       q(data("bvh/bandai1_walk_normal_001.bvh")) + " --start 0 --map nosuchmap");

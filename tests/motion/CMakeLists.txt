@@ -12,6 +12,7 @@ add_executable(test_motion
   test_real_data.cpp
   test_resample.cpp
   test_round_trip.cpp
+  test_structure_map.cpp
   test_units.cpp
 )
 target_link_libraries(test_motion PRIVATE mocast_motion nlohmann_json::nlohmann_json GTest::gtest_main)
