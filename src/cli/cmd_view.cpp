@@ -106,9 +106,6 @@ CommandRun setupViewCommand(CLI::App* cmd) {
     if (!mapping) return reportError(mapping.error());
     o->viewer.load = *load;
     o->viewer.mapping = *mapping;
-    if (!kLayoutNames.parse(o->settings.layout))
-      return reportError(
-          usageError("--layout must be " + kLayoutNames.choices(), "e.g. --layout side-by-side"));
     auto precision = model::parsePrecision(o->settings.precision);
     if (!precision)
       return reportError(usageError("--precision must be auto, float32 or bfloat16",

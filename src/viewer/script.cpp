@@ -176,8 +176,8 @@ void ViewerScript::checkExpectations(const Viewer& viewer, const nlohmann::json&
                                      const std::string& where) {
   auto fail = [&](const std::string& what) { failures_.push_back(where + ": " + what); };
   const Session& session = viewer.session();
-  if (e.contains("layout") && e["layout"].get<std::string>() != viewer.settings().layout)
-    fail("layout is " + viewer.settings().layout);
+  const std::string layout(kLayoutNames[viewer.settings().layout]);
+  if (e.contains("layout") && e["layout"].get<std::string>() != layout) fail("layout is " + layout);
   if (e.contains("heat") && e["heat"].get<bool>() != viewer.settings().heat) fail("heat differs");
   if (e.contains("tracks") && e["tracks"].get<size_t>() != session.tracks().size())
     fail("tracks: " + std::to_string(session.tracks().size()));
@@ -294,7 +294,7 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
       {"failures", failures_},
       {"messages", viewer.state().messages},
       {"state",
-       {{"layout", viewer.settings().layout},
+       {{"layout", kLayoutNames[viewer.settings().layout]},
         {"heat", viewer.settings().heat},
         {"tracks", viewer.session().tracks().size()},
         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},

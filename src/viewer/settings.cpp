@@ -23,9 +23,32 @@ std::string ViewerSettings::configPath() {
   return "mocast-viewer.json";
 }
 
+// A setting's flag: its value as CLI11 reads it, or by name for an enum with a name table.
+template <class T>
+void addSettingFlag(CLI::App* cmd, const char* flag, T& value, const std::string& help) {
+  cmd->add_option(flag, value, help)->capture_default_str();
+}
+void addSettingFlag(CLI::App* cmd, const char* flag, Layout& value, const std::string& help) {
+  cmd->add_option_function<std::string>(
+         flag, [&value](const std::string& text) { value = *kLayoutNames.parse(text); }, help)
+      ->check([](const std::string& text) {
+        return kLayoutNames.parse(text) ? std::string() : "must be " + kLayoutNames.choices();
+      })
+      ->default_str(std::string(kLayoutNames[value]));
+}
+
+// Settings files spell an enum by its name.
+void to_json(nlohmann::json& j, Layout l) {
+  j = std::string(kLayoutNames[l]);
+}
+void from_json(const nlohmann::json& j, Layout& l) {
+  std::optional<Layout> parsed = kLayoutNames.parse(j.get<std::string>());
+  if (!parsed) throw nlohmann::json::other_error::create(501, "unknown layout", &j);
+  l = *parsed;
+}
+
 void ViewerSettings::addFlags(CLI::App* cmd) {
-#define MOCAST_FLAG(type, name, key, flag, def, help) \
-  cmd->add_option(flag, name, help)->capture_default_str();
+#define MOCAST_FLAG(type, name, key, flag, def, help) addSettingFlag(cmd, flag, name, help);
   MOCAST_VIEWER_SETTINGS(MOCAST_FLAG)
 #undef MOCAST_FLAG
 }

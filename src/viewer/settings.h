@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "model/precision.h"
+#include "scene/scene_builder.h"
 
 namespace mocast::app {
 
@@ -17,7 +18,7 @@ namespace mocast::app {
 #define MOCAST_VIEWER_SETTINGS(X)                                                          \
   X(int, windowWidth, "window_width", "--window-width", 1400, "window width in pixels")    \
   X(int, windowHeight, "window_height", "--window-height", 860, "window height in pixels") \
-  X(std::string, layout, "layout", "--layout", "overlay", "overlay or side-by-side")       \
+  X(Layout, layout, "layout", "--layout", Layout::Overlay, "overlay or side-by-side")      \
   X(bool, heat, "heat", "--heat", false, "tint joints by their error")                     \
   X(bool, showGroundTruth, "show_ground_truth", "--show-ground-truth", true,               \
     "draw the ground truth")                                                               \

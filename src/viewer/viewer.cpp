@@ -457,7 +457,7 @@ void Viewer::goToStart(bool last) {
   session_.setWindowStart(last ? session_.lastStart() : 0);
 }
 void Viewer::setLayout(Layout l) {
-  settings_.layout = kLayoutNames[l];
+  settings_.layout = l;
 }
 void Viewer::changeSpeed(float factor) {
   settings_.speed = std::clamp(settings_.speed * factor, 0.0625f, 8.0f);

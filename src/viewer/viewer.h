@@ -82,7 +82,7 @@ class Viewer {
   const ViewerSettings& settings() const { return settings_; }
   ViewerState& state() { return state_; }
   const ViewerState& state() const { return state_; }
-  Layout layout() const { return kLayoutNames.parse(settings_.layout).value_or(Layout::Overlay); }
+  Layout layout() const { return settings_.layout; }
   int pendingModels() const;
   ViewSettings viewSettings() const;  // what the scene shows now, from the settings and layout
   ExportForm& exportForm() { return exportForm_; }
