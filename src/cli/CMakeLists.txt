@@ -12,6 +12,7 @@ add_library(mocast_cli STATIC
   cmd_train.cpp
   cmd_view.cpp
   command_table.cpp
+  eval_clips.cpp
   frame_range.cpp
   positions_json.cpp
   precision_option.cpp

@@ -16,6 +16,7 @@
 #include "base/file_io.h"
 #include "base/heap_policy.h"
 #include "cli/command_table.h"
+#include "cli/eval_clips.h"
 #include "cli/precision_option.h"
 #include "model/bvh_collection.h"
 #include "model/checkpoint_meta.h"
@@ -376,13 +377,19 @@ int runEval(EvalOptions& o) {
 
 CommandRun setupEvalCommand(CLI::App* cmd) {
   auto o = std::make_shared<EvalOptions>();
+  auto clips = std::make_shared<EvalClipsOptions>();
   cmd->add_option("--checkpoint", o->checkpoints,
                   "a checkpoint folder (repeat for several models)");
   cmd->add_flag("--zero-velocity", o->zeroVelocity, "add the zero-velocity baseline");
-  cmd->add_option(
-         "--data", o->data,
-         "dataset folder: ../shared/data/h36m (S5 is the test subject) or ../shared/data/cmu")
-      ->required();
+  CLI::Option* data = cmd->add_option(
+      "--data", o->data,
+      "dataset folder: ../shared/data/h36m (S5 is the test subject) or ../shared/data/cmu");
+  CLI::Option* clipsOption =
+      cmd->add_option("--clips", clips->clips,
+                      "instead of --data: any clips (files or folders of .bvh/.txt) scored with "
+                      "rolling windows beside both baselines; no --checkpoint: the committed ones");
+  data->excludes(clipsOption);
+  clips->clipOptions.addTo(cmd, true);
   cmd->add_option("--protocol", o->protocol,
                   "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");
   cmd->add_flag("--json", o->json,
@@ -392,7 +399,21 @@ CommandRun setupEvalCommand(CLI::App* cmd) {
                   "observed frames, for --list-windows without a checkpoint (default 10)");
   cmd->add_option("--threads", o->threads, "LibTorch threads");
   addPrecisionOption(cmd, o->precision);
-  return [o] { return runEval(*o); };
+  return [o, clips] {
+    if (!clips->clips.empty()) {
+      clips->checkpoints = o->checkpoints;
+      clips->json = o->json;
+      clips->threads = o->threads;
+      clips->precision = o->precision;
+      return runEvalClips(*clips);
+    }
+    if (o->data.empty())
+      return reportError(
+          usageError("eval needs --data DIR (a test protocol) or --clips PATH",
+                     "e.g. mocast eval --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 "
+                     "--data ../shared/data/cmu"));
+    return runEval(*o);
+  };
 }
 
 }  // namespace mocast::app

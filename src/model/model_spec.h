@@ -11,9 +11,14 @@
 
 namespace mocast::model {
 
-enum class Arch { Ltd, Dense, ZeroVelocity };
-inline constexpr EnumNames<Arch, 3> kArchNames{{"ltd", "dense", "zero-velocity"}};
-static_assert(kArchNames.size() == std::size_t(Arch::ZeroVelocity) + 1, "a name per Arch");
+// The GCNs, then the baselines (built in: no weights).
+enum class Arch { Ltd, Dense, ZeroVelocity, ConstantVelocity };
+inline constexpr EnumNames<Arch, 4> kArchNames{
+    {"ltd", "dense", "zero-velocity", "constant-velocity"}};
+static_assert(kArchNames.size() == std::size_t(Arch::ConstantVelocity) + 1, "a name per Arch");
+inline bool isBaseline(Arch a) {
+  return a == Arch::ZeroVelocity || a == Arch::ConstantVelocity;
+}
 inline std::string_view archName(Arch a) {
   return kArchNames[a];
 }
@@ -22,7 +27,7 @@ inline std::string_view archName(Arch a) {
 // zero-velocity, which has no weights.
 inline std::optional<Arch> parseTrainableArch(std::string_view name) {
   std::optional<Arch> a = kArchNames.parse(name);
-  return a == Arch::ZeroVelocity ? std::nullopt : a;
+  return a && isBaseline(*a) ? std::nullopt : a;
 }
 
 enum class DenseFirstLayer { Keep, Bottleneck };

@@ -54,11 +54,14 @@ motion::Positions forecast(Predictor& predictor, const motion::Positions& observ
 
 namespace {
 
-class ZeroVelocity final : public Predictor {
+// The baselines: the last observed frame plus `velocityWeight` × (t + 1) × its velocity (the last
+// frame minus the one before), 0 for zero velocity and 1 for constant velocity.
+class Baseline final : public Predictor {
  public:
-  ZeroVelocity(const motion::JointSet& set, int inputN, int outputN, double fps) {
-    info_.name = "zero-velocity";
-    info_.spec.arch = Arch::ZeroVelocity;
+  Baseline(Arch arch, const motion::JointSet& set, int inputN, int outputN, double fps)
+      : velocityWeight_(arch == Arch::ConstantVelocity && inputN >= 2 ? 1.0f : 0.0f) {
+    info_.name = std::string(archName(arch));
+    info_.spec.arch = arch;
     info_.spec.jointSet = set.name;
     info_.spec.nodeCount = set.nodeCount();
     info_.spec.inputN = inputN;
@@ -71,20 +74,30 @@ class ZeroVelocity final : public Predictor {
     const int n = info_.spec.nodeCount, inN = info_.spec.inputN, outN = info_.spec.outputN;
     for (int b = 0; b < batch; ++b) {
       const float* last = observed + (size_t(b) * inN + inN - 1) * n;
-      for (int t = 0; t < outN; ++t)
-        std::memcpy(future + (size_t(b) * outN + t) * n, last, n * sizeof(float));
+      const float* before = inN >= 2 ? last - n : last;
+      for (int t = 0; t < outN; ++t) {
+        float* out = future + (size_t(b) * outN + t) * n;
+        const float steps = velocityWeight_ * float(t + 1);
+        for (int k = 0; k < n; ++k) out[k] = last[k] + steps * (last[k] - before[k]);
+      }
     }
   }
 
  private:
   PredictorInfo info_;
+  float velocityWeight_;
 };
 
 }  // namespace
 
 std::unique_ptr<Predictor> makeZeroVelocity(const motion::JointSet& set, int inputN, int outputN,
                                             double fps) {
-  return std::make_unique<ZeroVelocity>(set, inputN, outputN, fps);
+  return std::make_unique<Baseline>(Arch::ZeroVelocity, set, inputN, outputN, fps);
+}
+
+std::unique_ptr<Predictor> makeConstantVelocity(const motion::JointSet& set, int inputN,
+                                                int outputN, double fps) {
+  return std::make_unique<Baseline>(Arch::ConstantVelocity, set, inputN, outputN, fps);
 }
 
 }  // namespace mocast::model

@@ -1,6 +1,6 @@
 // The Predictor interface: a window of observed positions in, future positions out. Callers
-// never see DCT coefficients or node layouts. Three implementations: ZeroVelocity (here, no
-// LibTorch), LtdGcn and DenseGcn (in the mocast_model plugin).
+// never see DCT coefficients or node layouts. The baselines are here (no LibTorch): zero and
+// constant velocity; LtdGcn and DenseGcn are in the mocast_model plugin.
 #pragma once
 
 #include <memory>
@@ -49,5 +49,9 @@ void scatterNodes(const motion::JointSet& set, const float* nodes, float* skelet
 // Zero-velocity: every future frame repeats the last observed one.
 std::unique_ptr<Predictor> makeZeroVelocity(const motion::JointSet& set, int inputN, int outputN,
                                             double fps = 25.0);
+
+// Constant velocity: the last observed velocity (last frame minus the one before) carried on.
+std::unique_ptr<Predictor> makeConstantVelocity(const motion::JointSet& set, int inputN,
+                                                int outputN, double fps = 25.0);
 
 }  // namespace mocast::model

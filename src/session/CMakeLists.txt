@@ -3,8 +3,10 @@
 # mocast's own files are, the demo. No GL, no ImGui, no CLI11.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mocast_session STATIC
+  clip_benchmark.cpp
   demo.cpp
   joint_maps.cpp
+  model_fit.cpp
   model_plugin.cpp
   predictors.cpp
   resources.cpp

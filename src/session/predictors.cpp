@@ -11,19 +11,23 @@ model::Dataset datasetHint(motion::Format format) {
   return format == motion::Format::H36m ? model::Dataset::H36m : model::Dataset::Cmu;
 }
 
+bool isBaselineName(const std::string& name) {
+  return name == kZeroVelocity || name == kConstantVelocity;
+}
+
 Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
                                                         model::Dataset datasetHint,
                                                         const model::Predictor* like,
                                                         model::Precision precision) {
-  if (name == kZeroVelocity) {
+  if (isBaselineName(name)) {
+    auto make = name == kZeroVelocity ? model::makeZeroVelocity : model::makeConstantVelocity;
     if (like) {
       const auto& info = like->info();
-      return model::makeZeroVelocity(info.jointSet, info.spec.inputN, info.spec.outputN, info.fps);
+      return make(info.jointSet, info.spec.inputN, info.spec.outputN, info.fps);
     }
-    if (datasetHint == model::Dataset::Cmu) return model::makeZeroVelocity(motion::cmu25(), 10, 25);
-    if (datasetHint == model::Dataset::H36m)
-      return model::makeZeroVelocity(motion::h36m22(), 10, 10);
-    return usageError("zero-velocity needs to know the dataset",
+    if (datasetHint == model::Dataset::Cmu) return make(motion::cmu25(), 10, 25, 25.0);
+    if (datasetHint == model::Dataset::H36m) return make(motion::h36m22(), 10, 10, 25.0);
+    return usageError(name + " needs to know the dataset",
                       "add a --checkpoint, or name the data folder");
   }
   MOCAST_ASSIGN_OR_RETURN(auto api, modelApi());

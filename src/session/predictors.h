@@ -1,5 +1,5 @@
-// Opening the models a command names: a checkpoint folder (through the LibTorch plugin) or the
-// built-in zero-velocity baseline, which is a model wherever a model can appear.
+// Opening the models a command names: a checkpoint folder (through the LibTorch plugin) or a
+// built-in baseline (zero or constant velocity), which is a model wherever a model can appear.
 #pragma once
 
 #include <memory>
@@ -15,13 +15,16 @@
 namespace mocast::app {
 
 inline constexpr const char* kZeroVelocity = "zero-velocity";
+inline constexpr const char* kConstantVelocity = "constant-velocity";
+// Whether `name` is a built-in baseline rather than a checkpoint folder.
+bool isBaselineName(const std::string& name);
 
 // The dataset whose defaults zero-velocity takes for a clip: its own for H3.6M and CMU clips;
 // "cmu" for BVH clips, which reach cmu-25 through their joint map (the cgspeed skeleton's set).
 model::Dataset datasetHint(motion::Format format);
 
-// `name` is a checkpoint folder or "zero-velocity". Zero-velocity takes its joint set and
-// window from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).
+// `name` is a checkpoint folder or a baseline's name. A baseline takes its joint set and window
+// from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).
 // `precision` is the GCN's arithmetic (model/precision.h).
 Result<std::unique_ptr<model::Predictor>> openPredictor(
     const std::string& name, model::Dataset datasetHint, const model::Predictor* like = nullptr,

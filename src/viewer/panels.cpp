@@ -374,7 +374,7 @@ struct ViewerPanels {
       ImGui::TextColored(toImVec4(t.color), "%s", t.name.c_str());
       ImGui::Text("%s, %d -> %d frames, %s", std::string(model::archName(info.spec.arch)).c_str(),
                   info.spec.inputN, info.spec.outputN, info.jointSet.name.c_str());
-      if (info.spec.arch != model::Arch::ZeroVelocity)
+      if (!model::isBaseline(info.spec.arch))
         ImGui::Text("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
                     info.spec.dctN);
       auto rolling = s.rollingError(&t - &s.tracks()[0]);

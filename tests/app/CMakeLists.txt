@@ -44,3 +44,10 @@ if(MOCAST_WITH_TORCH)
   add_test(NAME app_parallel_forecasts COMMAND test_parallel_forecasts)
   set_tests_properties(app_parallel_forecasts PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
 endif()
+
+# The clip benchmark's baselines on a real clip against errors from FK alone: in process, no plugin.
+add_executable(test_clip_benchmark test_clip_benchmark.cpp)
+target_link_libraries(test_clip_benchmark PRIVATE mocast_session GTest::gtest_main)
+mocast_test_target(test_clip_benchmark)
+add_test(NAME app_clip_benchmark COMMAND test_clip_benchmark)
+set_tests_properties(app_clip_benchmark PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)

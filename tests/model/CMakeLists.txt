@@ -8,6 +8,7 @@
 #    joints).
 # Both run build/mocast as a subprocess for the CLI contracts, so they depend on it.
 add_executable(test_model_core
+  test_baselines.cpp
   test_checkpoint_meta.cpp
   test_dct.cpp
   test_evaluate.cpp

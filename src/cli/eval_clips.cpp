@@ -1,0 +1,165 @@
+// eval --clips (see eval_clips.h).
+#include "cli/eval_clips.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "base/heap_policy.h"
+#include "base/user_error.h"
+#include "session/clip_benchmark.h"
+#include "session/model_plugin.h"
+#include "session/resources.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Every clip the arguments name: files as given, folders' .bvh and .txt files (not recursive),
+// sorted.
+Result<std::vector<std::string>> listClips(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    std::error_code ec;
+    if (!fs::is_directory(a, ec)) {
+      out.push_back(a);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (const auto& e : fs::directory_iterator(a, ec))
+      if (e.is_regular_file() && (e.path().extension() == ".bvh" || e.path().extension() == ".txt"))
+        inside.push_back(e.path().string());
+    if (inside.empty())
+      return makeError(a, 0, 0, "no .bvh or .txt clips in this folder",
+                       "name clip files, or a folder that holds some");
+    std::sort(inside.begin(), inside.end());
+    out.insert(out.end(), inside.begin(), inside.end());
+  }
+  return out;
+}
+
+// The committed checkpoints (assets/checkpoints/*, one level), when none is named.
+std::vector<std::string> committedCheckpoints() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(resourcePath("assets/checkpoints"), ec))
+    if (fs::exists(e.path() / "meta.json", ec)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+nlohmann::json scoreJson(const ClipScore& s) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const ClipModelScore& m : s.models)
+    models.push_back({{"model", m.model},
+                      {"source", m.source},
+                      {"joint_set", m.jointSet},
+                      {"baseline", m.baseline},
+                      {"mean_mm", m.meanMm},
+                      {"last_mm", m.lastMm},
+                      {"zero_velocity_mm", m.zeroVelocityMm},
+                      {"constant_velocity_mm", m.constantVelocityMm},
+                      {"map", m.fit.map},
+                      {"model_fps", m.fit.modelFps},
+                      {"resampling", m.fit.resampling},
+                      {"synthesized", m.fit.synthesized},
+                      {"warnings", m.fit.warnings}});
+  return {{"clip", s.clip},
+          {"fps", s.fps},
+          {"windows", s.windows},
+          {"step", s.step},
+          {"horizon_ms", s.horizonMs},
+          {"horizon_frames", s.horizonFrames},
+          {"models", models}};
+}
+
+bool beatsBaselines(const ClipModelScore& m) {
+  return m.meanMm < m.zeroVelocityMm && m.meanMm < m.constantVelocityMm;
+}
+
+void printScore(const ClipScore& s) {
+  std::printf("\n%s  (%g fps, %d windows every %d frames, horizon %.0f ms = %d frames)\n",
+              s.clip.c_str(), s.fps, s.windows, s.step, s.horizonMs, s.horizonFrames);
+  std::printf("  %-30s %-8s %-20s %6s %9s %9s %9s %9s\n", "model", "set", "map", "resamp",
+              "mean mm", "last mm", "zero-vel", "const-vel");
+  for (const ClipModelScore& m : s.models)
+    std::printf("  %-30s %-8s %-20s %6.2f %9.1f %9.1f %9.1f %9.1f%s\n", m.model.c_str(),
+                m.jointSet.c_str(), m.fit.map.empty() ? "-" : m.fit.map.c_str(), m.fit.resampling,
+                m.meanMm, m.lastMm, m.zeroVelocityMm, m.constantVelocityMm,
+                m.baseline || beatsBaselines(m) ? "" : "  (no better than a baseline)");
+}
+
+// Per model: the mean over the clips it scored, and on how many it beat both baselines.
+void printSummary(const std::vector<ClipScore>& scores) {
+  struct Sum {
+    double mean = 0.0;
+    int clips = 0, beats = 0;
+  };
+  std::map<std::string, Sum> sums;
+  std::vector<std::string> order;
+  for (const ClipScore& s : scores)
+    for (const ClipModelScore& m : s.models) {
+      const std::string key = m.model + " (" + m.jointSet + ")";
+      if (!sums.count(key)) order.push_back(key);
+      Sum& sum = sums[key];
+      if (std::isnan(m.meanMm)) continue;
+      sum.mean += m.meanMm, ++sum.clips, sum.beats += beatsBaselines(m);
+    }
+  std::printf(
+      "\nover %zu clips: mean MPJPE over the horizon, and clips where the model beats "
+      "both baselines\n",
+      scores.size());
+  for (const std::string& key : order) {
+    const Sum& s = sums[key];
+    std::printf("  %-42s %8.1f mm  %d of %d\n", key.c_str(), s.clips ? s.mean / s.clips : 0.0,
+                s.beats, s.clips);
+  }
+}
+
+}  // namespace
+
+int runEvalClips(const EvalClipsOptions& o) {
+  setHeapUse(HeapUse::Batch);
+  auto clips = listClips(o.clips);
+  if (!clips) return reportError(clips.error());
+  auto load = o.clipOptions.toLoadOptions();
+  if (!load) return reportError(load.error());
+  auto mapping = o.clipOptions.toMappingOptions();
+  if (!mapping) return reportError(mapping.error());
+  ClipBenchmarkOptions options;
+  options.load = *load;
+  options.mapping = *mapping;
+  options.precision = o.precision;
+  const std::vector<std::string> checkpoints =
+      o.checkpoints.empty() ? committedCheckpoints() : o.checkpoints;
+  if (o.threads > 0 && !checkpoints.empty()) {
+    auto api = modelApi();
+    if (!api) return reportError(api.error());
+    (*api)->setThreads(o.threads);
+  }
+  std::vector<ClipScore> scores;
+  nlohmann::json out = nlohmann::json::array();
+  for (const std::string& clip : *clips) {
+    auto s = scoreClip(clip, checkpoints, options);
+    if (!s) return reportError(s.error());
+    if (o.json)
+      out.push_back(scoreJson(*s));
+    else
+      printScore(*s);
+    scores.push_back(std::move(*s));
+  }
+  if (o.json)
+    std::cout << nlohmann::json{{"clips", out}}.dump(1) << "\n";
+  else
+    printSummary(scores);
+  return 0;
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,186 @@
+// Rolling-window scores on a clip (see clip_benchmark.h). The models of one joint set share a
+// session (one joint map, the same clip joints scored); the baselines join each such group, so
+// every model is compared with baselines on exactly its own joints and windows.
+#include "session/clip_benchmark.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "base/user_error.h"
+#include "motion/load.h"
+#include "session/predictors.h"
+
+namespace mocast::app {
+
+namespace {
+
+// The models of one joint set, in one session, and where their rows go in the score.
+struct Group {
+  std::unique_ptr<Session> session;
+  std::vector<size_t> rows;                       // per track
+  size_t zeroVelocity = 0, constantVelocity = 0;  // the baselines' tracks
+};
+
+// Real frames per second of a session's frames (the CMU convention labels 25 what is 60).
+double realFps(const Session& s) {
+  return 1000.0 / s.realFrameMs();
+}
+
+// The horizon of `track` in real seconds.
+double horizonSeconds(const Session& s, const Track& track) {
+  const model::PredictorInfo& info = track.predictor->info();
+  const double modelFps = s.mapped() ? s.mapped()->modelFps() : realFps(s);
+  return info.spec.outputN / modelFps;
+}
+
+class ClipScorer {
+ public:
+  ClipScorer(const std::string& path, const ClipBenchmarkOptions& options)
+      : path_(path), options_(options) {}
+  Result<ClipScore> run(const std::vector<std::string>& checkpoints);
+
+ private:
+  Status openGroups(const std::vector<std::string>& checkpoints, model::Dataset hint);
+  Status addModel(std::unique_ptr<model::Predictor> p, const std::string& source);
+  Status addBaselines(model::Dataset hint);
+  Status chooseWindows();
+  void scoreTrack(Group& g, size_t track);
+
+  const std::string& path_;
+  const ClipBenchmarkOptions& options_;
+  std::vector<Group> groups_;
+  std::map<std::string, size_t> groupOf_;  // joint set name → group
+  ClipScore score_;
+  std::vector<int> starts_;  // prediction starts (the first predicted frame)
+};
+
+Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::string& source) {
+  const std::string set = p->info().jointSet.name;
+  auto it = groupOf_.find(set);
+  if (it == groupOf_.end()) {
+    Group g;
+    g.session = std::make_unique<Session>();
+    MOCAST_TRY(g.session->openClip(path_, options_.load, options_.mapping));
+    it = groupOf_.emplace(set, groups_.size()).first;
+    groups_.push_back(std::move(g));
+  }
+  Group& g = groups_[it->second];
+  ClipModelScore row;
+  row.model = p->info().name;
+  row.source = source;
+  row.jointSet = set;
+  row.baseline = model::isBaseline(p->info().spec.arch);
+  MOCAST_TRY(g.session->addTrack(std::move(p), source));
+  row.fit = modelFit(*g.session, g.session->tracks().back().predictor->info());
+  g.rows.push_back(score_.models.size());
+  score_.models.push_back(row);
+  return okStatus();
+}
+
+Status ClipScorer::openGroups(const std::vector<std::string>& checkpoints, model::Dataset hint) {
+  for (const std::string& c : checkpoints) {
+    MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(c, hint, nullptr, options_.precision));
+    MOCAST_TRY(addModel(std::move(p), c));
+  }
+  return addBaselines(hint);
+}
+
+// Both baselines in every group, with the window of its first model (the dataset's defaults when
+// no checkpoint was named).
+Status ClipScorer::addBaselines(model::Dataset hint) {
+  if (groups_.empty()) {
+    MOCAST_ASSIGN_OR_RETURN(auto zero, openPredictor(kZeroVelocity, hint));
+    MOCAST_TRY(addModel(std::move(zero), kZeroVelocity));
+  }
+  const size_t count = groups_.size();
+  for (size_t k = 0; k < count; ++k) {
+    Group& g = groups_[k];
+    const model::Predictor* like = g.session->tracks().front().predictor.get();
+    for (const char* name : {kZeroVelocity, kConstantVelocity}) {
+      bool present = false;
+      for (const Track& t : g.session->tracks()) present |= t.source == name;
+      if (!present) {
+        MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(name, hint, like));
+        MOCAST_TRY(addModel(std::move(p), name));
+      }
+      for (size_t t = 0; t < g.session->tracks().size(); ++t)
+        if (g.session->tracks()[t].source == name)
+          (name == kZeroVelocity ? g.zeroVelocity : g.constantVelocity) = t;
+    }
+  }
+  return okStatus();
+}
+
+// One horizon every model covers, and prediction starts every `step` frames at which every
+// model has its observed frames and its whole forecast inside the clip.
+Status ClipScorer::chooseWindows() {
+  double horizon = 1e30;
+  int first = 0, last = 1 << 30;
+  for (const Group& g : groups_) {
+    const Session& s = *g.session;
+    for (const Track& t : s.tracks()) horizon = std::min(horizon, horizonSeconds(s, t));
+    first = std::max(first, s.inputN());
+    last = std::min(last, s.frameCount() - s.outputN());
+    score_.fps = realFps(s);
+  }
+  score_.horizonFrames = std::max(1, int(std::floor(horizon * score_.fps + 1e-9)));
+  score_.horizonMs = 1000.0 * score_.horizonFrames / score_.fps;
+  if (last < first)
+    return makeError(path_, 0, 0,
+                     "the clip is too short to score: it needs " +
+                         std::to_string(first + score_.horizonFrames) + " frames",
+                     "score longer clips");
+  score_.step = std::max(1, (last - first) / std::max(1, options_.minWindows - 1));
+  for (int p = first; p <= last; p += score_.step) starts_.push_back(p);
+  score_.windows = int(starts_.size());
+  return okStatus();
+}
+
+void ClipScorer::scoreTrack(Group& g, size_t track) {
+  Session& s = *g.session;
+  double sum = 0.0, lastSum = 0.0;
+  int count = 0, lastCount = 0;
+  for (int p : starts_) {
+    auto f = s.forecast(track, p - s.inputN());
+    if (!f) continue;
+    int lastFrame = -1;
+    double lastError = 0.0;
+    for (int k = 0; k < f->predicted.frames; ++k) {
+      const int frame = f->predicted.frameIndex[size_t(k)];
+      const float e = f->mpjpe[size_t(k)];
+      if (frame >= p + score_.horizonFrames || std::isnan(e)) continue;
+      sum += e, ++count;
+      if (frame > lastFrame) lastFrame = frame, lastError = e;
+    }
+    if (lastFrame >= 0) lastSum += lastError, ++lastCount;
+  }
+  ClipModelScore& row = score_.models[g.rows[track]];
+  row.meanMm = count ? sum / count : std::nan("");
+  row.lastMm = lastCount ? lastSum / lastCount : std::nan("");
+}
+
+Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints) {
+  MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path_, options_.load));
+  score_.clip = path_;
+  MOCAST_TRY(openGroups(checkpoints, datasetHint(clip.format)));
+  MOCAST_TRY(chooseWindows());
+  for (Group& g : groups_)
+    for (size_t t = 0; t < g.session->tracks().size(); ++t) scoreTrack(g, t);
+  for (Group& g : groups_)
+    for (size_t row : g.rows) {
+      score_.models[row].zeroVelocityMm = score_.models[g.rows[g.zeroVelocity]].meanMm;
+      score_.models[row].constantVelocityMm = score_.models[g.rows[g.constantVelocity]].meanMm;
+    }
+  return score_;
+}
+
+}  // namespace
+
+Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
+                            const ClipBenchmarkOptions& options) {
+  return ClipScorer(path, options).run(checkpoints);
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,52 @@
+// Scoring models on any clip (BVH or dataset text) with rolling windows, the way a user meets
+// them: the error on the clip's own joints, at its own rate, over one horizon in real time that
+// every model covers, beside the zero- and constant-velocity baselines seen through the same
+// joint set (docs/models.md §6.5). `mocast eval --clips` prints it; the benchmark of the shared
+// clips runs it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "base/result.h"
+#include "model/precision.h"
+#include "motion/load_options.h"
+#include "motion/mapped_motion.h"
+#include "session/model_fit.h"
+
+namespace mocast::app {
+
+struct ClipModelScore {
+  std::string model;   // its name (meta.json's, or the baseline's)
+  std::string source;  // checkpoint folder, or the baseline's name
+  std::string jointSet;
+  bool baseline = false;
+  double meanMm = 0.0;  // MPJPE averaged over the windows and the horizon's frames
+  double lastMm = 0.0;  // at the horizon's last frame
+  // The baselines through this model's joint set: on the same clip joints and windows.
+  double zeroVelocityMm = 0.0, constantVelocityMm = 0.0;
+  ModelFit fit;
+};
+
+struct ClipScore {
+  std::string clip;
+  double fps = 0.0;  // real frames per second of the clip as scored
+  int windows = 0;   // prediction starts, every `step` frames
+  int step = 0;
+  double horizonMs = 0.0;              // the horizon every model covers, in real milliseconds
+  int horizonFrames = 0;               // the same in the clip's frames
+  std::vector<ClipModelScore> models;  // checkpoints in the given order, then the baselines
+};
+
+struct ClipBenchmarkOptions {
+  int minWindows = 20;  // windows per clip at least (when the clip is long enough)
+  motion::LoadOptions load;
+  motion::MappingOptions mapping;
+  model::Precision precision = model::Precision::Float32;
+};
+
+// Scores `checkpoints` (folders; built-in baselines are always added) on the clip at `path`.
+Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
+                            const ClipBenchmarkOptions& options = {});
+
+}  // namespace mocast::app
