@@ -8,6 +8,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,8 @@
 #include "cli/command_table.h"
 #include "cli/positions_json.h"
 #include "cli/precision_option.h"
+#include "session/model_fit.h"
+#include "session/model_picker.h"
 #include "session/predictors.h"
 #include "session/session.h"
 
@@ -112,19 +115,46 @@ void printPredictText(const PredictOptions& o, const Session& session, const For
 
 // One window through the session, as the viewer computes it: a BVH clip goes through its joint
 // map and comes back on its own skeleton.
-int runPredict(const PredictOptions& o) {
-  if (o.checkpoint.empty() == !o.zeroVelocity)
+// With no model named: the committed model that forecast the clip's past best (before --start).
+Result<ModelChoice> pickForPredict(PredictOptions& o) {
+  ClipBenchmarkOptions options;
+  MOCAST_ASSIGN_OR_RETURN(options.load, o.clipOptions.toLoadOptions());
+  MOCAST_ASSIGN_OR_RETURN(options.mapping, o.clipOptions.toMappingOptions());
+  options.precision = o.precision;
+  MOCAST_ASSIGN_OR_RETURN(ModelChoice choice,
+                          pickModel(o.clip, committedCheckpoints(), o.start, options));
+  o.checkpoint = choice.checkpoint;
+  return choice;
+}
+
+int runPredict(PredictOptions& o) {
+  if (!o.checkpoint.empty() && o.zeroVelocity)
     return reportError(
-        usageError("predict needs exactly one of --checkpoint DIR and --zero-velocity",
-                   "e.g. mocast predict --checkpoint assets/checkpoints/ltd-cmu-3d-10-25 --clip "
-                   "FILE --start 100"));
+        usageError("predict takes one model: --checkpoint DIR or --zero-velocity, not both",
+                   "leave both out to let mocast pick the committed model that fits the clip"));
+  std::optional<ModelChoice> picked;
+  if (o.checkpoint.empty() && !o.zeroVelocity) {
+    auto choice = pickForPredict(o);
+    if (!choice) return reportError(choice.error());
+    picked = *choice;
+    if (!o.json) std::printf("picked %s: %s\n", choice->name.c_str(), choice->why.c_str());
+  }
   Session session;
   if (Status s = openPredictSession(o, session); !s.ok()) return reportError(s.error());
   std::shared_ptr<const Forecast> f = session.forecast(0, o.start);
-  if (o.json)
-    std::cout << predictJson(o, session, *f).dump() << "\n";
-  else
+  const ModelFit fit = modelFit(session, session.tracks().front().predictor->info());
+  if (o.json) {
+    nlohmann::json j = predictJson(o, session, *f);
+    j["fit"] = {{"model_fps", fit.modelFps},    {"clip_fps", fit.clipFps},
+                {"resampling", fit.resampling}, {"covered", fit.covered},
+                {"required", fit.required},     {"synthesized", fit.synthesized},
+                {"warnings", fit.warnings}};
+    if (picked) j["picked"] = {{"checkpoint", picked->checkpoint}, {"why", picked->why}};
+    std::cout << j.dump() << "\n";
+  } else {
     printPredictText(o, session, *f);
+    for (const std::string& w : fit.warnings) std::printf("  warning: %s\n", w.c_str());
+  }
   return 0;
 }
 
@@ -132,7 +162,8 @@ int runPredict(const PredictOptions& o) {
 
 CommandRun setupPredictCommand(CLI::App* cmd) {
   auto o = std::make_shared<PredictOptions>();
-  cmd->add_option("--checkpoint", o->checkpoint, "checkpoint folder");
+  cmd->add_option("--checkpoint", o->checkpoint,
+                  "checkpoint folder (default: the committed model that fits the clip best)");
   cmd->add_flag("--zero-velocity", o->zeroVelocity, "use the zero-velocity baseline instead");
   cmd->add_option("--clip", o->clip,
                   "an H3.6M or CMU exp-map clip, or a BVH clip (through a joint map)")

@@ -14,7 +14,6 @@
 #include "base/user_error.h"
 #include "session/clip_benchmark.h"
 #include "session/model_plugin.h"
-#include "session/resources.h"
 
 namespace mocast::app {
 
@@ -42,16 +41,6 @@ Result<std::vector<std::string>> listClips(const std::vector<std::string>& args)
     std::sort(inside.begin(), inside.end());
     out.insert(out.end(), inside.begin(), inside.end());
   }
-  return out;
-}
-
-// The committed checkpoints (assets/checkpoints/*, one level), when none is named.
-std::vector<std::string> committedCheckpoints() {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(resourcePath("assets/checkpoints"), ec))
-    if (fs::exists(e.path() / "meta.json", ec)) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
   return out;
 }
 

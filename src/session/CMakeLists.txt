@@ -7,6 +7,7 @@ add_library(mocast_session STATIC
   demo.cpp
   joint_maps.cpp
   model_fit.cpp
+  model_picker.cpp
   model_plugin.cpp
   predictors.cpp
   resources.cpp

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 
 #include "base/user_error.h"
 #include "motion/load.h"
 #include "session/predictors.h"
+#include "session/resources.h"
 
 namespace mocast::app {
 
@@ -126,6 +128,8 @@ Status ClipScorer::chooseWindows() {
     score_.fps = realFps(s);
   }
   score_.horizonFrames = std::max(1, int(std::floor(horizon * score_.fps + 1e-9)));
+  if (options_.firstFrame >= 0) first = std::max(first, options_.firstFrame);
+  if (options_.endFrame >= 0) last = std::min(last, options_.endFrame - score_.horizonFrames);
   score_.horizonMs = 1000.0 * score_.horizonFrames / score_.fps;
   if (last < first)
     return makeError(path_, 0, 0,
@@ -181,6 +185,15 @@ Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints) {
 Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
                             const ClipBenchmarkOptions& options) {
   return ClipScorer(path, options).run(checkpoints);
+}
+
+std::vector<std::string> committedCheckpoints() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(resourcePath("assets/checkpoints"), ec))
+    if (std::filesystem::exists(e.path() / "meta.json", ec)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace mocast::app

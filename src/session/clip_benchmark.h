@@ -40,6 +40,8 @@ struct ClipScore {
 
 struct ClipBenchmarkOptions {
   int minWindows = 20;  // windows per clip at least (when the clip is long enough)
+  // Only windows whose horizon lies within these clip frames (-1: the clip's start and end).
+  int firstFrame = -1, endFrame = -1;
   motion::LoadOptions load;
   motion::MappingOptions mapping;
   model::Precision precision = model::Precision::Float32;
@@ -48,5 +50,8 @@ struct ClipBenchmarkOptions {
 // Scores `checkpoints` (folders; built-in baselines are always added) on the clip at `path`.
 Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
                             const ClipBenchmarkOptions& options = {});
+
+// The committed checkpoints (assets/checkpoints/*, one level deep), sorted.
+std::vector<std::string> committedCheckpoints();
 
 }  // namespace mocast::app

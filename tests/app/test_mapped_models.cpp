@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "session/clip_benchmark.h"
+#include "session/model_picker.h"
 #include "session/predictors.h"
 #include "session/session.h"
 #include "test_support.h"
@@ -102,6 +104,53 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
     RecordProperty("zero_velocity_mm", std::to_string(still));
     EXPECT_LT(ours, still) << name;
   }
+}
+
+}  // namespace
+}  // namespace mocast::testing
+
+namespace mocast::testing {
+namespace {
+
+std::vector<std::string> committed() {
+  fs::path dir =
+      envOr("MOCAST_TEST_CHECKPOINTS", envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints");
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (fs::exists(e.path() / "meta.json")) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The picker on a 25 Hz, a 30 Hz and a 120 Hz clip: the model it picks is the one whose error on
+// the clip's past (scored separately here) is lowest, the reason says so, and a clip with too
+// little past falls back to the model whose training rate is nearest the clip's.
+TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
+  for (const char* name : {"cmu_02_03_run_jog_daz165.bvh", "bandai1_walk_normal_001.bvh",
+                           "cmu_131_01_mj_style_start_walk_stop.bvh"}) {
+    SCOPED_TRACE(name);
+    const std::string clip = sharedData() + "/bvh/" + name;
+    const int before = 150;
+    auto choice = app::pickModel(clip, committed(), before);
+    ASSERT_TRUE(choice.ok()) << choice.error().format();
+    app::ClipBenchmarkOptions past;
+    past.endFrame = before;
+    past.minWindows = 10;
+    auto score = app::scoreClip(clip, committed(), past);
+    ASSERT_TRUE(score.ok()) << score.error().format();
+    const app::ClipModelScore* best = nullptr;
+    for (const app::ClipModelScore& m : score->models)
+      if (!m.baseline && (!best || m.meanMm < best->meanMm)) best = &m;
+    ASSERT_NE(best, nullptr);
+    EXPECT_EQ(choice->checkpoint, best->source);
+    EXPECT_NE(choice->why.find("before frame 150"), std::string::npos) << choice->why;
+  }
+  // 12 frames of past at 30 Hz are too few windows: by rate, 25 Hz (H3.6M) is nearest 30 Hz.
+  auto early = app::pickModel(sharedData() + "/bvh/bandai1_walk_normal_001.bvh", committed(), 12);
+  ASSERT_TRUE(early.ok()) << early.error().format();
+  EXPECT_NE(early->name.find("h36m"), std::string::npos) << early->name;
+  EXPECT_NE(early->why.find("nearest"), std::string::npos) << early->why;
 }
 
 }  // namespace

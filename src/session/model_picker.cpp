@@ -1,0 +1,88 @@
+// Picking a model for a clip (see model_picker.h).
+#include "session/model_picker.h"
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "model/checkpoint_meta.h"
+#include "motion/joint_set.h"
+#include "motion/load.h"
+
+namespace mocast::app {
+
+namespace {
+
+// Fewer windows than this of the clip's past do not judge a model.
+constexpr int kMinPastWindows = 3;
+
+std::string millimetres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f mm", v);
+  return buf;
+}
+
+// The choice by rate: the model whose frames are nearest the clip's rate (in ratio).
+ModelChoice byRate(const ClipScore& s) {
+  const ClipModelScore* best = nullptr;
+  for (const ClipModelScore& m : s.models)
+    if (!m.baseline && (!best || std::fabs(std::log(m.fit.resampling)) <
+                                     std::fabs(std::log(best->fit.resampling))))
+      best = &m;
+  char why[200];
+  std::snprintf(why, sizeof why,
+                "the clip has too little past to judge the models on; %s's frames (%g Hz) are "
+                "nearest its %g Hz",
+                best->model.c_str(), best->fit.modelFps, best->fit.clipFps);
+  return {best->source, best->model, why};
+}
+
+// The candidates a clip can be fed to: any for a BVH clip (through a joint map), those of its own
+// joint set for a dataset clip.
+std::vector<std::string> fitting(const motion::Clip& clip, const std::vector<std::string>& all) {
+  std::optional<motion::JointSet> own = motion::jointSetFor(clip.format);
+  if (!own) return all;
+  std::vector<std::string> out;
+  for (const std::string& c : all)
+    if (auto meta = model::readMeta(c); meta && meta->spec.jointSet == own->name) out.push_back(c);
+  return out;
+}
+
+}  // namespace
+
+Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& all,
+                              int before, const ClipBenchmarkOptions& options) {
+  MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path, options.load));
+  const std::vector<std::string> candidates = fitting(clip, all);
+  if (candidates.empty())
+    return makeError(path, 0, 0, "no committed model fits this clip",
+                     "name one with --checkpoint, or check assets/checkpoints");
+  ClipBenchmarkOptions past = options;
+  past.endFrame = before >= 0 ? before : clip.frameCount / 2;
+  past.minWindows = 10;
+  auto score = scoreClip(path, candidates, past);
+  if (!score) {  // too short a past: judge by rate over the whole clip
+    past.endFrame = -1;
+    MOCAST_ASSIGN_OR_RETURN(auto whole, scoreClip(path, candidates, options));
+    return byRate(whole);
+  }
+  if (score->windows < kMinPastWindows) return byRate(*score);
+  const ClipModelScore* best = nullptr;
+  double bestBaseline = 1e30;
+  for (const ClipModelScore& m : score->models) {
+    if (m.baseline) {
+      bestBaseline = std::min(bestBaseline, m.meanMm);
+      continue;
+    }
+    if (!best || m.meanMm < best->meanMm) best = &m;
+  }
+  std::string why = "on " + std::to_string(score->windows) + " windows of the clip before frame " +
+                    std::to_string(past.endFrame) + " it forecast " + millimetres(best->meanMm) +
+                    " over " + std::to_string(int(std::lround(score->horizonMs))) +
+                    " ms, the lowest of the " + std::to_string(candidates.size()) +
+                    " models (the better baseline: " + millimetres(bestBaseline) + ")";
+  for (const std::string& w : best->fit.warnings) why += "; " + w;
+  return ModelChoice{best->source, best->model, why};
+}
+
+}  // namespace mocast::app

@@ -1,0 +1,26 @@
+// Which model to show when none is named: the committed model that forecast the clip's own past
+// best. The clip benchmark scores every candidate on windows that end before the moment to
+// forecast (no look ahead), and the lowest error wins; with too little past, the model whose
+// training rate is nearest the clip's. The choice says why (docs/viewer.md §3.7).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "base/result.h"
+#include "session/clip_benchmark.h"
+
+namespace mocast::app {
+
+struct ModelChoice {
+  std::string checkpoint;  // the folder
+  std::string name;
+  std::string why;  // one sentence for the user
+};
+
+// Picks among `candidates` for the clip at `path`, judging on the frames before `before` (a clip
+// frame; -1: the first half of the clip).
+Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& candidates,
+                              int before, const ClipBenchmarkOptions& options = {});
+
+}  // namespace mocast::app
