@@ -389,6 +389,9 @@ CommandRun setupEvalCommand(CLI::App* cmd) {
                       "instead of --data: any clips (files or folders of .bvh/.txt) scored with "
                       "rolling windows beside both baselines; no --checkpoint: the committed ones");
   data->excludes(clipsOption);
+  cmd->add_flag("--pick", clips->pick,
+                "with --clips: per clip, the model mocast picks on its first half, scored on its "
+                "second half");
   clips->clipOptions.addTo(cmd, true);
   cmd->add_option("--protocol", o->protocol,
                   "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");

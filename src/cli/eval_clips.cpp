@@ -12,7 +12,9 @@
 
 #include "base/heap_policy.h"
 #include "base/user_error.h"
+#include "motion/load.h"
 #include "session/clip_benchmark.h"
+#include "session/model_picker.h"
 #include "session/model_plugin.h"
 
 namespace mocast::app {
@@ -71,6 +73,53 @@ nlohmann::json scoreJson(const ClipScore& s) {
 
 bool beatsBaselines(const ClipModelScore& m) {
   return m.meanMm < m.zeroVelocityMm && m.meanMm < m.constantVelocityMm;
+}
+
+// --pick: the choice on the clip's first half, its score on the second half.
+struct PickedScore {
+  ModelChoice choice;
+  ClipScore score;  // the picked model, then its joint set's baselines
+};
+
+Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std::string>& all,
+                                 const ClipBenchmarkOptions& options) {
+  MOCAST_ASSIGN_OR_RETURN(motion::Clip c, motion::loadClip(clip, options.load));
+  const int half = c.frameCount / 2;
+  MOCAST_ASSIGN_OR_RETURN(ModelChoice choice, pickModel(clip, all, half, options));
+  ClipBenchmarkOptions later = options;
+  later.firstFrame = half;
+  MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreClip(clip, {choice.checkpoint}, later));
+  return PickedScore{choice, score};
+}
+
+nlohmann::json pickedJson(const PickedScore& p) {
+  const ClipModelScore& m = p.score.models.front();
+  return {{"clip", p.score.clip},
+          {"picked", m.model},
+          {"why", p.choice.why},
+          {"windows", p.score.windows},
+          {"horizon_ms", p.score.horizonMs},
+          {"mean_mm", m.meanMm},
+          {"zero_velocity_mm", m.zeroVelocityMm},
+          {"constant_velocity_mm", m.constantVelocityMm},
+          {"beats_both", beatsBaselines(m)}};
+}
+
+// The picked models' mean over the clips against the better baseline's.
+void printPickedSummary(const std::vector<PickedScore>& picks) {
+  double model = 0.0, zero = 0.0, constant = 0.0;
+  int beats = 0;
+  for (const PickedScore& p : picks) {
+    const ClipModelScore& m = p.score.models.front();
+    model += m.meanMm, zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
+    beats += beatsBaselines(m);
+  }
+  const double n = std::max<size_t>(1, picks.size());
+  std::printf(
+      "\nover %zu clips (picked on each clip's first half, scored on its second): picked "
+      "%.1f mm, zero-velocity %.1f mm, constant velocity %.1f mm; the pick beats both "
+      "baselines on %d clips\n",
+      picks.size(), model / n, zero / n, constant / n, beats);
 }
 
 void printScore(const ClipScore& s) {
@@ -133,8 +182,28 @@ int runEvalClips(const EvalClipsOptions& o) {
     if (!api) return reportError(api.error());
     (*api)->setThreads(o.threads);
   }
-  std::vector<ClipScore> scores;
   nlohmann::json out = nlohmann::json::array();
+  if (o.pick) {
+    std::vector<PickedScore> picks;
+    for (const std::string& clip : *clips) {
+      auto p = pickAndScore(clip, checkpoints, options);
+      if (!p) return reportError(p.error());
+      const ClipModelScore& m = p->score.models.front();
+      if (o.json)
+        out.push_back(pickedJson(*p));
+      else
+        std::printf("%-60s %-22s %7.1f mm  zero-vel %7.1f  const-vel %7.1f%s\n", clip.c_str(),
+                    m.model.c_str(), m.meanMm, m.zeroVelocityMm, m.constantVelocityMm,
+                    beatsBaselines(m) ? "" : "  (no better than a baseline)");
+      picks.push_back(std::move(*p));
+    }
+    if (o.json)
+      std::cout << nlohmann::json{{"picked", out}}.dump(1) << "\n";
+    else
+      printPickedSummary(picks);
+    return 0;
+  }
+  std::vector<ClipScore> scores;
   for (const std::string& clip : *clips) {
     auto s = scoreClip(clip, checkpoints, options);
     if (!s) return reportError(s.error());

@@ -14,6 +14,9 @@ struct EvalClipsOptions {
   std::vector<std::string> clips;        // files (.bvh, .txt) and folders of them
   std::vector<std::string> checkpoints;  // none: the committed checkpoints
   bool json = false;
+  // Per clip, the model mocast picks on its first half (session/model_picker.h), scored on its
+  // second half beside the baselines: how the picker fares on clips it has not judged on.
+  bool pick = false;
   int threads = 0;
   model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
