@@ -1,12 +1,15 @@
 // bench_model: speed of mocast's LibTorch LtdGcn and DenseGcn (issue 3 §6) — training samples/s
 // at batch 16 and 256, eval latency at batch 1, eval throughput at batch 256 and a rolling
 // prediction over every window of a 1,500-frame clip; on a CPU with AVX512_BF16 the three eval
-// measures again in bfloat16 (`_bf16`, the viewer's default there). With --bvh-config, also a BVH
+// measures again in bfloat16 (`_bf16`, the viewer's default there). siMLPe (issue 20, preset
+// h36m-3d-50-25, no training): one network call at batch 1 (`eval_b1_step`), the rolled 25 frames
+// at batch 1 and 256 and the rolling prediction, in float32. With --bvh-config, also a BVH
 // collection (issue 6 §3): loading its training files as the trainer does, and training samples/s
 // at batch 16 on its real windows. One JSON object per measurement on stdout; scripts/bench model
 // runs it interleaved with bench/model_peer.py (PyTorch, no BVH rows) and takes medians.
-//   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
-//               [--bvh-config CONFIG.json [--bvh-data FOLDER]] [--no-training] [--growth G]
+//   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense|simlpe]...
+//               [--preset P]... [--bvh-config CONFIG.json [--bvh-data FOLDER]] [--no-training]
+//               [--growth G]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +29,7 @@
 #include "base/heap_policy.h"
 #include "model/bvh_collection.h"
 #include "model/gcn_predictor.h"
+#include "model/simlpe_predictor.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
 #include "model/train_config.h"
@@ -39,6 +43,7 @@ using namespace mocast::model;
 constexpr int kClipFrames = 1500;  // the rolling prediction's clip (issue 3 §6)
 constexpr int kRollingBatch = 256;
 constexpr int kTrainB256WarmUps = 3;  // see timeIt (model_peer.py uses the same)
+constexpr const char* kSimlpePreset = "h36m-3d-50-25";
 
 struct Options {
   int threads = 1, round = 0;
@@ -259,6 +264,62 @@ void benchBothModels(const Options& o, const std::string& preset) {
   }
 }
 
+// siMLPe of preset h36m-3d-50-25 with seeded uniform weights (timings do not depend on values;
+// the layer norms keep every activation in range).
+SimlpePredictor benchSimlpe(ModelSpec& spec) {
+  spec.arch = Arch::Simlpe;
+  applyPreset(kSimlpePreset, spec);
+  applyArchDefaults(spec);
+  SimlpeWeights w = SimlpeWeights::zeros(spec);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(-0.2f, 0.2f);
+  for (SimlpeTensor& t : simlpeTensors(w)) {
+    long long n = 1;
+    for (auto d : t.shape) n *= d;
+    for (long long i = 0; i < n; ++i) t.values[i] = u(rng);
+  }
+  for (float& a : w.alpha) a += 1.0f;
+  PredictorInfo info;
+  info.spec = spec;
+  info.jointSet = *mocast::motion::findJointSet(spec.jointSet);
+  return SimlpePredictor(std::make_shared<const SimlpeNet>(w, spec.stepN), info);
+}
+
+// siMLPe's rows: one network call and the rolled 25 frames at batch 1, batch 256, and every
+// window start of the clip, as for the GCNs (float32 only: siMLPe has no bfloat16 path).
+void benchSimlpeRows(const Options& o) {
+  ModelSpec spec;
+  SimlpePredictor predictor = benchSimlpe(spec);
+  const int n = spec.nodeCount, inN = spec.inputN, outN = spec.outputN;
+  const std::vector<float> clip = syntheticClip(kClipFrames, n);
+  {
+    SimlpeNet::Scratch scratch = predictor.net().makeScratch();
+    std::vector<float> window(size_t(inN) * n), out(size_t(spec.stepN) * n);
+    for (size_t i = 0; i < window.size(); ++i) window[i] = clip[i] * 0.001f;
+    Timing t = timeIt([&] { predictor.net().step(window.data(), out.data(), spec.stepN, scratch); },
+                      o.minSeconds, 20);
+    emit(o, "simlpe", kSimlpePreset, "eval_b1_step", 1, t, 1);
+  }
+  for (int batch : {1, 256}) {
+    auto obs = windows(clip, n, batch, inN).contiguous();
+    std::vector<float> out(size_t(batch) * outN * n);
+    Timing t = timeIt([&] { predictor.predictNodes(obs.data_ptr<float>(), batch, out.data()); },
+                      o.minSeconds, batch == 1 ? 20 : 1);
+    emit(o, "simlpe", kSimlpePreset, batch == 1 ? "eval_b1" : "eval_b256", batch, t, batch);
+  }
+  const std::vector<float> observed = rollingInputs(clip, spec);
+  std::vector<float> future(size_t(kRollingBatch) * outN * n);
+  const int starts = kClipFrames - spec.seqLen() + 1;
+  Timing t = timeIt(
+      [&] {
+        for (int s = 0; s < starts; s += kRollingBatch)
+          predictor.predictNodes(&observed[size_t(s) * inN * n],
+                                 std::min(kRollingBatch, starts - s), future.data());
+      },
+      0.0, 1, 0);
+  emit(o, "simlpe", kSimlpePreset, "rolling_1500", kRollingBatch, t, starts);
+}
+
 // A BVH collection with its own joints (the config's training files): the load as the trainer
 // does it (own joint set, every file through MappedMotion at 25 Hz), then the trainer's step at
 // batch 16 on its windows in a fixed shuffled order, batch filled from the sequences each step.
@@ -371,8 +432,17 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (o.archs.empty()) o.archs = {"ltd", "dense"};
-  if (o.presets.empty()) o.presets = {"cmu-3d-10-25", "h36m-3d-10-10"};
+  if (o.archs.empty()) o.archs = {"ltd", "dense", "simlpe"};
+  const auto has = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  // siMLPe runs on its own preset, once, unless --preset names others only.
+  const bool simlpe =
+      has(o.archs, "simlpe") && (o.presets.empty() || has(o.presets, kSimlpePreset));
+  o.archs.erase(std::remove(o.archs.begin(), o.archs.end(), "simlpe"), o.archs.end());
+  const bool defaultPresets = o.presets.empty();
+  o.presets.erase(std::remove(o.presets.begin(), o.presets.end(), kSimlpePreset), o.presets.end());
+  if (defaultPresets) o.presets = {"cmu-3d-10-25", "h36m-3d-10-10"};
   // Both intra-op and inter-op pools fixed, as model_peer.py does with torch.set_num_threads.
   at::set_num_threads(o.threads);
   at::set_num_interop_threads(1);
@@ -383,7 +453,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     for (const auto& arch : o.archs) benchOne(o, arch, preset);
-    if (o.threads >= 2 && o.archs.size() == 2 && !o.onlyTrainBatch) benchBothModels(o, preset);
+    if (o.threads >= 2 && has(o.archs, "ltd") && has(o.archs, "dense") && !o.onlyTrainBatch)
+      benchBothModels(o, preset);
   }
+  if (simlpe && !o.onlyTrainBatch) benchSimlpeRows(o);
   return o.bvhConfig.empty() ? 0 : benchBvh(o);
 }

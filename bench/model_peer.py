@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-# The PyTorch peer of bench_model: the same measurements on python/mocast_torch's LtdGCN and
-# DenseGCN (the package the C++ tests use as their reference; imported, not copied) under Debian's python3-torch, with the same data,
-# batches and thread count. One JSON object per measurement, the same fields as bench_model.
-#   model_peer.py --threads T [--round N] [--min-seconds S] [--arch ltd|dense]... [--preset P]...
+# The PyTorch peer of bench_model: the same measurements on python/mocast_torch's LtdGCN,
+# DenseGCN and SiMLPe (the package the C++ tests use as their reference; imported, not copied)
+# under Debian's python3-torch, with the same data, batches and thread count. One JSON object per
+# measurement, the same fields as bench_model.
+#   model_peer.py --threads T [--round N] [--min-seconds S] [--arch ltd|dense|simlpe]...
+#                 [--preset P]...
 import argparse
 import json
 import os
@@ -12,11 +14,12 @@ import time
 import torch
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from mocast_torch import dct as ref_dct, models as ref_models  # noqa: E402
+from mocast_torch import dct as ref_dct, models as ref_models, simlpe as ref_simlpe  # noqa: E402
 from mocast_torch.dct import ltd_loss  # noqa: E402
 
 CLIP_FRAMES = 1500
 ROLLING_BATCH = 256
+SIMLPE_PRESET = "h36m-3d-50-25"  # siMLPe's window: 50 observed, 25 rolled
 PRESETS = {  # mocast's presets (src/model/model_spec.cpp)
     "h36m-3d-10-10": dict(node_n=66, input_n=10, output_n=10, dct_n=15),
     "cmu-3d-10-25": dict(node_n=75, input_n=10, output_n=25, dct_n=30),
@@ -133,6 +136,39 @@ def bench_one(args, arch, preset):
                 emit("rolling_1500_bf16", ROLLING_BATCH, time_it(rolling, 0.0, 1, 0), starts)
 
 
+def bench_simlpe(args):
+    """siMLPe in eval mode under torch.no_grad(): one network call at batch 1 (metres in and out,
+    as bench_model's eval_b1_step), the rolled 25 frames from mm at batch 1 and 256, and every
+    window start of the clip in batches of 256 (mocast_torch.simlpe.rolled)."""
+    torch.manual_seed(1)
+    model = ref_simlpe.SiMLPe().eval()
+    inn, outn, n = ref_simlpe.INPUT_N, ref_simlpe.OUTPUT_N, ref_simlpe.FEATURES
+    clip = synthetic_clip(CLIP_FRAMES, n)
+
+    def emit(kind, batch, timing, samples):
+        seconds, cpu_seconds, iterations = timing
+        print(json.dumps(dict(impl="pytorch", round=args.round, threads=args.threads, arch="simlpe",
+                              preset=SIMLPE_PRESET, kind=kind, batch=batch, seconds=seconds,
+                              cpu_seconds=cpu_seconds, iterations=iterations, samples=samples)),
+              flush=True)
+
+    with torch.no_grad():
+        window = windows(clip, 1, inn) / 1000.0
+        emit("eval_b1_step", 1, time_it(lambda: model(window), args.min_seconds, 20), 1)
+        for batch in (1, 256):
+            observed = windows(clip, batch, inn)
+            emit(f"eval_b{batch}", batch,
+                 time_it(lambda: ref_simlpe.rolled(model, observed, outn), args.min_seconds,
+                         20 if batch == 1 else 1), batch)
+        starts = CLIP_FRAMES - (inn + outn) + 1
+        observed = torch.stack([clip[s:s + inn] for s in range(starts)])
+
+        def rolling():
+            for s in range(0, starts, ROLLING_BATCH):
+                ref_simlpe.rolled(model, observed[s:s + ROLLING_BATCH], outn)
+        emit("rolling_1500", ROLLING_BATCH, time_it(rolling, 0.0, 1, 0), starts)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, required=True)
@@ -146,9 +182,14 @@ def main():
     # Fixed explicitly, as bench_model does with at::set_num_threads / set_num_interop_threads.
     torch.set_num_threads(args.threads)
     torch.set_num_interop_threads(1)
-    for preset in args.preset or ["cmu-3d-10-25", "h36m-3d-10-10"]:
-        for arch in args.arch or ["ltd", "dense"]:
+    archs = args.arch or ["ltd", "dense", "simlpe"]
+    presets = args.preset or ["cmu-3d-10-25", "h36m-3d-10-10"]
+    for preset in [p for p in presets if p != SIMLPE_PRESET]:
+        for arch in [a for a in archs if a != "simlpe"]:
             bench_one(args, arch, preset)
+    # siMLPe on its own preset, once, as bench_model runs it.
+    if "simlpe" in archs and (not args.preset or SIMLPE_PRESET in args.preset) and not args.train_batch:
+        bench_simlpe(args)
     print(json.dumps(dict(impl="pytorch", kind="versions", torch=torch.__version__,
                           threads=torch.get_num_threads(), round=args.round)), flush=True)
 

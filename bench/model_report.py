@@ -11,7 +11,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from motion_report import machine_info, read_lines, verdict, write_json  # noqa: E402  (same machine block)
 
-KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500",
+KINDS = ["train_b16", "train_b256", "eval_b1_step", "eval_b1", "eval_b256", "rolling_1500",
          # The same in bfloat16 matrix products (mocast --precision bfloat16, the viewer's
          # default on a CPU with AVX512_BF16; PyTorch under torch.autocast("cpu", bfloat16)).
          "eval_b1_bf16", "eval_b256_bf16", "rolling_1500_bf16",
@@ -28,6 +28,7 @@ KINDS = ["train_b16", "train_b256", "eval_b1", "eval_b256", "rolling_1500",
 TARGET_TRAIN_RATIO = 2.0      # training samples/s >= 2x PyTorch
 TARGET_LATENCY_MS = 2.5       # eval latency at batch 1
 TARGET_ROLLING_S = 3.0        # every window of a 1,500-frame clip
+TARGET_SIMLPE_LATENCY_MS = 0.5  # siMLPe's rolled 25 frames at batch 1, one thread (issue 20)
 
 
 def side(rs):
@@ -83,7 +84,31 @@ def rows(records):
     return out
 
 
+def simlpe_targets(table):
+    """siMLPe (issue 20): the rolled 25 frames at batch 1 on one thread against 0.5 ms, and what
+    one network call and the whole clip's rolling forecast cost, per thread count."""
+    rows = [r for r in table if r["arch"] == "simlpe" and r["mocast"]]
+    by = lambda kind: {f"{r['threads']}t": r["mocast"]["ms"] for r in rows if r["measure"] == kind}
+    one_thread = [r for r in rows if r["measure"] == "eval_b1" and r["threads"] == 1]
+    return {
+        "simlpe_latency_b1_ms": TARGET_SIMLPE_LATENCY_MS,
+        "simlpe_latency_met": all(r["mocast"]["ms"] <= TARGET_SIMLPE_LATENCY_MS
+                                  for r in one_thread) if one_thread else None,
+        "simlpe_latency_met_cpu": all(1000 * r["mocast"]["cpu_seconds_median"] <= TARGET_SIMLPE_LATENCY_MS
+                                      for r in one_thread) if one_thread else None,
+        "simlpe_rolled_b1_ms": by("eval_b1"),
+        "simlpe_step_b1_ms": by("eval_b1_step"),
+        "simlpe_rolling_1500_s": {k: v / 1000 for k, v in by("rolling_1500").items()},
+    }
+
+
 def targets(table):
+    t = gcn_targets([r for r in table if r["arch"] != "simlpe"])
+    t.update(simlpe_targets(table))
+    return t
+
+
+def gcn_targets(table):
     def get(kind, threads=None):
         return [r for r in table if r["measure"] == kind and (threads is None or r["threads"] == threads)]
     train = get("train_b16") + get("train_b256")
@@ -170,6 +195,12 @@ def print_table(result):
     for k, v in t["rolling_both_models_s"].items():
         print(f"  rolling prediction, both models, {k}: {v:.2f} s (target <= {TARGET_ROLLING_S:.0f} s: "
               f"{verdict(v <= TARGET_ROLLING_S)}{in_turn_note(k, 'rolling_both_models_in_turn_s')})")
+    if t["simlpe_latency_met"] is not None:
+        print(f"siMLPe, rolled 25 frames at batch 1 on one thread <= {TARGET_SIMLPE_LATENCY_MS} ms: "
+              f"{verdict(t['simlpe_latency_met'])} (on CPU time: {verdict(t['simlpe_latency_met_cpu'])}); "
+              + ", ".join(f"{k} {v:.3f} ms" for k, v in t["simlpe_rolled_b1_ms"].items())
+              + "; one call " + ", ".join(f"{k} {v:.3f} ms" for k, v in t["simlpe_step_b1_ms"].items())
+              + "; rolling over the clip " + ", ".join(f"{k} {v:.2f} s" for k, v in t["simlpe_rolling_1500_s"].items()))
     if t["latency_met_bf16"] is not None:
         print(f"bfloat16 matrix products: latency at batch 1 <= {TARGET_LATENCY_MS} ms: "
               f"{verdict(t['latency_met_bf16'])}")
@@ -204,7 +235,15 @@ def main():
             "min_seconds_per_sample": args.min_seconds,
             "pytorch": versions[0]["torch"] if versions else None,
             "models": "hidden 256, 12 stages, dropout 0.5; Dense-GCN bottleneck, C0 256, growth 128 "
-                      "(mocast's defaults, the committed configs); untrained (seed 1)",
+                      "(mocast's defaults, the committed configs); untrained (seed 1); siMLPe "
+                      "(preset h36m-3d-50-25): 48 blocks, 66 features, 50 frames, seeded random "
+                      "weights (both sides), float32",
+            "simlpe": "eval_b1_step = one network call (50 frames in metres -> 10); eval_b1 / "
+                      "eval_b256 = the rolled 25 frames from mm (three calls); rolling_1500 = "
+                      "every window start of the clip; mocast: SimlpeNet::step and "
+                      "SimlpePredictor::predictNodes; PyTorch: mocast_torch.simlpe under "
+                      "torch.no_grad(); no training rows (mocast imports siMLPe, it does not "
+                      "train it)",
             "data": "a synthetic smooth 1,500-frame node trajectory (the same formula both sides); "
                     "training windows start every 7 frames",
             "training": "the trainer's step: DCT -> net (train mode, dropout) -> IDCT -> LTD loss, "

@@ -10,6 +10,8 @@ Everything prints one JSON object on stdout.
   protocol_reference.py windows DATA_DIR                 H3.6M S5 and CMU test windows
   protocol_reference.py make-fixture DIR                 a tiny H3.6M + CMU dataset
   protocol_reference.py score DATA_DIR h36m|cmu OUTPUT_N MPJPE of zero- and constant-velocity
+  simlpe_reference.py fixtures WEIGHTS DATA_DIR OUTDIR      simlpe.fixtures' files
+  simlpe_reference.py eval WEIGHTS DATA_DIR [hri256|ltd8]  the authors' evaluation, mocast's table
   fk_h36m.py FILE [--dataset h36m|cmu] [--frames 0,1,10] [--all]
       {dataset, frames, frame_count_25hz, positions_mm ([frame][joint][3], mm)} at 25 Hz
 """
@@ -17,7 +19,7 @@ import argparse
 import json
 import sys
 
-from . import dct, fixtures, fk, joint_sets, predict, protocol, scoring, skeletons, synthetic
+from . import dct, fixtures, fk, joint_sets, predict, protocol, scoring, simlpe, skeletons, synthetic
 
 
 def emit(result):
@@ -70,6 +72,16 @@ def protocol_main(a):
         sys.exit("usage: protocol_reference.py randint S:L:H:N ... | dct N | windows DATA_DIR | "
                  "make-fixture DIR | score DATA_DIR h36m|cmu OUTPUT_N")
     emit(result)
+
+
+def simlpe_main(a):
+    if len(a) == 4 and a[0] == "fixtures":
+        emit(simlpe.fixtures(a[1], a[2], a[3]))
+    elif len(a) in (3, 4) and a[0] == "eval":
+        emit(simlpe.evaluate(a[1], a[2], a[3] if len(a) == 4 else "hri256"))
+    else:
+        sys.exit("usage: simlpe_reference.py fixtures WEIGHTS DATA_DIR OUTDIR | "
+                 "eval WEIGHTS DATA_DIR [hri256|ltd8]")
 
 
 def fk_main(a):

@@ -4,6 +4,7 @@ add_library(mocast_base STATIC
   file_io.cpp
   heap_policy.cpp
   result.cpp
+  sha256.cpp
   user_error.cpp
 )
 target_include_directories(mocast_base PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -1,11 +1,12 @@
 // Checkpoint commands: `mocast import-pytorch` (weights from PyTorch, in the forms people have:
 // a zip state_dict OrderedDict, LTD's {'state_dict': ...} dict, legacy .pth.tar through
-// tools/convert_legacy_checkpoint.py) and `mocast pack-checkpoint` (meta + weights only, e.g.
-// float16, for committing).
+// tools/convert_legacy_checkpoint.py; siMLPe's in either spelling of its names) and
+// `mocast pack-checkpoint` (meta + weights only, e.g. float16, for committing).
 #include <cstdio>
 #include <memory>
 
 #include "cli/command_table.h"
+#include "model/model_spec.h"
 #include "session/model_plugin.h"
 
 namespace mocast::app {
@@ -24,11 +25,14 @@ struct PackOptions {
 CommandRun setupImportCommand(CLI::App* cmd) {
   auto o = std::make_shared<model::ImportRequest>();
   cmd->add_option("FILE", o->file, "a torch.save file (.pt, .pth, .pth.tar)")->required();
-  cmd->add_option("--arch", o->arch, "ltd or dense")->required();
-  cmd->add_option("--preset", o->preset, "h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25")
-      ->required();
+  cmd->add_option("--arch", o->arch, model::kCheckpointArchChoices)->required();
+  cmd->add_option("--preset", o->preset,
+                  model::presetChoices() + " (ltd and dense: required; simlpe: h36m-3d-50-25)");
   cmd->add_option("--out", o->outDir, "checkpoint folder to write")->required();
   cmd->add_option("--name", o->name, "model name for meta.json (default <arch>-<preset>-imported)");
+  cmd->add_option("--provenance", o->provenanceFile,
+                  "a JSON object for meta.json's \"source\" (repository, commit, file, licence, "
+                  "training data); its sha256, if given, must match FILE");
   cmd->add_flag("--half", o->half, "store the weights as float16");
   return [o] {
     auto api = modelApi();

@@ -1,8 +1,9 @@
 // `mocast eval --checkpoint DIR [--checkpoint DIR ...] [--zero-velocity] --data DIR
 // [--protocol ltd8|hri256] [--json] [--list-windows]`: MPJPE per action at 80/160/320/400 ms
 // (+560/1000 ms for 25-frame models), LearnTrajDep's way, beside the published numbers in
-// configs/published/*.json, naming the actions the data cannot cover. A folder of BVH files is
-// scored on the test files its checkpoint was trained beside (meta.json training.bvh).
+// configs/published/*.json, naming the actions the data cannot cover. Models of different input
+// lengths predict the same frames. A folder of BVH files is scored on the test files its
+// checkpoint was trained beside (meta.json training.bvh).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -124,7 +125,7 @@ std::vector<PublishedRow> publishedRows(const std::string& dataset, const std::s
     std::vector<double> sum(horizonsMs.size(), 0.0);
     std::vector<int> count(horizonsMs.size(), 0);
     for (const std::string& action : evaluatedActions) {
-      if (!d["actions"].contains(action)) continue;
+      if (!d.contains("actions") || !d["actions"].contains(action)) continue;
       PublishedRow r{name, action, align(d["actions"][action])};
       for (size_t h = 0; h < r.mpjpe.size(); ++h)
         if (r.mpjpe[h]) sum[h] += *r.mpjpe[h], ++count[h];
@@ -135,9 +136,12 @@ std::vector<PublishedRow> publishedRows(const std::string& dataset, const std::s
       same.mpjpe.push_back(count[h] == int(evaluatedActions.size()) && count[h] > 0
                                ? std::optional<double>(sum[h] / count[h])
                                : std::nullopt);
-    rows.push_back(same);
-    if (d.contains("average"))
-      rows.push_back({name, "average (as published, all actions)", align(d["average"])});
+    if (d.contains("actions") && !d["actions"].empty()) rows.push_back(same);
+    if (d.contains("average")) {
+      // A paper that gives averages only says over how many actions ("average_actions").
+      std::string over = d.contains("average_actions") ? d["average_actions"].dump() : "all";
+      rows.push_back({name, "average (as published, " + over + " actions)", align(d["average"])});
+    }
   }
   return rows;
 }
@@ -214,8 +218,8 @@ int listTestWindows(const EvalOptions& o, model::Dataset dataset, model::Protoco
   return 0;
 }
 
-// Every model predicts the data's joint set (BVH: the first model's) and observes as many frames
-// as the others; returns them with that input length.
+// Every model predicts the data's joint set (BVH: the first model's); returns them with the
+// longest input length among them, which the test windows observe (each model sees their end).
 Result<std::vector<model::Predictor*>> checkModels(
     const std::vector<std::unique_ptr<model::Predictor>>& predictors, model::Dataset dataset,
     int& inputN) {
@@ -242,14 +246,27 @@ Result<std::vector<model::Predictor*>> checkModels(
     if (!same)
       return makeError(where, 0, 0, "checkpoint expects " + nodes + "; this data gives " + expected,
                        "evaluate it on the dataset it was trained on");
-    if (inputN >= 0 && info.spec.inputN != inputN)
-      return usageError("models observe different numbers of frames (" + std::to_string(inputN) +
-                            " and " + std::to_string(info.spec.inputN) + ")",
-                        "evaluate models with the same input_n together");
-    inputN = info.spec.inputN;
+    inputN = std::max(inputN, info.spec.inputN);
     models.push_back(p.get());
   }
   return models;
+}
+
+// Where models observe different numbers of frames, the table says how they were fed
+// (docs/models.md §12.5); "" otherwise.
+std::string inputLengthsNote(const std::vector<model::Predictor*>& models, int longest) {
+  std::string lengths;
+  bool mixed = false;
+  for (const model::Predictor* m : models) {
+    if (m->info().spec.arch == model::Arch::ZeroVelocity) continue;  // it needs the last frame only
+    mixed = mixed || m->info().spec.inputN != longest;
+    lengths += (lengths.empty() ? "" : ", ") + m->info().name + " " +
+               std::to_string(m->info().spec.inputN);
+  }
+  if (!mixed) return "";
+  return "; each model observes its own number of frames (" + lengths +
+         "), ending at the same frame, and all predict the same frames (the windows drawn for " +
+         std::to_string(longest) + " observed frames)";
 }
 
 // What eval prints, in either form.
@@ -292,10 +309,12 @@ void printEvalText(const EvalOptions& o, const EvalReport& r) {
   if (!r.set.incomplete.empty()) {
     std::printf("not evaluated, files missing from the data:");
     for (const auto& a : r.set.incomplete) std::printf(" %s", a.c_str());
-    std::printf(
-        "\n(averages below cover the %zu evaluated actions; compare them with the published "
-        "'same actions' rows)\n",
-        r.set.actions.size());
+    const bool same = std::any_of(r.published.begin(), r.published.end(), [](const auto& row) {
+      return row.action == "average (same actions)";
+    });
+    std::printf("\n(averages below cover the %zu evaluated actions; %s)\n", r.set.actions.size(),
+                same ? "compare them with the published 'same actions' rows"
+                     : "the published averages cover every action of the paper");
   }
   std::vector<std::string> actions = r.set.actions;
   actions.push_back("average");
@@ -345,6 +364,7 @@ Result<EvalReport> evaluateModels(const EvalOptions& o, model::Dataset dataset,
            std::to_string(models.front()->info().jointSet.skeletonJoints) +
            " skeleton joints (LearnTrajDep's convention); " + std::to_string(r.set.windows.size()) +
            " test windows";
+  r.note += inputLengthsNote(models, inputN);
   for (const model::Predictor* m : models)  // zero-velocity has no arithmetic to speak of
     if (!m->info().checkpoint.empty()) r.precision = m->info().precision;
   if (r.precision != model::Precision::Float32)

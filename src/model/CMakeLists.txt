@@ -1,5 +1,5 @@
 # mocast_model_core: the model side that needs no LibTorch (DCT, datasets, protocols, evaluation,
-# checkpoint metadata, the state-dict reader, zero-velocity).
+# checkpoint metadata, the state-dict reader, zero-velocity, siMLPe's weights and network).
 # mocast_model: the LibTorch part (GCNs, training, import), a shared library that the app loads
 # with dlopen and that torch-linked tests link directly. No GL anywhere here.
 find_package(nlohmann_json 3 REQUIRED)
@@ -18,11 +18,15 @@ add_library(mocast_model_core STATIC
   precision.cpp
   predictor.cpp
   protocol.cpp
+  simlpe_net.cpp
+  simlpe_weights.cpp
   state_dict.cpp
   train_config.cpp
 )
 target_link_libraries(mocast_model_core PUBLIC mocast_motion nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 set_target_properties(mocast_model_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# siMLPe's kernel, like the GCNs' fused ops, is built for this machine's vector units.
+set_source_files_properties(simlpe_net.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")
 mocast_check_room(model mocast_model_core)
 
 if(MOCAST_WITH_TORCH)
@@ -32,6 +36,7 @@ if(MOCAST_WITH_TORCH)
     gcn_predictor.cpp
     packed_graph_conv.cpp
     plugin.cpp
+    simlpe_predictor.cpp
     tensor_cache.cpp
     thread_budget.cpp
     train_progress.cpp

@@ -113,6 +113,7 @@ Result<TestSet> buildBvhTestSet(const std::string& folder, const std::vector<std
                                 int inputN) {
   TestSet t;
   t.dataset = Dataset::Bvh;
+  t.inputN = inputN;
   MOCAST_ASSIGN_OR_RETURN(auto split, loadBvhSplit(folder, files, set, maps, map));
   t.split = std::move(split);
   for (size_t i = 0; i < t.split.sequences.size(); ++i) {

@@ -20,6 +20,7 @@ nlohmann::json metaToJson(const CheckpointMeta& m) {
     hyper["growth"] = s.growth;
     hyper["leaky_slope"] = s.leakySlope;
   }
+  if (s.arch == Arch::Simlpe) hyper["step_n"] = s.stepN;
   nlohmann::json j = {{"magic", kCheckpointMagic},
                       {"format_version", kCheckpointVersion},
                       {"name", m.name},
@@ -40,6 +41,7 @@ nlohmann::json metaToJson(const CheckpointMeta& m) {
                       {"training", m.training},
                       {"evaluation", m.evaluation}};
   if (s.jointSet == motion::kCollectionJointSet) j["joints"] = ownJointsToJson(m.jointSet);
+  if (!m.source.empty()) j["source"] = m.source;
   return j;
 }
 
@@ -67,6 +69,20 @@ struct Reader {
   }
 };
 
+// siMLPe's sizes follow from its window (docs/models.md §12.2): width = nodes, DCT over the
+// observed frames, at most input_n frames per call.
+Status checkSimlpeShape(const Reader& r, const ModelSpec& s) {
+  if (s.hidden != s.nodeCount)
+    return r.bad("hyper.hidden", "is " + std::to_string(s.hidden) + "; siMLPe's width is node_n (" +
+                                     std::to_string(s.nodeCount) + ")");
+  if (s.dctN != s.inputN)
+    return r.bad("dct_n", "is " + std::to_string(s.dctN) + "; siMLPe's DCT covers input_n (" +
+                              std::to_string(s.inputN) + ") frames");
+  if (s.stepN < 1 || s.stepN > s.inputN)
+    return r.bad("hyper.step_n", "is " + std::to_string(s.stepN) + "; expected 1 to input_n");
+  return okStatus();
+}
+
 }  // namespace
 
 Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& path) {
@@ -89,7 +105,7 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   MOCAST_TRY(r.get(j, "name", m.name, "must be a string"));
   MOCAST_TRY(r.get(j, "arch", arch, "must be a string"));
   std::optional<Arch> parsedArch = parseTrainableArch(arch);
-  if (!parsedArch) return r.bad("arch", "is '" + arch + "'; expected ltd or dense");
+  if (!parsedArch) return r.bad("arch", "is '" + arch + "'; expected " + kCheckpointArchChoices);
   m.spec.arch = *parsedArch;
   MOCAST_TRY(r.get(j, "node_n", m.spec.nodeCount, "must be an integer"));
   MOCAST_TRY(r.get(j, "dct_n", m.spec.dctN, "must be an integer"));
@@ -111,6 +127,8 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
     MOCAST_TRY(r.get(h, "growth", m.spec.growth, "must be an integer"));
     MOCAST_TRY(r.get(h, "leaky_slope", m.spec.leakySlope, "must be a number"));
   }
+  if (m.spec.arch == Arch::Simlpe)
+    MOCAST_TRY(r.get(h, "step_n", m.spec.stepN, "must be an integer"));
   auto limits = [&](const std::string& key, int v, int lo, int hi) -> Status {
     if (v < lo || v > hi)
       return r.bad(key, "is " + std::to_string(v) + "; expected " + std::to_string(lo) + " to " +
@@ -123,6 +141,7 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   MOCAST_TRY(limits("hyper.hidden", m.spec.hidden, 1, 8192));
   MOCAST_TRY(limits("hyper.num_stage", m.spec.numStage, 0, 256));
   if (m.spec.arch == Arch::Dense) MOCAST_TRY(limits("hyper.growth", m.spec.growth, 1, 8192));
+  if (m.spec.arch == Arch::Simlpe) MOCAST_TRY(checkSimlpeShape(r, m.spec));
   if (m.spec.jointSet == motion::kCollectionJointSet) {
     MOCAST_ASSIGN_OR_RETURN(
         auto own, ownJointsFromJson(j.contains("joints") ? j["joints"] : nlohmann::json(), path));
@@ -154,6 +173,7 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   }
   if (m.weightsFile.find('/') != std::string::npos || m.weightsFile.find("..") != std::string::npos)
     return r.bad("weights.file", "must be a file name inside the checkpoint folder");
+  if (j.contains("source") && j["source"].is_object()) m.source = j["source"];
   if (j.contains("training")) m.training = j["training"];
   if (j.contains("evaluation")) m.evaluation = j["evaluation"];
   return m;

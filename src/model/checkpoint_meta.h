@@ -33,6 +33,9 @@ struct CheckpointMeta {
   long long parameters = 0;
   std::string weightsFile = "weights.pt";
   std::string weightsDtype = "float32";
+  // Where imported weights came from (repository, commit, file, sha256, licence, training data);
+  // written only when not empty.
+  nlohmann::json source = nlohmann::json::object();
   nlohmann::json training = nlohmann::json::object();    // command, epochs, wall time, errors, git
   nlohmann::json evaluation = nlohmann::json::object();  // the eval table at the end of training
 };

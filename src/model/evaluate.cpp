@@ -1,6 +1,7 @@
 // LTD-style evaluation (see evaluate.h).
 #include "model/evaluate.h"
 
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -25,6 +26,9 @@ std::vector<std::vector<float>> windowErrors(Predictor& predictor, const TestSet
   const motion::JointSet& js = info.jointSet;
   const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = js.nodeCount();
   const int joints = js.skeletonJoints;
+  // The model sees the last inN of the window's observed frames (docs/models.md §12.5).
+  const int skip = set.inputN - inN;
+  assert(skip >= 0 && "the test set observes fewer frames than the model");
   std::vector<std::vector<float>> errors(set.windows.size());
   const int batchSize = 128;
   for (size_t start = 0; start < set.windows.size(); start += batchSize) {
@@ -36,7 +40,7 @@ std::vector<std::vector<float>> windowErrors(Predictor& predictor, const TestSet
       for (int t = 0; t < inN; ++t)
         for (size_t k = 0; k < js.used.size(); ++k)
           std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
-                      seq.at(w.firstFrame + t, js.used[k]), 3 * sizeof(float));
+                      seq.at(w.firstFrame + skip + t, js.used[k]), 3 * sizeof(float));
     }
     predictor.predictNodes(in.data(), batch, fut.data());
     std::vector<float> frame(size_t(joints) * 3);
@@ -46,7 +50,7 @@ std::vector<std::vector<float>> windowErrors(Predictor& predictor, const TestSet
       std::vector<float>& e = errors[start + b];
       e.resize(outN);
       for (int t = 0; t < outN; ++t) {
-        const float* truth = seq.at(w.firstFrame + inN + t, 0);
+        const float* truth = seq.at(w.firstFrame + set.inputN + t, 0);
         std::memcpy(frame.data(), truth, frame.size() * sizeof(float));
         scatterNodes(js, &fut[(size_t(b) * outN + t) * nodes], frame.data());
         double sum = 0;

@@ -31,9 +31,12 @@ struct TrainOutcome {
 };
 
 struct ImportRequest {
-  std::string arch;    // "ltd" | "dense"
-  std::string preset;  // h36m-3d-10-10 | h36m-3d-10-25 | cmu-3d-10-25
+  std::string arch;    // "ltd" | "dense" | "simlpe"
+  std::string preset;  // a name of kPresets; "" for the arch's own (defaultPreset)
   std::string file;
+  // A JSON object recorded as meta.json's "source" (repository, commit, file, licence, training
+  // data); its "sha256", when given, must be the file's.
+  std::string provenanceFile;
   std::string outDir;
   std::string name;  // default: <arch>-<preset>-imported
   bool half = false;

@@ -3,21 +3,38 @@
 
 namespace mocast::model {
 
+std::string presetChoices() {
+  std::string out;
+  for (size_t i = 0; i < kPresets.size(); ++i)
+    out += std::string(i == 0                     ? ""
+                       : i + 1 == kPresets.size() ? " or "
+                                                  : ", ") +
+           std::string(kPresets[i].name);
+  return out;
+}
+
+std::string_view defaultPreset(Arch arch) {
+  return arch == Arch::Simlpe ? "h36m-3d-50-25" : "";
+}
+
 bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* dataset) {
-  if (preset == "h36m-3d-10-10") {
-    spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 10,
-    spec.dctN = 15;
-  } else if (preset == "h36m-3d-10-25") {
-    spec.jointSet = "h36m-22", spec.nodeCount = 66, spec.inputN = 10, spec.outputN = 25,
-    spec.dctN = 30;
-  } else if (preset == "cmu-3d-10-25") {
-    spec.jointSet = "cmu-25", spec.nodeCount = 75, spec.inputN = 10, spec.outputN = 25,
-    spec.dctN = 30;
-  } else {
-    return false;
+  for (const Preset& p : kPresets) {
+    if (p.name != preset) continue;
+    spec.jointSet = std::string(p.jointSet), spec.nodeCount = p.nodeCount;
+    spec.inputN = p.inputN, spec.outputN = p.outputN, spec.dctN = p.dctN;
+    if (dataset) *dataset = std::string(p.dataset);
+    return true;
   }
-  if (dataset) *dataset = preset.substr(0, preset.find('-'));
-  return true;
+  return false;
+}
+
+void applyArchDefaults(ModelSpec& spec) {
+  if (spec.arch != Arch::Simlpe) return;
+  spec.hidden = spec.nodeCount;
+  spec.numStage = 48;
+  spec.dropout = 0.0;
+  spec.stepN = 10;
+  spec.dctN = spec.inputN;  // the DCT covers the observed frames only
 }
 
 namespace {
@@ -46,6 +63,12 @@ long long parameterCount(const ModelSpec& s) {
       width += s.growth;
     }
     return total + graphConv(width, s.dctN, n);
+  }
+  if (s.arch == Arch::Simlpe) {
+    // fc_in and fc_out (n·n + n each); per block a temporal linear (T·T + T) and the layer norm's
+    // alpha and beta (n each), T = input_n (docs/models.md §12.2).
+    const long long t = s.inputN;
+    return 2 * (n * n + n) + s.numStage * (t * t + t + 2 * n);
   }
   return 0;
 }

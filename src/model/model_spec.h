@@ -3,6 +3,7 @@
 // set it predicts. Stored in each checkpoint's meta.json and checked on load.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,19 +12,21 @@
 
 namespace mocast::model {
 
-enum class Arch { Ltd, Dense, ZeroVelocity };
-inline constexpr EnumNames<Arch, 3> kArchNames{{"ltd", "dense", "zero-velocity"}};
+enum class Arch { Ltd, Dense, Simlpe, ZeroVelocity };
+inline constexpr EnumNames<Arch, 4> kArchNames{{"ltd", "dense", "simlpe", "zero-velocity"}};
 static_assert(kArchNames.size() == std::size_t(Arch::ZeroVelocity) + 1, "a name per Arch");
 inline std::string_view archName(Arch a) {
   return kArchNames[a];
 }
 
-// The architectures a checkpoint can hold (a config trains, import-pytorch reads): not
+// The architectures a checkpoint can hold (import-pytorch reads; ltd and dense also train): not
 // zero-velocity, which has no weights.
 inline std::optional<Arch> parseTrainableArch(std::string_view name) {
   std::optional<Arch> a = kArchNames.parse(name);
   return a == Arch::ZeroVelocity ? std::nullopt : a;
 }
+// "ltd, dense or simlpe": the architectures of a checkpoint, for messages.
+inline constexpr const char* kCheckpointArchChoices = "ltd, dense or simlpe";
 
 enum class DenseFirstLayer { Keep, Bottleneck };
 inline constexpr EnumNames<DenseFirstLayer, 2> kDenseFirstLayerNames{{"keep", "bottleneck"}};
@@ -44,12 +47,33 @@ struct ModelSpec {
   DenseFirstLayer firstLayer = DenseFirstLayer::Bottleneck;
   int growth = 128;
   double leakySlope = 0.01;
+  // siMLPe only (docs/models.md §12): frames per network call, rolled to outputN.
+  int stepN = 10;
 
   int seqLen() const { return inputN + outputN; }
 };
 
-// Named presets: h36m-3d-10-10, h36m-3d-10-25, cmu-3d-10-25 (LTD's settings, docs/models.md §1.5).
+// A named window and joint set (docs/models.md §1.5, §12): the one table of presets.
+struct Preset {
+  std::string_view name, dataset, jointSet;
+  int nodeCount, inputN, outputN, dctN;
+};
+inline constexpr std::array<Preset, 4> kPresets{{
+    {"h36m-3d-10-10", "h36m", "h36m-22", 66, 10, 10, 15},
+    {"h36m-3d-10-25", "h36m", "h36m-22", 66, 10, 25, 30},
+    {"cmu-3d-10-25", "cmu", "cmu-25", 75, 10, 25, 30},
+    {"h36m-3d-50-25", "h36m", "h36m-22", 66, 50, 25, 50},  // siMLPe's window
+}};
+// "a, b, c or d": the preset names, for messages and --help.
+std::string presetChoices();
+// The preset an architecture is imported with when none is named ("" where it must be named).
+std::string_view defaultPreset(Arch arch);
+
+// Sets the preset's window and joint set (the dataset's name into `dataset`); false if unknown.
 bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* dataset = nullptr);
+// The fixed shape of an architecture whose hyper-parameters follow from its window: siMLPe's
+// width is the node count, 48 blocks, no dropout, 10 frames per call (docs/models.md §12.2).
+void applyArchDefaults(ModelSpec& spec);
 
 // Learnable parameter count, by arithmetic over the shapes (docs/models.md §1.6).
 long long parameterCount(const ModelSpec& spec);

@@ -9,11 +9,15 @@
 
 #include <ATen/Parallel.h>
 
+#include <nlohmann/json.hpp>
+
 #include "base/file_io.h"
 #include "base/heap_policy.h"
+#include "base/sha256.h"
 #include "base/user_error.h"
 #include "model/gcn_predictor.h"
 #include "model/model_api.h"
+#include "model/simlpe_predictor.h"
 #include "model/tensor_cache.h"
 #include "model/thread_budget.h"
 #include "model/trainer.h"
@@ -90,17 +94,50 @@ Result<std::string> convertLegacyFile(const std::string& file) {
   return converted;
 }
 
-Status importPytorchFile(const ImportRequest& r) {
+// The spec --arch and --preset name (a preset of its own for an arch that has one).
+Result<ModelSpec> importSpec(const ImportRequest& r, std::string& dataset) {
   ModelSpec spec;
-  std::string dataset;
   std::optional<Arch> arch = parseTrainableArch(r.arch);
-  if (!arch) return usageError("--arch must be ltd or dense", "e.g. --arch ltd");
+  if (!arch)
+    return usageError("--arch must be " + std::string(kCheckpointArchChoices), "e.g. --arch ltd");
   spec.arch = *arch;
-  if (!applyPreset(r.preset, spec, &dataset))
-    return usageError("unknown --preset '" + r.preset + "'",
-                      "use h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
+  std::string preset = r.preset.empty() ? std::string(defaultPreset(*arch)) : r.preset;
+  if (preset.empty())
+    return usageError("--arch " + r.arch + " needs a --preset", "use " + presetChoices());
+  if (!applyPreset(preset, spec, &dataset))
+    return usageError("unknown --preset '" + preset + "'", "use " + presetChoices());
+  applyArchDefaults(spec);
+  return spec;
+}
+
+// meta.json's "source": the --provenance object (repository, commit, file, licence, training
+// data) with the sha256 of the file as read, which a provenance that names one must match.
+Result<nlohmann::json> sourceRecord(const ImportRequest& r, std::string_view bytes) {
+  nlohmann::json source = nlohmann::json::object();
+  if (!r.provenanceFile.empty()) {
+    MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(r.provenanceFile, 1 << 20));
+    source = nlohmann::json::parse(text, nullptr, false);
+    if (!source.is_object())
+      return makeError(r.provenanceFile, 0, 0, "provenance is not a JSON object",
+                       "e.g. {\"repository\": \"owner/name\", \"commit\": \"...\", \"file\": "
+                       "\"path/in/repo.pth\", \"licence\": {...}}");
+  }
+  const std::string sha = sha256Hex(bytes);
+  if (source.contains("sha256") && source["sha256"] != sha)
+    return makeError(
+        r.file, 0, 0,
+        "sha256 is " + sha + ", but " + r.provenanceFile + " names " + source["sha256"].dump(),
+        "the provenance describes another file; check both paths");
+  source["sha256"] = sha;
+  if (!source.contains("file")) source["file"] = fs::path(r.file).filename().string();
+  return source;
+}
+
+Status importPytorchFile(const ImportRequest& r) {
+  std::string dataset;
+  MOCAST_ASSIGN_OR_RETURN(ModelSpec spec, importSpec(r, dataset));
   MOCAST_ASSIGN_OR_RETURN(auto bytes, readWholeFile(r.file, size_t(2) << 30));
-  std::string converted;
+  MOCAST_ASSIGN_OR_RETURN(nlohmann::json sourceJson, sourceRecord(r, bytes));
   std::string source = r.file;
   if (sniffCheckpointFile(bytes) == CheckpointFileKind::LegacyPickle) {
     // Legacy files need PyTorch itself; Debian's python3-torch converts them when present.
@@ -109,33 +146,57 @@ Status importPytorchFile(const ImportRequest& r) {
     source = r.file + " (converted from the legacy format)";
   }
   MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDictBytes(bytes, r.file));
-  auto net = makeNet(spec);
-  MOCAST_TRY(applyStateDict(*net, weights, r.file));
   CheckpointMeta meta;
-  meta.name = r.name.empty() ? r.arch + "-" + r.preset + "-imported" : r.name;
+  const std::string preset = r.preset.empty() ? std::string(defaultPreset(spec.arch)) : r.preset;
+  meta.name = r.name.empty() ? r.arch + "-" + preset + "-imported" : r.name;
   meta.spec = spec;
   meta.dataset = dataset;
   auto set = motion::findJointSet(spec.jointSet);
   meta.skeleton = dataset;
   meta.skeletonJoints = set->skeletonJoints;
+  meta.jointSet = *set;
+  meta.source = std::move(sourceJson);
   meta.training = {
       {"command", r.commandLine}, {"imported_from", source}, {"layout", weights.layout}};
+  if (spec.arch == Arch::Simlpe) {
+    // mocast writes its own weights.pt, in today's names, from the checked tensors.
+    MOCAST_ASSIGN_OR_RETURN(auto w, simlpeWeightsFromStateDict(weights, spec, r.file));
+    return saveSimlpeCheckpoint(r.outDir, w, meta, r.half);
+  }
+  auto net = makeNet(spec);
+  MOCAST_TRY(applyStateDict(*net, weights, r.file));
   return saveCheckpoint(r.outDir, *net, meta, r.half);
 }
 
 Status pack(const std::string& inDir, const std::string& outDir, bool half) {
   MOCAST_ASSIGN_OR_RETURN(auto meta, readMeta(inDir));
+  if (meta.spec.arch == Arch::Simlpe) {
+    std::string path = resolveCheckpointFolder(inDir) + "/" + meta.weightsFile;
+    MOCAST_ASSIGN_OR_RETURN(auto dict, readStateDict(path));
+    MOCAST_ASSIGN_OR_RETURN(auto w, simlpeWeightsFromStateDict(dict, meta.spec, path));
+    return saveSimlpeCheckpoint(outDir, w, meta, half);
+  }
   MOCAST_ASSIGN_OR_RETURN(auto predictor, loadGcnPredictor(inDir));
   CheckpointMeta m = meta;
   return saveCheckpoint(outDir, predictor->net(), m, half);
+}
+
+// A checkpoint folder's predictor, by the architecture its meta.json names.
+Result<std::unique_ptr<Predictor>> loadAnyPredictor(const std::string& dir, Precision precision) {
+  MOCAST_ASSIGN_OR_RETURN(auto meta, readMeta(dir));
+  if (meta.spec.arch == Arch::Simlpe) {
+    MOCAST_ASSIGN_OR_RETURN(auto p, loadSimlpePredictor(dir, meta));
+    return std::unique_ptr<Predictor>(std::move(p));
+  }
+  MOCAST_ASSIGN_OR_RETURN(auto p, loadGcnPredictor(dir, precision));
+  return std::unique_ptr<Predictor>(std::move(p));
 }
 
 class TorchModelApi final : public ModelApi {
  public:
   Result<std::unique_ptr<Predictor>> loadPredictor(const std::string& dir,
                                                    Precision precision) override {
-    MOCAST_ASSIGN_OR_RETURN(auto p, loadGcnPredictor(dir, precision));
-    return std::unique_ptr<Predictor>(std::move(p));
+    return loadAnyPredictor(dir, precision);
   }
   Result<TrainOutcome> train(const TrainRequest& request) override {
     setHeapUse(HeapUse::Batch);

@@ -34,6 +34,7 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
   TestSet set;
   set.dataset = dataset;
   set.protocol = protocol;
+  set.inputN = inputN;
   if (dataset == Dataset::H36m) {
     FileListing all = listH36m(dataDir, {subject});
     set.missingFiles = all.missing;

@@ -28,6 +28,9 @@ struct TestWindow {
 struct TestSet {
   Dataset dataset = Dataset::H36m;
   Protocol protocol = Protocol::Ltd8;
+  // Observed frames of each window (firstFrame on): a model that observes fewer sees the last of
+  // them, so every model predicts the same frames (docs/models.md §12.5).
+  int inputN = 10;
   std::vector<std::string> actions;     // actions with a full set of windows, in LTD's order
   std::vector<std::string> incomplete;  // actions left out because files are missing
   std::vector<std::string> missingFiles;

@@ -90,7 +90,10 @@ Status ConfigReader::checkKeys() const {
 Status ConfigReader::readModel() {
   c_.name = j_.value("name", std::string());
   std::optional<Arch> arch = parseTrainableArch(j_.value("arch", std::string("ltd")));
-  if (!arch) return bad("arch", "must be ltd or dense");
+  if (!arch || *arch == Arch::Simlpe)
+    return bad("arch", arch ? "is simlpe, which mocast imports (import-pytorch --arch simlpe) and "
+                              "does not train"
+                            : "must be ltd or dense");
   c_.spec.arch = *arch;
   std::optional<Dataset> dataset = kDatasetNames.parse(j_.value("dataset", std::string("h36m")));
   if (!dataset) return bad("dataset", "must be " + kDatasetNames.choices());
@@ -140,7 +143,7 @@ Status ConfigReader::readPreset() {
   const std::string dataset(datasetName(c_.dataset));
   std::string presetDataset, set = c_.spec.jointSet;
   if (!applyPreset(j_["preset"].get<std::string>(), c_.spec, &presetDataset))
-    return bad("preset", "must be h36m-3d-10-10, h36m-3d-10-25 or cmu-3d-10-25");
+    return bad("preset", "must be " + presetChoices());
   if (ownJoints_)
     c_.spec.jointSet = set;
   else if (bvh && c_.spec.jointSet != set)

@@ -24,6 +24,7 @@ bool parseHexColor(const std::string& hex, glm::vec4& out) {
 
 glm::vec4 Palette::modelColor(const std::string& name, int index) const {
   if (name.rfind("zero-velocity", 0) == 0) return zeroVelocity;
+  if (name.find("simlpe") != std::string::npos) return simlpe;
   if (name.find("dense") != std::string::npos) return dense;
   if (name.find("ltd") != std::string::npos) return ltd;
   if (!others.empty()) return others[size_t(index) % others.size()];
@@ -64,6 +65,7 @@ const Palette& palette() {
       const auto& m = j["models"];
       if (m.contains("ltd")) color4(m["ltd"], out.ltd);
       if (m.contains("dense")) color4(m["dense"], out.dense);
+      if (m.contains("simlpe")) color4(m["simlpe"], out.simlpe);
       if (m.contains("zero-velocity")) color4(m["zero-velocity"], out.zeroVelocity);
       if (m.contains("other") && m["other"].is_array())
         for (const auto& o : m["other"]) {

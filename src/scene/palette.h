@@ -19,12 +19,14 @@ struct Palette {
   glm::vec4 groundTruth{0.66f, 0.66f, 0.66f, 1.0f};
   glm::vec4 ltd{0.337f, 0.706f, 0.914f, 1.0f};
   glm::vec4 dense{0.902f, 0.624f, 0.0f, 1.0f};
+  glm::vec4 simlpe{0.0f, 0.620f, 0.451f, 1.0f};
   glm::vec4 zeroVelocity{0.8f, 0.475f, 0.655f, 1.0f};
   std::vector<glm::vec4> others;
   glm::vec4 observedBand{0.337f, 0.706f, 0.914f, 0.25f};
   render::HeatRamp heat = render::HeatRamp::defaultRamp();
 
-  // The colour of the index-th model named `name` ("ltd-…", "dense-…", "zero-velocity", other).
+  // The colour of the index-th model named `name` ("ltd-…", "dense-…", "simlpe-…",
+  // "zero-velocity", other).
   glm::vec4 modelColor(const std::string& name, int index) const;
 };
 

@@ -114,30 +114,42 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
                          " joints"),
           "open a clip of the model's dataset, or a model trained on this clip's skeleton");
   }
-  if (clip_ && !tracks_.empty() &&
-      info.spec.inputN != tracks_.front().predictor->info().spec.inputN)
-    return makeError(source, 0, 0,
-                     "this model observes " + std::to_string(info.spec.inputN) +
-                         " frames, the others " +
-                         std::to_string(tracks_.front().predictor->info().spec.inputN),
-                     "compare models with the same input length");
   Track t;
   t.name = info.name;
   t.source = source;
   t.predictor = std::move(predictor);
   t.predictorMutex_ = std::make_shared<std::mutex>();
-  std::lock_guard<std::mutex> lock(cacheMutex_);
-  tracks_.push_back(std::move(t));
-  clearForecasts(tracks_.back());
+  const int inputBefore = inputN(), predictionBefore = predictionStart();
+  {
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    tracks_.push_back(std::move(t));
+    clearForecasts(tracks_.back());
+  }
+  keepPredictionStart(inputBefore, predictionBefore);
   horizon_ = std::clamp(horizon_, 1, outputN());
-  windowStart_ = std::clamp(windowStart_.load(), 0, lastStart());
   return okStatus();
 }
 
 void Session::removeTrack(size_t index) {
   if (index >= tracks_.size()) return;
-  std::lock_guard<std::mutex> lock(cacheMutex_);
-  tracks_.erase(tracks_.begin() + long(index));
+  const int inputBefore = inputN(), predictionBefore = predictionStart();
+  {
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    tracks_.erase(tracks_.begin() + long(index));
+  }
+  keepPredictionStart(inputBefore, predictionBefore);
+}
+
+// Window starts count from the first frame the longest-observing model sees, so when that length
+// changes every cached forecast belongs to another start: they are dropped, and the window moves
+// so that the prediction start stays where the user put it.
+void Session::keepPredictionStart(int inputBefore, int predictionBefore) {
+  if (inputN() != inputBefore) {
+    resetCache();
+    windowStart_ = std::clamp(predictionBefore - inputN(), 0, lastStart());
+  } else {
+    windowStart_ = std::clamp(windowStart_.load(), 0, lastStart());
+  }
 }
 
 std::unique_ptr<Session> Session::snapshot() const {
@@ -178,10 +190,12 @@ double Session::framesPerModelFrame() const {
 }
 
 // A mapped window of n model frames observes the clip frames that span (n − 1) model steps, and
-// shows the clip frames inside the n model steps it predicts.
+// shows the clip frames inside the n model steps it predicts. Models that observe fewer frames
+// than the longest one see the end of its window: all predict from the same frame.
 int Session::inputN() const {
-  int n = 10;
-  if (!tracks_.empty()) n = tracks_.front().predictor->info().spec.inputN;
+  int n = 0;
+  for (const Track& t : tracks_) n = std::max(n, t.predictor->info().spec.inputN);
+  if (n == 0) n = 10;
   if (mapped_) return int(std::ceil((n - 1) * framesPerModelFrame() - 1e-9)) + 1;
   return n;
 }
@@ -244,13 +258,14 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts, bool ke
   const model::PredictorInfo& info = p.info();
   const motion::JointSet& set = info.jointSet;
   const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = set.nodeCount();
-  const int batch = int(starts.size());
+  const int batch = int(starts.size()), observedN = inputN();
+  // This model's window ends where the longest one's does (docs/models.md §12.5).
   std::vector<float> in(size_t(batch) * inN * nodes), out(size_t(batch) * outN * nodes);
   for (int b = 0; b < batch; ++b)
     for (int t = 0; t < inN; ++t)
       for (size_t k = 0; k < set.used.size(); ++k)
         std::memcpy(&in[(size_t(b) * inN + t) * nodes + 3 * k],
-                    truth_.at(starts[b] + t, set.used[k]), 3 * sizeof(float));
+                    truth_.at(starts[b] + observedN - inN + t, set.used[k]), 3 * sizeof(float));
   {
     std::lock_guard<std::mutex> lock(*tracks_[track].predictorMutex_);
     p.predictNodes(in.data(), batch, out.data());
@@ -263,7 +278,7 @@ void Session::computeBatch(size_t track, const std::vector<int>& starts, bool ke
     motion::Positions truth;
     truth.resize(outN, truth_.joints);
     for (int t = 0; t < outN; ++t) {
-      int frame = std::min(starts[b] + inN + t, truth_.frames - 1);
+      int frame = std::min(starts[b] + observedN + t, truth_.frames - 1);
       // Constant joints come from the ground truth, as in LearnTrajDep's evaluation (docs/models.md
       // §6.1).
       std::memcpy(f->predicted.at(t, 0), truth_.at(frame, 0), sizeof(float) * 3 * truth_.joints);

@@ -4,9 +4,11 @@
 //
 // Frame indices are at the session rate: the dataset's 25 Hz for H3.6M/CMU clips, the clip's
 // own rate otherwise. A window starting at s observes frames s..s+inputN-1 and predicts the
-// next outputN frames; the "prediction start" is s + inputN. A BVH clip reaches the models
-// through a joint map (motion/mapped_motion.h): the models see it resampled to their own rate,
-// and inputN / outputN count the clip's frames those model frames span.
+// next outputN frames; the "prediction start" is s + inputN. inputN is the longest of the
+// models' input lengths; a model that observes fewer frames sees the last of them, so every
+// model predicts from the same frame. A BVH clip reaches the models through a joint map
+// (motion/mapped_motion.h): the models see it resampled to their own rate, and inputN / outputN
+// count the clip's frames those model frames span.
 #pragma once
 
 #include <atomic>
@@ -64,7 +66,8 @@ class Session {
 
   Status openClip(const std::string& path, const motion::LoadOptions& options = {},
                   const motion::MappingOptions& mapping = {});
-  // Adds a model; it must predict the clip's joint set. Clears nothing else.
+  // Adds a model; it must predict the clip's joint set. The prediction start stays; the other
+  // tracks' forecasts are dropped only when the model observes more frames than they all do.
   Status addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source);
   void removeTrack(size_t index);
 
@@ -88,7 +91,7 @@ class Session {
 
   std::vector<Track>& tracks() { return tracks_; }
   const std::vector<Track>& tracks() const { return tracks_; }
-  int inputN() const;   // of the models (10 without models), in session frames
+  int inputN() const;   // the longest of the models' (10 without models), in session frames
   int outputN() const;  // the longest horizon among the models (10 without models), session frames
 
   // The joint map a BVH clip is fed to the models through (null for dataset clips and before a
@@ -134,6 +137,8 @@ class Session {
 
  private:
   void resetCache();
+  // After a track came or went: see addTrack.
+  void keepPredictionStart(int inputBefore, int predictionBefore);
   // Sets hiddenJoints_ and followJoint_ from truth_.
   void findStaticRoots();
   // Whether the window at `start` has been predicted (its rolling error is known).

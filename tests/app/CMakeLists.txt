@@ -44,3 +44,15 @@ if(MOCAST_WITH_TORCH)
   add_test(NAME app_parallel_forecasts COMMAND test_parallel_forecasts)
   set_tests_properties(app_parallel_forecasts PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
 endif()
+
+# Models of different input lengths (LearnTraj, Dense-GCN, siMLPe) in one session, through the
+# plugin.
+add_executable(test_mixed_inputs test_mixed_inputs.cpp)
+target_link_libraries(test_mixed_inputs PRIVATE mocast_session GTest::gtest_main)
+mocast_test_target(test_mixed_inputs)
+add_dependencies(test_mixed_inputs mocast)
+if(MOCAST_WITH_TORCH)
+  add_dependencies(test_mixed_inputs mocast_model)
+  add_test(NAME app_mixed_inputs COMMAND test_mixed_inputs)
+  set_tests_properties(app_mixed_inputs PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
+endif()

@@ -5,7 +5,7 @@
 #  - test_model_torch: everything that needs LibTorch, as ONE process (LibTorch costs ~0.6 s per
 #    process): the fused op, both GCNs against PyTorch, weights in and out, bad checkpoints,
 #    training, `mocast predict`, `mocast train` on a BVH collection (through a map and with its own
-#    joints).
+#    joints), siMLPe with its authors' weights.
 # Both run build/mocast as a subprocess for the CLI contracts, so they depend on it.
 add_executable(test_model_core
   test_checkpoint_meta.cpp
@@ -14,6 +14,7 @@ add_executable(test_model_core
   test_model_spec.cpp
   test_precision.cpp
   test_protocol.cpp
+  test_sha256.cpp
 )
 target_link_libraries(test_model_core PRIVATE mocast_model_core GTest::gtest_main)
 mocast_test_target(test_model_core)
@@ -37,6 +38,7 @@ if(MOCAST_WITH_TORCH)
     test_graph_conv.cpp
     test_overfit.cpp
     test_predict_cli.cpp
+    test_simlpe.cpp
     test_tensor_cache.cpp
     test_thread_budget.cpp
     test_train_resume.cpp

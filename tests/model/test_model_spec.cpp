@@ -32,6 +32,28 @@ TEST(ModelSpec, PresetsAreLtdSettings) {
   EXPECT_EQ(s.jointSet, "cmu-25");
   EXPECT_EQ(s.dctN, 30);
   EXPECT_FALSE(applyPreset("cmu-3d-10-10", s));
+  ASSERT_TRUE(applyPreset("h36m-3d-50-25", s, &dataset));
+  EXPECT_EQ(dataset, "h36m");
+  EXPECT_EQ(s.inputN, 50);
+  EXPECT_EQ(s.outputN, 25);
+  EXPECT_EQ(presetChoices(), "h36m-3d-10-10, h36m-3d-10-25, cmu-3d-10-25 or h36m-3d-50-25");
+  EXPECT_EQ(defaultPreset(Arch::Simlpe), "h36m-3d-50-25");
+  EXPECT_EQ(defaultPreset(Arch::Ltd), "");
+}
+
+TEST(ModelSpec, SimlpeParameterCountDerivedByHand) {
+  // docs/models.md §12.2: fc_in and fc_out 66·66 + 66 = 4422 each; a block's temporal linear
+  // 50·50 + 50 = 2550 and its norm's alpha and beta 2·66 = 132, so 2682, ×48 = 128736;
+  // total 2·4422 + 128736 = 137580, the paper's count.
+  ModelSpec s = preset("h36m-3d-50-25", Arch::Simlpe);
+  applyArchDefaults(s);
+  EXPECT_EQ(s.hidden, 66);
+  EXPECT_EQ(s.numStage, 48);
+  EXPECT_EQ(s.dctN, 50);
+  EXPECT_EQ(s.stepN, 10);
+  EXPECT_EQ(parameterCount(s), 137580);
+  EXPECT_EQ(kArchNames.parse("simlpe"), Arch::Simlpe);
+  EXPECT_EQ(parseTrainableArch("simlpe"), Arch::Simlpe);
 }
 
 TEST(ModelSpec, LtdParameterCountsDerivedByHand) {
