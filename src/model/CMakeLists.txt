@@ -25,8 +25,10 @@ add_library(mocast_model_core STATIC
 )
 target_link_libraries(mocast_model_core PUBLIC mocast_motion nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 set_target_properties(mocast_model_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# siMLPe's kernel, like the GCNs' fused ops, is built for this machine's vector units.
-set_source_files_properties(simlpe_net.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")
+# siMLPe's kernel, like the GCNs' fused ops, is built for this machine's vector units, at their
+# full width: clang's default for AVX-512 CPUs splits the kernel's 16-float vectors into halves.
+set_source_files_properties(simlpe_net.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3;-march=native;-mprefer-vector-width=512;-fno-math-errno")
 mocast_check_room(model mocast_model_core)
 
 if(MOCAST_WITH_TORCH)
