@@ -58,6 +58,41 @@ TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
   }
 }
 
+// siMLPe (docs/models.md §12): its step, its source record, and the shape checks that follow
+// from its window.
+TEST(CheckpointMeta, SimlpeKeepsItsStepAndSourceAndChecksItsShape) {
+  CheckpointMeta m;
+  m.spec.arch = Arch::Simlpe;
+  ASSERT_TRUE(applyPreset("h36m-3d-50-25", m.spec, &m.dataset));
+  applyArchDefaults(m.spec);
+  m.name = "simlpe-h36m-3d-50-25";
+  m.source = {{"repository", "dulucas/siMLPe"}, {"sha256", "ab"}};
+  nlohmann::json j = metaToJson(m);
+  EXPECT_EQ(j["arch"], "simlpe");
+  EXPECT_EQ(j["hyper"]["step_n"], 10);
+  auto back = metaFromJson(j, "meta.json");
+  ASSERT_TRUE(back.ok()) << back.error().format();
+  EXPECT_EQ(back->spec.arch, Arch::Simlpe);
+  EXPECT_EQ(back->spec.stepN, 10);
+  EXPECT_EQ(back->spec.inputN, 50);
+  EXPECT_EQ(back->source, m.source);
+  EXPECT_FALSE(metaToJson(cmuMeta(Arch::Ltd)).contains("source"));
+  const std::pair<const char*, nlohmann::json> broken[] = {
+      {"hyper.hidden", {{"hyper", {{"hidden", 64}}}}},
+      {"dct_n", {{"dct_n", 30}}},
+      {"hyper.step_n", {{"hyper", {{"step_n", 51}}}}},
+  };
+  for (const auto& [key, patch] : broken) {
+    SCOPED_TRACE(key);
+    nlohmann::json bad = j;
+    bad.merge_patch(patch);
+    auto r = metaFromJson(bad, "meta.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().what.find(std::string("'") + key + "'"), std::string::npos)
+        << r.error().what;
+  }
+}
+
 // A model of the Bandai clips' own joints (joint_set "collection").
 CheckpointMeta ownMeta() {
   CheckpointMeta m;
