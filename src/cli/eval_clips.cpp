@@ -61,7 +61,8 @@ nlohmann::json scoreJson(const ClipScore& s) {
                       {"model_fps", m.fit.modelFps},
                       {"resampling", m.fit.resampling},
                       {"synthesized", m.fit.synthesized},
-                      {"warnings", m.fit.warnings}});
+                      {"warnings", m.fit.warnings},
+                      {"skipped", m.skipped}});
   return {{"clip", s.clip},
           {"fps", s.fps},
           {"windows", s.windows},
@@ -127,11 +128,17 @@ void printScore(const ClipScore& s) {
               s.clip.c_str(), s.fps, s.windows, s.step, s.horizonMs, s.horizonFrames);
   std::printf("  %-30s %-8s %-20s %6s %9s %9s %9s %9s\n", "model", "set", "map", "resamp",
               "mean mm", "last mm", "zero-vel", "const-vel");
-  for (const ClipModelScore& m : s.models)
-    std::printf("  %-30s %-8s %-20s %6.2f %9.1f %9.1f %9.1f %9.1f%s\n", m.model.c_str(),
-                m.jointSet.c_str(), m.fit.map.empty() ? "-" : m.fit.map.c_str(), m.fit.resampling,
-                m.meanMm, m.lastMm, m.zeroVelocityMm, m.constantVelocityMm,
+  for (const ClipModelScore& m : s.models) {
+    std::printf("  %-30s %-8s %-20s %6.2f ", m.model.c_str(), m.jointSet.c_str(),
+                m.fit.map.empty() ? "-" : m.fit.map.c_str(), m.fit.resampling);
+    if (!m.skipped.empty()) {
+      std::printf("not scored: %s\n", m.skipped.c_str());
+      continue;
+    }
+    std::printf("%9.1f %9.1f %9.1f %9.1f%s\n", m.meanMm, m.lastMm, m.zeroVelocityMm,
+                m.constantVelocityMm,
                 m.baseline || beatsBaselines(m) ? "" : "  (no better than a baseline)");
+  }
 }
 
 // Per model: the mean over the clips it scored, and on how many it beat both baselines.

@@ -18,12 +18,19 @@ namespace mocast::app {
 
 namespace {
 
-// The models of one joint set, in one session, and where their rows go in the score.
+// The models of one joint set and one input length, in one session, and where their rows go in
+// the score. Separate input lengths let a clip too short for a long-input model still score the
+// others.
 struct Group {
   std::unique_ptr<Session> session;
   std::vector<size_t> rows;                       // per track
   size_t zeroVelocity = 0, constantVelocity = 0;  // the baselines' tracks
+  bool skipped = false;                           // too few frames for its models
 };
+
+std::string groupKey(const model::PredictorInfo& info) {
+  return info.jointSet.name + "/" + std::to_string(info.spec.inputN);
+}
 
 // Real frames per second of a session's frames (the CMU convention labels 25 what is 60).
 double realFps(const Session& s) {
@@ -47,25 +54,26 @@ class ClipScorer {
   Status openGroups(const std::vector<std::string>& checkpoints, model::Dataset hint);
   Status addModel(std::unique_ptr<model::Predictor> p, const std::string& source);
   Status addBaselines(model::Dataset hint);
+  void skipGroupsTooLong();
   Status chooseWindows();
   void scoreTrack(Group& g, size_t track);
 
   const std::string& path_;
   const ClipBenchmarkOptions& options_;
   std::vector<Group> groups_;
-  std::map<std::string, size_t> groupOf_;  // joint set name → group
+  std::map<std::string, size_t> groupOf_;  // groupKey → group
   ClipScore score_;
   std::vector<int> starts_;  // prediction starts (the first predicted frame)
 };
 
 Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::string& source) {
   const std::string set = p->info().jointSet.name;
-  auto it = groupOf_.find(set);
+  auto it = groupOf_.find(groupKey(p->info()));
   if (it == groupOf_.end()) {
     Group g;
     g.session = std::make_unique<Session>();
     MOCAST_TRY(g.session->openClip(path_, options_.load, options_.mapping));
-    it = groupOf_.emplace(set, groups_.size()).first;
+    it = groupOf_.emplace(groupKey(p->info()), groups_.size()).first;
     groups_.push_back(std::move(g));
   }
   Group& g = groups_[it->second];
@@ -115,12 +123,34 @@ Status ClipScorer::addBaselines(model::Dataset hint) {
   return okStatus();
 }
 
+// Groups whose observed and predicted frames do not fit in the clip (before options.endFrame) are
+// left out, with the reason in their rows, as long as another group fits.
+void ClipScorer::skipGroupsTooLong() {
+  const int frames = groups_.front().session->frameCount();
+  const int limit = options_.endFrame >= 0 ? std::min(frames, options_.endFrame) : frames;
+  auto needs = [](const Group& g) { return g.session->inputN() + g.session->outputN(); };
+  bool anyFits = false;
+  for (const Group& g : groups_) anyFits |= needs(g) <= limit;
+  if (!anyFits) return;  // chooseWindows says the clip is too short
+  for (Group& g : groups_) {
+    if (needs(g) <= limit) continue;
+    g.skipped = true;
+    for (size_t row : g.rows) {
+      ClipModelScore& m = score_.models[row];
+      m.meanMm = m.lastMm = m.zeroVelocityMm = m.constantVelocityMm = std::nan("");
+      m.skipped = "it needs " + std::to_string(needs(g)) + " frames of the clip, which has " +
+                  std::to_string(limit) + (limit < frames ? " to score on" : "");
+    }
+  }
+}
+
 // One horizon every model covers, and prediction starts every `step` frames at which every
 // model has its observed frames and its whole forecast inside the clip.
 Status ClipScorer::chooseWindows() {
   double horizon = 1e30;
   int first = 0, last = 1 << 30;
   for (const Group& g : groups_) {
+    if (g.skipped) continue;
     const Session& s = *g.session;
     for (const Track& t : s.tracks()) horizon = std::min(horizon, horizonSeconds(s, t));
     first = std::max(first, s.inputN());
@@ -169,11 +199,13 @@ Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints) {
   MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path_, options_.load));
   score_.clip = path_;
   MOCAST_TRY(openGroups(checkpoints, datasetHint(clip.format)));
+  skipGroupsTooLong();
   MOCAST_TRY(chooseWindows());
   for (Group& g : groups_)
-    for (size_t t = 0; t < g.session->tracks().size(); ++t) scoreTrack(g, t);
+    for (size_t t = 0; !g.skipped && t < g.session->tracks().size(); ++t) scoreTrack(g, t);
   for (Group& g : groups_)
     for (size_t row : g.rows) {
+      if (g.skipped) continue;
       score_.models[row].zeroVelocityMm = score_.models[g.rows[g.zeroVelocity]].meanMm;
       score_.models[row].constantVelocityMm = score_.models[g.rows[g.constantVelocity]].meanMm;
     }

@@ -26,6 +26,9 @@ struct ClipModelScore {
   // The baselines through this model's joint set: on the same clip joints and windows.
   double zeroVelocityMm = 0.0, constantVelocityMm = 0.0;
   ModelFit fit;
+  // Why the model was not scored ("" when it was): it observes more frames than the clip has
+  // before its last window. Its errors are then NaN.
+  std::string skipped;
 };
 
 struct ClipScore {

@@ -26,7 +26,7 @@ std::string millimetres(double v) {
 ModelChoice byRate(const ClipScore& s) {
   const ClipModelScore* best = nullptr;
   for (const ClipModelScore& m : s.models)
-    if (!m.baseline && (!best || std::fabs(std::log(m.fit.resampling)) <
+    if (!m.baseline && m.skipped.empty() && (!best || std::fabs(std::log(m.fit.resampling)) <
                                      std::fabs(std::log(best->fit.resampling))))
       best = &m;
   char why[200];
@@ -70,6 +70,7 @@ Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::st
   const ClipModelScore* best = nullptr;
   double bestBaseline = 1e30;
   for (const ClipModelScore& m : score->models) {
+    if (!m.skipped.empty()) continue;
     if (m.baseline) {
       bestBaseline = std::min(bestBaseline, m.meanMm);
       continue;

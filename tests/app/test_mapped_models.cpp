@@ -141,7 +141,7 @@ TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
     ASSERT_TRUE(score.ok()) << score.error().format();
     const app::ClipModelScore* best = nullptr;
     for (const app::ClipModelScore& m : score->models)
-      if (!m.baseline && (!best || m.meanMm < best->meanMm)) best = &m;
+      if (!m.baseline && m.skipped.empty() && (!best || m.meanMm < best->meanMm)) best = &m;
     ASSERT_NE(best, nullptr);
     EXPECT_EQ(choice->checkpoint, best->source);
     EXPECT_NE(choice->why.find("before frame 150"), std::string::npos) << choice->why;
@@ -151,6 +151,30 @@ TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
   ASSERT_TRUE(early.ok()) << early.error().format();
   EXPECT_NE(early->name.find("h36m"), std::string::npos) << early->name;
   EXPECT_NE(early->why.find("nearest"), std::string::npos) << early->why;
+}
+
+// siMLPe observes 50 frames at 25 Hz (2 s): on 150 frames of a 120 Hz clip (1.25 s) it cannot be
+// scored, so it is left out with the reason while the 10-frame models are scored.
+TEST(ClipBenchmark, LeavesOutAModelThatObservesMoreThanTheClipHolds) {
+  app::ClipBenchmarkOptions past;
+  past.endFrame = 150;
+  past.minWindows = 10;
+  auto score = app::scoreClip(sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh",
+                              committed(), past);
+  ASSERT_TRUE(score.ok()) << score.error().format();
+  int skipped = 0, scored = 0;
+  for (const app::ClipModelScore& m : score->models) {
+    const bool simlpe = m.source.find("simlpe") != std::string::npos;
+    if (!m.baseline) EXPECT_EQ(simlpe, !m.skipped.empty()) << m.source << ": " << m.skipped;
+    if (simlpe) {
+      EXPECT_TRUE(std::isnan(m.meanMm));
+      EXPECT_NE(m.skipped.find("frames of the clip"), std::string::npos) << m.skipped;
+    }
+    (m.skipped.empty() ? scored : skipped) += 1;
+    if (m.skipped.empty()) EXPECT_TRUE(std::isfinite(m.meanMm)) << m.source;
+  }
+  EXPECT_GE(skipped, 1);  // siMLPe and the baselines beside it
+  EXPECT_GE(scored, 6);   // four GCNs and their baselines
 }
 
 }  // namespace
