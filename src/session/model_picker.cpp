@@ -26,8 +26,9 @@ std::string millimetres(double v) {
 ModelChoice byRate(const ClipScore& s) {
   const ClipModelScore* best = nullptr;
   for (const ClipModelScore& m : s.models)
-    if (!m.baseline && m.skipped.empty() && (!best || std::fabs(std::log(m.fit.resampling)) <
-                                     std::fabs(std::log(best->fit.resampling))))
+    if (!m.baseline && m.skipped.empty() &&
+        (!best ||
+         std::fabs(std::log(m.fit.resampling)) < std::fabs(std::log(best->fit.resampling))))
       best = &m;
   char why[200];
   std::snprintf(why, sizeof why,
