@@ -32,6 +32,12 @@ inline std::string buildDir() {
   return envOr("MOCAST_BUILD_DIR", MOCAST_DEFAULT_BUILD_DIR);
 }
 
+// In-process tests load the model plugin from beside the mocast executable, not beside the test
+// binary (unless MOCAST_MODEL_PLUGIN names one).
+inline void useBuiltModelPlugin() {
+  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+}
+
 // A fresh empty folder under the build tree for one test's outputs.
 inline std::string scratchDir(const std::string& name) {
   std::filesystem::path p = std::filesystem::path(buildDir()) / "test-scratch" / name;

@@ -278,6 +278,7 @@ struct ViewerPanels {
     }
     if (remove >= 0) v.removeTrack(size_t(remove));
     if (v.pendingModels() > 0) ImGui::TextDisabled("loading %d model(s)...", v.pendingModels());
+    if (!v.state().picked.empty()) ImGui::TextWrapped("%s", v.state().picked.c_str());
     if (ImGui::Button("Open...")) v.openDialog();
     ImGui::SameLine();
     if (ImGui::Button("+ zero-velocity")) v.addZeroVelocity();

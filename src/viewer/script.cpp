@@ -39,6 +39,11 @@ std::string clipUnits(const Viewer& v) {
 std::string clipUp(const Viewer& v) {
   return v.session().hasClip() ? std::string(motion::upAxisName(v.session().clip().up)) : "";
 }
+std::vector<std::string> trackSources(const Viewer& v) {
+  std::vector<std::string> out;
+  for (const Track& t : v.session().tracks()) out.push_back(t.source);
+  return out;
+}
 
 // The Export dialog's form from a script step; "" or what is wrong with the step.
 std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
@@ -297,6 +302,8 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
        {{"layout", kLayoutNames[viewer.settings().layout]},
         {"heat", viewer.settings().heat},
         {"tracks", viewer.session().tracks().size()},
+        {"track_sources", trackSources(viewer)},
+        {"picked", viewer.state().picked},
         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
         {"horizon", viewer.session().horizon()},
         {"units", clipUnits(viewer)},

@@ -29,6 +29,7 @@
 #include "render/ui_gate.h"
 #include "scene/palette.h"
 #include "session/demo.h"
+#include "session/model_picker.h"
 #include "session/model_plugin.h"
 #include "session/predictors.h"
 #include "viewer/commands.h"
@@ -84,7 +85,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   glfwSetWindowUserPointer(window_->window(), this);
   glfwSetDropCallback(window_->window(), [](GLFWwindow* w, int count, const char** paths) {
     auto* viewer = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
-    for (int i = 0; i < count; ++i) viewer->openPath(paths[i]);
+    viewer->openPaths(std::vector<std::string>(paths, paths + count));
   });
 
   if (!options_.script.empty()) {
@@ -96,7 +97,7 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     script_ = std::move(*script);
   }
   if (options_.files.empty() && !script_) openDemo();
-  for (const std::string& f : options_.files) openPath(f);
+  openPaths(options_.files);
 
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_->window()) && !state_.quitRequested) {
@@ -133,11 +134,46 @@ void Viewer::message(const std::string& text) {
   std::fprintf(stderr, "%s\n", text.c_str());
 }
 
-void Viewer::openPath(const std::string& path) {
+namespace {
+
+bool isCheckpointFolder(const std::string& path) {
   std::error_code ec;
+  return fs::is_directory(path, ec) &&
+         (fs::exists(fs::path(path) / "meta.json", ec) || fs::exists(path + ".previous", ec));
+}
+
+}  // namespace
+
+void Viewer::openPaths(const std::vector<std::string>& paths) {
+  bool modelNamed = false;
+  for (const std::string& p : paths) {
+    openPath(p);
+    modelNamed |= p == kZeroVelocity || isCheckpointFolder(p);
+  }
+  if (!paths.empty() && !modelNamed && session_.hasClip() && session_.tracks().empty() &&
+      loading_ == 0)
+    pickModelForClip();
+}
+
+// The committed model that forecast the clip's first half best, and why (docs/viewer.md §3.7).
+void Viewer::pickModelForClip() {
+  ClipBenchmarkOptions o;
+  o.load = loadOptionsFor(session_.clip().path);
+  o.mapping = options_.mapping;
+  o.precision = options_.precision;
+  state_.status = "picking a model for " + session_.clip().path;
+  auto choice = pickModel(session_.clip().path, committedCheckpoints(), -1, o);
+  if (!choice) return message(choice.error().format());
+  state_.picked = "picked " + choice->name + ": " + choice->why;
+  state_.status = "picked " + choice->name;
+  std::fprintf(stderr, "%s\n", state_.picked.c_str());
+  loadCheckpointAsync(choice->checkpoint);
+}
+
+void Viewer::openPath(const std::string& path) {
   if (path == kZeroVelocity) return addZeroVelocity();
-  if (fs::is_directory(path, ec) &&
-      (fs::exists(fs::path(path) / "meta.json", ec) || fs::exists(path + ".previous", ec))) {
+  if (isCheckpointFolder(path)) {
+    state_.picked.clear();  // the user chose
     settings_.addRecent(path);
     return loadCheckpointAsync(path);
   }

@@ -52,7 +52,11 @@ class Viewer {
 
   // ---- actions (the command table, scripts and panels call these) ----
   void openPath(const std::string& path);  // a clip file or a checkpoint folder
+  // Paths given together (the command line, a drop): a clip given with no model gets the
+  // committed model that fits it best.
+  void openPaths(const std::vector<std::string>& paths);
   void openDemo();
+  void pickModelForClip();
   // Reads the open clip again in these units and up axis ("" = detected), keeping the
   // prediction start, and remembers the choice for that file.
   void setClipUnits(const std::string& units, const std::string& up);

@@ -22,6 +22,7 @@ struct ViewerState {
   std::string openPathText;           // the Open dialog's path field
   std::vector<std::string> messages;  // problems, listed until the user clears them
   std::string status;                 // one line at the right end of the menu bar
+  std::string picked;  // which model was picked for the clip, and why (no model was named)
   SceneArea scene;
 };
 

@@ -74,7 +74,7 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
       << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints under "
          "$MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
       << envOr("MOCAST_HOME", sourceDir()) << ")";
-  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+  useBuiltModelPlugin();
   // The maps of this tree, whatever MOCAST_HOME holds the checkpoints.
   setenv("MOCAST_JOINTMAPS", (sourceDir() + "/configs/jointmaps").c_str(), 0);
   const std::string clip = sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh";

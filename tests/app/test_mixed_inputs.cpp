@@ -33,8 +33,7 @@ std::shared_ptr<const app::Forecast> at(app::Session& s, size_t t, int p) {
 }
 
 void expectSameForecasts(const std::string& clip, int predictionStart, int longInput) {
-  // The plugin lies beside the mocast executable, not beside this test.
-  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+  useBuiltModelPlugin();
   app::Session mixed;
   ASSERT_TRUE(mixed.openClip(clip).ok());
   add(mixed, "ltd-h36m-3d-10-10");

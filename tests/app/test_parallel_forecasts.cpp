@@ -18,8 +18,7 @@ namespace mocast::testing {
 namespace {
 
 void openWithModels(app::Session& s) {
-  // The plugin lies beside the mocast executable, not beside this test.
-  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+  useBuiltModelPlugin();
   ASSERT_TRUE(s.openClip(sharedData() + "/h36m/S5/greeting_1.txt").ok());
   const std::string dir = envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints/";
   for (const char* name : {"ltd-h36m-3d-10-10", "dense-h36m-3d-10-10"}) {
