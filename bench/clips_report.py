@@ -15,8 +15,10 @@ import sys
 
 def run(mocast, folders, pick):
     cmd = [mocast, "eval", "--clips", *folders, "--json"] + (["--pick"] if pick else [])
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"clips_report: {' '.join(cmd)} failed:\n{done.stderr}")
+    return json.loads(done.stdout)
 
 
 def best_rows(scored):

@@ -19,6 +19,24 @@ function(mocast_test_target target)
     MOCAST_DEFAULT_BUILD_DIR="${CMAKE_BINARY_DIR}")
 endfunction()
 
+# A test binary that runs the committed checkpoints in process through the model plugin (so it
+# is registered only where the plugin is built), as one ctest test.
+#   mocast_plugin_test(app_mixed_inputs test_mixed_inputs.cpp LINK mocast_session TIMEOUT 600
+#                      ENV ${MOCAST_TEST_ENV})
+function(mocast_plugin_test name source)
+  cmake_parse_arguments(ARG "" "LINK;TIMEOUT" "ENV" ${ARGN})
+  get_filename_component(target ${source} NAME_WE)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ${ARG_LINK} GTest::gtest_main)
+  mocast_test_target(${target})
+  add_dependencies(${target} mocast)
+  if(MOCAST_WITH_TORCH)
+    add_dependencies(${target} mocast_model)
+    add_test(NAME ${name} COMMAND ${target})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ARG_ENV}" TIMEOUT ${ARG_TIMEOUT})
+  endif()
+endfunction()
+
 # Registers each GoogleTest case of `target` as its own ctest test, with an environment list.
 # gtest_discover_tests(PROPERTIES ENVIRONMENT ...) would split the list into separate properties,
 # so the environment is set from a ctest include file that runs after discovery.

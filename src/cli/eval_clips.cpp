@@ -69,33 +69,46 @@ nlohmann::json scoreJson(const ClipScore& s) {
           {"step", s.step},
           {"horizon_ms", s.horizonMs},
           {"horizon_frames", s.horizonFrames},
-          {"models", models}};
+          {"models", models},
+          {"skipped", s.skipped}};
 }
 
 bool beatsBaselines(const ClipModelScore& m) {
   return m.meanMm < m.zeroVelocityMm && m.meanMm < m.constantVelocityMm;
 }
 
-// --pick: the choice on the clip's first half, its score on the second half.
+// --pick: the choice on the clip's first half, its score on the second half; or why the clip was
+// skipped (too short to pick on or to score).
 struct PickedScore {
+  std::string clip;
   ModelChoice choice;
   ClipScore score;  // the picked model, then its joint set's baselines
+  std::string skipped;
 };
 
 Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std::string>& all,
                                  const ClipBenchmarkOptions& options) {
   MOCAST_ASSIGN_OR_RETURN(motion::Clip c, motion::loadClip(clip, options.load));
   const int half = c.frameCount / 2;
-  MOCAST_ASSIGN_OR_RETURN(ModelChoice choice, pickModel(clip, all, half, options));
+  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(clip, all, half, options));
+  PickedScore picked{clip, {}, {}, ""};
+  if (!judged.choice) {
+    picked.skipped = "too little past to pick on (" + std::to_string(judged.past.windows) +
+                     " windows in the first half)";
+    return picked;
+  }
+  picked.choice = *judged.choice;
   ClipBenchmarkOptions later = options;
   later.firstFrame = half;
-  MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreClip(clip, {choice.checkpoint}, later));
-  return PickedScore{choice, score};
+  MOCAST_ASSIGN_OR_RETURN(picked.score, scoreClip(clip, {picked.choice.checkpoint}, later));
+  picked.skipped = picked.score.skipped;
+  return picked;
 }
 
 nlohmann::json pickedJson(const PickedScore& p) {
+  if (!p.skipped.empty()) return {{"clip", p.clip}, {"skipped", p.skipped}};
   const ClipModelScore& m = p.score.models.front();
-  return {{"clip", p.score.clip},
+  return {{"clip", p.clip},
           {"picked", m.model},
           {"why", p.choice.why},
           {"windows", p.score.windows},
@@ -106,24 +119,40 @@ nlohmann::json pickedJson(const PickedScore& p) {
           {"beats_both", beatsBaselines(m)}};
 }
 
-// The picked models' mean over the clips against the better baseline's.
+void printPicked(const PickedScore& p) {
+  if (!p.skipped.empty()) {
+    std::printf("%-60s skipped: %s\n", p.clip.c_str(), p.skipped.c_str());
+    return;
+  }
+  const ClipModelScore& m = p.score.models.front();
+  std::printf("%-60s %-22s %7.1f mm  zero-vel %7.1f  const-vel %7.1f%s\n", p.clip.c_str(),
+              m.model.c_str(), m.meanMm, m.zeroVelocityMm, m.constantVelocityMm,
+              beatsBaselines(m) ? "" : "  (no better than a baseline)");
+}
+
+// The picked models' mean over the clips scored against the baselines'.
 void printPickedSummary(const std::vector<PickedScore>& picks) {
   double model = 0.0, zero = 0.0, constant = 0.0;
-  int beats = 0;
+  int beats = 0, scored = 0;
   for (const PickedScore& p : picks) {
+    if (!p.skipped.empty()) continue;
     const ClipModelScore& m = p.score.models.front();
     model += m.meanMm, zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
-    beats += beatsBaselines(m);
+    beats += beatsBaselines(m), ++scored;
   }
-  const double n = std::max<size_t>(1, picks.size());
+  const double n = std::max(1, scored);
   std::printf(
-      "\nover %zu clips (picked on each clip's first half, scored on its second): picked "
-      "%.1f mm, zero-velocity %.1f mm, constant velocity %.1f mm; the pick beats both "
+      "\nover %d clips (picked on each clip's first half, scored on its second; %zu skipped): "
+      "picked %.1f mm, zero-velocity %.1f mm, constant velocity %.1f mm; the pick beats both "
       "baselines on %d clips\n",
-      picks.size(), model / n, zero / n, constant / n, beats);
+      scored, picks.size() - size_t(scored), model / n, zero / n, constant / n, beats);
 }
 
 void printScore(const ClipScore& s) {
+  if (!s.skipped.empty()) {
+    std::printf("\n%s  skipped: %s\n", s.clip.c_str(), s.skipped.c_str());
+    return;
+  }
   std::printf("\n%s  (%g fps, %d windows every %d frames, horizon %.0f ms = %d frames)\n",
               s.clip.c_str(), s.fps, s.windows, s.step, s.horizonMs, s.horizonFrames);
   std::printf("  %-30s %-8s %-20s %6s %9s %9s %9s %9s\n", "model", "set", "map", "resamp",
@@ -163,9 +192,45 @@ void printSummary(const std::vector<ClipScore>& scores) {
       scores.size());
   for (const std::string& key : order) {
     const Sum& s = sums[key];
-    std::printf("  %-42s %8.1f mm  %d of %d\n", key.c_str(), s.clips ? s.mean / s.clips : 0.0,
-                s.beats, s.clips);
+    if (s.clips == 0)
+      std::printf("  %-42s not scored on any clip\n", key.c_str());
+    else
+      std::printf("  %-42s %8.1f mm  %d of %d\n", key.c_str(), s.mean / s.clips, s.beats, s.clips);
   }
+}
+
+int runPicked(const EvalClipsOptions& o, const std::vector<std::string>& clips,
+              const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<PickedScore> picks;
+  for (const std::string& clip : clips) {
+    auto p = pickAndScore(clip, checkpoints, options);
+    if (!p) return reportError(p.error());
+    o.json ? out.push_back(pickedJson(*p)) : printPicked(*p);
+    picks.push_back(std::move(*p));
+  }
+  if (o.json)
+    std::cout << nlohmann::json{{"picked", out}}.dump(1) << "\n";
+  else
+    printPickedSummary(picks);
+  return 0;
+}
+
+int runScored(const EvalClipsOptions& o, const std::vector<std::string>& clips,
+              const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<ClipScore> scores;
+  for (const std::string& clip : clips) {
+    auto s = scoreClip(clip, checkpoints, options);
+    if (!s) return reportError(s.error());
+    o.json ? out.push_back(scoreJson(*s)) : printScore(*s);
+    scores.push_back(std::move(*s));
+  }
+  if (o.json)
+    std::cout << nlohmann::json{{"clips", out}}.dump(1) << "\n";
+  else
+    printSummary(scores);
+  return 0;
 }
 
 }  // namespace
@@ -189,42 +254,8 @@ int runEvalClips(const EvalClipsOptions& o) {
     if (!api) return reportError(api.error());
     (*api)->setThreads(o.threads);
   }
-  nlohmann::json out = nlohmann::json::array();
-  if (o.pick) {
-    std::vector<PickedScore> picks;
-    for (const std::string& clip : *clips) {
-      auto p = pickAndScore(clip, checkpoints, options);
-      if (!p) return reportError(p.error());
-      const ClipModelScore& m = p->score.models.front();
-      if (o.json)
-        out.push_back(pickedJson(*p));
-      else
-        std::printf("%-60s %-22s %7.1f mm  zero-vel %7.1f  const-vel %7.1f%s\n", clip.c_str(),
-                    m.model.c_str(), m.meanMm, m.zeroVelocityMm, m.constantVelocityMm,
-                    beatsBaselines(m) ? "" : "  (no better than a baseline)");
-      picks.push_back(std::move(*p));
-    }
-    if (o.json)
-      std::cout << nlohmann::json{{"picked", out}}.dump(1) << "\n";
-    else
-      printPickedSummary(picks);
-    return 0;
-  }
-  std::vector<ClipScore> scores;
-  for (const std::string& clip : *clips) {
-    auto s = scoreClip(clip, checkpoints, options);
-    if (!s) return reportError(s.error());
-    if (o.json)
-      out.push_back(scoreJson(*s));
-    else
-      printScore(*s);
-    scores.push_back(std::move(*s));
-  }
-  if (o.json)
-    std::cout << nlohmann::json{{"clips", out}}.dump(1) << "\n";
-  else
-    printSummary(scores);
-  return 0;
+  return o.pick ? runPicked(o, *clips, checkpoints, options)
+                : runScored(o, *clips, checkpoints, options);
 }
 
 }  // namespace mocast::app

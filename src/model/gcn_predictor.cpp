@@ -162,12 +162,7 @@ Result<std::unique_ptr<GcnPredictor>> loadGcnPredictor(const std::string& checkp
   MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(weightsPath));
   auto net = makeNet(meta.spec);
   MOCAST_TRY(applyStateDict(*net, weights, weightsPath));
-  PredictorInfo info;
-  info.name = meta.name;
-  info.spec = meta.spec;
-  info.jointSet = meta.jointSet;
-  info.fps = meta.fps;
-  info.checkpoint = checkpointDir;
+  PredictorInfo info = infoFromMeta(meta, checkpointDir);
   info.precision = precision;  // resolved by the predictor
   return std::make_unique<GcnPredictor>(net, std::move(info));
 }

@@ -1,11 +1,24 @@
-// Forecast assembly around Predictor::predictNodes, and the zero-velocity predictor.
+// Forecast assembly around Predictor::predictNodes, a predictor's info from its meta.json, and
+// the baselines.
 #include "model/predictor.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cstring>
 
+#include "model/checkpoint_meta.h"
+
 namespace mocast::model {
+
+PredictorInfo infoFromMeta(const CheckpointMeta& meta, const std::string& checkpointDir) {
+  PredictorInfo info;
+  info.name = meta.name;
+  info.spec = meta.spec;
+  info.jointSet = meta.jointSet;
+  info.fps = meta.fps;
+  info.checkpoint = checkpointDir;
+  return info;
+}
 
 void scatterNodes(const motion::JointSet& set, const float* nodes, float* frame) {
   for (size_t k = 0; k < set.used.size(); ++k)

@@ -23,6 +23,10 @@ struct PredictorInfo {
   Precision precision = Precision::Float32;  // resolved (never Auto)
 };
 
+struct CheckpointMeta;
+// What a checkpoint's meta.json says about the predictor loaded from `checkpointDir`.
+PredictorInfo infoFromMeta(const CheckpointMeta& meta, const std::string& checkpointDir);
+
 class Predictor {
  public:
   virtual ~Predictor() = default;

@@ -53,12 +53,7 @@ Result<std::unique_ptr<SimlpePredictor>> loadSimlpePredictor(const std::string& 
   std::string weightsPath = dir + "/" + meta.weightsFile;
   MOCAST_ASSIGN_OR_RETURN(auto dict, readStateDict(weightsPath));
   MOCAST_ASSIGN_OR_RETURN(auto weights, simlpeWeightsFromStateDict(dict, meta.spec, weightsPath));
-  PredictorInfo info;
-  info.name = meta.name;
-  info.spec = meta.spec;
-  info.jointSet = meta.jointSet;
-  info.fps = meta.fps;
-  info.checkpoint = checkpointDir;
+  PredictorInfo info = infoFromMeta(meta, checkpointDir);
   auto net = std::make_shared<const SimlpeNet>(weights, meta.spec.stepN);
   return std::make_unique<SimlpePredictor>(std::move(net), std::move(info));
 }

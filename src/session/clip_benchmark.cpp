@@ -55,7 +55,7 @@ class ClipScorer {
   Status addModel(std::unique_ptr<model::Predictor> p, const std::string& source);
   Status addBaselines(model::Dataset hint);
   void skipGroupsTooLong();
-  Status chooseWindows();
+  void chooseWindows();
   void scoreTrack(Group& g, size_t track);
 
   const std::string& path_;
@@ -145,8 +145,9 @@ void ClipScorer::skipGroupsTooLong() {
 }
 
 // One horizon every model covers, and prediction starts every `step` frames at which every
-// model has its observed frames and its whole forecast inside the clip.
-Status ClipScorer::chooseWindows() {
+// model has its observed frames and its whole forecast inside the clip; none (the clip
+// skipped, with the reason) when the clip is too short for that.
+void ClipScorer::chooseWindows() {
   double horizon = 1e30;
   int first = 0, last = 1 << 30;
   for (const Group& g : groups_) {
@@ -161,15 +162,18 @@ Status ClipScorer::chooseWindows() {
   if (options_.firstFrame >= 0) first = std::max(first, options_.firstFrame);
   if (options_.endFrame >= 0) last = std::min(last, options_.endFrame - score_.horizonFrames);
   score_.horizonMs = 1000.0 * score_.horizonFrames / score_.fps;
-  if (last < first)
-    return makeError(path_, 0, 0,
-                     "the clip is too short to score: it needs " +
-                         std::to_string(first + score_.horizonFrames) + " frames",
-                     "score longer clips");
+  if (last < first) {
+    score_.skipped = "the clip is too short to score: it needs " +
+                     std::to_string(first + score_.horizonFrames) + " frames";
+    for (ClipModelScore& m : score_.models) {
+      m.meanMm = m.lastMm = m.zeroVelocityMm = m.constantVelocityMm = std::nan("");
+      if (m.skipped.empty()) m.skipped = score_.skipped;
+    }
+    return;
+  }
   score_.step = std::max(1, (last - first) / std::max(1, options_.minWindows - 1));
   for (int p = first; p <= last; p += score_.step) starts_.push_back(p);
   score_.windows = int(starts_.size());
-  return okStatus();
 }
 
 void ClipScorer::scoreTrack(Group& g, size_t track) {
@@ -200,7 +204,8 @@ Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints) {
   score_.clip = path_;
   MOCAST_TRY(openGroups(checkpoints, datasetHint(clip.format)));
   skipGroupsTooLong();
-  MOCAST_TRY(chooseWindows());
+  chooseWindows();
+  if (!score_.skipped.empty()) return score_;
   for (Group& g : groups_)
     for (size_t t = 0; !g.skipped && t < g.session->tracks().size(); ++t) scoreTrack(g, t);
   for (Group& g : groups_)

@@ -39,6 +39,8 @@ struct ClipScore {
   double horizonMs = 0.0;              // the horizon every model covers, in real milliseconds
   int horizonFrames = 0;               // the same in the clip's frames
   std::vector<ClipModelScore> models;  // checkpoints in the given order, then the baselines
+  // Why no model was scored ("" when some were): the clip is shorter than every model's window.
+  std::string skipped;
 };
 
 struct ClipBenchmarkOptions {

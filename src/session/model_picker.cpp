@@ -1,6 +1,7 @@
 // Picking a model for a clip (see model_picker.h).
 #include "session/model_picker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -49,10 +50,31 @@ std::vector<std::string> fitting(const motion::Clip& clip, const std::vector<std
   return out;
 }
 
+// The candidate with the lowest error on the past, and why.
+ModelChoice bestOnPast(const ClipScore& score, int before, size_t candidates) {
+  const ClipModelScore* best = nullptr;
+  double bestBaseline = 1e30;
+  for (const ClipModelScore& m : score.models) {
+    if (!m.skipped.empty()) continue;
+    if (m.baseline) {
+      bestBaseline = std::min(bestBaseline, m.meanMm);
+      continue;
+    }
+    if (!best || m.meanMm < best->meanMm) best = &m;
+  }
+  std::string why = "on " + std::to_string(score.windows) + " windows of the clip before frame " +
+                    std::to_string(before) + " it forecast " + millimetres(best->meanMm) +
+                    " over " + std::to_string(int(std::lround(score.horizonMs))) +
+                    " ms, the lowest of the " + std::to_string(candidates) +
+                    " models (the better baseline: " + millimetres(bestBaseline) + ")";
+  for (const std::string& w : best->fit.warnings) why += "; " + w;
+  return ModelChoice{best->source, best->model, why};
+}
+
 }  // namespace
 
-Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& all,
-                              int before, const ClipBenchmarkOptions& options) {
+Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std::string>& all,
+                                  int before, const ClipBenchmarkOptions& options) {
   MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path, options.load));
   const std::vector<std::string> candidates = fitting(clip, all);
   if (candidates.empty())
@@ -61,30 +83,26 @@ Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::st
   ClipBenchmarkOptions past = options;
   past.endFrame = before >= 0 ? before : clip.frameCount / 2;
   past.minWindows = 10;
-  auto score = scoreClip(path, candidates, past);
-  if (!score) {  // too short a past: judge by rate over the whole clip
-    past.endFrame = -1;
-    MOCAST_ASSIGN_OR_RETURN(auto whole, scoreClip(path, candidates, options));
-    return byRate(whole);
-  }
-  if (score->windows < kMinPastWindows) return byRate(*score);
-  const ClipModelScore* best = nullptr;
-  double bestBaseline = 1e30;
-  for (const ClipModelScore& m : score->models) {
-    if (!m.skipped.empty()) continue;
-    if (m.baseline) {
-      bestBaseline = std::min(bestBaseline, m.meanMm);
-      continue;
-    }
-    if (!best || m.meanMm < best->meanMm) best = &m;
-  }
-  std::string why = "on " + std::to_string(score->windows) + " windows of the clip before frame " +
-                    std::to_string(past.endFrame) + " it forecast " + millimetres(best->meanMm) +
-                    " over " + std::to_string(int(std::lround(score->horizonMs))) +
-                    " ms, the lowest of the " + std::to_string(candidates.size()) +
-                    " models (the better baseline: " + millimetres(bestBaseline) + ")";
-  for (const std::string& w : best->fit.warnings) why += "; " + w;
-  return ModelChoice{best->source, best->model, why};
+  MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreClip(path, candidates, past));
+  PastJudgement judged{std::move(score), std::nullopt};
+  if (judged.past.skipped.empty() && judged.past.windows >= kMinPastWindows)
+    judged.choice = bestOnPast(judged.past, past.endFrame, candidates.size());
+  return judged;
+}
+
+Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& all,
+                              int before, const ClipBenchmarkOptions& options) {
+  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(path, all, before, options));
+  if (judged.choice) return *judged.choice;
+  // Too little past: judge by rate, on the models the whole clip can feed.
+  std::vector<std::string> candidates;
+  for (const ClipModelScore& m : judged.past.models)
+    if (!m.baseline) candidates.push_back(m.source);
+  MOCAST_ASSIGN_OR_RETURN(ClipScore whole, scoreClip(path, candidates, options));
+  if (!whole.skipped.empty())
+    return makeError(path, 0, 0, whole.skipped + " by any committed model",
+                     "forecast a longer clip");
+  return byRate(whole);
 }
 
 }  // namespace mocast::app

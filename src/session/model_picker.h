@@ -4,6 +4,7 @@
 // training rate is nearest the clip's. The choice says why (docs/viewer.md §3.7).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,18 @@ struct ModelChoice {
   std::string why;  // one sentence for the user
 };
 
+// The candidates scored on the frames before `before` (a clip frame; -1: the first half of the
+// clip), and the choice, or none where that past has too few windows to judge on.
+struct PastJudgement {
+  ClipScore past;
+  std::optional<ModelChoice> choice;
+};
+Result<PastJudgement> judgeOnPast(const std::string& path,
+                                  const std::vector<std::string>& candidates, int before,
+                                  const ClipBenchmarkOptions& options = {});
+
 // Picks among `candidates` for the clip at `path`, judging on the frames before `before` (a clip
-// frame; -1: the first half of the clip).
+// frame; -1: the first half of the clip); with too little past, by rate.
 Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& candidates,
                               int before, const ClipBenchmarkOptions& options = {});
 

@@ -35,15 +35,8 @@ add_test(NAME app_session_cache COMMAND test_session_cache)
 set_tests_properties(app_session_cache PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
 
 # The viewer's forecasts with one thread per model, through the plugin, against one thread.
-add_executable(test_parallel_forecasts test_parallel_forecasts.cpp)
-target_link_libraries(test_parallel_forecasts PRIVATE mocast_session GTest::gtest_main)
-mocast_test_target(test_parallel_forecasts)
-add_dependencies(test_parallel_forecasts mocast)
-if(MOCAST_WITH_TORCH)
-  add_dependencies(test_parallel_forecasts mocast_model)
-  add_test(NAME app_parallel_forecasts COMMAND test_parallel_forecasts)
-  set_tests_properties(app_parallel_forecasts PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
-endif()
+mocast_plugin_test(app_parallel_forecasts test_parallel_forecasts.cpp LINK mocast_session
+                   TIMEOUT 600 ENV ${MOCAST_TEST_ENV})
 
 # The clip benchmark's baselines on a real clip against errors from FK alone: in process, no plugin.
 add_executable(test_clip_benchmark test_clip_benchmark.cpp)
@@ -54,12 +47,5 @@ set_tests_properties(app_clip_benchmark PROPERTIES ENVIRONMENT "${MOCAST_TEST_EN
 
 # Models of different input lengths (LearnTraj, Dense-GCN, siMLPe) in one session, through the
 # plugin.
-add_executable(test_mixed_inputs test_mixed_inputs.cpp)
-target_link_libraries(test_mixed_inputs PRIVATE mocast_session GTest::gtest_main)
-mocast_test_target(test_mixed_inputs)
-add_dependencies(test_mixed_inputs mocast)
-if(MOCAST_WITH_TORCH)
-  add_dependencies(test_mixed_inputs mocast_model)
-  add_test(NAME app_mixed_inputs COMMAND test_mixed_inputs)
-  set_tests_properties(app_mixed_inputs PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
-endif()
+mocast_plugin_test(app_mixed_inputs test_mixed_inputs.cpp LINK mocast_session TIMEOUT 600
+                   ENV ${MOCAST_TEST_ENV})

@@ -12,12 +12,5 @@ mocast_discover_tests(test_render PREFIX "render." TIMEOUT 600 ENV ${MOCAST_GL_E
 
 # The viewer picking a model for a clip given alone: the window under Xvfb, and the picker in
 # process through the model plugin. Its own test so that it can run alone: ctest -R gui_pick.
-add_executable(test_gui_pick test_gui_pick.cpp)
-target_link_libraries(test_gui_pick PRIVATE mocast_viewer GTest::gtest_main)
-mocast_test_target(test_gui_pick)
-add_dependencies(test_gui_pick mocast)
-if(MOCAST_WITH_TORCH)
-  add_dependencies(test_gui_pick mocast_model)
-  add_test(NAME render_gui_pick COMMAND test_gui_pick)
-  set_tests_properties(render_gui_pick PROPERTIES ENVIRONMENT "${MOCAST_GL_ENV}" TIMEOUT 600)
-endif()
+mocast_plugin_test(render_gui_pick test_gui_pick.cpp LINK mocast_viewer TIMEOUT 600
+                   ENV ${MOCAST_GL_ENV})
