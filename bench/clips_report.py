@@ -9,6 +9,7 @@ accuracy, not speed: no peer runs beside it; its baselines are zero and constant
 """
 import argparse
 import json
+import os
 import subprocess
 import sys
 
@@ -24,7 +25,9 @@ def run(mocast, folders, pick):
 def best_rows(scored):
     rows = []
     for clip in scored["clips"]:
-        models = [m for m in clip["models"] if not m["baseline"]]
+        models = [m for m in clip["models"] if not m["baseline"] and m["mean_mm"] is not None]
+        if not models:
+            continue
         best = min(models, key=lambda m: m["mean_mm"])
         rows.append({"clip": clip["clip"], "fps": clip["fps"], "windows": clip["windows"],
                      "horizon_ms": clip["horizon_ms"], "best_model": best["model"],
@@ -33,11 +36,12 @@ def best_rows(scored):
     return rows
 
 
-def summary(picked):
+def summary(all_picked):
+    picked = [p for p in all_picked if "skipped" not in p]
     n = len(picked)
     mean = lambda key: sum(p[key] for p in picked) / max(n, 1)
     better = [min(p["zero_velocity_mm"], p["constant_velocity_mm"]) for p in picked]
-    return {"clips": n, "picked_mm": mean("mean_mm"), "zero_velocity_mm": mean("zero_velocity_mm"),
+    return {"clips": n, "skipped": len(all_picked) - n, "picked_mm": mean("mean_mm"), "zero_velocity_mm": mean("zero_velocity_mm"),
             "constant_velocity_mm": mean("constant_velocity_mm"),
             "better_baseline_per_clip_mm": sum(better) / max(n, 1),
             "beats_both": sum(p["beats_both"] for p in picked),
@@ -53,19 +57,23 @@ def main():
     a = ap.parse_args()
     scored, picked = run(a.mocast, a.folders, False), run(a.mocast, a.folders, True)["picked"]
     s = summary(picked)
+    per_folder = {f: summary([p for p in picked if os.path.dirname(p["clip"]) == f.rstrip("/")])
+                  for f in a.folders}
     report = {"area": "clips", "command": "scripts/bench clips", "folders": a.folders,
-              "summary": s, "picked": picked, "best_committed_per_clip": best_rows(scored),
+              "summary": s, "per_folder": per_folder, "picked": picked, "best_committed_per_clip": best_rows(scored),
               "all": scored}
     with open(a.out + ".tmp", "w") as f:
         json.dump(report, f, indent=1)
-    import os
     os.replace(a.out + ".tmp", a.out)
-    print(f"| clips | picked | zero-velocity | constant velocity | pick beats both |")
-    print(f"|---|---|---|---|---|")
-    print(f"| {s['clips']} | {s['picked_mm']:.1f} mm | {s['zero_velocity_mm']:.1f} mm | "
-          f"{s['constant_velocity_mm']:.1f} mm | {s['beats_both']} of {s['clips']} |")
-    print(f"improvement on the better baseline's mean: {100 * s['improvement_on_better_mean_baseline']:.1f}%")
-    failing = [p for p in picked if not p["beats_both"]]
+    print("| clips | scored (skipped) | picked | zero-velocity | constant velocity | pick beats both "
+          "| better than the better baseline's mean |")
+    print("|---|---|---|---|---|---|---|")
+    for name, t in list(per_folder.items()) + [("all", s)]:
+        print(f"| {name} | {t['clips']} ({t['skipped']}) | {t['picked_mm']:.1f} mm | "
+              f"{t['zero_velocity_mm']:.1f} mm | {t['constant_velocity_mm']:.1f} mm | "
+              f"{t['beats_both']} of {t['clips']} | "
+              f"{100 * t['improvement_on_better_mean_baseline']:.1f}% |")
+    failing = [p for p in picked if "skipped" not in p and not p["beats_both"]]
     for p in failing:
         print(f"  no better than a baseline: {p['clip']} ({p['picked']} {p['mean_mm']:.1f} mm; "
               f"zero {p['zero_velocity_mm']:.1f}, constant {p['constant_velocity_mm']:.1f})")

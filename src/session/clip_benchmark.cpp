@@ -57,6 +57,7 @@ class ClipScorer {
   void skipGroupsTooLong();
   void chooseWindows();
   void scoreTrack(Group& g, size_t track);
+  void dropRepeatedBaselines();
 
   const std::string& path_;
   const ClipBenchmarkOptions& options_;
@@ -214,7 +215,27 @@ Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints) {
       score_.models[row].zeroVelocityMm = score_.models[g.rows[g.zeroVelocity]].meanMm;
       score_.models[row].constantVelocityMm = score_.models[g.rows[g.constantVelocity]].meanMm;
     }
+  dropRepeatedBaselines();
   return score_;
+}
+
+// Groups of one joint set (models of different input lengths) score the same windows, so their
+// baselines' rows are the same: one row per baseline and joint set stays, a scored one if any.
+void ClipScorer::dropRepeatedBaselines() {
+  std::vector<ClipModelScore> kept;
+  std::map<std::string, size_t> baselineRow;  // joint set + baseline → row in `kept`
+  for (ClipModelScore& m : score_.models) {
+    if (!m.baseline) {
+      kept.push_back(std::move(m));
+      continue;
+    }
+    auto [it, isNew] = baselineRow.emplace(m.jointSet + "/" + m.source, kept.size());
+    if (isNew)
+      kept.push_back(std::move(m));
+    else if (!kept[it->second].skipped.empty() && m.skipped.empty())
+      kept[it->second] = std::move(m);
+  }
+  score_.models = std::move(kept);
 }
 
 }  // namespace
