@@ -36,6 +36,14 @@ def best_rows(scored):
     return rows
 
 
+def compact(scored):
+    """Every clip's rows, without the fit details that repeat per clip."""
+    keep = ("model", "joint_set", "baseline", "mean_mm", "last_mm", "resampling", "skipped")
+    return [{"clip": c["clip"], "fps": c["fps"], "windows": c["windows"],
+             "horizon_ms": c["horizon_ms"], "skipped": c["skipped"],
+             "models": [{k: m[k] for k in keep} for m in c["models"]]} for c in scored["clips"]]
+
+
 def summary(all_picked):
     picked = [p for p in all_picked if "skipped" not in p]
     n = len(picked)
@@ -61,7 +69,7 @@ def main():
                   for f in a.folders}
     report = {"area": "clips", "command": "scripts/bench clips", "folders": a.folders,
               "summary": s, "per_folder": per_folder, "picked": picked, "best_committed_per_clip": best_rows(scored),
-              "all": scored}
+              "all": compact(scored)}
     with open(a.out + ".tmp", "w") as f:
         json.dump(report, f, indent=1)
     os.replace(a.out + ".tmp", a.out)
