@@ -73,10 +73,6 @@ nlohmann::json scoreJson(const ClipScore& s) {
           {"skipped", s.skipped}};
 }
 
-bool beatsBaselines(const ClipModelScore& m) {
-  return m.meanMm < m.zeroVelocityMm && m.meanMm < m.constantVelocityMm;
-}
-
 // --pick: the choice on the clip's first half, its score on the second half; or why the clip was
 // skipped (too short to pick on or to score).
 struct PickedScore {
@@ -116,7 +112,7 @@ nlohmann::json pickedJson(const PickedScore& p) {
           {"mean_mm", m.meanMm},
           {"zero_velocity_mm", m.zeroVelocityMm},
           {"constant_velocity_mm", m.constantVelocityMm},
-          {"beats_both", beatsBaselines(m)}};
+          {"beats_both", m.beatsBaselines()}};
 }
 
 void printPicked(const PickedScore& p) {
@@ -127,7 +123,7 @@ void printPicked(const PickedScore& p) {
   const ClipModelScore& m = p.score.models.front();
   std::printf("%-60s %-22s %7.1f mm  zero-vel %7.1f  const-vel %7.1f%s\n", p.clip.c_str(),
               m.model.c_str(), m.meanMm, m.zeroVelocityMm, m.constantVelocityMm,
-              beatsBaselines(m) ? "" : "  (no better than a baseline)");
+              m.beatsBaselines() ? "" : "  (no better than a baseline)");
 }
 
 // The picked models' mean over the clips scored against the baselines'.
@@ -138,7 +134,7 @@ void printPickedSummary(const std::vector<PickedScore>& picks) {
     if (!p.skipped.empty()) continue;
     const ClipModelScore& m = p.score.models.front();
     model += m.meanMm, zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
-    beats += beatsBaselines(m), ++scored;
+    beats += m.beatsBaselines(), ++scored;
   }
   const double n = std::max(1, scored);
   std::printf(
@@ -166,7 +162,7 @@ void printScore(const ClipScore& s) {
     }
     std::printf("%9.1f %9.1f %9.1f %9.1f%s\n", m.meanMm, m.lastMm, m.zeroVelocityMm,
                 m.constantVelocityMm,
-                m.baseline || beatsBaselines(m) ? "" : "  (no better than a baseline)");
+                m.baseline || m.beatsBaselines() ? "" : "  (no better than a baseline)");
   }
 }
 
@@ -184,7 +180,7 @@ void printSummary(const std::vector<ClipScore>& scores) {
       if (!sums.count(key)) order.push_back(key);
       Sum& sum = sums[key];
       if (std::isnan(m.meanMm)) continue;
-      sum.mean += m.meanMm, ++sum.clips, sum.beats += beatsBaselines(m);
+      sum.mean += m.meanMm, ++sum.clips, sum.beats += m.beatsBaselines();
     }
   std::printf(
       "\nover %zu clips: mean MPJPE over the horizon, and clips where the model beats "

@@ -3,7 +3,7 @@
 # mocast's own files are, the demo. No GL, no ImGui, no CLI11.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mocast_session STATIC
-  baseline_verdict.cpp
+  clip_check.cpp
   clip_benchmark.cpp
   demo.cpp
   joint_maps.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -243,6 +244,17 @@ void ClipScorer::dropRepeatedBaselines() {
 Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
                             const ClipBenchmarkOptions& options) {
   return ClipScorer(path, options).run(checkpoints);
+}
+
+std::string baselineWarning(const ClipScore& score, const ClipModelScore& m) {
+  if (m.baseline || !m.skipped.empty() || m.beatsBaselines()) return "";
+  const bool zero = m.zeroVelocityMm <= m.constantVelocityMm;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "no better than %s on this clip: %.1f mm against %.1f over %.0f ms (%d windows)",
+                zero ? "zero velocity" : "constant velocity", m.meanMm,
+                zero ? m.zeroVelocityMm : m.constantVelocityMm, score.horizonMs, score.windows);
+  return text;
 }
 
 std::vector<std::string> committedCheckpoints() {

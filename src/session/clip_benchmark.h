@@ -29,6 +29,8 @@ struct ClipModelScore {
   // Why the model was not scored ("" when it was): it observes more frames than the clip has
   // before its last window. Its errors are then NaN.
   std::string skipped;
+
+  bool beatsBaselines() const { return meanMm < zeroVelocityMm && meanMm < constantVelocityMm; }
 };
 
 struct ClipScore {
@@ -55,6 +57,10 @@ struct ClipBenchmarkOptions {
 // Scores `checkpoints` (folders; built-in baselines are always added) on the clip at `path`.
 Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
                             const ClipBenchmarkOptions& options = {});
+
+// "no better than constant velocity on this clip: 45.8 mm against 41.8 over 400 ms (20 windows)"
+// for a scored model that does not beat both baselines; "" otherwise.
+std::string baselineWarning(const ClipScore& score, const ClipModelScore& model);
 
 // The committed checkpoints (assets/checkpoints/*, one level deep), sorted.
 std::vector<std::string> committedCheckpoints();

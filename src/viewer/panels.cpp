@@ -30,6 +30,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Text that asks for the user's attention: a poor fit, a model that loses to a baseline, units.
+const ImVec4 kWarning(1.0f, 0.75f, 0.3f, 1.0f);
+void warningText(const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, kWarning);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
 // The docked panels draw no background of their own: it is a flat fill (flat_fills.h).
 constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
@@ -317,10 +325,34 @@ struct ViewerPanels {
         if (ImGui::Selectable(axis, up == axis)) up = axis, changed = true;
       ImGui::EndCombo();
     }
-    if (c.units.unusualHeight && !c.units.overridden)
-      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "check the units:");
+    if (c.units.unusualHeight && !c.units.overridden) warningText("check the units:");
     ImGui::TextWrapped("%s", c.units.reason.c_str());
     if (changed) v.setClipUnits(units, up);
+  }
+
+  // The track's fit and its score beside both baselines, as `mocast eval --clips` gives them; a
+  // model that loses to a baseline, and a poor fit, in the warning colour.
+  static void clipVerdict(const ClipScore& score, const Track& t) {
+    for (const ClipModelScore& m : score.models) {
+      if (m.source != t.source || m.baseline) continue;
+      ImGui::TextWrapped(
+          "frames at %g Hz, the clip at %g Hz (resampled %.2fx); %d of %d joints "
+          "placed, %d synthesized",
+          m.fit.modelFps, m.fit.clipFps, m.fit.resampling, m.fit.covered, m.fit.required,
+          m.fit.synthesized);
+      for (const std::string& w : m.fit.warnings) warningText(w);
+      if (!m.skipped.empty()) {
+        ImGui::TextWrapped("not scored against the baselines: %s", m.skipped.c_str());
+      } else if (std::string w = baselineWarning(score, m); !w.empty()) {
+        warningText(w);
+      } else {
+        ImGui::TextWrapped(
+            "beats both baselines on this clip: %.1f mm against %.1f (zero "
+            "velocity) and %.1f (constant velocity) over %.0f ms",
+            m.meanMm, m.zeroVelocityMm, m.constantVelocityMm, score.horizonMs);
+      }
+      return;
+    }
   }
 
   static void info(Viewer& v) {
@@ -369,6 +401,7 @@ struct ViewerPanels {
       for (const auto& w : c.warnings) ImGui::TextWrapped("line %d: %s", w.line, w.what.c_str());
       ImGui::TreePop();
     }
+    const std::optional<ClipScore> score = v.clipCheck().result();
     for (const Track& t : s.tracks()) {
       const auto& info = t.predictor->info();
       ImGui::Spacing();
@@ -384,6 +417,7 @@ struct ViewerPanels {
       for (float e : rolling)
         if (std::isfinite(e)) sum += e, ++n;
       if (n) ImGui::Text("mean error over this clip: %.1f mm (%d windows)", sum / n, n);
+      if (score) clipVerdict(*score, t);
     }
   }
 

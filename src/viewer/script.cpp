@@ -39,6 +39,21 @@ std::string clipUnits(const Viewer& v) {
 std::string clipUp(const Viewer& v) {
   return v.session().hasClip() ? std::string(motion::upAxisName(v.session().clip().up)) : "";
 }
+// The model panel's verdicts, as the clip check left them.
+nlohmann::json clipCheckJson(const Viewer& v) {
+  nlohmann::json rows = nlohmann::json::array();
+  const std::optional<ClipScore> score = v.clipCheck().result();
+  if (!score) return rows;
+  for (const ClipModelScore& m : score->models)
+    if (!m.baseline)
+      rows.push_back({{"source", m.source},
+                      {"mean_mm", m.meanMm},
+                      {"zero_velocity_mm", m.zeroVelocityMm},
+                      {"constant_velocity_mm", m.constantVelocityMm},
+                      {"warning", baselineWarning(*score, m)},
+                      {"fit_warnings", m.fit.warnings}});
+  return rows;
+}
 std::vector<std::string> trackSources(const Viewer& v) {
   std::vector<std::string> out;
   for (const Track& t : v.session().tracks()) out.push_back(t.source);
@@ -142,6 +157,8 @@ bool ViewerScript::waitStepHolds(Viewer& viewer, const nlohmann::json& s,
   }
   if (s.contains("wait_forecasts"))
     return stillWaiting(viewer.forecastProgress().finished(), 900, "the forecasts", where);
+  if (s.contains("wait_clip_check"))
+    return stillWaiting(!viewer.clipCheck().running(), 300, "the clip check", where);
   return false;
 }
 
@@ -304,6 +321,7 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"tracks", viewer.session().tracks().size()},
         {"track_sources", trackSources(viewer)},
         {"picked", viewer.state().picked},
+        {"clip_check", clipCheckJson(viewer)},
         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},
         {"horizon", viewer.session().horizon()},
         {"units", clipUnits(viewer)},

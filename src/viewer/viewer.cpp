@@ -529,8 +529,23 @@ ForecastWorkers Viewer::forecastWorkers() const {
   return workers;
 }
 
+// The model panel's verdicts: the clip's checkpoints against both baselines, as `mocast eval
+// --clips` scores them, in the background (docs/viewer.md §3.7).
+void Viewer::checkClip() {
+  std::vector<std::string> checkpoints;
+  for (const Track& t : session_.tracks())
+    if (!t.predictor->info().checkpoint.empty()) checkpoints.push_back(t.source);
+  if (!session_.hasClip()) checkpoints.clear();
+  ClipBenchmarkOptions o;
+  o.mapping = options_.mapping;
+  o.precision = options_.precision;
+  if (session_.hasClip()) o.load = loadOptionsFor(session_.clip().path);
+  clipCheck_.start(session_.hasClip() ? session_.clip().path : "", checkpoints, o);
+}
+
 void Viewer::restartForecasts() {
   stopForecasts();
+  checkClip();
   if (!session_.hasClip() || session_.tracks().empty()) return;
   forecastDone_ = 0;
   forecastTotal_ = (session_.lastStart() + 1) * int(session_.tracks().size());

@@ -23,6 +23,7 @@
 #include "render/renderer.h"
 #include "render/window_context.h"
 #include "scene/scene_builder.h"
+#include "session/clip_check.h"
 #include "session/session.h"
 #include "viewer/export_dialog.h"
 #include "viewer/plot_texture.h"
@@ -95,6 +96,7 @@ class Viewer {
   ForecastProgress forecastProgress() const { return {forecastDone_, forecastTotal_}; }
   const render::OrbitCamera& camera() const { return camera_; }
   PlotTexture& rollingPlot() { return rollingPlotTexture_; }  // the error-over-the-clip series
+  const ClipCheck& clipCheck() const { return clipCheck_; }   // the models against the baselines
 
  private:
   void frame(double dt);
@@ -106,6 +108,7 @@ class Viewer {
   void matchFontFilter();
   void adoptLoadedModels();
   void restartForecasts();
+  void checkClip();
   ForecastWorkers forecastWorkers() const;  // how restartForecasts spreads the models
   void stopForecasts();
   void loadCheckpointAsync(const std::string& path);
@@ -142,6 +145,9 @@ class Viewer {
   std::thread forecaster_;
   std::atomic<bool> cancelForecasts_{false};
   std::atomic<int> forecastDone_{0}, forecastTotal_{0};
+
+  // The open clip scored against the baselines, in the background (checkClip).
+  ClipCheck clipCheck_;
 
   // The export behind the Export dialog.
   ExportForm exportForm_;

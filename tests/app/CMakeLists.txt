@@ -49,7 +49,3 @@ set_tests_properties(app_clip_benchmark PROPERTIES ENVIRONMENT "${MOCAST_TEST_EN
 # plugin.
 mocast_plugin_test(app_mixed_inputs test_mixed_inputs.cpp LINK mocast_session TIMEOUT 600
                    ENV ${MOCAST_TEST_ENV})
-
-# The flag for a model that loses to a baseline over a clip, through the plugin.
-mocast_plugin_test(app_baseline_verdict test_baseline_verdict.cpp LINK mocast_session TIMEOUT 600
-                   ENV ${MOCAST_TEST_ENV})

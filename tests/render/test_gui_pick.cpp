@@ -1,6 +1,7 @@
-// `mocast view CLIP` with no model named, under Xvfb: the viewer picks the committed model that
-// forecast the clip's first half best (the same choice as `mocast predict` makes, computed here in
-// process with the picker on the clip's first half), shows it, and says why.
+// Which model fits a clip, in the window under Xvfb. `mocast view CLIP` with no model named picks
+// the committed model that forecast the clip's first half best (the same choice as `mocast
+// predict` makes, computed here in process), shows it, and says why. A model that loses to a
+// baseline over the clip is flagged, with the numbers `mocast eval --clips` gives.
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -36,6 +37,44 @@ TEST(ViewerPick, AClipWithNoModelGetsThePickedModelAndTheReason) {
   const std::string picked = r["state"]["picked"];
   EXPECT_EQ(picked.rfind("picked " + expected->name + ": ", 0), 0u) << picked;
   EXPECT_NE(picked.find("windows of the clip before frame"), std::string::npos) << picked;
+}
+
+// The CMU LearnTraj on a 25 Hz DAZ running clip: resampled 2.4x up, and far behind constant
+// velocity over the clip.
+TEST(ViewerPick, FlagsAModelThatLosesToABaseline) {
+  const char* display = std::getenv("DISPLAY");
+  ASSERT_TRUE(display && *display) << "the viewer test needs a display: run it under xvfb-run -a";
+  const std::string scratch = testing::scratchDir("gui-verdict");
+  const std::string clip = testing::sharedData() + "/bvh/cmu_49_04_run_leap_daz165.bvh";
+  const std::string ltd =
+      testing::envOr("MOCAST_HOME", testing::sourceDir()) + "/assets/checkpoints/ltd-cmu-3d-10-25";
+  testing::ViewerRun run;
+  run.extraArgs = "'" + clip + "' '" + ltd + "'";
+  nlohmann::json r = testing::runViewerScript(
+      R"({"steps": [{"wait_models": true}, {"frames": 2}, {"wait_clip_check": true},
+                    {"frames": 2}, {"expect": {"tracks": 1}}]})",
+      scratch, run);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
+  EXPECT_EQ(r["state"]["picked"], "") << "a model was named: nothing is picked";
+
+  testing::useBuiltModelPlugin();
+  app::ClipBenchmarkOptions asTheViewer;
+  asTheViewer.precision = model::Precision::Auto;  // the viewer's default arithmetic
+  auto expected = app::scoreClip(clip, {ltd}, asTheViewer);
+  ASSERT_TRUE(expected.ok()) << expected.error().format();
+  const nlohmann::json& rows = r["state"]["clip_check"];
+  ASSERT_EQ(rows.size(), 1u) << r.dump(1);
+  EXPECT_NEAR(rows[0]["mean_mm"].get<double>(), expected->models[0].meanMm, 1e-6);
+  EXPECT_NEAR(rows[0]["constant_velocity_mm"].get<double>(), expected->models[0].constantVelocityMm,
+              1e-6);
+  EXPECT_LT(rows[0]["constant_velocity_mm"].get<double>(), 0.75 * rows[0]["mean_mm"].get<double>());
+  const std::string warning = rows[0]["warning"];
+  EXPECT_EQ(warning.rfind("no better than constant velocity on this clip", 0), 0u) << warning;
+  ASSERT_FALSE(rows[0]["fit_warnings"].empty());
+  EXPECT_NE(rows[0]["fit_warnings"][0].get<std::string>().find("resampled 2.4x up from 25 Hz"),
+            std::string::npos)
+      << rows[0]["fit_warnings"].dump();
 }
 
 }  // namespace
