@@ -10,6 +10,7 @@
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
 #include "motion/load.h"
+#include "motion/structure_map.h"
 #include "session/joint_maps.h"
 
 namespace mocast::app {
@@ -169,11 +170,12 @@ int runInfo(const InfoOptions& o) {
       std::printf("\n%s is a dataset clip: no joint map is needed\n", o.file.c_str());
     return 0;
   }
-  // --map NAME names one map (of one joint set); a bare --map shows the detected map of each set.
+  // --map NAME names one map (of one joint set); --map structure binds every set by structure; a
+  // bare --map shows the detected map of each set.
   std::vector<motion::MapBinding> bindings;
   for (const std::string& name : motion::jointSetNames()) {
     const motion::JointSet set = *motion::findJointSet(name);
-    if (!o.clip.map.empty()) {
+    if (!o.clip.map.empty() && o.clip.map != motion::kStructureMapName) {
       auto maps = shippedJointMaps();
       if (!maps) return reportError(maps.error());
       bool ofThisSet = false;
@@ -187,7 +189,7 @@ int runInfo(const InfoOptions& o) {
   }
   if (bindings.empty())
     return reportError(usageError("no joint map named '" + o.clip.map + "'",
-                                  "see configs/jointmaps for the names"));
+                                  "see configs/jointmaps for the names, or ask for 'structure'"));
   if (o.json) {
     nlohmann::json j = infoJson(*clip), maps = nlohmann::json::object();
     for (const motion::MapBinding& b : bindings) maps[b.set.name] = mappingJson(*clip, b);

@@ -18,6 +18,7 @@
 #include <imgui_stdlib.h>
 
 #include "model/model_spec.h"
+#include "motion/structure_map.h"
 #include "render/overlay.h"
 #include "viewer/commands.h"
 #include "viewer/flat_fills.h"
@@ -355,6 +356,17 @@ struct ViewerPanels {
     }
   }
 
+  // The model joints a structure binding placed where the skeleton has none (docs/viewer.md
+  // §3.6): they are drawn and fed to the models but left out of the error.
+  static void synthesizedJoints(const motion::MapBinding& b) {
+    const int count = int(std::count(b.synthesized.begin(), b.synthesized.end(), true));
+    const std::string names = motion::synthesizedNames(b);
+    if (count > 0 && ImGui::TreeNode("synthesized", "%d joints synthesized (not scored)", count)) {
+      ImGui::TextWrapped("%s", names.c_str());
+      ImGui::TreePop();
+    }
+  }
+
   static void info(Viewer& v) {
     Session& s = v.session();
     ImGui::Spacing();
@@ -394,6 +406,7 @@ struct ViewerPanels {
         ImGui::TextWrapped("%s", names.c_str());
         ImGui::TreePop();
       }
+      synthesizedJoints(b);
     } else if (c.format == motion::Format::Bvh) {
       ImGui::TextDisabled("joint map: picked when a model is added");
     }

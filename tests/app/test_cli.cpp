@@ -356,6 +356,20 @@ TEST(CliJointMaps, InfoMapNamesTheDetectedMapOfEachSet) {
   EXPECT_NE(text.out.find("joint map for h36m-22: asf-h36m-22"), std::string::npos) << text.out;
 }
 
+// --map structure asks for the binding by structure even where a shipped map covers the clip: it
+// finds the same leg joints the shipped map names, and marks the finger tips it synthesized.
+TEST(CliJointMaps, InfoMapStructureBindsEverySetByStructure) {
+  json j = parseJson(
+      mocast("info " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --map structure --json"));
+  ASSERT_TRUE(j.contains("joint_maps")) << j.dump();
+  for (const char* set : {"h36m-22", "cmu-25"}) {
+    EXPECT_EQ(j["joint_maps"][set]["map"], std::string("structure-") + set);
+    EXPECT_TRUE(j["joint_maps"][set]["by_structure"].get<bool>());
+    EXPECT_EQ(j["joint_maps"][set]["targets"]["LeftLeg"], "LowerLeg_L");
+    EXPECT_FALSE(j["joint_maps"][set]["synthesized"].empty());
+  }
+}
+
 // A skeleton no shipped map covers is bound by its structure (docs/viewer.md §3.6) and predicted;
 // a map forced with --map still names the joints it cannot find.
 TEST(CliJointMaps, ClipNoShippedMapCoversIsBoundByStructure) {
