@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   session.computeAll();  // forecasts are not part of a frame's cost here
 
   app::ViewSettings settings;
-  app::frameCamera(session, settings.camera);
+  // Follow mode (the default) fits each frame to its window, as the viewer does.
   const int outN = session.outputN(), lastStart = session.lastStart();
   for (auto [w, h] : sizes) {
     auto target = app::OffscreenFrames::create(w, h);

@@ -107,6 +107,23 @@ def main():
              problems=problems)
         emit(args, "resident_memory", max_rss_mb=rss, models=models, tracks=r["state"]["tracks"])
 
+        # The same with the onion skin on: each model's and the ground truth's horizon as up to
+        # 10 ghosts (scene/onion.h), so 3 models x 10 ghosts and the ground truth's besides.
+        onion_steps = steps[:-2] + [{"command": "toggle-onion"}, {"key": "Space"},
+                                    {"frames": args.frames},
+                                    {"expect": {"playing": True, "onion": True}}]
+        r, _, _, err = run_view(args, env, [args.clip], onion_steps, "gui_onion")
+        if err:
+            emit(args, "gui_frame_onion", error=err)
+            return 1
+        on_ms = r["timing"]["frame_ms"][-args.frames:]
+        on_cpu = r["timing"].get("frame_cpu_ms", [])[-args.frames:]
+        problems += r["failures"] + (["GL errors"] if r["gl_errors"] else [])
+        emit(args, "gui_frame_onion", ms_median=statistics.median(on_ms),
+             ms_mean=statistics.fmean(on_ms), ms_p90=sorted(on_ms)[int(0.9 * len(on_ms))],
+             cpu_ms_median=statistics.median(on_cpu) if on_cpu else None, frames=len(on_ms),
+             width=SIZE[0], height=SIZE[1], tracks=r["state"]["tracks"])
+
         # The same run with zero-velocity alone (the viewer holds one such track, so 2 skeletons):
         # separates what the GCN path (LibTorch plugin, its threads and batches) adds from what
         # the viewer itself uses, in frame time and RSS.

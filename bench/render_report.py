@@ -13,6 +13,7 @@ from motion_report import machine_info, read_lines, verdict, write_json  # noqa:
 
 TARGET_OFFSCREEN_FPS = 120.0  # at 640x480
 TARGET_GUI_MS = 8.0
+TARGET_GUI_ONION_MS = 12.0  # onion skin on: 3 models x 10 ghosts at 1280x720
 TARGET_START_S = 1.5
 TARGET_RSS_MB = 400.0
 
@@ -51,6 +52,8 @@ def main():
     start = [r for r in records if r["kind"] == "cold_start"]
     mem = [r for r in records if r["kind"] == "resident_memory"]
     gui_zv = [r for r in records if r["kind"] == "gui_frame_zero_velocity"]
+    gui_onion = [r for r in records if r["kind"] == "gui_frame_onion"]
+    gui_onion_ms = med(gui_onion, "ms_median")
     mem_zv = [r for r in records if r["kind"] == "resident_memory_zero_velocity"]
     gui_ms, start_s, rss = med(gui, "ms_median"), med(start, "seconds"), med(mem, "max_rss_mb")
     gui_zv_ms, rss_zv = med(gui_zv, "ms_median"), med(mem_zv, "max_rss_mb")
@@ -74,6 +77,8 @@ def main():
                           "frame (the script report's first_frame_unix_s); Xvfb already running, "
                           "the file cache warm after the first round",
             "resident_memory": "peak RSS (rusage ru_maxrss of the child) of the GUI run",
+            "gui_frame_onion": "the GUI run with the onion skin on (toggle-onion): 3 models and the "
+                               "ground truth, each horizon as up to 10 fading ghosts",
             "zero_velocity_rows": "the GUI run again with zero-velocity alone (the viewer holds "
                                   "one such track: 2 skeletons) instead of the two GCNs + "
                                   "zero-velocity; no LibTorch plugin loaded",
@@ -85,6 +90,10 @@ def main():
         "offscreen": offscreen,
         "gui_frame": {"ms_median": gui_ms, "ms_median_per_round": [r.get("ms_median") for r in gui],
                       "ms_p90_median": med(gui, "ms_p90"), "runs": gui},
+        "gui_frame_onion": {"ms_median": gui_onion_ms,
+                            "ms_median_per_round": [r.get("ms_median") for r in gui_onion],
+                            "ms_p90_median": med(gui_onion, "ms_p90"),
+                            "cpu_ms_median": med(gui_onion, "cpu_ms_median")},
         "gui_frame_zero_velocity": {"ms_median": gui_zv_ms, "ms_median_per_round": [r.get("ms_median") for r in gui_zv]},
         "resident_memory_zero_velocity": {"max_rss_mb_median": rss_zv,
                                           "max_rss_mb_per_round": [r.get("max_rss_mb") for r in mem_zv]},
@@ -95,6 +104,8 @@ def main():
             "cold_start_s": TARGET_START_S, "resident_mb": TARGET_RSS_MB,
             "offscreen_met": None if fps640 is None else fps640 >= TARGET_OFFSCREEN_FPS,
             "gui_met": None if gui_ms is None else gui_ms <= TARGET_GUI_MS,
+            "gui_onion_frame_ms": TARGET_GUI_ONION_MS,
+            "gui_onion_met": None if gui_onion_ms is None else gui_onion_ms <= TARGET_GUI_ONION_MS,
             "cold_start_met": None if start_s is None else start_s <= TARGET_START_S,
             "memory_met": None if rss is None else rss <= TARGET_RSS_MB,
         },
@@ -110,13 +121,14 @@ def main():
               + (f"   >= {TARGET_OFFSCREEN_FPS:.0f} fps" if o["size"] == "640x480" else ""))
     fmt = lambda v, s: "-".rjust(int(s.split(".")[0])) if v is None else format(v, s)
     print(f"{'GUI frame (Xvfb, 1280x720, 3 models)':<44} {fmt(gui_ms, '11.2f')} ms {'<= 8 ms':>16}")
+    print(f"{'  same, onion skin on (3 models x 10 ghosts)':<44} {fmt(gui_onion_ms, '11.2f')} ms {'<= 12 ms':>16}")
     print(f"{'  same, zero-velocity alone (2 skeletons)':<44} {fmt(gui_zv_ms, '11.2f')} ms")
     print(f"{'start to first frame (mocast view CLIP)':<44} {fmt(start_s, '12.3f')} s {'<= 1.5 s':>16}")
     print(f"{'peak resident memory (long clip, 3 models)':<44} {fmt(rss, '11.1f')} MB {'<= 400 MB':>16}")
     print(f"{'  same, zero-velocity alone (2 skeletons)':<44} {fmt(rss_zv, '11.1f')} MB")
     t = result["targets"]
     print(f"\ntargets: offscreen {verdict(t['offscreen_met'])}; GUI frame {verdict(t['gui_met'])}; "
-          f"start {verdict(t['cold_start_met'])}; memory {verdict(t['memory_met'])}")
+          f"onion {verdict(t['gui_onion_met'])}; start {verdict(t['cold_start_met'])}; memory {verdict(t['memory_met'])}")
     for e in result["errors"]:
         print(f"error: {e}", file=sys.stderr)
     write_json(args.out, result)

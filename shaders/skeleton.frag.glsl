@@ -1,12 +1,16 @@
 #version 330 core
 // Ray-casts the instance's capsule through this pixel and shades it with soft studio light: a key
 // light, a fill light, ambient and a little specular. The silhouette is anti-aliased analytically:
-// alpha is the pixel's coverage, from how far the ray passes from the capsule, in pixels.
+// alpha is the pixel's coverage, from how far the ray passes from the capsule, in pixels, times the
+// instance's own alpha (ghosts). An outline colour, where given, fills a band inside the silhouette
+// about two pixels wide (a third of the radius at most), so a heat-tinted figure keeps its legend
+// colour at its edge.
 in vec3 vWorld;
 flat in vec3 vStart;
 flat in vec3 vEnd;
 flat in float vRadius;
 flat in vec4 vColor;
+flat in vec4 vRim;
 
 uniform mat4 uViewProj;
 uniform vec3 uEye;
@@ -88,7 +92,12 @@ void main() {
   float grazing = 1.0 - max(dot(n, v), 0.0);
   float rim = grazing * grazing * grazing * 0.12;
   vec3 color = vColor.rgb * (0.32 + diffuse) + vec3(specular + rim);
-  fragColor = vec4(min(color, vec3(1.0)), coverage);
+  if (vRim.a > 0.0) {
+    float band = min(2.2 * tClosest * uPixelAngle, 0.34 * vRadius);
+    float inside = clamp((miss + band) / max(tClosest * uPixelAngle, 1e-6) + 0.5, 0.0, 1.0);
+    color = mix(color, vRim.rgb * (0.75 + 0.5 * diffuse), inside * vRim.a);
+  }
+  fragColor = vec4(min(color, vec3(1.0)), coverage * vColor.a);
 
   vec4 clip = uViewProj * vec4(surface, 1.0);
   gl_FragDepth = clamp(0.5 + 0.5 * clip.z / clip.w, 0.0, 1.0);

@@ -7,6 +7,7 @@ layout(location = 2) in vec3 iStart;
 layout(location = 3) in vec3 iEnd;
 layout(location = 4) in float iRadius;
 layout(location = 5) in vec4 iColor;
+layout(location = 6) in vec4 iRim;  // outline colour; alpha 0: none
 
 uniform mat4 uViewProj;
 uniform vec3 uEye;
@@ -17,6 +18,7 @@ flat out vec3 vStart;
 flat out vec3 vEnd;
 flat out float vRadius;
 flat out vec4 vColor;
+flat out vec4 vRim;
 
 void main() {
   vec3 axis = iEnd - iStart;
@@ -36,5 +38,6 @@ void main() {
   vEnd = iEnd;
   vRadius = iRadius;
   vColor = iColor;
+  vRim = iRim;
   gl_Position = uViewProj * vec4(vWorld, 1.0);
 }

@@ -45,6 +45,9 @@ int runExportCommand(const ExportOptions& o) {
   if (r.range == ExportRange::Window && o.horizon != 0)
     return reportError(usageError("--horizon is for --range clip",
                                   "a window export shows every step of the forecast"));
+  if (o.view.onion && r.format != ExportFormat::Gif && r.format != ExportFormat::PngSeq)
+    return reportError(usageError("--onion draws ghosts into pictures: gif and png-seq only",
+                                  "glTF and BVH carry every frame of the motion itself"));
   auto size = o.view.parsedSize();
   if (!size) return reportError(size.error());
   r.width = size->first, r.height = size->second;

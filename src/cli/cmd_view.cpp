@@ -1,5 +1,5 @@
 // `mocast view [FILES...]`: the 3D comparison viewer. With no files it opens the built-in demo
-// (a walking clip mocast generates, with the committed checkpoints). With no display it renders
+// (a committed CMU clip, with the committed checkpoints). With no display it renders
 // the demo offscreen instead and says where the images went. Also `mocast demo-clip --out FILE`.
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
 #include "render/window_context.h"
+#include "scene/framing.h"
 #include "scene/offscreen_frames.h"
 #include "scene/palette.h"
 #include "session/demo.h"
@@ -60,8 +61,8 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
   if (!frames) return reportError(frames.error());
   ViewSettings settings;
   settings.heat = false;
-  frameCamera(session, settings.camera);
-  settings.camera.distance *= 0.8f;
+  // Follow mode fits every frame to its window with a margin (scene/framing.h), as the viewer does.
+  applyCameraPreset(session, CameraPreset::ThreeQuarter, settings.camera);
   std::error_code ec;
   fs::create_directories(outDir, ec);
   for (int step = 1; step <= session.outputN(); ++step) {

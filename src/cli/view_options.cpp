@@ -5,6 +5,7 @@
 
 #include "cli/command_table.h"
 #include "cli/precision_option.h"
+#include "scene/framing.h"
 #include "scene/palette.h"
 #include "session/predictors.h"
 
@@ -23,9 +24,17 @@ void ViewOptions::addTo(CLI::App* cmd, bool startRequired) {
                 "one view per model, each with the ground truth, cameras linked");
   cmd->add_flag("--heat", heat, "tint each model's joints by their distance to the ground truth");
   cmd->add_flag("--no-legend", noLegend, "leave out the legend and the caption");
+  cmd->add_flag("--onion", onion,
+                "onion skin: the whole horizon of every sequence at once, as fading ghosts");
+  cmd->add_flag("--trails", trails, "with --onion: trails of the head, wrists and ankles");
+  cmd->add_option("--camera", cameraPreset,
+                  "a camera preset turned to the figure: " + kCameraPresetNames.choices() +
+                      " (instead of --yaw and --pitch)");
   cmd->add_option("--yaw", yaw, "camera yaw in degrees (default 30)");
   cmd->add_option("--pitch", pitch, "camera pitch in degrees (default 15)");
-  cmd->add_option("--zoom", zoom, "camera zoom factor (default 1)");
+  cmd->add_option(
+      "--zoom", zoom,
+      "camera zoom factor (default 1: the window's figures fill the frame with a margin)");
   addPrecisionOption(cmd, precision);
   clipOptions.addTo(cmd, true);
 }
@@ -43,6 +52,10 @@ Result<std::pair<int, int>> ViewOptions::parsedSize() const {
 Status ViewOptions::openSession(Session& session) const {
   if (overlay && sideBySide)
     return usageError("--overlay and --side-by-side exclude each other", "pick one layout");
+  if (!cameraPreset.empty() && !kCameraPresetNames.parse(cameraPreset))
+    return usageError("unknown --camera '" + cameraPreset + "'",
+                      "use " + kCameraPresetNames.choices());
+  if (trails && !onion) return usageError("--trails draws through the onion skin", "add --onion");
   MOCAST_ASSIGN_OR_RETURN(auto load, clipOptions.toLoadOptions());
   MOCAST_ASSIGN_OR_RETURN(auto mapping, clipOptions.toMappingOptions());
   MOCAST_TRY(session.openClip(clip, load, mapping));
@@ -70,10 +83,15 @@ ViewSettings ViewOptions::viewSettings(const Session& session) const {
   ViewSettings v;
   v.layout = sideBySide ? Layout::SideBySide : Layout::Overlay;
   v.heat = heat;
-  frameCamera(session, v.camera);
+  v.onion = onion;
+  v.trails = trails;
+  // Follow mode: every frame is fitted to its window (scene/framing.h), then zoomed.
+  v.camera.followRoot = true;
   v.camera.yawDegrees = yaw;
   v.camera.pitchDegrees = pitch;
-  v.camera.distance /= std::max(zoom, 0.05f);
+  if (auto preset = kCameraPresetNames.parse(cameraPreset))
+    applyCameraPreset(session, *preset, v.camera);
+  v.camera.fitScale = 1.0f / std::max(zoom, 0.05f);
   return v;
 }
 

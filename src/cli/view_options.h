@@ -23,6 +23,8 @@ struct ViewOptions {
   bool overlay = false, sideBySide = false;
   bool heat = false;
   bool noLegend = false;
+  bool onion = false, trails = false;
+  std::string cameraPreset;  // "" or a kCameraPresetNames name
   float yaw = 30.0f, pitch = 15.0f, zoom = 1.0f;
   // float32 by default, so that a batch render gives the same forecast on any CPU.
   model::Precision precision = model::Precision::Float32;

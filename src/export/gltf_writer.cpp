@@ -168,6 +168,7 @@ class GltfDocument {
   json nodes_ = json::array(), skins_ = json::array(), meshes_ = json::array(),
        materials_ = json::array(), channels_ = json::array(), samplers_ = json::array(),
        sceneNodes_ = json::array(), sequencesMeta_ = json::array();
+  json figureNodes_ = json::array();  // the current figure's top nodes: skeleton roots, mesh
   std::set<std::string> used_;
 };
 
@@ -266,7 +267,7 @@ void GltfDocument::addSkin(const motion::Positions& p, const std::string& key, i
   json skin{{"name", key + "_skin"}, {"joints", skinJoints}, {"inverseBindMatrices", ibmAcc}};
   if (roots.size() == 1) skin["skeleton"] = roots[0];
   skins_.push_back(skin);
-  for (int r : roots) sceneNodes_.push_back(r);
+  for (int r : roots) figureNodes_.push_back(r);
 }
 
 // The stick figure: every vertex weighted 1.0 to the joint at the bone's end; its material in
@@ -310,16 +311,24 @@ void GltfDocument::addFigure(const ExportSequence& seq, size_t s, const std::str
   nodes_.push_back({{"name", unique(key + "_figure")},
                     {"mesh", int(meshes_.size()) - 1},
                     {"skin", int(skins_.size()) - 1}});
-  sceneNodes_.push_back(int(nodes_.size()) - 1);
+  figureNodes_.push_back(int(nodes_.size()) - 1);
 }
 
 void GltfDocument::addSequence(size_t s) {
   const ExportSequence& seq = frames_.sequences[s];
   const std::string key = asciiNodeName(seq.name);
   const int first = int(nodes_.size());
+  figureNodes_ = json::array();
   addJointNodes(seq, key, jointKeys(seq.positions), first);
   addSkin(seq.positions, key, first);
   addFigure(seq, s, key);
+  // The figure's skeleton and mesh under a node of its own: importers that make an armature of
+  // the joints' common parent (Blender) then give each figure its own armature and action
+  // instead of one armature with every figure's bones (docs/viewer.md §4.2).
+  nodes_.push_back({{"name", unique(key)},
+                    {"children", figureNodes_},
+                    {"extras", {{"sequence", seq.name}, {"legendColor", hexColor(seq.color)}}}});
+  sceneNodes_.push_back(int(nodes_.size()) - 1);
   json perFrame = json::array();
   for (float e : seq.mpjpe) perFrame.push_back(number(e));
   sequencesMeta_.push_back(

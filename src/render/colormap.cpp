@@ -16,12 +16,13 @@ glm::vec3 HeatRamp::at(float errorMm) const {
 }
 
 HeatRamp HeatRamp::defaultRamp() {
-  // Cividis-like: dark blue → grey → yellow, readable for deuteranopes.
-  return {{{0.0f, 0.135f, 0.304f},
-           {0.29f, 0.33f, 0.42f},
-           {0.49f, 0.49f, 0.47f},
-           {0.74f, 0.68f, 0.44f},
-           {0.995f, 0.91f, 0.22f}},
+  // Light blue → grey → yellow, rising in lightness, readable for deuteranopes and light enough
+  // to stand out on the dark background (the same stops as configs/palette.json).
+  return {{{0.420f, 0.545f, 0.816f},
+           {0.576f, 0.624f, 0.741f},
+           {0.718f, 0.698f, 0.584f},
+           {0.863f, 0.780f, 0.396f},
+           {0.992f, 0.906f, 0.216f}},
           150.0f};
 }
 

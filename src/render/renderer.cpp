@@ -27,6 +27,7 @@ struct Instance {
   glm::vec3 start, end;
   float radius;
   glm::vec4 color;
+  glm::vec4 rim{0.0f};
 };
 
 GLuint uploadMesh(const std::vector<Vertex>& v, const std::vector<unsigned>& idx, GLuint& vbo,
@@ -70,6 +71,10 @@ void bindInstances(GLuint buffer) {
   glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, stride,
                         reinterpret_cast<void*>(offsetof(Instance, color)));
   glVertexAttribDivisor(5, 1);
+  glEnableVertexAttribArray(6);
+  glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Instance, rim)));
+  glVertexAttribDivisor(6, 1);
 }
 
 }  // namespace
@@ -194,7 +199,7 @@ void Renderer::drawView(const Scene& scene, const View& view) {
       if (!f.castShadow) continue;
       for (size_t j = 0; j < f.joints.size(); ++j)
         if ((f.hidden.empty() || !f.hidden[j]) && f.joints[j].y - scene.floorY < kShadowFadeHeight)
-          shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0)});
+          shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0), glm::vec4(0)});
     }
     if (!shadows.empty()) {
       glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
@@ -227,12 +232,13 @@ void Renderer::drawView(const Scene& scene, const View& view) {
     };
     for (size_t j = 0; j < f.joints.size(); ++j) {
       if (!f.hidden.empty() && f.hidden[j]) continue;
-      parts.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j)});
+      if (f.drawJoints)
+        parts.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j), f.rimColor});
       int p = j < f.parents.size() ? f.parents[j] : -1;
       if (p < 0 || (!f.hidden.empty() && f.hidden[size_t(p)])) continue;
       if (glm::length(f.joints[j] - f.joints[size_t(p)]) < 1.0f) continue;  // zero-length bone
       glm::vec4 c = (colorOf(j) + colorOf(size_t(p))) * 0.5f;
-      parts.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c});
+      parts.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c, f.rimColor});
     }
   }
   if (parts.empty()) return;

@@ -13,14 +13,18 @@
 namespace mocast::render {
 
 struct Figure {
-  std::vector<glm::vec3> joints;  // world positions, mm, Y up
-  std::vector<int> parents;       // -1 for roots
-  glm::vec4 color{0.6f, 0.6f, 0.6f, 1.0f};
-  std::vector<glm::vec4> jointColors;  // empty, or one per joint (heat colouring)
-  std::vector<bool> hidden;            // empty, or one per joint: skip this joint and its bone
-  float boneRadius = 15.0f;            // mm
-  float jointRadius = 22.0f;           // mm
+  std::vector<glm::vec3> joints;            // world positions, mm, Y up
+  std::vector<int> parents;                 // -1 for roots
+  glm::vec4 color{0.6f, 0.6f, 0.6f, 1.0f};  // alpha < 1: see-through (onion-skin ghosts)
+  std::vector<glm::vec4> jointColors;       // empty, or one per joint (heat colouring)
+  // An outline at the silhouette in this colour where its alpha is above 0: heat colours tint the
+  // body, the outline keeps the figure's legend colour (docs/viewer.md §1.3).
+  glm::vec4 rimColor{0.0f};
+  std::vector<bool> hidden;   // empty, or one per joint: skip this joint and its bone
+  float boneRadius = 15.0f;   // mm
+  float jointRadius = 22.0f;  // mm
   bool castShadow = true;
+  bool drawJoints = true;  // false: bones only (ghosts, trails)
 };
 
 struct Viewport {

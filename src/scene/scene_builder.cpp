@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "motion/metrics.h"
+#include "scene/framing.h"
+#include "scene/onion.h"
 #include "scene/palette.h"
 
 namespace mocast::app {
@@ -27,26 +29,6 @@ render::Figure figureFrom(const Session& session, const float* frame, const glm:
 
 }  // namespace
 
-void frameCamera(const Session& session, render::OrbitCamera& camera) {
-  const motion::Positions& p = session.truth();
-  if (p.xyz.empty() || p.joints == 0) return;
-  // The camera follows the root, so frame the largest single pose rather than the whole path.
-  glm::vec3 largest(0.0f), firstLo(0.0f), firstHi(0.0f);
-  const int stride = std::max(1, p.frames / 200);
-  for (int f = 0; f < p.frames; f += stride) {
-    glm::vec3 lo(1e30f), hi(-1e30f);
-    for (int j = 0; j < p.joints; ++j)
-      if (session.hiddenJoints().empty() || !session.hiddenJoints()[size_t(j)])
-        for (int a = 0; a < 3; ++a)
-          lo[a] = std::min(lo[a], p.at(f, j)[a]), hi[a] = std::max(hi[a], p.at(f, j)[a]);
-    largest = glm::max(largest, hi - lo);
-    if (f == 0) firstLo = lo, firstHi = hi;
-  }
-  glm::vec3 center = (firstLo + firstHi) * 0.5f;
-  center.y = (firstLo.y + firstHi.y) * 0.5f;
-  camera.frame(center - largest * 0.5f, center + largest * 0.5f);
-}
-
 render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width,
                          int height) {
   const Palette& pal = palette();
@@ -66,21 +48,23 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
   const float* truthFrame = session.truth().frame(frame);
 
   render::OrbitCamera camera = settings.camera;
-  if (camera.followRoot) {
-    const float* root = truthFrame + 3 * session.followJoint();
-    camera.target.x = root[0];
-    camera.target.z = root[2];
-  }
-  scene.floorCenter = glm::vec3(camera.target.x, 0.0f, camera.target.z);
-
+  std::vector<std::shared_ptr<const Forecast>> forecasts;  // keeps the horizons' frames alive
   std::vector<render::Figure> models;
-  std::vector<size_t> modelTracks;
+  std::vector<HorizonFrames> horizons;
   for (size_t t = 0; t < session.tracks().size(); ++t) {
     const Track& track = session.tracks()[t];
     if (!track.visible) continue;
-    if (step <= 0) continue;
     auto forecast = session.forecast(t, session.windowStart());
-    if (!forecast || step > forecast->predicted.frames) continue;
+    if (!forecast) continue;
+    HorizonFrames h{{}, track.color, false};
+    for (int k = 0; k < forecast->predicted.frames; ++k)
+      h.steps.push_back(forecast->predicted.frame(k));
+    horizons.push_back(std::move(h));
+    forecasts.push_back(forecast);
+    if (step <= 0 || step > forecast->predicted.frames) {
+      models.emplace_back();  // keeps its viewport side by side; nothing drawn
+      continue;
+    }
     render::Figure f = figureFrom(session, forecast->predicted.frame(step - 1), track.color);
     if (settings.heat) {
       f.jointColors.resize(f.joints.size());
@@ -91,30 +75,51 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
                             (p[2] - q[2]) * (p[2] - q[2]));
         f.jointColors[j] = glm::vec4(pal.heat.at(e), 1.0f);
       }
+      f.rimColor = track.color;
     }
     models.push_back(std::move(f));
-    modelTracks.push_back(t);
   }
   render::Figure truth = figureFrom(session, truthFrame, pal.groundTruth);
   truth.boneRadius *= 0.8f;
   truth.jointRadius *= 0.8f;
+  HorizonFrames truthHorizon{{}, pal.groundTruth, true};
+  for (int k = 0; k < session.outputN(); ++k)
+    truthHorizon.steps.push_back(
+        session.truth().frame(std::min(session.predictionStart() + k, session.frameCount() - 1)));
 
-  if (settings.layout == Layout::Overlay || models.size() <= 1) {
-    render::View view{{0, 0, width, height}, camera, {}};
+  const bool overlay = settings.layout == Layout::Overlay || models.size() <= 1;
+  const int views = overlay ? 1 : int(models.size());
+  const float aspect = float(width) / float(views) / float(std::max(height, 1));
+  if (camera.followRoot) {
+    camera.fit(windowPoints(session), aspect, kFrameMargin);
+    camera.distance *= camera.fitScale;
+  } else if (!overlay && aspect < 1.0f) {
+    camera.distance /= std::max(aspect, 0.3f);  // narrow viewports see less across: step back
+  }
+  scene.floorCenter = glm::vec3(camera.target.x, 0.0f, camera.target.z);
+  auto fill = [&](render::View& view, const std::vector<size_t>& modelIndices) {
+    if (settings.onion) {
+      if (settings.showGroundTruth)
+        addOnionFigures(session, truthHorizon, step, settings.trails, view.figures);
+      for (size_t m : modelIndices)
+        addOnionFigures(session, horizons[m], step, settings.trails, view.figures);
+    }
     if (settings.showGroundTruth) view.figures.push_back(truth);
-    for (auto& m : models) view.figures.push_back(m);
+    for (size_t m : modelIndices)
+      if (!models[m].joints.empty()) view.figures.push_back(models[m]);
+  };
+  if (overlay) {
+    render::View view{{0, 0, width, height}, camera, {}};
+    std::vector<size_t> all(models.size());
+    for (size_t m = 0; m < all.size(); ++m) all[m] = m;
+    fill(view, all);
     scene.views.push_back(std::move(view));
     return scene;
   }
-  const int n = int(models.size());
-  // Narrow viewports see less across: step back so the figure still fits.
-  const float aspect = float(width) / float(n) / float(std::max(height, 1));
-  if (aspect < 1.0f) camera.distance /= std::max(aspect, 0.3f);
-  for (int i = 0; i < n; ++i) {
-    int x0 = width * i / n, x1 = width * (i + 1) / n;
+  for (int i = 0; i < views; ++i) {
+    int x0 = width * i / views, x1 = width * (i + 1) / views;
     render::View view{{x0, 0, x1 - x0, height}, camera, {}};
-    if (settings.showGroundTruth) view.figures.push_back(truth);
-    view.figures.push_back(models[size_t(i)]);
+    fill(view, {size_t(i)});
     scene.views.push_back(std::move(view));
   }
   return scene;

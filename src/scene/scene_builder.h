@@ -21,11 +21,12 @@ struct ViewSettings {
   bool heat = false;  // tint each model's joints by their error
   bool showGroundTruth = true;
   bool showFloor = true;
-  render::OrbitCamera camera;  // shared by every viewport (linked cameras)
+  bool onion = false;   // the whole horizon as fading ghosts (scene/onion.h)
+  bool trails = false;  // with the onion skin: head, wrist and ankle trails
+  // Shared by every viewport (linked cameras). In follow mode each frame fits it to the window
+  // (scene/framing.h), every viewport to the same figures.
+  render::OrbitCamera camera;
 };
-
-// Frames the camera on the whole clip's ground truth.
-void frameCamera(const Session& session, render::OrbitCamera& camera);
 
 // The scene at horizon step `step` (1..outputN) of the current window, for a target of
 // width × height pixels. Steps 1-inputN..0 are the observed frames, drawn without the models.

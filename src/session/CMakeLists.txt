@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(mocast_session STATIC
   demo.cpp
   joint_maps.cpp
+  landmarks.cpp
   model_plugin.cpp
   predictors.cpp
   resources.cpp

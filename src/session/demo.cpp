@@ -28,11 +28,14 @@ Status writeDemoClip(const std::string& path, double seconds) {
 
 Result<Demo> prepareDemo() {
   Demo d;
-  std::string dir = cacheDir();
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  d.clip = dir + "/demo-walk-cmu.txt";
-  if (!fs::exists(d.clip, ec)) MOCAST_TRY(writeDemoClip(d.clip));
+  d.clip = resourcePath(kDemoClip);
+  if (!fs::is_regular_file(d.clip, ec)) {  // an install without assets/clips: the generated walk
+    std::string dir = cacheDir();
+    fs::create_directories(dir, ec);
+    d.clip = dir + "/demo-walk-cmu.txt";
+    if (!fs::exists(d.clip, ec)) MOCAST_TRY(writeDemoClip(d.clip));
+  }
   std::string root = resourcePath("assets/checkpoints");
   std::vector<std::string> found;
   if (fs::is_directory(root, ec))

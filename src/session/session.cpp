@@ -50,6 +50,7 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   truth_ = motion::forwardKinematics(*clip_, fk);
   parents_ = clip_->skeleton.parents();
   jointNames_ = clip_->skeleton.names();
+  landmarks_ = findLandmarks(*clip_);
   findStaticRoots();
   floorY_ = 0.0f;
   if (!truth_.xyz.empty()) {
@@ -151,6 +152,7 @@ std::unique_ptr<Session> Session::snapshot() const {
   s->floorY_ = floorY_;
   s->hiddenJoints_ = hiddenJoints_;
   s->followJoint_ = followJoint_;
+  s->landmarks_ = landmarks_;
   s->windowStart_ = windowStart_.load();
   s->horizon_ = horizon_;
   std::lock_guard<std::mutex> lock(cacheMutex_);

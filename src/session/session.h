@@ -24,6 +24,7 @@
 #include "motion/load_options.h"
 #include "motion/mapped_motion.h"
 #include "motion/positions.h"
+#include "session/landmarks.h"
 
 namespace mocast::app {
 
@@ -85,6 +86,8 @@ class Session {
   const std::vector<bool>& hiddenJoints() const { return hiddenJoints_; }
   // The joint the camera follows: the first one drawn (the pelvis when a static root is hidden).
   int followJoint() const { return followJoint_; }
+  // Hips, head, wrists and ankles by role (camera presets, trails); -1 where not found.
+  const Landmarks& landmarks() const { return landmarks_; }
 
   std::vector<Track>& tracks() { return tracks_; }
   const std::vector<Track>& tracks() const { return tracks_; }
@@ -161,6 +164,7 @@ class Session {
   float floorY_ = 0.0f;
   std::vector<bool> hiddenJoints_;
   int followJoint_ = 0;
+  Landmarks landmarks_;
   std::vector<Track> tracks_;
   std::atomic<int> windowStart_{0};  // read by the forecasting thread
   int horizon_ = 1;

@@ -2,8 +2,10 @@
 # Export dialog, the script runner that the GUI tests drive, settings.
 add_library(mocast_viewer STATIC
   commands.cpp
+  comparison.cpp
   export_dialog.cpp
   flat_fills.cpp
+  joint_table.cpp
   panels.cpp
   plot_texture.cpp
   plot_widgets.cpp

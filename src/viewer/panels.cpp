@@ -20,7 +20,9 @@
 #include "model/model_spec.h"
 #include "render/overlay.h"
 #include "viewer/commands.h"
+#include "viewer/comparison.h"
 #include "viewer/flat_fills.h"
+#include "viewer/joint_table.h"
 #include "viewer/plot_widgets.h"
 #include "viewer/viewer.h"
 
@@ -118,10 +120,24 @@ struct ViewerPanels {
     float head = xAt(float(p + s.horizon() - 1) + 0.5f);
     dl->AddLine(ImVec2(head, o.y - 2), ImVec2(head, o.y + height + 2), IM_COL32(255, 255, 255, 220),
                 2.0f);
-    for (int t = 0; t <= 10; ++t) {
-      float x = o.x + width * t / 10.0f;
-      dl->AddLine(ImVec2(x, o.y + height - 5), ImVec2(x, o.y + height),
-                  IM_COL32(200, 200, 200, 120));
+    // Ticks at a round number of seconds, about every 90 pixels, labelled in seconds.
+    const double clipSeconds = frames * s.realFrameMs() / 1000.0;
+    double tick = 600.0;
+    for (double nice : {600.0, 300.0, 120.0, 60.0, 30.0, 15.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1})
+      if (clipSeconds / nice * 90.0 <= width) tick = nice;
+    for (int k = 0; k * tick <= clipSeconds; ++k) {
+      const float x = o.x + width * float(k * tick / std::max(clipSeconds, 1e-9));
+      dl->AddLine(ImVec2(x, o.y + height - 6), ImVec2(x, o.y + height),
+                  IM_COL32(200, 200, 200, 150));
+      char buf[24];
+      const double t = k * tick;
+      if (t >= 60.0)
+        std::snprintf(buf, sizeof buf, "%d:%02d", int(t / 60.0), int(std::lround(t)) % 60);
+      else
+        std::snprintf(buf, sizeof buf, tick < 1.0 ? "%.1f s" : "%.0f s", t);
+      const float tw = ImGui::CalcTextSize(buf).x;
+      if (x + 3 + tw < o.x + width)
+        dl->AddText(ImVec2(x + 3, o.y + 1), IM_COL32(190, 190, 190, 200), buf);
     }
     if (ImGui::IsItemActive()) {
       float f = (ImGui::GetIO().MousePos.x - o.x) / std::max(width, 1.0f) * float(frames);
@@ -129,35 +145,63 @@ struct ViewerPanels {
     }
     if (ImGui::IsItemHovered()) {
       float f = (ImGui::GetIO().MousePos.x - o.x) / std::max(width, 1.0f) * float(frames);
-      ImGui::SetTooltip("frame %d (%.2f s)", int(f), f * s.realFrameMs() / 1000.0);
+      ImGui::SetTooltip("frame %d (%s)", int(f), secondsText(s, f).c_str());
     }
+  }
+
+  // A label before its widget, both on the current line.
+  static void label(const char* text) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(text);
+    ImGui::SameLine();
+  }
+
+  // "1.23 s" or "1 min 2.3 s" for a frame at the session's real rate.
+  static std::string secondsText(const Session& s, double frames) {
+    const double seconds = frames * s.realFrameMs() / 1000.0;
+    char buf[48];
+    if (seconds < 60.0)
+      std::snprintf(buf, sizeof buf, "%.2f s", seconds);
+    else
+      std::snprintf(buf, sizeof buf, "%d min %.1f s", int(seconds / 60.0),
+                    seconds - 60.0 * std::floor(seconds / 60.0));
+    return buf;
   }
 
   static void timeline(Viewer& v) {
     Session& s = v.session();
-    if (ImGui::Button(v.state().playing ? "Pause" : "Play", ImVec2(64, 0))) v.togglePlay();
+    const float scale = v.settings().uiScale;
+    if (ImGui::Button(v.state().playing ? "Pause" : "Play", ImVec2(64 * scale, 0))) v.togglePlay();
     ImGui::SameLine();
     ImGui::Checkbox("loop", &v.settings().loop);
     ImGui::SameLine();
     ImGui::Checkbox("advance", &v.settings().advance);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(110);
-    ImGui::SliderFloat("speed", &v.settings().speed, 0.0625f, 8.0f, "%.2fx",
+    ImGui::SameLine(0.0f, 18.0f * scale);
+    label("speed");
+    ImGui::SetNextItemWidth(90 * scale);
+    ImGui::SliderFloat("##speed", &v.settings().speed, 0.0625f, 8.0f, "%.2fx",
                        ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
+    ImGui::SameLine(0.0f, 18.0f * scale);
+    label("prediction start");
     int start = s.predictionStart();
-    ImGui::SetNextItemWidth(170);
-    if (ImGui::InputInt("prediction start", &start)) s.setPredictionStart(start);
+    ImGui::SetNextItemWidth(110 * scale);
+    if (ImGui::InputInt("##prediction-start", &start)) s.setPredictionStart(start);
     ImGui::SameLine();
+    ImGui::TextDisabled("frame, at %s", secondsText(s, s.predictionStart()).c_str());
+    // The horizon slider wants room: on a narrow window (or a large ui-scale) it gets a line.
+    const float right = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+    if (ImGui::GetWindowWidth() - right > 360.0f * scale) ImGui::SameLine(0.0f, 18.0f * scale);
+    label("horizon");
     int h = s.horizon();
-    char label[96];
-    double ms = h * s.labelledFrameMs();
+    char text[128];
+    const double ms = h * s.labelledFrameMs();
     if (std::fabs(s.realFrameMs() - s.labelledFrameMs()) > 0.5)
-      std::snprintf(label, sizeof label, "+%.0f ms (%.0f ms real)", ms, h * s.realFrameMs());
+      std::snprintf(text, sizeof text, "%d of %d frames: +%.0f ms (%.0f ms real)", h, s.outputN(),
+                    ms, h * s.realFrameMs());
     else
-      std::snprintf(label, sizeof label, "+%.0f ms", ms);
-    ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 90));
-    if (ImGui::SliderInt("horizon", &h, 1, s.outputN(), label)) s.setHorizon(h);
+      std::snprintf(text, sizeof text, "%d of %d frames: +%.0f ms", h, s.outputN(), ms);
+    ImGui::SetNextItemWidth(std::max(120.0f * scale, ImGui::GetContentRegionAvail().x));
+    if (ImGui::SliderInt("##horizon", &h, 1, s.outputN(), text)) s.setHorizon(h);
     clipScrubber(v);
   }
 
@@ -167,49 +211,19 @@ struct ViewerPanels {
     Session& s = v.session();
     const float columnWidth = (ImGui::GetContentRegionAvail().x - 16) / 3.0f;
     std::vector<PlotSeries> horizonSeries, rollingSeries;
-    std::vector<glm::vec4> colors;
-    std::vector<std::shared_ptr<const Forecast>> forecasts;
     for (size_t t = 0; t < s.tracks().size(); ++t) {
       const Track& track = s.tracks()[t];
       if (!track.visible) continue;
       auto f = s.forecast(t, s.windowStart());
       if (!f) continue;
-      forecasts.push_back(f);
-      colors.push_back(track.color);
       horizonSeries.push_back({track.name, track.color, f->mpjpe});
       rollingSeries.push_back({track.name, track.color, s.rollingError(t)});
     }
-    // Per-joint error at the current horizon frame.
+    // Per-joint error at the current horizon frame: a row per joint, a column per model.
     ImGui::BeginChild("joint-bars", ImVec2(columnWidth, 0), true);
-    ImGui::Text("per-joint error at +%.0f ms (mm)", s.horizon() * s.labelledFrameMs());
-    ImGui::SameLine();
-    ImGui::Checkbox("sort", &v.settings().sortJointBars);
-    if (!forecasts.empty()) {
-      const int frame = std::min(s.predictionStart() + s.horizon() - 1, s.frameCount() - 1);
-      const float* truth = s.truth().frame(frame);
-      std::vector<Bar> bars;
-      float maxValue = 1.0f;
-      for (int j = 0; j < s.truth().joints; ++j) {
-        Bar b{s.jointNames()[size_t(j)], {}};
-        for (const auto& f : forecasts) {
-          const float* p = f->predicted.at(std::min(s.horizon(), f->predicted.frames) - 1, j);
-          const float* q = truth + 3 * j;
-          float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                              (p[2] - q[2]) * (p[2] - q[2]));
-          b.values.push_back(e);
-          maxValue = std::max(maxValue, e);
-        }
-        if (b.values.empty() || *std::max_element(b.values.begin(), b.values.end()) < 1e-3f)
-          continue;  // constant joints
-        bars.push_back(std::move(b));
-      }
-      if (v.settings().sortJointBars)
-        std::stable_sort(bars.begin(), bars.end(),
-                         [](const Bar& a, const Bar& b) { return a.values[0] > b.values[0]; });
-      barChart("bars", bars, colors, maxValue);
-    } else {
-      ImGui::TextDisabled(v.pendingModels() ? "loading models..." : "no model: open a checkpoint");
-    }
+    ImGui::TextWrapped("per-joint error at +%.0f ms, mm (click a header to sort)",
+                       s.horizon() * s.labelledFrameMs());
+    drawJointTable(v);
     ImGui::EndChild();
     ImGui::SameLine();
     // Error against horizon, with the current horizon as cursor.
@@ -333,9 +347,11 @@ struct ViewerPanels {
     }
     const motion::Clip& c = s.clip();
     ImGui::TextWrapped("%s", baseName(c.path).c_str());
-    ImGui::Text("format %s, %d joints", std::string(motion::formatName(c.format)).c_str(),
-                c.skeleton.jointCount());
-    ImGui::Text("%d frames at %g fps%s", c.frameCount, c.fps, c.fpsEstimated ? " (estimated)" : "");
+    ImGui::TextWrapped("format %s, %d joints", std::string(motion::formatName(c.format)).c_str(),
+                       c.skeleton.jointCount());
+    ImGui::TextWrapped("%d frames at %g fps%s (%s)", c.frameCount, c.fps,
+                       c.fpsEstimated ? " (estimated)" : "",
+                       secondsText(s, s.frameCount()).c_str());
     if (c.datasetStep > 1)
       ImGui::TextWrapped(
           "models see every %d frames, labelled %g Hz (LearnTrajDep); 1 step = %.1f ms real",
@@ -345,7 +361,7 @@ struct ViewerPanels {
     } else {  // the dataset defines its unit and axes; the models depend on them
       ImGui::TextWrapped("units: %s (%s)", std::string(motion::unitsName(c.units.units)).c_str(),
                          c.units.reason.c_str());
-      ImGui::Text("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
+      ImGui::TextWrapped("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
     }
     if (const motion::MappedMotion* m = s.mapped()) {
       const motion::MapBinding& b = m->binding();
@@ -371,19 +387,79 @@ struct ViewerPanels {
     for (const Track& t : s.tracks()) {
       const auto& info = t.predictor->info();
       ImGui::Spacing();
-      ImGui::TextColored(toImVec4(t.color), "%s", t.name.c_str());
-      ImGui::Text("%s, %d -> %d frames, %s", std::string(model::archName(info.spec.arch)).c_str(),
-                  info.spec.inputN, info.spec.outputN, info.jointSet.name.c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(t.color));
+      ImGui::TextWrapped("%s", t.name.c_str());
+      ImGui::PopStyleColor();
+      ImGui::TextWrapped("%s, %d -> %d frames, %s",
+                         std::string(model::archName(info.spec.arch)).c_str(), info.spec.inputN,
+                         info.spec.outputN, info.jointSet.name.c_str());
       if (info.spec.arch != model::Arch::ZeroVelocity)
-        ImGui::Text("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
-                    info.spec.dctN);
+        ImGui::TextWrapped("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
+                           info.spec.dctN);
       auto rolling = s.rollingError(&t - &s.tracks()[0]);
       double sum = 0;
       int n = 0;
       for (float e : rolling)
         if (std::isfinite(e)) sum += e, ++n;
-      if (n) ImGui::Text("mean error over this clip: %.1f mm (%d windows)", sum / n, n);
+      if (n) ImGui::TextWrapped("mean error over this clip: %.1f mm (%d windows)", sum / n, n);
     }
+  }
+
+  // Windows ranked by A's error, or by A's minus B's; a click jumps there, N / Shift+N step.
+  static void comparison(Viewer& v) {
+    Session& s = v.session();
+    if (s.tracks().empty()) return;
+    ImGui::Spacing();
+    if (!ImGui::CollapsingHeader("Compare windows", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ViewerState& st = v.state();
+    const int n = int(s.tracks().size());
+    st.compareA = std::clamp(st.compareA, 0, n - 1);
+    if (st.compareB >= n) st.compareB = n > 1 ? (st.compareA == 0 ? 1 : 0) : -1;
+    auto trackCombo = [&](const char* id, int& index, bool allowNone) {
+      const char* preview = index >= 0 ? s.tracks()[size_t(index)].name.c_str() : "(none)";
+      ImGui::SetNextItemWidth(-1);
+      if (!ImGui::BeginCombo(id, preview)) return;
+      if (allowNone && ImGui::Selectable("(none: A's error alone)", index < 0)) index = -1;
+      for (int t = 0; t < n; ++t) {
+        ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(s.tracks()[size_t(t)].color));
+        if (ImGui::Selectable(s.tracks()[size_t(t)].name.c_str(), index == t)) index = t;
+        ImGui::PopStyleColor();
+      }
+      ImGui::EndCombo();
+    };
+    label("A");
+    trackCombo("##compare-a", st.compareA, false);
+    label("B");
+    trackCombo("##compare-b", st.compareB, true);
+    const bool difference = st.compareB >= 0 && st.compareB != st.compareA;
+    const std::string a = shortTrackName(s.tracks()[size_t(st.compareA)]);
+    const std::string what =
+        difference ? a + " - " + shortTrackName(s.tracks()[size_t(st.compareB)]) : a;
+    ImGui::TextWrapped(
+        "windows by %s (mean over the horizon, mm), worst first; N: next worse, "
+        "Shift+N: next better",
+        what.c_str());
+    const std::vector<RankedWindow> ranked = rankWindows(s, st.compareA, st.compareB);
+    const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
+    ImGui::BeginChild("compare-list", ImVec2(0, rowHeight * 7.5f), true);
+    ImGuiListClipper clipper;
+    clipper.Begin(int(ranked.size()));
+    while (clipper.Step())
+      for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+        const RankedWindow& w = ranked[size_t(i)];
+        char row[96];
+        std::snprintf(row, sizeof row, "%3d. start %d (%s)", i + 1, w.start + s.inputN(),
+                      secondsText(s, w.start + s.inputN()).c_str());
+        ImGui::PushID(i);
+        const bool here = std::abs(s.windowStart() - w.start) < std::max(1, s.outputN());
+        if (ImGui::Selectable(row, here, ImGuiSelectableFlags_SpanAllColumns))
+          s.setWindowStart(w.start);
+        ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("+000.0").x);
+        ImGui::Text(difference ? "%+.1f" : "%.1f", w.value);
+        ImGui::PopID();
+      }
+    if (ranked.empty()) ImGui::TextDisabled("no window predicted yet");
+    ImGui::EndChild();
   }
 
   static void messages(Viewer& v) {
@@ -512,6 +588,7 @@ void Viewer::drawPanels() {
   queuePanelBackground();
   ViewerPanels::sequences(*this);
   ViewerPanels::info(*this);
+  ViewerPanels::comparison(*this);
   ViewerPanels::messages(*this);
   ImGui::End();
 

@@ -154,35 +154,4 @@ std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeri
   return clicked;
 }
 
-void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors,
-              float maxValue) {
-  ImGui::PushID(id);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float labelWidth = 130.0f, rowH = 14.0f;
-  const float width = ImGui::GetContentRegionAvail().x;
-  maxValue = std::max(maxValue, 1.0f);
-  for (const Bar& b : bars) {
-    ImVec2 o = ImGui::GetCursorScreenPos();
-    size_t k = std::max<size_t>(b.values.size(), 1);
-    float h = std::max(rowH, 5.0f * float(k) + 4.0f);
-    ImGui::Dummy(ImVec2(width, h));
-    dl->AddText(ImVec2(o.x, o.y), IM_COL32(210, 210, 210, 255), b.label.c_str());
-    float barLeft = o.x + labelWidth, barRight = o.x + width - 40.0f;
-    for (size_t s = 0; s < b.values.size(); ++s) {
-      float v = b.values[s];
-      if (!std::isfinite(v)) continue;
-      float y0 = o.y + 2.0f + 5.0f * float(s);
-      float x1 = barLeft + (barRight - barLeft) * std::clamp(v / maxValue, 0.0f, 1.0f);
-      dl->AddRectFilled(ImVec2(barLeft, y0), ImVec2(std::max(x1, barLeft + 1), y0 + 4.0f),
-                        color(colors[s % colors.size()]));
-      if (s == 0) {
-        char buf[16];
-        std::snprintf(buf, sizeof buf, "%.0f", v);
-        dl->AddText(ImVec2(barRight + 4, o.y), IM_COL32(170, 170, 170, 255), buf);
-      }
-    }
-  }
-  ImGui::PopID();
-}
-
 }  // namespace mocast::app

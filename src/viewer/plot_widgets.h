@@ -1,6 +1,6 @@
 // Small plots drawn with Dear ImGui's draw lists (ImPlot is not in Debian): line plots with
-// several coloured series and a cursor, and labelled horizontal bars. They return where the user
-// clicked so that plots can move the shared playhead.
+// several coloured series and a cursor. They return where the user clicked so that plots can move
+// the shared playhead. (The per-joint errors are a table: joint_table.h.)
 #pragma once
 
 #include <optional>
@@ -34,14 +34,5 @@ struct LinePlotSpec {
 
 // Returns the x index clicked (or dragged to), if any.
 std::optional<int> linePlot(const LinePlotSpec& spec, const std::vector<PlotSeries>& series);
-
-struct Bar {
-  std::string label;
-  std::vector<float> values;  // one per series (models)
-};
-
-// Grouped horizontal bars, one row per entry; returns nothing (display only).
-void barChart(const char* id, const std::vector<Bar>& bars, const std::vector<glm::vec4>& colors,
-              float maxValue);
 
 }  // namespace mocast::app

@@ -2,6 +2,7 @@
 #include "viewer/script.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -14,6 +15,8 @@
 #include "base/file_io.h"
 #include "render/gl_check.h"
 #include "viewer/commands.h"
+#include "viewer/comparison.h"
+#include "viewer/joint_table.h"
 #include "viewer/viewer.h"
 
 namespace mocast::app {
@@ -80,6 +83,30 @@ nlohmann::json exportJson(const ExportOutcome& e) {
           {"written", e.written},
           {"error", e.error},
           {"frames_drawn", e.framesDrawn}};
+}
+
+// The per-joint table as the panel shows it: the column tracks and each row's errors.
+nlohmann::json jointTableJson(Viewer& viewer) {
+  const ViewerState& st = viewer.state();
+  JointTable t = jointTable(viewer.session(), st.compareA, st.compareB,
+                            viewer.settings().sortJointBars ? st.jointSortColumn : -1);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const JointRow& r : t.rows)
+    rows.push_back({{"joint", r.joint},
+                    {"name", r.name},
+                    {"errors", r.errors},
+                    {"difference", std::isfinite(r.difference) ? nlohmann::json(r.difference)
+                                                               : nlohmann::json(nullptr)}});
+  return {{"tracks", t.tracks}, {"difference", t.differenceA >= 0}, {"rows", rows}};
+}
+
+// The comparison list: the pair and the ranked windows.
+nlohmann::json compareJson(const Viewer& viewer) {
+  const ViewerState& st = viewer.state();
+  nlohmann::json windows = nlohmann::json::array();
+  for (const RankedWindow& w : rankWindows(viewer.session(), st.compareA, st.compareB))
+    windows.push_back({{"start", w.start}, {"value", w.value}});
+  return {{"a", st.compareA}, {"b", st.compareB}, {"windows", windows}};
 }
 
 int keyCode(const std::string& k) {
@@ -170,6 +197,15 @@ void ViewerScript::runActions(Viewer& viewer, const nlohmann::json& s, const std
       failures_.push_back(where + ": no track " + std::to_string(i));
   }
   if (s.contains("screenshot")) viewer.requestScreenshot(s["screenshot"].get<std::string>());
+  if (s.contains("compare")) {  // {"compare": [A, B]}, B = -1: A's error alone
+    viewer.state().compareA = s["compare"][0].get<int>();
+    viewer.state().compareB = s["compare"][1].get<int>();
+  }
+  if (s.contains("sort_joints")) {  // a column of the per-joint table, -1: skeleton order
+    const int column = s["sort_joints"].get<int>();
+    viewer.settings().sortJointBars = column >= 0;
+    if (column >= 0) viewer.state().jointSortColumn = column;
+  }
 }
 
 void ViewerScript::checkExpectations(const Viewer& viewer, const nlohmann::json& e,
@@ -200,6 +236,17 @@ void ViewerScript::checkExpectations(const Viewer& viewer, const nlohmann::json&
          (viewer.lastExport().error.empty() ? "" : ": " + viewer.lastExport().error));
   if (e.contains("messages") && e["messages"].get<size_t>() != viewer.state().messages.size())
     fail("messages: " + std::to_string(viewer.state().messages.size()));
+  if (e.contains("onion") && e["onion"].get<bool>() != viewer.settings().onion)
+    fail("onion skin differs");
+  if (e.contains("trails") && e["trails"].get<bool>() != viewer.settings().onionTrails)
+    fail("trails differ");
+  if (e.contains("follow") && e["follow"].get<bool>() != viewer.settings().followRoot)
+    fail("follow differs");
+  if (e.contains("framed") && viewer.state().frameMargin < e["framed"].get<float>())
+    fail("a joint lies " + std::to_string(viewer.state().frameMargin) +
+         " of the viewport from its edge, under " + e["framed"].dump());
+  if (e.contains("pitch_above") && viewer.camera().pitchDegrees <= e["pitch_above"].get<float>())
+    fail("camera pitch is " + std::to_string(viewer.camera().pitchDegrees));
 }
 
 // Steps that take frames: key, drag, scroll, frames, screenshot. True when this one does.
@@ -302,7 +349,12 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"units", clipUnits(viewer)},
         {"up", clipUp(viewer)},
         {"camera_yaw", viewer.camera().yawDegrees},
-        {"camera_distance", viewer.camera().distance}}},
+        {"camera_pitch", viewer.camera().pitchDegrees},
+        {"camera_distance", viewer.camera().distance},
+        {"frame_margin", viewer.state().frameMargin},
+        {"onion", viewer.settings().onion},
+        {"joint_table", jointTableJson(viewer)},
+        {"compare", compareJson(viewer)}}},
       {"export", exportJson(viewer.lastExport())},
       {"exports", exports_},
       {"timing",

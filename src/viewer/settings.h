@@ -15,21 +15,24 @@
 namespace mocast::app {
 
 //        type         member          config key         CLI flag            default     help
-#define MOCAST_VIEWER_SETTINGS(X)                                                          \
-  X(int, windowWidth, "window_width", "--window-width", 1400, "window width in pixels")    \
-  X(int, windowHeight, "window_height", "--window-height", 860, "window height in pixels") \
-  X(Layout, layout, "layout", "--layout", Layout::Overlay, "overlay or side-by-side")      \
-  X(bool, heat, "heat", "--heat", false, "tint joints by their error")                     \
-  X(bool, showGroundTruth, "show_ground_truth", "--show-ground-truth", true,               \
-    "draw the ground truth")                                                               \
-  X(bool, showFloor, "show_floor", "--show-floor", true, "draw the floor")                 \
-  X(bool, followRoot, "follow_root", "--follow-root", true, "camera follows the root")     \
-  X(float, speed, "speed", "--speed", 1.0f, "playback speed factor")                       \
-  X(bool, loop, "loop", "--loop", true, "loop the horizon while playing")                  \
-  X(bool, advance, "advance", "--advance", false, "after the horizon, move the start on")  \
-  X(bool, sortJointBars, "sort_joint_bars", "--sort-joint-bars", false,                    \
-    "sort the per-joint error bars")                                                       \
-  X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")              \
+#define MOCAST_VIEWER_SETTINGS(X)                                                             \
+  X(int, windowWidth, "window_width", "--window-width", 1400, "window width in pixels")       \
+  X(int, windowHeight, "window_height", "--window-height", 860, "window height in pixels")    \
+  X(Layout, layout, "layout", "--layout", Layout::Overlay, "overlay or side-by-side")         \
+  X(bool, heat, "heat", "--heat", false, "tint joints by their error")                        \
+  X(bool, showGroundTruth, "show_ground_truth", "--show-ground-truth", true,                  \
+    "draw the ground truth")                                                                  \
+  X(bool, showFloor, "show_floor", "--show-floor", true, "draw the floor")                    \
+  X(bool, followRoot, "follow_root", "--follow-root", true, "camera follows the root")        \
+  X(float, speed, "speed", "--speed", 1.0f, "playback speed factor")                          \
+  X(bool, loop, "loop", "--loop", true, "loop the horizon while playing")                     \
+  X(bool, advance, "advance", "--advance", false, "after the horizon, move the start on")     \
+  X(bool, sortJointBars, "sort_joint_bars", "--sort-joint-bars", false,                       \
+    "sort the per-joint errors (by the column last picked)")                                  \
+  X(bool, onion, "onion", "--onion", false, "onion skin: the whole horizon as fading ghosts") \
+  X(bool, onionTrails, "onion_trails", "--onion-trails", false,                               \
+    "with the onion skin: head, wrist and ankle trails")                                      \
+  X(float, uiScale, "ui_scale", "--ui-scale", 1.0f, "scale of the interface")                 \
   X(std::string, precision, "precision", "--precision", "auto", model::kPrecisionHelp)
 
 // Units and up axis picked for one clip file, remembered for the next time it opens (docs/viewer.md

@@ -32,6 +32,7 @@
 #include "session/model_plugin.h"
 #include "session/predictors.h"
 #include "viewer/commands.h"
+#include "viewer/comparison.h"
 #include "viewer/flat_fills.h"
 #include "viewer/script.h"
 
@@ -330,6 +331,8 @@ ViewSettings Viewer::viewSettings() const {
   v.heat = settings_.heat;
   v.showGroundTruth = settings_.showGroundTruth;
   v.showFloor = settings_.showFloor;
+  v.onion = settings_.onion;
+  v.trails = settings_.onion && settings_.onionTrails;
   v.camera = camera_;
   v.camera.followRoot = settings_.followRoot;
   return v;
@@ -340,11 +343,6 @@ void Viewer::frame(double dt) {
   adoptLoadedModels();
   pollExport();
   if (script_) script_->step(*this);
-  if (session_.hasClip() && !cameraFramed_) {
-    frameCamera(session_, camera_);
-    camera_.distance *= 0.8f;
-    cameraFramed_ = true;
-  }
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   matchFontFilter();
@@ -370,6 +368,11 @@ void Viewer::frame(double dt) {
     }
   }
   drawPanels();
+  if (session_.hasClip() && !cameraFramed_) {  // after the panels: the 3D area's aspect is known
+    frameCamera(session_, camera_, sceneAspect());
+    camera_.fitScale = 1.0f;
+    cameraFramed_ = true;
+  }
   ImGui::Render();
 
   int fbw = 0, fbh = 0;
@@ -390,6 +393,13 @@ void Viewer::drawScene() {
   window_->framebufferSize(fbw, fbh);
   render::Scene scene = buildScene(session_, viewSettings(), session_.horizon(), state_.scene.width,
                                    state_.scene.height);
+  // Follow mode fitted the camera to the window: keep the fit, so that a pan (which ends follow
+  // mode) starts from the picture on screen.
+  if (settings_.followRoot && !scene.views.empty()) {
+    camera_.target = scene.views[0].camera.target;
+    camera_.distance = scene.views[0].camera.distance;
+  }
+  if (script_) state_.frameMargin = sceneMargin(scene);  // checked by the GUI tests
   for (render::View& v : scene.views)
     v.viewport.x += state_.scene.x, v.viewport.y += state_.scene.y;
   renderer_->render(scene, 0, fbw, fbh);
@@ -463,10 +473,40 @@ void Viewer::changeSpeed(float factor) {
   settings_.speed = std::clamp(settings_.speed * factor, 0.0625f, 8.0f);
 }
 
+float Viewer::sceneAspect() const {
+  const int views =
+      layout() == Layout::SideBySide ? std::max<int>(1, int(session_.tracks().size())) : 1;
+  return float(state_.scene.width) / float(views) / float(std::max(state_.scene.height, 1));
+}
+
 void Viewer::resetCamera() {
-  frameCamera(session_, camera_);
-  camera_.distance *= 0.8f;
+  camera_.fitScale = 1.0f;
+  frameCamera(session_, camera_, sceneAspect());
   settings_.followRoot = true;
+}
+
+void Viewer::setCameraPreset(CameraPreset preset) {
+  applyCameraPreset(session_, preset, camera_);
+  resetCamera();
+  state_.status = "camera: " + std::string(kCameraPresetNames[preset]);
+}
+
+void Viewer::stepComparison(bool worse) {
+  const int a = state_.compareA, b = state_.compareB;
+  const std::vector<RankedWindow> ranked = rankWindows(session_, a, b);
+  const int next =
+      nextRankedWindow(ranked, windowValue(session_, a, b, session_.windowStart()), worse);
+  if (next < 0) {
+    state_.status = worse ? "no worse window" : "no better window";
+    return;
+  }
+  session_.setWindowStart(next);
+  state_.status = "window at prediction start " + std::to_string(session_.predictionStart());
+}
+
+void Viewer::toggleTrails() {
+  settings_.onionTrails = !settings_.onionTrails;
+  if (settings_.onionTrails) settings_.onion = true;  // trails are drawn through the onion skin
 }
 
 // [SECTION] background work ----------------------------------------------------------------------

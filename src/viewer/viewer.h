@@ -22,6 +22,7 @@
 #include "export/worker.h"
 #include "render/renderer.h"
 #include "render/window_context.h"
+#include "scene/framing.h"
 #include "scene/scene_builder.h"
 #include "session/session.h"
 #include "viewer/export_dialog.h"
@@ -64,7 +65,12 @@ class Viewer {
   void goToStart(bool last);
   void setLayout(Layout layout);
   void toggleHeat() { settings_.heat = !settings_.heat; }
-  void resetCamera();
+  void resetCamera();  // framed again, follow mode on
+  void setCameraPreset(CameraPreset preset);
+  void toggleOnion() { settings_.onion = !settings_.onion; }
+  void toggleTrails();
+  // The comparison list's next window with a larger (worse) or smaller (better) value.
+  void stepComparison(bool worse);
   void requestScreenshot(const std::string& path = "");
   void toggleHelp() { state_.helpShown = !state_.helpShown; }
   void openDialog() { state_.openDialogShown = true; }
@@ -99,6 +105,7 @@ class Viewer {
   void drawPanels();
   void drawScene();
   void waitForEvents();
+  float sceneAspect() const;  // of one viewport of the 3D area
   void matchFontFilter();
   void adoptLoadedModels();
   void restartForecasts();

@@ -23,6 +23,14 @@ struct ViewerState {
   std::vector<std::string> messages;  // problems, listed until the user clears them
   std::string status;                 // one line at the right end of the menu bar
   SceneArea scene;
+  // The two tracks compared (the comparison list, the per-joint difference column); -1: none, so
+  // the list ranks windows by compareA's error alone.
+  int compareA = 0, compareB = 1;
+  // The per-joint table's sort column when sorting is on (settings.sortJointBars): 0..n-1 a
+  // visible track's error, n the difference compareA − compareB.
+  int jointSortColumn = 0;
+  // The last frame's least free share of a viewport around its drawn joints (scene/framing.h).
+  float frameMargin = 0.0f;
 };
 
 // How far the background forecasts of every start have come.

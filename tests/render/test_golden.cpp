@@ -53,7 +53,6 @@ TEST_P(Golden, MatchesTheCommittedImage) {
   ViewSettings settings;
   settings.layout = c.layout;
   settings.heat = c.heat;
-  frameCamera(session, settings.camera);
   settings.camera.yawDegrees = c.yaw;
   auto frames = OffscreenFrames::create(480, 360);
   ASSERT_TRUE(frames.ok()) << frames.error().format();
@@ -93,7 +92,6 @@ TEST(Golden, TheSameSceneGivesTheSamePixels) {
   ASSERT_TRUE(session.openClip(testing::sharedData() + "/h36m/S5/eating_1.txt").ok());
   session.setPredictionStart(200);
   ViewSettings settings;
-  frameCamera(session, settings.camera);
   auto frames = OffscreenFrames::create(320, 240);
   ASSERT_TRUE(frames.ok());
   render::Image a = (*frames)->render(session, settings, 1);
