@@ -168,7 +168,7 @@ class GltfDocument {
   json nodes_ = json::array(), skins_ = json::array(), meshes_ = json::array(),
        materials_ = json::array(), channels_ = json::array(), samplers_ = json::array(),
        sceneNodes_ = json::array(), sequencesMeta_ = json::array();
-  json figureNodes_ = json::array();  // the current figure's top nodes: skeleton roots, mesh
+  json figureNodes_ = json::array();  // the current figure's skeleton roots
   std::set<std::string> used_;
 };
 
@@ -311,7 +311,7 @@ void GltfDocument::addFigure(const ExportSequence& seq, size_t s, const std::str
   nodes_.push_back({{"name", unique(key + "_figure")},
                     {"mesh", int(meshes_.size()) - 1},
                     {"skin", int(skins_.size()) - 1}});
-  figureNodes_.push_back(int(nodes_.size()) - 1);
+  sceneNodes_.push_back(int(nodes_.size()) - 1);  // a skinned mesh's node stays a root (glTF 2.0)
 }
 
 void GltfDocument::addSequence(size_t s) {
@@ -322,10 +322,10 @@ void GltfDocument::addSequence(size_t s) {
   addJointNodes(seq, key, jointKeys(seq.positions), first);
   addSkin(seq.positions, key, first);
   addFigure(seq, s, key);
-  // The figure's skeleton and mesh under a node of its own: importers that make an armature of
-  // the joints' common parent (Blender) then give each figure its own armature and action
-  // instead of one armature with every figure's bones (docs/viewer.md §4.2).
-  nodes_.push_back({{"name", unique(key)},
+  // The figure's skeleton under a node of its own: Blender makes an armature of the parent of a
+  // skin's joints, so each figure gets its own armature and action instead of one armature with
+  // every figure's bones (docs/viewer.md §4.2).
+  nodes_.push_back({{"name", unique(key + "_armature")},
                     {"children", figureNodes_},
                     {"extras", {{"sequence", seq.name}, {"legendColor", hexColor(seq.color)}}}});
   sceneNodes_.push_back(int(nodes_.size()) - 1);

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -240,6 +242,25 @@ std::string nodeChecker() {
   return dir + "/check_gltf.mjs";
 }
 
+// Blender makes an armature of the parent of a skin's joints: each skin's root joints hang from a
+// node of their own, a scene root, and the skinned mesh nodes are scene roots too.
+void expectAnArmatureNodePerSkin(const json& doc) {
+  std::map<int, int> parentOf;
+  for (size_t n = 0; n < doc["nodes"].size(); ++n)
+    for (int c : doc["nodes"][n].value("children", std::vector<int>())) parentOf[c] = int(n);
+  std::set<int> armatures;
+  for (const json& skin : doc["skins"]) {
+    std::set<int> joints(skin["joints"].begin(), skin["joints"].end()), tops;
+    for (int j : joints)
+      if (!joints.count(parentOf.count(j) ? parentOf[j] : -1)) tops.insert(parentOf.at(j));
+    ASSERT_EQ(tops.size(), 1u) << skin.dump();
+    EXPECT_TRUE(armatures.insert(*tops.begin()).second) << "two skins share an armature node";
+    EXPECT_EQ(parentOf.count(*tops.begin()), 0u) << "the armature node is a scene root";
+  }
+  for (size_t n = 0; n < doc["nodes"].size(); ++n)
+    if (doc["nodes"][n].contains("skin")) EXPECT_EQ(parentOf.count(int(n)), 0u);
+}
+
 void checkGltf(const std::string& clip, int start, const std::string& format) {
   const std::string checker = nodeChecker();
   ASSERT_FALSE(checker.empty());
@@ -290,6 +311,7 @@ void checkGltf(const std::string& clip, int start, const std::string& format) {
   EXPECT_NEAR(double(extras["sequences"][1]["mpjpeMm"]["mean"]), mean, 0.01);
   EXPECT_EQ(doc["materials"][1]["extras"]["legendColor"], paletteJson()["models"]["zero-velocity"]);
   EXPECT_EQ(doc["skins"].size(), 2u);
+  expectAnArmatureNodePerSkin(doc);
 }
 
 TEST(ExportGltf, H36mGltfValidatesAndThreeJsMatchesTheForecast) {
@@ -297,6 +319,34 @@ TEST(ExportGltf, H36mGltfValidatesAndThreeJsMatchesTheForecast) {
 }
 TEST(ExportGltf, CmuGlbValidatesAndThreeJsMatchesTheForecast) {
   checkGltf(kCmu, 40, "glb");
+}
+
+// Blender 3.4 (Debian's `blender`, when installed) imports each figure as an armature of its own,
+// with its own action and its mesh in the legend colour under it (docs/viewer.md §4.2).
+TEST(ExportGltf, BlenderGivesEachFigureItsOwnArmatureAndAction) {
+  if (shell("command -v blender").first != 0) GTEST_SKIP() << "Debian's blender is not installed";
+  const std::string dir = scratchDir("export-blender");
+  const std::string out = dir + "/forecast.glb";
+  CliRun r = mocast("export --clip " + q(data(kCmu)) + " --zero-velocity --start 40 --format glb " +
+                    "--out " + q(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto [st, log] = shell("cd '" + dir + "' && timeout 300 blender -b --python '" + sourceDir() +
+                         "/tests/blender/import_gltf.py' -- '" + out + "' 2>&1");
+  ASSERT_EQ(st, 0) << log;
+  const auto at = log.find("BLENDER-REPORT ");
+  ASSERT_NE(at, std::string::npos) << log;
+  json rep = json::parse(log.substr(at + 15, log.find('\n', at) - at - 15));
+  ASSERT_EQ(rep["armatures"].size(), 2u) << rep.dump(1);
+  std::set<std::string> actions;
+  for (const json& a : rep["armatures"]) {
+    EXPECT_EQ(a["bones"], 38) << a.dump();
+    ASSERT_TRUE(a["action"].is_string()) << a.dump();
+    actions.insert(a["action"].get<std::string>());
+    EXPECT_GT(a["fcurves"].get<int>(), 38) << a.dump();
+    EXPECT_EQ(a["meshes"].size(), 1u) << a.dump();
+  }
+  EXPECT_EQ(actions.size(), 2u) << rep.dump(1);
+  EXPECT_NE(rep["armatures"][0]["colors"], rep["armatures"][1]["colors"]);
 }
 
 // --- BVH ---------------------------------------------------------------------------------------

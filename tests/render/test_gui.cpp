@@ -85,13 +85,16 @@ TEST(ViewerWindow, UnitsPickedInTheWindowAreKeptForThatFile) {
   const double mmDistance = r["state"]["camera_distance"].get<double>();
 
   testing::ViewerRun again{"'" + odd + "'", false, "again.txt"};
-  r = testing::runViewerScript(R"([{"frames": 3}, {"expect": {"units": "mm"}}])", scratch, again);
+  // The camera frames the window, so the later runs look at the same start.
+  r = testing::runViewerScript(
+      R"([{"set_start": 150}, {"frames": 3}, {"expect": {"units": "mm"}}])", scratch, again);
   ASSERT_TRUE(r.is_object());
   EXPECT_TRUE(r["failures"].empty()) << "not remembered: " << r["failures"].dump(1);
   EXPECT_NEAR(r["state"]["camera_distance"].get<double>(), mmDistance, 1e-6 * mmDistance);
 
   testing::ViewerRun cli{"--units cm '" + odd + "'", false, "cli.txt"};
-  r = testing::runViewerScript(R"([{"frames": 3}, {"expect": {"units": "cm"}}])", scratch, cli);
+  r = testing::runViewerScript(
+      R"([{"set_start": 150}, {"frames": 3}, {"expect": {"units": "cm"}}])", scratch, cli);
   ASSERT_TRUE(r.is_object());
   EXPECT_TRUE(r["failures"].empty()) << "--units should win: " << r["failures"].dump(1);
   EXPECT_GT(r["state"]["camera_distance"].get<double>(), 3.0 * mmDistance);

@@ -72,8 +72,8 @@ TEST(ViewerExport, DialogWritesGifAndGlbAndACancelLeavesNothing) {
   DGifCloseFile(gif, &err);
 
   // GLB: a glTF 2.0 container whose JSON has one node tree per sequence (ground truth and
-  // zero-velocity: 38 CMU joints + a figure node each), two skins, one animation, and the
-  // viewer's window (prediction start 120, set by the script).
+  // zero-velocity: 38 CMU joints, an armature node and a figure node each), two skins, one
+  // animation, and the viewer's window (prediction start 120, set by the script).
   const std::string glb = testing::slurp(scratch + "/window.glb");
   ASSERT_GE(glb.size(), 20u);
   std::uint32_t header[5];
@@ -86,7 +86,7 @@ TEST(ViewerExport, DialogWritesGifAndGlbAndACancelLeavesNothing) {
   nlohmann::json doc = nlohmann::json::parse(glb.substr(20, header[3]), nullptr, false);
   ASSERT_FALSE(doc.is_discarded());
   EXPECT_EQ(doc["asset"]["version"], "2.0");
-  EXPECT_EQ(doc["nodes"].size(), 2u * (38 + 1));
+  EXPECT_EQ(doc["nodes"].size(), 2u * (38 + 2));
   EXPECT_EQ(doc["skins"].size(), 2u);
   EXPECT_EQ(doc["animations"].size(), 1u);
   EXPECT_EQ(doc["scenes"][0]["extras"]["predictionStart"], 120);
