@@ -68,7 +68,7 @@ const std::vector<ViewerCommand>& viewerCommands() {
        "File",
        "Open the demo",
        {},
-       "the built-in walking clip with the committed checkpoints",
+       "a captured CMU jump (assets/clips) with the committed checkpoints",
        [](Viewer& v) { v.openDemo(); }},
       {"add-zero-velocity",
        "File",

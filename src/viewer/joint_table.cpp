@@ -113,6 +113,83 @@ void errorCell(float value, float most, const glm::vec4& color) {
 
 }  // namespace
 
+namespace {
+
+// Columns wide enough for their header and a value, the joint column for the longest name; the
+// table scrolls sideways rather than clipping them when the panel is narrow (ui-scale 1.5).
+void setupColumns(const Session& s, const JointTable& table, bool difference) {
+  float nameWidth = ImGui::CalcTextSize("joint").x;
+  for (const JointRow& r : table.rows)
+    nameWidth = std::max(nameWidth, ImGui::CalcTextSize(r.name.c_str()).x);
+  ImGui::TableSetupScrollFreeze(1, 1);
+  ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed, nameWidth);
+  const float value = ImGui::CalcTextSize("-0000").x;
+  for (size_t c = 0; c < table.tracks.size(); ++c) {
+    const std::string header = shortTrackName(s.tracks()[table.tracks[c]]);
+    ImGui::TableSetupColumn(header.c_str(), ImGuiTableColumnFlags_WidthFixed,
+                            std::max(value, ImGui::CalcTextSize(header.c_str()).x));
+  }
+  if (difference)
+    ImGui::TableSetupColumn("A - B", ImGuiTableColumnFlags_WidthFixed,
+                            std::max(value, ImGui::CalcTextSize("A - B").x));
+}
+
+void headerRow(Viewer& v, const JointTable& table, bool difference) {
+  Session& s = v.session();
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  ImGui::TableSetColumnIndex(0);
+  sortHeader("joint", -1, ImVec4(0.85f, 0.85f, 0.85f, 1.0f), v, "skeleton order");
+  for (size_t c = 0; c < table.tracks.size(); ++c) {
+    const Track& t = s.tracks()[table.tracks[c]];
+    ImGui::TableSetColumnIndex(int(c) + 1);
+    const std::string tip = t.name + ": error in mm; click to sort by it";
+    sortHeader(shortTrackName(t).c_str(), int(c), toImVec4(t.color), v, tip.c_str());
+  }
+  if (!difference) return;
+  const std::string a = shortTrackName(s.tracks()[table.tracks[size_t(table.differenceA)]]);
+  const std::string b = shortTrackName(s.tracks()[table.tracks[size_t(table.differenceB)]]);
+  ImGui::TableSetColumnIndex(int(table.tracks.size()) + 1);
+  const std::string tip = a + " minus " + b + " (mm): positive where " + a +
+                          " is worse; pick the pair under Compare windows";
+  sortHeader("A - B", int(table.tracks.size()), ImVec4(0.85f, 0.85f, 0.85f, 1.0f), v, tip.c_str());
+}
+
+// Every model's error for this joint, with the models' full names.
+void rowTooltip(const Session& s, const JointTable& table, const JointRow& r) {
+  std::string tip = r.name + " at +" +
+                    std::to_string(int(std::lround(s.horizon() * s.labelledFrameMs()))) + " ms";
+  char buf[96];
+  for (size_t c = 0; c < table.tracks.size(); ++c) {
+    std::snprintf(buf, sizeof buf, "\n%s: %.1f mm", s.tracks()[table.tracks[c]].name.c_str(),
+                  r.errors[c]);
+    tip += buf;
+  }
+  ImGui::SetTooltip("%s", tip.c_str());
+}
+
+void bodyRows(const Session& s, const JointTable& table, bool difference) {
+  float most = 1.0f;
+  for (const JointRow& r : table.rows)
+    for (float e : r.errors) most = std::max(most, e);
+  for (const JointRow& r : table.rows) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextUnformatted(r.name.c_str());
+    if (ImGui::IsItemHovered()) rowTooltip(s, table, r);
+    for (size_t c = 0; c < table.tracks.size(); ++c) {
+      ImGui::TableSetColumnIndex(int(c) + 1);
+      errorCell(r.errors[c], most, s.tracks()[table.tracks[c]].color);
+    }
+    if (!difference) continue;
+    ImGui::TableSetColumnIndex(int(table.tracks.size()) + 1);
+    // In the colour of the model that does worse on this joint.
+    const size_t worse = size_t(r.difference >= 0 ? table.differenceA : table.differenceB);
+    ImGui::TextColored(toImVec4(s.tracks()[table.tracks[worse]].color), "%+.0f", r.difference);
+  }
+}
+
+}  // namespace
+
 void drawJointTable(Viewer& v) {
   Session& s = v.session();
   const int sortColumn = v.settings().sortJointBars ? v.state().jointSortColumn : -1;
@@ -123,65 +200,14 @@ void drawJointTable(Viewer& v) {
   }
   const bool difference = table.differenceA >= 0;
   const int columns = 1 + int(table.tracks.size()) + (difference ? 1 : 0);
-  float most = 1.0f;
-  for (const JointRow& r : table.rows)
-    for (float e : r.errors) most = std::max(most, e);
-  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollX |
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV;
   if (!ImGui::BeginTable("joint-table", columns, flags,
                          ImVec2(0, ImGui::GetContentRegionAvail().y)))
     return;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthStretch, 2.4f);
-  for (size_t c = 0; c < table.tracks.size(); ++c)
-    ImGui::TableSetupColumn(s.tracks()[table.tracks[c]].name.c_str(),
-                            ImGuiTableColumnFlags_WidthStretch, 1.0f);
-  if (difference) ImGui::TableSetupColumn("difference", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
-  ImGui::TableSetColumnIndex(0);
-  sortHeader("joint", -1, ImVec4(0.85f, 0.85f, 0.85f, 1.0f), v, "skeleton order");
-  for (size_t c = 0; c < table.tracks.size(); ++c) {
-    const Track& t = s.tracks()[table.tracks[c]];
-    ImGui::TableSetColumnIndex(int(c) + 1);
-    const std::string tip = t.name + ": error in mm; click to sort by it";
-    sortHeader(shortTrackName(t).c_str(), int(c), toImVec4(t.color), v, tip.c_str());
-  }
-  const Track* a = difference ? &s.tracks()[table.tracks[size_t(table.differenceA)]] : nullptr;
-  const Track* b = difference ? &s.tracks()[table.tracks[size_t(table.differenceB)]] : nullptr;
-  if (difference) {
-    ImGui::TableSetColumnIndex(columns - 1);
-    const std::string tip = shortTrackName(*a) + " minus " + shortTrackName(*b) +
-                            " (mm): positive where " + shortTrackName(*a) +
-                            " is worse; pick the pair under Compare windows";
-    sortHeader("A - B", int(table.tracks.size()), ImVec4(0.85f, 0.85f, 0.85f, 1.0f), v,
-               tip.c_str());
-  }
-  for (const JointRow& r : table.rows) {
-    ImGui::TableNextRow();
-    ImGui::TableSetColumnIndex(0);
-    ImGui::TextUnformatted(r.name.c_str());
-    if (ImGui::IsItemHovered()) {
-      std::string tip = r.name + " at +" +
-                        std::to_string(int(std::lround(s.horizon() * s.labelledFrameMs()))) + " ms";
-      char buf[96];
-      for (size_t c = 0; c < table.tracks.size(); ++c) {
-        std::snprintf(buf, sizeof buf, "\n%s: %.1f mm", s.tracks()[table.tracks[c]].name.c_str(),
-                      r.errors[c]);
-        tip += buf;
-      }
-      ImGui::SetTooltip("%s", tip.c_str());
-    }
-    for (size_t c = 0; c < table.tracks.size(); ++c) {
-      ImGui::TableSetColumnIndex(int(c) + 1);
-      errorCell(r.errors[c], most, s.tracks()[table.tracks[c]].color);
-    }
-    if (difference) {
-      ImGui::TableSetColumnIndex(columns - 1);
-      // In the colour of the model that does worse on this joint.
-      const Track& worse = r.difference >= 0 ? *a : *b;
-      ImGui::TextColored(toImVec4(worse.color), "%+.0f", r.difference);
-    }
-  }
+  setupColumns(s, table, difference);
+  headerRow(v, table, difference);
+  bodyRows(s, table, difference);
   ImGui::EndTable();
 }
 

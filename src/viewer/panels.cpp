@@ -228,7 +228,7 @@ struct ViewerPanels {
     ImGui::SameLine();
     // Error against horizon, with the current horizon as cursor.
     ImGui::BeginChild("horizon-plot", ImVec2(columnWidth, 0), true);
-    ImGui::Text("MPJPE against horizon (mm)");
+    ImGui::TextWrapped("MPJPE against horizon (mm)");
     LinePlotSpec hs;
     hs.id = "horizon";
     hs.height = ImGui::GetContentRegionAvail().y - 4;
@@ -242,10 +242,10 @@ struct ViewerPanels {
     ImGui::BeginChild("rolling-plot", ImVec2(0, 0), true);
     const ForecastProgress progress = v.forecastProgress();
     if (progress.total > 0 && !progress.finished())
-      ImGui::Text("error over the clip (mean over the horizon)  computing %d/%d", progress.done,
-                  progress.total);
+      ImGui::TextWrapped("error over the clip (mean over the horizon), computing %d/%d",
+                         progress.done, progress.total);
     else
-      ImGui::Text("error over the clip (mean over the horizon)");
+      ImGui::TextWrapped("error over the clip (mean over the horizon)");
     LinePlotSpec rs;
     rs.id = "rolling";
     rs.height = ImGui::GetContentRegionAvail().y - 4;
@@ -349,7 +349,7 @@ struct ViewerPanels {
     ImGui::TextWrapped("%s", baseName(c.path).c_str());
     ImGui::TextWrapped("format %s, %d joints", std::string(motion::formatName(c.format)).c_str(),
                        c.skeleton.jointCount());
-    ImGui::TextWrapped("%d frames at %g fps%s (%s)", c.frameCount, c.fps,
+    ImGui::TextWrapped("%d frames at %g fps%s, %s", c.frameCount, c.fps,
                        c.fpsEstimated ? " (estimated)" : "",
                        secondsText(s, s.frameCount()).c_str());
     if (c.datasetStep > 1)
