@@ -44,3 +44,14 @@ if(MOCAST_WITH_TORCH)
   add_test(NAME app_parallel_forecasts COMMAND test_parallel_forecasts)
   set_tests_properties(app_parallel_forecasts PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
 endif()
+
+# Framing, onion skin, joint names, the comparison list and the per-joint table on real clips,
+# with zero-velocity and the committed LearnTraj checkpoint (through the plugin).
+add_executable(test_scene_view test_scene_view.cpp)
+target_link_libraries(test_scene_view PRIVATE mocast_viewer GTest::gtest_main)
+mocast_test_target(test_scene_view)
+add_dependencies(test_scene_view mocast)
+if(MOCAST_WITH_TORCH)
+  add_dependencies(test_scene_view mocast_model)
+endif()
+mocast_discover_tests(test_scene_view PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
