@@ -453,7 +453,7 @@ struct ViewerPanels {
         ImGui::PushID(i);
         const bool here = std::abs(s.windowStart() - w.start) < std::max(1, s.outputN());
         if (ImGui::Selectable(row, here, ImGuiSelectableFlags_SpanAllColumns))
-          s.setWindowStart(w.start);
+          v.jumpToComparisonRow(i);
         ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("+000.0").x);
         ImGui::Text(difference ? "%+.1f" : "%.1f", w.value);
         ImGui::PopID();

@@ -109,6 +109,15 @@ nlohmann::json compareJson(const Viewer& viewer) {
   return {{"a", st.compareA}, {"b", st.compareB}, {"windows", windows}};
 }
 
+// The comparison list's row (1-based) that the current window is, 0 when it is none.
+int comparisonRank(const Viewer& viewer) {
+  const ViewerState& st = viewer.state();
+  const std::vector<RankedWindow> ranked = rankWindows(viewer.session(), st.compareA, st.compareB);
+  for (size_t i = 0; i < ranked.size(); ++i)
+    if (ranked[i].start == viewer.session().windowStart()) return int(i) + 1;
+  return 0;
+}
+
 int keyCode(const std::string& k) {
   if (k == "Space") return GLFW_KEY_SPACE;
   if (k == "Left") return GLFW_KEY_LEFT;
@@ -201,6 +210,7 @@ void ViewerScript::runActions(Viewer& viewer, const nlohmann::json& s, const std
     viewer.state().compareA = s["compare"][0].get<int>();
     viewer.state().compareB = s["compare"][1].get<int>();
   }
+  if (s.contains("compare_row")) viewer.jumpToComparisonRow(s["compare_row"].get<int>());
   if (s.contains("sort_joints")) {  // a column of the per-joint table, -1: skeleton order
     const int column = s["sort_joints"].get<int>();
     viewer.settings().sortJointBars = column >= 0;
@@ -247,6 +257,8 @@ void ViewerScript::checkExpectations(const Viewer& viewer, const nlohmann::json&
          " of the viewport from its edge, under " + e["framed"].dump());
   if (e.contains("pitch_above") && viewer.camera().pitchDegrees <= e["pitch_above"].get<float>())
     fail("camera pitch is " + std::to_string(viewer.camera().pitchDegrees));
+  if (e.contains("compare_rank") && e["compare_rank"].get<int>() != comparisonRank(viewer))
+    fail("the window is row " + std::to_string(comparisonRank(viewer)) + " of the comparison list");
 }
 
 // Steps that take frames: key, drag, scroll, frames, screenshot. True when this one does.

@@ -8,16 +8,17 @@
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
 // {"scroll": STEPS}, {"set_start": S}, {"set_horizon": H}, {"toggle_track": I},
 // {"set_units": {"units": "mm", "up": "z"}} ("" = detected), {"screenshot": PATH},
-// {"compare": [A, B]} (the compared tracks; B -1: A alone), {"sort_joints": COLUMN} (-1: skeleton
-// order), {"expect": {"layout": ..., "heat": ..., "tracks": N, "horizon": H, "units": U, "up": A,
-// "export": "none|running|done|cancelled|failed", "export_dialog": B, "onion": B, "trails": B,
-// "follow": B, "framed": M (every joint of the last frame at least M of its viewport from the
-// edge), "pitch_above": DEGREES}}. Exports: {"command":
-// "export"} opens the dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH", "fps": N,
-// "range": "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}} fills its form
-// and presses Export; {"wait_export": true} waits for the end, {"wait_export": {"done": N}} for N
-// frames; {"cancel_export": true} presses Cancel. The wait steps have time limits (models and
-// exports 300 s, forecasts 900 s); running out is a failure.
+// {"compare": [A, B]} (the compared tracks; B -1: A alone), {"compare_row": I} (as a click on the
+// comparison list's row I, 0-based), {"sort_joints": COLUMN} (-1: skeleton order), {"expect":
+// {"layout": ..., "heat": ..., "tracks": N, "horizon": H, "units": U, "up": A, "export":
+// "none|running|done|cancelled|failed", "export_dialog": B, "onion": B, "trails": B, "follow": B,
+// "framed": M (every joint of the last frame at least M of its viewport from the edge),
+// "pitch_above": DEGREES, "compare_rank": R (the window is the list's row R, 1-based)}}. Exports:
+// {"command": "export"} opens the dialog; {"export": {"format": "gif", "out": PATH, "size": "WxH",
+// "fps": N, "range": "window|clip", "horizon": K, "tracks": [I...], "dither": B, "legend": B}}
+// fills its form and presses Export; {"wait_export": true} waits for the end, {"wait_export":
+// {"done": N}} for N frames; {"cancel_export": true} presses Cancel. The wait steps have time
+// limits (models and exports 300 s, forecasts 900 s); running out is a failure.
 #pragma once
 
 #include <chrono>

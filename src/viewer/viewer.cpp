@@ -504,6 +504,12 @@ void Viewer::stepComparison(bool worse) {
   state_.status = "window at prediction start " + std::to_string(session_.predictionStart());
 }
 
+void Viewer::jumpToComparisonRow(int row) {
+  const std::vector<RankedWindow> ranked = rankWindows(session_, state_.compareA, state_.compareB);
+  if (row < 0 || row >= int(ranked.size())) return;
+  session_.setWindowStart(ranked[size_t(row)].start);
+}
+
 void Viewer::toggleTrails() {
   settings_.onionTrails = !settings_.onionTrails;
   if (settings_.onionTrails) settings_.onion = true;  // trails are drawn through the onion skin

@@ -71,6 +71,7 @@ class Viewer {
   void toggleTrails();
   // The comparison list's next window with a larger (worse) or smaller (better) value.
   void stepComparison(bool worse);
+  void jumpToComparisonRow(int row);  // as a click on the comparison list's row (0-based)
   void requestScreenshot(const std::string& path = "");
   void toggleHelp() { state_.helpShown = !state_.helpShown; }
   void openDialog() { state_.openDialogShown = true; }

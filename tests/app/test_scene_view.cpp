@@ -57,8 +57,8 @@ TEST(Framing, EveryPresetFitsTheWholeWindowWithTheMarginAndCentresIt) {
       s.setWindowStart(start);
       const std::vector<glm::vec3> points = windowPoints(s);
       ASSERT_GT(points.size(), size_t(s.truth().joints) * size_t(s.outputN()));
-      for (CameraPreset preset : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top,
-                                  CameraPreset::ThreeQuarter})
+      for (CameraPreset preset :
+           {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top, CameraPreset::ThreeQuarter})
         for (float aspect : {16.0f / 9.0f, 0.6f}) {
           render::OrbitCamera camera;
           applyCameraPreset(s, preset, camera);
@@ -102,9 +102,8 @@ TEST(Framing, TheFrontPresetLooksAtTheFiguresFront) {
   // From the front, the figure's left hip is on the picture's right.
   const float* left = s.truth().at(s.predictionStart(), s.landmarks().hips[0]);
   const float* right = s.truth().at(s.predictionStart(), s.landmarks().hips[1]);
-  auto p = camera.project({glm::vec3(left[0], left[1], left[2]),
-                           glm::vec3(right[0], right[1], right[2])},
-                          1.0f);
+  auto p = camera.project(
+      {glm::vec3(left[0], left[1], left[2]), glm::vec3(right[0], right[1], right[2])}, 1.0f);
   EXPECT_GT(p[0].x, p[1].x);
 }
 

@@ -27,6 +27,24 @@ double shareNear(const render::Image& img, int x0, int y0, int x1, int y1, int r
   return all ? double(hit) / double(all) : 0.0;
 }
 
+// The per-joint panel at the end of the tour: a value per model (zero-velocity and LearnTraj) on
+// every row, end sites named after their parent, sorted by LearnTraj − zero-velocity.
+void expectJointTableSortedByTheDifference(const nlohmann::json& t) {
+  ASSERT_EQ(t["tracks"].size(), 2u) << t.dump();
+  EXPECT_TRUE(t["difference"].get<bool>());
+  ASSERT_GE(t["rows"].size(), 20u);
+  int ends = 0;
+  for (size_t i = 0; i < t["rows"].size(); ++i) {
+    const nlohmann::json& row = t["rows"][i];
+    EXPECT_EQ(row["errors"].size(), 2u);
+    const std::string name = row["name"];
+    EXPECT_NE(name, "Site");
+    ends += name.size() > 4 && name.compare(name.size() - 4, 4, " end") == 0;
+    if (i) EXPECT_LE(row["difference"].get<double>(), t["rows"][i - 1]["difference"].get<double>());
+  }
+  EXPECT_GE(ends, 4);
+}
+
 TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   const char* display = std::getenv("DISPLAY");
   ASSERT_TRUE(display && *display)
@@ -47,7 +65,12 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   auto side = render::loadPng(scratch + "/side_by_side.png");
   auto orbited = render::loadPng(scratch + "/orbited.png");
   auto help = render::loadPng(scratch + "/help.png");
-  ASSERT_TRUE(overlay.ok() && heat.ok() && side.ok() && orbited.ok() && help.ok());
+  auto onion = render::loadPng(scratch + "/onion.png");
+  auto front = render::loadPng(scratch + "/front.png");
+  ASSERT_TRUE(overlay.ok() && heat.ok() && side.ok() && orbited.ok() && help.ok() && onion.ok() &&
+              front.ok());
+  EXPECT_GT(render::differingPixelShare(*heat, *onion, 8), 0.002) << "the onion skin shows";
+  EXPECT_GT(render::differingPixelShare(*onion, *front, 8), 0.002) << "the front preset turned";
   EXPECT_GE(overlay->width, 800);
   // Every step of the tour changes the picture.
   EXPECT_GT(render::differingPixelShare(*overlay, *heat, 8), 0.001);
@@ -59,6 +82,12 @@ TEST(ViewerWindow, ScriptedTourRunsCleanAndDrawsWhatItShould) {
   int w = overlay->width, h = overlay->height;
   EXPECT_GT(shareNear(*overlay, 0, 0, w, h, 0xcc, 0x79, 0xa7, 40), 0.0005);
   EXPECT_GT(shareNear(*heat, 0, 0, w / 3, h / 4, 0xfd, 0xe7, 0x37, 30), 0.0005);
+  expectJointTableSortedByTheDifference(r["state"]["joint_table"]);
+  // The comparison list (LearnTraj - zero-velocity) runs from the largest difference down.
+  const nlohmann::json& windows = r["state"]["compare"]["windows"];
+  ASSERT_GE(windows.size(), 3u);  // a 3 s clip: rows a horizon apart
+  for (size_t i = 1; i < windows.size(); ++i)
+    EXPECT_LE(windows[i]["value"].get<double>(), windows[i - 1]["value"].get<double>());
 }
 
 // cmu_102_01 is a CMU clip in a unit of its own (about 6 mm): the best standard guess, cm, reads a
