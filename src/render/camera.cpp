@@ -54,7 +54,7 @@ void OrbitCamera::frame(const glm::vec3& lo, const glm::vec3& hi) {
 // and likewise for y: the least such D is exact. Centring on the points' box first and then on
 // their projected extent keeps the margins even on both sides.
 void OrbitCamera::fit(const std::vector<glm::vec3>& points, float aspect, float margin,
-                      float radius) {
+                      float radius, float top, float bottom) {
   if (points.empty()) return;
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -63,8 +63,9 @@ void OrbitCamera::fit(const std::vector<glm::vec3>& points, float aspect, float 
   const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]),
       back(v[0][2], v[1][2], v[2][2]);
   const float free = std::clamp(1.0f - 2.0f * margin, 0.05f, 1.0f);
-  const float ty = std::tan(glm::radians(fovDegrees) * 0.5f) * free;
-  const float tx = ty * std::max(aspect, 1e-3f);
+  const float tanHalf = std::tan(glm::radians(fovDegrees) * 0.5f);
+  const float tx = tanHalf * free * std::max(aspect, 1e-3f);
+  const float ty = tanHalf * std::clamp(free - top - bottom, 0.05f, 1.0f);
   auto leastDistance = [&] {
     float d = 0.0f;
     for (const glm::vec3& p : points) {
@@ -87,6 +88,8 @@ void OrbitCamera::fit(const std::vector<glm::vec3>& points, float aspect, float 
     target += right * (0.5f * (x0 + x1) * distance) + up * (0.5f * (y0 + y1) * distance);
   }
   distance = leastDistance();
+  // The free span's centre sits (bottom - top) above the viewport's in device coordinates.
+  target -= up * ((bottom - top) * tanHalf * distance);
 }
 
 std::vector<glm::vec3> OrbitCamera::project(const std::vector<glm::vec3>& points,

@@ -33,8 +33,10 @@ struct OrbitCamera {
   void frame(const glm::vec3& lo, const glm::vec3& hi);
   // Moves the target and the distance, keeping yaw and pitch, so that every point (mm, grown by
   // `radius`) projects inside a viewport of this aspect with `margin` (a fraction of its width
-  // and height) left free on each side.
-  void fit(const std::vector<glm::vec3>& points, float aspect, float margin, float radius = 40.0f);
+  // and height) left free on each side, and besides it the bands `top` and `bottom` (shares of
+  // the height) that the legend and the caption cover.
+  void fit(const std::vector<glm::vec3>& points, float aspect, float margin, float radius = 40.0f,
+           float top = 0.0f, float bottom = 0.0f);
   // Where each point lands in normalized device coordinates (-1..1 inside the viewport).
   std::vector<glm::vec3> project(const std::vector<glm::vec3>& points, float aspect) const;
 };

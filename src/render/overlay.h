@@ -25,6 +25,13 @@ struct Legend {
   HeatRamp heat;
 };
 
+// The heights in pixels of the legend and of the caption's band at the bottom, so that framing can
+// keep the figures out from under them.
+inline float legendHeight(const Legend& legend) {
+  return 24.0f + 18.0f * (float(legend.entries.size()) + (legend.showHeat ? 2.2f : 0.0f));
+}
+inline constexpr float kCaptionHeight = 34.0f;
+
 // Draws the legend in the top-left corner of the rectangle (x, y, w, h) (ImGui coordinates).
 void drawLegend(ImDrawList* list, const Legend& legend, float x, float y);
 // Draws a caption in the bottom-left corner.

@@ -29,6 +29,7 @@ struct GoldenCase {
   bool heat;
   Layout layout;
   float yaw;
+  bool onion = false;  // with its trails
 };
 
 std::ostream& operator<<(std::ostream& os, const GoldenCase& c) {
@@ -53,6 +54,7 @@ TEST_P(Golden, MatchesTheCommittedImage) {
   ViewSettings settings;
   settings.layout = c.layout;
   settings.heat = c.heat;
+  settings.onion = settings.trails = c.onion;
   settings.camera.yawDegrees = c.yaw;
   auto frames = OffscreenFrames::create(480, 360);
   ASSERT_TRUE(frames.ok()) << frames.error().format();
@@ -84,7 +86,14 @@ INSTANTIATE_TEST_SUITE_P(
                       GoldenCase{"bvh_cgspeed", "bvh/cmu_01_01_playground_forward_jumps.bvh", 0,
                                  300, 1, false, Layout::Overlay, 45},
                       GoldenCase{"bvh_bandai", "bvh/bandai1_kick_normal_001.bvh", 0, 100, 1, false,
-                                 Layout::Overlay, 90}),
+                                 Layout::Overlay, 90},
+                      // Heat colours on H3.6M too: the light ramp keeps the forecast visible.
+                      GoldenCase{"h36m_walking_heat", "h36m/S5/walking_1.txt", 1, 400, 10, true,
+                                 Layout::Overlay, 30},
+                      // The onion skin with trails on a captured jump, ground truth and two
+                      // forecasts, at the last step.
+                      GoldenCase{"cmu_jumping_onion", "cmu/test/jumping/jumping_1.txt", 2, 340, 25,
+                                 false, Layout::Overlay, 40, true}),
     [](const ::testing::TestParamInfo<GoldenCase>& info) { return std::string(info.param.name); });
 
 TEST(Golden, TheSameSceneGivesTheSamePixels) {
