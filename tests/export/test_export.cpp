@@ -349,6 +349,28 @@ TEST(ExportGltf, BlenderGivesEachFigureItsOwnArmatureAndAction) {
   EXPECT_NE(rep["armatures"][0]["colors"], rep["armatures"][1]["colors"]);
 }
 
+// --onion: `render` draws the whole horizon's ghosts into the still, `export` into GIF frames;
+// glTF carries the motion itself, so it refuses the flag before writing anything.
+TEST(ExportOnion, RenderAndGifDrawGhostsAndGlbRefusesTheFlag) {
+  const std::string dir = scratchDir("export-onion");
+  const std::string args = "--clip " + q(data(kCmu)) + " --zero-velocity --start 40 --size 320x240";
+  ASSERT_EQ(mocast("render " + args + " --out " + q(dir + "/plain.png")).status, 0);
+  CliRun on = mocast("render " + args + " --onion --trails --out " + q(dir + "/onion.png"));
+  ASSERT_EQ(on.status, 0) << on.err;
+  auto plain = render::loadPng(dir + "/plain.png"), onion = render::loadPng(dir + "/onion.png");
+  ASSERT_TRUE(plain.ok() && onion.ok());
+  EXPECT_GT(render::differingPixelShare(*plain, *onion, 8), 0.002);
+  CliRun gif = mocast("export " + args + " --onion --format gif --out " + q(dir + "/onion.gif"));
+  EXPECT_EQ(gif.status, 0) << gif.err;
+  EXPECT_TRUE(fs::exists(dir + "/onion.gif"));
+  CliRun glb = mocast("export " + args + " --onion --format glb --out " + q(dir + "/onion.glb"));
+  EXPECT_EQ(glb.status, 2);
+  EXPECT_NE(glb.err.find("error: --onion"), std::string::npos) << glb.err;
+  EXPECT_NE(glb.err.find("hint:"), std::string::npos) << glb.err;
+  EXPECT_FALSE(fs::exists(dir + "/onion.glb"));
+  EXPECT_EQ(mocast("render " + args + " --trails --out " + q(dir + "/t.png")).status, 2);
+}
+
 // --- BVH ---------------------------------------------------------------------------------------
 
 void checkBvh(const std::string& clip, int start) {
