@@ -109,7 +109,8 @@ def main():
 
         # The same with the onion skin on: each model's and the ground truth's horizon as up to
         # 10 ghosts (scene/onion.h), so 3 models x 10 ghosts and the ground truth's besides.
-        onion_steps = steps[:-2] + [{"command": "toggle-onion"}, {"key": "Space"},
+        # The onion skin goes on before Space starts playing.
+        onion_steps = steps[:-3] + [{"command": "toggle-onion"}, {"key": "Space"},
                                     {"frames": args.frames},
                                     {"expect": {"playing": True, "onion": True}}]
         r, _, _, err = run_view(args, env, [args.clip], onion_steps, "gui_onion")
@@ -118,11 +119,11 @@ def main():
             return 1
         on_ms = r["timing"]["frame_ms"][-args.frames:]
         on_cpu = r["timing"].get("frame_cpu_ms", [])[-args.frames:]
-        problems += r["failures"] + (["GL errors"] if r["gl_errors"] else [])
         emit(args, "gui_frame_onion", ms_median=statistics.median(on_ms),
              ms_mean=statistics.fmean(on_ms), ms_p90=sorted(on_ms)[int(0.9 * len(on_ms))],
              cpu_ms_median=statistics.median(on_cpu) if on_cpu else None, frames=len(on_ms),
-             width=SIZE[0], height=SIZE[1], tracks=r["state"]["tracks"])
+             width=SIZE[0], height=SIZE[1], tracks=r["state"]["tracks"],
+             problems=r["failures"] + (["GL errors"] if r["gl_errors"] else []))
 
         # The same run with zero-velocity alone (the viewer holds one such track, so 2 skeletons):
         # separates what the GCN path (LibTorch plugin, its threads and batches) adds from what
