@@ -77,6 +77,30 @@ void bindInstances(GLuint buffer) {
   glVertexAttribDivisor(6, 1);
 }
 
+// Skeleton parts sorted far to near through `shader`, into the bound box mesh (`indexCount`).
+void drawParts(const ShaderProgram& shader, const std::vector<Instance>& parts, GLuint buffer,
+               GLsizei indexCount, const glm::mat4& viewProj, const glm::vec3& eye,
+               float pixelAngle) {
+  if (parts.empty()) return;
+  std::vector<std::pair<float, size_t>> order;
+  order.reserve(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i)
+    order.push_back({-glm::length((parts[i].start + parts[i].end) * 0.5f - eye), i});
+  std::sort(order.begin(), order.end());
+  std::vector<Instance> sorted;
+  sorted.reserve(parts.size());
+  for (const auto& [negDistance, i] : order) sorted.push_back(parts[i]);
+  shader.use();
+  shader.set("uViewProj", viewProj);
+  shader.set("uEye", eye);
+  shader.set("uPixelAngle", pixelAngle);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(sorted.size() * sizeof(Instance)), sorted.data(),
+               GL_STREAM_DRAW);
+  glDrawElementsInstanced(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr,
+                          GLsizei(sorted.size()));
+}
+
 }  // namespace
 
 // [SECTION] meshes -------------------------------------------------------------------------------
@@ -137,6 +161,7 @@ void Renderer::buildMeshes() {
 
 Status Renderer::init() {
   MOCAST_TRY(skeletonShader_.build("skeleton"));
+  MOCAST_TRY(ghostShader_.build("skeleton", "ghost"));
   MOCAST_TRY(floorShader_.build("floor"));
   MOCAST_TRY(shadowShader_.build("shadow"));
   glGenBuffers(1, &instanceBuffer_);
@@ -224,49 +249,37 @@ void Renderer::drawView(const Scene& scene, const View& view) {
   }
 
   // Joints and bones in one list, drawn far to near: a part's anti-aliased edge blends over
-  // what lies behind it, which must be drawn by then.
-  std::vector<Instance> parts;
+  // what lies behind it, which must be drawn by then. See-through figures (onion-skin ghosts and
+  // trails) go in a list of their own, drawn after the solid ones by a cheaper shader.
+  std::vector<Instance> parts, ghosts;
   for (const Figure& f : view.figures) {
+    std::vector<Instance>& out = f.color.a < 1.0f ? ghosts : parts;
     auto colorOf = [&](size_t j) {
       return f.jointColors.size() == f.joints.size() ? f.jointColors[j] : f.color;
     };
     for (size_t j = 0; j < f.joints.size(); ++j) {
       if (!f.hidden.empty() && f.hidden[j]) continue;
       if (f.drawJoints)
-        parts.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j), f.rimColor});
+        out.push_back({f.joints[j], f.joints[j], f.jointRadius, colorOf(j), f.rimColor});
       int p = j < f.parents.size() ? f.parents[j] : -1;
       if (p < 0 || (!f.hidden.empty() && f.hidden[size_t(p)])) continue;
       if (glm::length(f.joints[j] - f.joints[size_t(p)]) < 1.0f) continue;  // zero-length bone
       glm::vec4 c = (colorOf(j) + colorOf(size_t(p))) * 0.5f;
-      parts.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c, f.rimColor});
+      out.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c, f.rimColor});
     }
   }
-  if (parts.empty()) return;
   const glm::vec3 eye = view.camera.eye();
-  std::vector<std::pair<float, size_t>> order;
-  order.reserve(parts.size());
-  for (size_t i = 0; i < parts.size(); ++i)
-    order.push_back({-glm::length((parts[i].start + parts[i].end) * 0.5f - eye), i});
-  std::sort(order.begin(), order.end());
-  std::vector<Instance> sorted;
-  sorted.reserve(parts.size());
-  for (const auto& [negDistance, i] : order) sorted.push_back(parts[i]);
-
-  skeletonShader_.use();
-  skeletonShader_.set("uViewProj", viewProj);
-  skeletonShader_.set("uEye", eye);
-  skeletonShader_.set("uPixelAngle", 2.0f * std::tan(glm::radians(view.camera.fovDegrees) * 0.5f) /
-                                         float(std::max(vp.height, 1)));
-  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(sorted.size() * sizeof(Instance)), sorted.data(),
-               GL_STREAM_DRAW);
+  const float pixelAngle =
+      2.0f * std::tan(glm::radians(view.camera.fovDegrees) * 0.5f) / float(std::max(vp.height, 1));
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glBindVertexArray(box_.vao);
-  glDrawElementsInstanced(GL_TRIANGLES, box_.indexCount, GL_UNSIGNED_INT, nullptr,
-                          GLsizei(sorted.size()));
+  drawParts(skeletonShader_, parts, instanceBuffer_, box_.indexCount, viewProj, eye, pixelAngle);
+  glDepthMask(GL_FALSE);  // ghosts hide nothing, so the depth test can run before their shader
+  drawParts(ghostShader_, ghosts, instanceBuffer_, box_.indexCount, viewProj, eye, pixelAngle);
+  glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glDisable(GL_CULL_FACE);

@@ -36,7 +36,8 @@ class Renderer {
   void buildMeshes();
   void drawView(const Scene& scene, const View& view);
 
-  ShaderProgram skeletonShader_, floorShader_, shadowShader_;
+  // ghostShader_: see-through parts (onion skin), silhouette only, no depth written.
+  ShaderProgram skeletonShader_, ghostShader_, floorShader_, shadowShader_;
   Mesh box_, quad_;
   GLuint instanceBuffer_ = 0;
 };

@@ -43,9 +43,9 @@ ShaderProgram::~ShaderProgram() {
   if (program_) glDeleteProgram(program_);
 }
 
-Status ShaderProgram::build(const std::string& name) {
-  MOCAST_ASSIGN_OR_RETURN(auto vs, compile(GL_VERTEX_SHADER, name + ".vert.glsl"));
-  auto fs = compile(GL_FRAGMENT_SHADER, name + ".frag.glsl");
+Status ShaderProgram::build(const std::string& vertex, const std::string& fragment) {
+  MOCAST_ASSIGN_OR_RETURN(auto vs, compile(GL_VERTEX_SHADER, vertex + ".vert.glsl"));
+  auto fs = compile(GL_FRAGMENT_SHADER, fragment + ".frag.glsl");
   if (!fs) {
     glDeleteShader(vs);
     return fs.error();
@@ -61,7 +61,8 @@ Status ShaderProgram::build(const std::string& name) {
   if (!ok) {
     char log[2048] = {0};
     glGetProgramInfoLog(program_, sizeof log - 1, nullptr, log);
-    return makeError("shaders/" + name, 0, 0, std::string("shader program does not link: ") + log,
+    return makeError("shaders/" + fragment, 0, 0,
+                     std::string("shader program does not link: ") + log,
                      "check the shader interfaces");
   }
   return okStatus();

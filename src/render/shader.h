@@ -19,7 +19,9 @@ class ShaderProgram {
   ~ShaderProgram();
 
   // Compiles "<name>.vert.glsl" + "<name>.frag.glsl" from the embedded shaders.
-  Status build(const std::string& name);
+  Status build(const std::string& name) { return build(name, name); }
+  // Compiles "<vertex>.vert.glsl" + "<fragment>.frag.glsl".
+  Status build(const std::string& vertex, const std::string& fragment);
   void use() const { glUseProgram(program_); }
   void set(const char* name, const glm::mat4& m) const;
   void set(const char* name, const glm::vec3& v) const;

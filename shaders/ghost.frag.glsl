@@ -1,0 +1,34 @@
+#version 330 core
+// Onion-skin ghosts and trails: see-through capsules, hundreds of them and thin, so only their
+// silhouette is found (the ray's closest approach to the axis, anti-aliased as in
+// skeleton.frag.glsl) and they are shaded flat, a little lighter along the axis. They write no
+// depth, so the depth test can reject their pixels behind solid figures before this runs.
+in vec3 vWorld;
+flat in vec3 vStart;
+flat in vec3 vEnd;
+flat in float vRadius;
+flat in vec4 vColor;
+flat in vec4 vRim;
+
+uniform vec3 uEye;
+uniform float uPixelAngle;
+
+out vec4 fragColor;
+
+void main() {
+  vec3 dir = normalize(vWorld - uEye);
+  vec3 axis = vEnd - vStart;
+  vec3 fromStart = uEye - vStart;
+  float axis2 = dot(axis, axis), axisDir = dot(axis, dir);
+  float axisEye = dot(axis, fromStart), dirEye = dot(dir, fromStart);
+  float denominator = axis2 - axisDir * axisDir;
+  float s = denominator > 1e-6 * max(axis2, 1e-6)
+                ? clamp((axisEye - dirEye * axisDir) / denominator, 0.0, 1.0)
+                : 0.0;
+  float tClosest = max(s * axisDir - dirEye, 0.0);
+  float miss = distance(uEye + tClosest * dir, vStart + s * axis) - vRadius;
+  float coverage = clamp(0.5 - miss / (tClosest * uPixelAngle), 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  float shade = 0.8 + 0.35 * clamp(-miss / max(vRadius, 1e-3), 0.0, 1.0);
+  fragColor = vec4(min(vColor.rgb * shade, vec3(1.0)), coverage * vColor.a);
+}
