@@ -19,8 +19,12 @@ std::string shortTrackName(const Track& track) {
       return "LearnTraj";
     case model::Arch::Dense:
       return "Dense-GCN";
+    case model::Arch::Simlpe:
+      return "siMLPe";
     case model::Arch::ZeroVelocity:
       return "zero-velocity";
+    case model::Arch::ConstantVelocity:
+      return "const-velocity";
   }
   return track.name;
 }

@@ -292,6 +292,7 @@ struct ViewerPanels {
     }
     if (remove >= 0) v.removeTrack(size_t(remove));
     if (v.pendingModels() > 0) ImGui::TextDisabled("loading %d model(s)...", v.pendingModels());
+    if (!v.state().picked.empty()) ImGui::TextWrapped("%s", v.state().picked.c_str());
     if (ImGui::Button("Open...")) v.openDialog();
     ImGui::SameLine();
     if (ImGui::Button("+ zero-velocity")) v.addZeroVelocity();
@@ -393,7 +394,7 @@ struct ViewerPanels {
       ImGui::TextWrapped("%s, %d -> %d frames, %s",
                          std::string(model::archName(info.spec.arch)).c_str(), info.spec.inputN,
                          info.spec.outputN, info.jointSet.name.c_str());
-      if (info.spec.arch != model::Arch::ZeroVelocity)
+      if (!model::isBaseline(info.spec.arch))
         ImGui::TextWrapped("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
                            info.spec.dctN);
       auto rolling = s.rollingError(&t - &s.tracks()[0]);

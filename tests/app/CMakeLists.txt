@@ -35,15 +35,20 @@ add_test(NAME app_session_cache COMMAND test_session_cache)
 set_tests_properties(app_session_cache PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
 
 # The viewer's forecasts with one thread per model, through the plugin, against one thread.
-add_executable(test_parallel_forecasts test_parallel_forecasts.cpp)
-target_link_libraries(test_parallel_forecasts PRIVATE mocast_session GTest::gtest_main)
-mocast_test_target(test_parallel_forecasts)
-add_dependencies(test_parallel_forecasts mocast)
-if(MOCAST_WITH_TORCH)
-  add_dependencies(test_parallel_forecasts mocast_model)
-  add_test(NAME app_parallel_forecasts COMMAND test_parallel_forecasts)
-  set_tests_properties(app_parallel_forecasts PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 600)
-endif()
+mocast_plugin_test(app_parallel_forecasts test_parallel_forecasts.cpp LINK mocast_session
+                   TIMEOUT 600 ENV ${MOCAST_TEST_ENV})
+
+# The clip benchmark's baselines on a real clip against errors from FK alone: in process, no plugin.
+add_executable(test_clip_benchmark test_clip_benchmark.cpp)
+target_link_libraries(test_clip_benchmark PRIVATE mocast_session GTest::gtest_main)
+mocast_test_target(test_clip_benchmark)
+add_test(NAME app_clip_benchmark COMMAND test_clip_benchmark)
+set_tests_properties(app_clip_benchmark PROPERTIES ENVIRONMENT "${MOCAST_TEST_ENV}" TIMEOUT 300)
+
+# Models of different input lengths (LearnTraj, Dense-GCN, siMLPe) in one session, through the
+# plugin.
+mocast_plugin_test(app_mixed_inputs test_mixed_inputs.cpp LINK mocast_session TIMEOUT 600
+                   ENV ${MOCAST_TEST_ENV})
 
 # Framing, onion skin, joint names, the comparison list and the per-joint table on real clips,
 # with zero-velocity and the committed LearnTraj checkpoint (through the plugin).

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "session/clip_benchmark.h"
+#include "session/model_picker.h"
 #include "session/predictors.h"
 #include "session/session.h"
 #include "test_support.h"
@@ -72,7 +74,7 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
       << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints under "
          "$MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
       << envOr("MOCAST_HOME", sourceDir()) << ")";
-  setenv("MOCAST_MODEL_PLUGIN", (buildDir() + "/libmocast_model.so").c_str(), 0);
+  useBuiltModelPlugin();
   // The maps of this tree, whatever MOCAST_HOME holds the checkpoints.
   setenv("MOCAST_JOINTMAPS", (sourceDir() + "/configs/jointmaps").c_str(), 0);
   const std::string clip = sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh";
@@ -102,6 +104,77 @@ TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
     RecordProperty("zero_velocity_mm", std::to_string(still));
     EXPECT_LT(ours, still) << name;
   }
+}
+
+}  // namespace
+}  // namespace mocast::testing
+
+namespace mocast::testing {
+namespace {
+
+std::vector<std::string> committed() {
+  fs::path dir =
+      envOr("MOCAST_TEST_CHECKPOINTS", envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints");
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (fs::exists(e.path() / "meta.json")) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The picker on a 25 Hz, a 30 Hz and a 120 Hz clip: the model it picks is the one whose error on
+// the clip's past (scored separately here) is lowest, the reason says so, and a clip with too
+// little past falls back to the model whose training rate is nearest the clip's.
+TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
+  for (const char* name : {"cmu_02_03_run_jog_daz165.bvh", "bandai1_walk_normal_001.bvh",
+                           "cmu_131_01_mj_style_start_walk_stop.bvh"}) {
+    SCOPED_TRACE(name);
+    const std::string clip = sharedData() + "/bvh/" + name;
+    const int before = 150;
+    auto choice = app::pickModel(clip, committed(), before);
+    ASSERT_TRUE(choice.ok()) << choice.error().format();
+    app::ClipBenchmarkOptions past;
+    past.endFrame = before;
+    past.minWindows = 10;
+    auto score = app::scoreClip(clip, committed(), past);
+    ASSERT_TRUE(score.ok()) << score.error().format();
+    const app::ClipModelScore* best = nullptr;
+    for (const app::ClipModelScore& m : score->models)
+      if (!m.baseline && m.skipped.empty() && (!best || m.meanMm < best->meanMm)) best = &m;
+    ASSERT_NE(best, nullptr);
+    EXPECT_EQ(choice->checkpoint, best->source);
+    EXPECT_NE(choice->why.find("before frame 150"), std::string::npos) << choice->why;
+  }
+  // 12 frames of past at 30 Hz are too few windows: by rate, 25 Hz (H3.6M) is nearest 30 Hz.
+  auto early = app::pickModel(sharedData() + "/bvh/bandai1_walk_normal_001.bvh", committed(), 12);
+  ASSERT_TRUE(early.ok()) << early.error().format();
+  EXPECT_NE(early->name.find("h36m"), std::string::npos) << early->name;
+  EXPECT_NE(early->why.find("nearest"), std::string::npos) << early->why;
+}
+
+// siMLPe observes 50 frames at 25 Hz (2 s): on 150 frames of a 120 Hz clip (1.25 s) it cannot be
+// scored, so it is left out with the reason while the 10-frame models are scored.
+TEST(ClipBenchmark, LeavesOutAModelThatObservesMoreThanTheClipHolds) {
+  app::ClipBenchmarkOptions past;
+  past.endFrame = 150;
+  past.minWindows = 10;
+  auto score = app::scoreClip(sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh",
+                              committed(), past);
+  ASSERT_TRUE(score.ok()) << score.error().format();
+  int skipped = 0, scored = 0;
+  for (const app::ClipModelScore& m : score->models) {
+    const bool simlpe = m.source.find("simlpe") != std::string::npos;
+    if (!m.baseline) EXPECT_EQ(simlpe, !m.skipped.empty()) << m.source << ": " << m.skipped;
+    if (simlpe) {
+      EXPECT_TRUE(std::isnan(m.meanMm));
+      EXPECT_NE(m.skipped.find("frames of the clip"), std::string::npos) << m.skipped;
+    }
+    (m.skipped.empty() ? scored : skipped) += 1;
+    if (m.skipped.empty()) EXPECT_TRUE(std::isfinite(m.meanMm)) << m.source;
+  }
+  EXPECT_GE(skipped, 1);  // siMLPe and the baselines beside it
+  EXPECT_GE(scored, 6);   // four GCNs and their baselines
 }
 
 }  // namespace

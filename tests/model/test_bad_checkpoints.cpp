@@ -200,7 +200,7 @@ TEST(BadCheckpoints, ImportCommandRefusesBadFilesCleanly) {
       importCommand(checkpointFile("ordered_dict.pt"), "ltd", root + "/x", "h36m-3d-10-11"));
   expectCliError(wrongPreset, "command-line", "unknown --preset");
   auto wrongArch = runProcess(importCommand(checkpointFile("ordered_dict.pt"), "gru", root + "/y"));
-  expectCliError(wrongArch, "command-line", "--arch must be ltd or dense");
+  expectCliError(wrongArch, "command-line", "--arch must be ltd, dense or simlpe");
   EXPECT_TRUE(fs::is_empty(root)) << "a failing import wrote something";
 }
 

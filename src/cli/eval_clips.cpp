@@ -1,0 +1,261 @@
+// eval --clips (see eval_clips.h).
+#include "cli/eval_clips.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "base/heap_policy.h"
+#include "base/user_error.h"
+#include "motion/load.h"
+#include "session/clip_benchmark.h"
+#include "session/model_picker.h"
+#include "session/model_plugin.h"
+
+namespace mocast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Every clip the arguments name: files as given, folders' .bvh and .txt files (not recursive),
+// sorted.
+Result<std::vector<std::string>> listClips(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    std::error_code ec;
+    if (!fs::is_directory(a, ec)) {
+      out.push_back(a);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (const auto& e : fs::directory_iterator(a, ec))
+      if (e.is_regular_file() && (e.path().extension() == ".bvh" || e.path().extension() == ".txt"))
+        inside.push_back(e.path().string());
+    if (inside.empty())
+      return makeError(a, 0, 0, "no .bvh or .txt clips in this folder",
+                       "name clip files, or a folder that holds some");
+    std::sort(inside.begin(), inside.end());
+    out.insert(out.end(), inside.begin(), inside.end());
+  }
+  return out;
+}
+
+nlohmann::json scoreJson(const ClipScore& s) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const ClipModelScore& m : s.models)
+    models.push_back({{"model", m.model},
+                      {"source", m.source},
+                      {"joint_set", m.jointSet},
+                      {"baseline", m.baseline},
+                      {"mean_mm", m.meanMm},
+                      {"last_mm", m.lastMm},
+                      {"zero_velocity_mm", m.zeroVelocityMm},
+                      {"constant_velocity_mm", m.constantVelocityMm},
+                      {"map", m.fit.map},
+                      {"model_fps", m.fit.modelFps},
+                      {"resampling", m.fit.resampling},
+                      {"synthesized", m.fit.synthesized},
+                      {"warnings", m.fit.warnings},
+                      {"skipped", m.skipped}});
+  return {{"clip", s.clip},
+          {"fps", s.fps},
+          {"windows", s.windows},
+          {"step", s.step},
+          {"horizon_ms", s.horizonMs},
+          {"horizon_frames", s.horizonFrames},
+          {"models", models},
+          {"skipped", s.skipped}};
+}
+
+bool beatsBaselines(const ClipModelScore& m) {
+  return m.meanMm < m.zeroVelocityMm && m.meanMm < m.constantVelocityMm;
+}
+
+// --pick: the choice on the clip's first half, its score on the second half; or why the clip was
+// skipped (too short to pick on or to score).
+struct PickedScore {
+  std::string clip;
+  ModelChoice choice;
+  ClipScore score;  // the picked model, then its joint set's baselines
+  std::string skipped;
+};
+
+Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std::string>& all,
+                                 const ClipBenchmarkOptions& options) {
+  MOCAST_ASSIGN_OR_RETURN(motion::Clip c, motion::loadClip(clip, options.load));
+  const int half = c.frameCount / 2;
+  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(clip, all, half, options));
+  PickedScore picked{clip, {}, {}, ""};
+  if (!judged.choice) {
+    picked.skipped = "too little past to pick on (" + std::to_string(judged.past.windows) +
+                     " windows in the first half)";
+    return picked;
+  }
+  picked.choice = *judged.choice;
+  ClipBenchmarkOptions later = options;
+  later.firstFrame = half;
+  MOCAST_ASSIGN_OR_RETURN(picked.score, scoreClip(clip, {picked.choice.checkpoint}, later));
+  picked.skipped = picked.score.skipped;
+  return picked;
+}
+
+nlohmann::json pickedJson(const PickedScore& p) {
+  if (!p.skipped.empty()) return {{"clip", p.clip}, {"skipped", p.skipped}};
+  const ClipModelScore& m = p.score.models.front();
+  return {{"clip", p.clip},
+          {"picked", m.model},
+          {"why", p.choice.why},
+          {"windows", p.score.windows},
+          {"horizon_ms", p.score.horizonMs},
+          {"mean_mm", m.meanMm},
+          {"zero_velocity_mm", m.zeroVelocityMm},
+          {"constant_velocity_mm", m.constantVelocityMm},
+          {"beats_both", beatsBaselines(m)}};
+}
+
+void printPicked(const PickedScore& p) {
+  if (!p.skipped.empty()) {
+    std::printf("%-60s skipped: %s\n", p.clip.c_str(), p.skipped.c_str());
+    return;
+  }
+  const ClipModelScore& m = p.score.models.front();
+  std::printf("%-60s %-22s %7.1f mm  zero-vel %7.1f  const-vel %7.1f%s\n", p.clip.c_str(),
+              m.model.c_str(), m.meanMm, m.zeroVelocityMm, m.constantVelocityMm,
+              beatsBaselines(m) ? "" : "  (no better than a baseline)");
+}
+
+// The picked models' mean over the clips scored against the baselines'.
+void printPickedSummary(const std::vector<PickedScore>& picks) {
+  double model = 0.0, zero = 0.0, constant = 0.0;
+  int beats = 0, scored = 0;
+  for (const PickedScore& p : picks) {
+    if (!p.skipped.empty()) continue;
+    const ClipModelScore& m = p.score.models.front();
+    model += m.meanMm, zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
+    beats += beatsBaselines(m), ++scored;
+  }
+  const double n = std::max(1, scored);
+  std::printf(
+      "\nover %d clips (picked on each clip's first half, scored on its second; %zu skipped): "
+      "picked %.1f mm, zero-velocity %.1f mm, constant velocity %.1f mm; the pick beats both "
+      "baselines on %d clips\n",
+      scored, picks.size() - size_t(scored), model / n, zero / n, constant / n, beats);
+}
+
+void printScore(const ClipScore& s) {
+  if (!s.skipped.empty()) {
+    std::printf("\n%s  skipped: %s\n", s.clip.c_str(), s.skipped.c_str());
+    return;
+  }
+  std::printf("\n%s  (%g fps, %d windows every %d frames, horizon %.0f ms = %d frames)\n",
+              s.clip.c_str(), s.fps, s.windows, s.step, s.horizonMs, s.horizonFrames);
+  std::printf("  %-30s %-8s %-20s %6s %9s %9s %9s %9s\n", "model", "set", "map", "resamp",
+              "mean mm", "last mm", "zero-vel", "const-vel");
+  for (const ClipModelScore& m : s.models) {
+    std::printf("  %-30s %-8s %-20s %6.2f ", m.model.c_str(), m.jointSet.c_str(),
+                m.fit.map.empty() ? "-" : m.fit.map.c_str(), m.fit.resampling);
+    if (!m.skipped.empty()) {
+      std::printf("not scored: %s\n", m.skipped.c_str());
+      continue;
+    }
+    std::printf("%9.1f %9.1f %9.1f %9.1f%s\n", m.meanMm, m.lastMm, m.zeroVelocityMm,
+                m.constantVelocityMm,
+                m.baseline || beatsBaselines(m) ? "" : "  (no better than a baseline)");
+  }
+}
+
+// Per model: the mean over the clips it scored, and on how many it beat both baselines.
+void printSummary(const std::vector<ClipScore>& scores) {
+  struct Sum {
+    double mean = 0.0;
+    int clips = 0, beats = 0;
+  };
+  std::map<std::string, Sum> sums;
+  std::vector<std::string> order;
+  for (const ClipScore& s : scores)
+    for (const ClipModelScore& m : s.models) {
+      const std::string key = m.model + " (" + m.jointSet + ")";
+      if (!sums.count(key)) order.push_back(key);
+      Sum& sum = sums[key];
+      if (std::isnan(m.meanMm)) continue;
+      sum.mean += m.meanMm, ++sum.clips, sum.beats += beatsBaselines(m);
+    }
+  std::printf(
+      "\nover %zu clips: mean MPJPE over the horizon, and clips where the model beats "
+      "both baselines\n",
+      scores.size());
+  for (const std::string& key : order) {
+    const Sum& s = sums[key];
+    if (s.clips == 0)
+      std::printf("  %-42s not scored on any clip\n", key.c_str());
+    else
+      std::printf("  %-42s %8.1f mm  %d of %d\n", key.c_str(), s.mean / s.clips, s.beats, s.clips);
+  }
+}
+
+int runPicked(const EvalClipsOptions& o, const std::vector<std::string>& clips,
+              const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<PickedScore> picks;
+  for (const std::string& clip : clips) {
+    auto p = pickAndScore(clip, checkpoints, options);
+    if (!p) return reportError(p.error());
+    o.json ? out.push_back(pickedJson(*p)) : printPicked(*p);
+    picks.push_back(std::move(*p));
+  }
+  if (o.json)
+    std::cout << nlohmann::json{{"picked", out}}.dump(1) << "\n";
+  else
+    printPickedSummary(picks);
+  return 0;
+}
+
+int runScored(const EvalClipsOptions& o, const std::vector<std::string>& clips,
+              const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<ClipScore> scores;
+  for (const std::string& clip : clips) {
+    auto s = scoreClip(clip, checkpoints, options);
+    if (!s) return reportError(s.error());
+    o.json ? out.push_back(scoreJson(*s)) : printScore(*s);
+    scores.push_back(std::move(*s));
+  }
+  if (o.json)
+    std::cout << nlohmann::json{{"clips", out}}.dump(1) << "\n";
+  else
+    printSummary(scores);
+  return 0;
+}
+
+}  // namespace
+
+int runEvalClips(const EvalClipsOptions& o) {
+  setHeapUse(HeapUse::Batch);
+  auto clips = listClips(o.clips);
+  if (!clips) return reportError(clips.error());
+  auto load = o.clipOptions.toLoadOptions();
+  if (!load) return reportError(load.error());
+  auto mapping = o.clipOptions.toMappingOptions();
+  if (!mapping) return reportError(mapping.error());
+  ClipBenchmarkOptions options;
+  options.load = *load;
+  options.mapping = *mapping;
+  options.precision = o.precision;
+  const std::vector<std::string> checkpoints =
+      o.checkpoints.empty() ? committedCheckpoints() : o.checkpoints;
+  if (o.threads > 0 && !checkpoints.empty()) {
+    auto api = modelApi();
+    if (!api) return reportError(api.error());
+    (*api)->setThreads(o.threads);
+  }
+  return o.pick ? runPicked(o, *clips, checkpoints, options)
+                : runScored(o, *clips, checkpoints, options);
+}
+
+}  // namespace mocast::app
