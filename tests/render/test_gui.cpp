@@ -101,8 +101,10 @@ TEST(ViewerWindow, UnitsPickedInTheWindowAreKeptForThatFile) {
   const std::string other = testing::sharedData() + "/bvh/cmu_01_01_playground_forward_jumps.bvh";
 
   testing::ViewerRun first{"'" + odd + "'", true, "first.txt"};
+  // Each run waits for the model the viewer picks for the clip (docs/viewer.md §3.7): its window
+  // length moves the start, and the camera frames the window.
   nlohmann::json r = testing::runViewerScript(R"([
-      {"frames": 2}, {"expect": {"units": "cm", "up": "y"}},
+      {"wait_models": true}, {"frames": 2}, {"expect": {"units": "cm", "up": "y"}},
       {"set_start": 150}, {"set_units": {"units": "mm", "up": ""}}, {"frames": 3},
       {"expect": {"units": "mm", "up": "y", "start": 150}}])",
                                               scratch, first);
@@ -116,14 +118,16 @@ TEST(ViewerWindow, UnitsPickedInTheWindowAreKeptForThatFile) {
   testing::ViewerRun again{"'" + odd + "'", false, "again.txt"};
   // The camera frames the window, so the later runs look at the same start.
   r = testing::runViewerScript(
-      R"([{"set_start": 150}, {"frames": 3}, {"expect": {"units": "mm"}}])", scratch, again);
+      R"([{"wait_models": true}, {"set_start": 150}, {"frames": 3}, {"expect": {"units": "mm"}}])",
+      scratch, again);
   ASSERT_TRUE(r.is_object());
   EXPECT_TRUE(r["failures"].empty()) << "not remembered: " << r["failures"].dump(1);
   EXPECT_NEAR(r["state"]["camera_distance"].get<double>(), mmDistance, 1e-6 * mmDistance);
 
   testing::ViewerRun cli{"--units cm '" + odd + "'", false, "cli.txt"};
   r = testing::runViewerScript(
-      R"([{"set_start": 150}, {"frames": 3}, {"expect": {"units": "cm"}}])", scratch, cli);
+      R"([{"wait_models": true}, {"set_start": 150}, {"frames": 3}, {"expect": {"units": "cm"}}])",
+      scratch, cli);
   ASSERT_TRUE(r.is_object());
   EXPECT_TRUE(r["failures"].empty()) << "--units should win: " << r["failures"].dump(1);
   EXPECT_GT(r["state"]["camera_distance"].get<double>(), 3.0 * mmDistance);
