@@ -103,25 +103,8 @@ struct ViewerPanels {
 
   // A clip scrubber: the whole clip, the observed band before the prediction start and the
   // predicted span after it; dragging sets the prediction start.
-  static void clipScrubber(Viewer& v) {
-    Session& s = v.session();
-    const int frames = std::max(1, s.frameCount());
-    const float width = ImGui::GetContentRegionAvail().x, height = 26.0f;
-    ImVec2 o = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("clip-scrubber", ImVec2(width, height));
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    auto xAt = [&](float f) { return o.x + width * f / float(frames); };
-    dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), IM_COL32(38, 40, 45, 255), 3.0f);
-    const int p = s.predictionStart();
-    dl->AddRectFilled(ImVec2(xAt(float(p - s.inputN())), o.y), ImVec2(xAt(float(p)), o.y + height),
-                      IM_COL32(86, 180, 233, 90));
-    dl->AddRectFilled(ImVec2(xAt(float(p)), o.y), ImVec2(xAt(float(p + s.outputN())), o.y + height),
-                      IM_COL32(230, 159, 0, 70));
-    float head = xAt(float(p + s.horizon() - 1) + 0.5f);
-    dl->AddLine(ImVec2(head, o.y - 2), ImVec2(head, o.y + height + 2), IM_COL32(255, 255, 255, 220),
-                2.0f);
-    // Ticks at a round number of seconds, about every 90 pixels, labelled in seconds.
-    const double clipSeconds = frames * s.realFrameMs() / 1000.0;
+  // Ticks along the clip scrubber at a round number of seconds, about every 90 pixels, labelled.
+  static void timeTicks(ImDrawList* dl, ImVec2 o, float width, float height, double clipSeconds) {
     double tick = 600.0;
     for (double nice : {600.0, 300.0, 120.0, 60.0, 30.0, 15.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1})
       if (clipSeconds / nice * 90.0 <= width) tick = nice;
@@ -139,6 +122,26 @@ struct ViewerPanels {
       if (x + 3 + tw < o.x + width)
         dl->AddText(ImVec2(x + 3, o.y + 1), IM_COL32(190, 190, 190, 200), buf);
     }
+  }
+
+  static void clipScrubber(Viewer& v) {
+    Session& s = v.session();
+    const int frames = std::max(1, s.frameCount());
+    const float width = ImGui::GetContentRegionAvail().x, height = 26.0f;
+    ImVec2 o = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("clip-scrubber", ImVec2(width, height));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    auto xAt = [&](float f) { return o.x + width * f / float(frames); };
+    dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), IM_COL32(38, 40, 45, 255), 3.0f);
+    const int p = s.predictionStart();
+    dl->AddRectFilled(ImVec2(xAt(float(p - s.inputN())), o.y), ImVec2(xAt(float(p)), o.y + height),
+                      IM_COL32(86, 180, 233, 90));
+    dl->AddRectFilled(ImVec2(xAt(float(p)), o.y), ImVec2(xAt(float(p + s.outputN())), o.y + height),
+                      IM_COL32(230, 159, 0, 70));
+    float head = xAt(float(p + s.horizon() - 1) + 0.5f);
+    dl->AddLine(ImVec2(head, o.y - 2), ImVec2(head, o.y + height + 2), IM_COL32(255, 255, 255, 220),
+                2.0f);
+    timeTicks(dl, o, width, height, frames * s.realFrameMs() / 1000.0);
     if (ImGui::IsItemActive()) {
       float f = (ImGui::GetIO().MousePos.x - o.x) / std::max(width, 1.0f) * float(frames);
       s.setPredictionStart(int(std::lround(f)));
@@ -407,40 +410,24 @@ struct ViewerPanels {
   }
 
   // Windows ranked by A's error, or by A's minus B's; a click jumps there, N / Shift+N step.
-  static void comparison(Viewer& v) {
+  // A menu of the session's tracks in their colours; `allowNone`: B may be none (A alone).
+  static void trackCombo(Session& s, const char* id, int& index, bool allowNone) {
+    const char* preview = index >= 0 ? s.tracks()[size_t(index)].name.c_str() : "(none)";
+    ImGui::SetNextItemWidth(-1);
+    if (!ImGui::BeginCombo(id, preview)) return;
+    if (allowNone && ImGui::Selectable("(none: A's error alone)", index < 0)) index = -1;
+    for (int t = 0; t < int(s.tracks().size()); ++t) {
+      ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(s.tracks()[size_t(t)].color));
+      if (ImGui::Selectable(s.tracks()[size_t(t)].name.c_str(), index == t)) index = t;
+      ImGui::PopStyleColor();
+    }
+    ImGui::EndCombo();
+  }
+
+  // The ranked windows, a row each: its prediction start in frames and seconds, and its value.
+  static void comparisonRows(Viewer& v, bool difference) {
     Session& s = v.session();
-    if (s.tracks().empty()) return;
-    ImGui::Spacing();
-    if (!ImGui::CollapsingHeader("Compare windows", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    ViewerState& st = v.state();
-    const int n = int(s.tracks().size());
-    st.compareA = std::clamp(st.compareA, 0, n - 1);
-    if (st.compareB >= n) st.compareB = n > 1 ? (st.compareA == 0 ? 1 : 0) : -1;
-    auto trackCombo = [&](const char* id, int& index, bool allowNone) {
-      const char* preview = index >= 0 ? s.tracks()[size_t(index)].name.c_str() : "(none)";
-      ImGui::SetNextItemWidth(-1);
-      if (!ImGui::BeginCombo(id, preview)) return;
-      if (allowNone && ImGui::Selectable("(none: A's error alone)", index < 0)) index = -1;
-      for (int t = 0; t < n; ++t) {
-        ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(s.tracks()[size_t(t)].color));
-        if (ImGui::Selectable(s.tracks()[size_t(t)].name.c_str(), index == t)) index = t;
-        ImGui::PopStyleColor();
-      }
-      ImGui::EndCombo();
-    };
-    label("A");
-    trackCombo("##compare-a", st.compareA, false);
-    label("B");
-    trackCombo("##compare-b", st.compareB, true);
-    const bool difference = st.compareB >= 0 && st.compareB != st.compareA;
-    const std::string a = shortTrackName(s.tracks()[size_t(st.compareA)]);
-    const std::string what =
-        difference ? a + " - " + shortTrackName(s.tracks()[size_t(st.compareB)]) : a;
-    ImGui::TextWrapped(
-        "windows by %s (mean over the horizon, mm), worst first; N: next worse, "
-        "Shift+N: next better",
-        what.c_str());
-    const std::vector<RankedWindow> ranked = rankWindows(s, st.compareA, st.compareB);
+    const std::vector<RankedWindow> ranked = rankWindows(s, v.state().compareA, v.state().compareB);
     const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
     ImGui::BeginChild("compare-list", ImVec2(0, rowHeight * 7.5f), true);
     ImGuiListClipper clipper;
@@ -461,6 +448,31 @@ struct ViewerPanels {
       }
     if (ranked.empty()) ImGui::TextDisabled("no window predicted yet");
     ImGui::EndChild();
+  }
+
+  // Windows ranked by A's error, or by A's minus B's (docs/viewer.md §1.12).
+  static void comparison(Viewer& v) {
+    Session& s = v.session();
+    if (s.tracks().empty()) return;
+    ImGui::Spacing();
+    if (!ImGui::CollapsingHeader("Compare windows", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ViewerState& st = v.state();
+    const int n = int(s.tracks().size());
+    st.compareA = std::clamp(st.compareA, 0, n - 1);
+    if (st.compareB >= n) st.compareB = n > 1 ? (st.compareA == 0 ? 1 : 0) : -1;
+    label("A");
+    trackCombo(s, "##compare-a", st.compareA, false);
+    label("B");
+    trackCombo(s, "##compare-b", st.compareB, true);
+    const bool difference = st.compareB >= 0 && st.compareB != st.compareA;
+    const std::string a = shortTrackName(s.tracks()[size_t(st.compareA)]);
+    const std::string what =
+        difference ? a + " - " + shortTrackName(s.tracks()[size_t(st.compareB)]) : a;
+    ImGui::TextWrapped(
+        "windows by %s (mean over the horizon, mm), worst first; N: next worse, "
+        "Shift+N: next better",
+        what.c_str());
+    comparisonRows(v, difference);
   }
 
   static void messages(Viewer& v) {
