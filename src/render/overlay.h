@@ -3,6 +3,7 @@
 // a caption line. Also the ImGui set-up for offscreen frames.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ inline float legendHeight(const Legend& legend) {
   return 24.0f + 18.0f * (float(legend.entries.size()) + (legend.showHeat ? 2.2f : 0.0f));
 }
 inline constexpr float kCaptionHeight = 34.0f;
+// The legend's width, from its labels in the default font (7 pixels a character).
+inline float legendWidth(const Legend& legend) {
+  size_t chars = 0;
+  for (const LegendEntry& e : legend.entries) chars = std::max(chars, e.label.size());
+  return 36.0f + std::max(7.0f * float(chars), legend.showHeat ? 150.0f : 0.0f);
+}
 
 // Draws the legend in the top-left corner of the rectangle (x, y, w, h) (ImGui coordinates).
 void drawLegend(ImDrawList* list, const Legend& legend, float x, float y);

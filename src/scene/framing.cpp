@@ -34,6 +34,28 @@ void frameCamera(Session& session, render::OrbitCamera& camera, float aspect) {
   camera.fit(windowPoints(session), aspect, kFrameMargin);
 }
 
+namespace {
+
+// Whether any point, seen through the camera, lands under the legend's rectangle.
+bool underLegend(const render::OrbitCamera& camera, const std::vector<glm::vec3>& points,
+                 const render::Legend& legend, float viewWidth, float height) {
+  const float w = render::legendWidth(legend), h = render::legendHeight(legend);
+  for (const glm::vec3& p : camera.project(points, viewWidth / height))
+    if ((p.x + 1.0f) * 0.5f * viewWidth < w && (1.0f - p.y) * 0.5f * height < h) return true;
+  return false;
+}
+
+}  // namespace
+
+void fitClearOfOverlays(const std::vector<glm::vec3>& points, const render::Legend& legend,
+                        bool sideBySide, int viewWidth, int height, render::OrbitCamera& camera) {
+  const float w = float(std::max(viewWidth, 1)), h = float(std::max(height, 1));
+  const float bottom = render::kCaptionHeight / h, top = render::legendHeight(legend) / h;
+  camera.fit(points, w / h, kFrameMargin, kJointRadius, sideBySide ? top : 0.0f, bottom);
+  if (!sideBySide && underLegend(camera, points, legend, w, h))
+    camera.fit(points, w / h, kFrameMargin, kJointRadius, top, bottom);
+}
+
 float sceneMargin(const render::Scene& scene) {
   float least = 1.0f;
   for (const render::View& view : scene.views) {

@@ -10,6 +10,7 @@
 
 #include "base/enum_names.h"
 #include "render/camera.h"
+#include "render/overlay.h"
 #include "render/scene.h"
 #include "session/session.h"
 
@@ -23,10 +24,18 @@ static_assert(kCameraPresetNames.size() == std::size_t(CameraPreset::ThreeQuarte
 
 // The share of a viewport's width and height left free on each side of the figures.
 inline constexpr float kFrameMargin = 0.06f;
+// How far a drawn joint reaches around its centre (mm), as framing counts it.
+inline constexpr float kJointRadius = 40.0f;
 
 // Every drawn joint of the window: the ground truth over the observed and predicted frames, and
 // each visible track's forecast over its horizon (those computed so far).
 std::vector<glm::vec3> windowPoints(Session& session);
+
+// Fits the camera to `points` for the first viewport (viewWidth × height pixels, at the image's
+// top-left corner) clear of the caption's band at the bottom, and of the legend in the top-left
+// corner: always side by side, and in overlay when a fitted point would lie under it.
+void fitClearOfOverlays(const std::vector<glm::vec3>& points, const render::Legend& legend,
+                        bool sideBySide, int viewWidth, int height, render::OrbitCamera& camera);
 
 // Fits the camera (keeping its yaw and pitch) to windowPoints for a viewport of this aspect.
 void frameCamera(Session& session, render::OrbitCamera& camera, float aspect = 4.0f / 3.0f);

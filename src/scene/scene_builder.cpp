@@ -91,10 +91,8 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
   const int views = overlay ? 1 : int(models.size());
   const float aspect = float(width) / float(views) / float(std::max(height, 1));
   if (camera.followRoot) {
-    // Clear of the caption, and side by side of the legend, which covers the first viewport.
-    const float h = float(std::max(height, 1));
-    const float top = overlay ? 0.0f : render::legendHeight(buildLegend(session, settings)) / h;
-    camera.fit(windowPoints(session), aspect, kFrameMargin, 40.0f, top, render::kCaptionHeight / h);
+    fitClearOfOverlays(windowPoints(session), buildLegend(session, settings), !overlay,
+                       width / views, height, camera);
     camera.distance *= camera.fitScale;
   } else if (!overlay && aspect < 1.0f) {
     camera.distance /= std::max(aspect, 0.3f);  // narrow viewports see less across: step back
