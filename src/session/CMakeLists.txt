@@ -7,6 +7,7 @@ add_library(mocast_session STATIC
   clip_benchmark.cpp
   demo.cpp
   joint_maps.cpp
+  landmarks.cpp
   model_fit.cpp
   model_picker.cpp
   model_plugin.cpp

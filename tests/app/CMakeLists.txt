@@ -49,3 +49,14 @@ set_tests_properties(app_clip_benchmark PROPERTIES ENVIRONMENT "${MOCAST_TEST_EN
 # plugin.
 mocast_plugin_test(app_mixed_inputs test_mixed_inputs.cpp LINK mocast_session TIMEOUT 600
                    ENV ${MOCAST_TEST_ENV})
+
+# Framing, onion skin, joint names, the comparison list and the per-joint table on real clips,
+# with zero-velocity and the committed LearnTraj checkpoint (through the plugin).
+add_executable(test_scene_view test_scene_view.cpp)
+target_link_libraries(test_scene_view PRIVATE mocast_viewer GTest::gtest_main)
+mocast_test_target(test_scene_view)
+add_dependencies(test_scene_view mocast)
+if(MOCAST_WITH_TORCH)
+  add_dependencies(test_scene_view mocast_model)
+endif()
+mocast_discover_tests(test_scene_view PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
