@@ -366,8 +366,8 @@ struct ViewerPanels {
       } else {
         ImGui::TextWrapped(
             "beats both baselines on this clip: %.1f mm against %.1f (zero "
-            "velocity) and %.1f (constant velocity) over %.0f ms",
-            m.meanMm, m.zeroVelocityMm, m.constantVelocityMm, score.horizonMs);
+            "velocity) and %.1f (constant velocity) over %.0f ms (%d windows)",
+            m.meanMm, m.zeroVelocityMm, m.constantVelocityMm, score.horizonMs, score.windows);
       }
       return;
     }
