@@ -1,6 +1,6 @@
 // Helpers for the motion tests: walking the shared data folder, the numbers that
-// docs/data.md §7 states for its files, running a helper process, and an independent
-// check of the bone-length invariant of forward kinematics.
+// docs/data.md §7 states for its files, the shipped joint maps, running a helper process, and an
+// independent check of the bone-length invariant of forward kinematics.
 #pragma once
 
 #include <sys/wait.h>
@@ -19,6 +19,7 @@
 
 #include "motion/clip.h"
 #include "motion/fk.h"
+#include "motion/joint_map.h"
 #include "motion/load.h"
 #include "test_support.h"
 
@@ -174,6 +175,16 @@ inline double checkBoneLengths(const motion::Clip& clip, motion::NonRootPosition
     }
   }
   return worst;
+}
+
+// The joint maps this tree ships (configs/jointmaps), loaded once per test binary.
+inline const std::vector<motion::JointMap>& shippedMaps() {
+  static const std::vector<motion::JointMap> maps = [] {
+    auto m = motion::loadJointMaps(sourceDir() + "/configs/jointmaps");
+    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().format());
+    return m.ok() ? *m : std::vector<motion::JointMap>{};
+  }();
+  return maps;
 }
 
 }  // namespace mocast::testing

@@ -15,15 +15,6 @@
 namespace mocast::testing {
 namespace {
 
-const std::vector<motion::JointMap>& shippedMaps() {
-  static const std::vector<motion::JointMap> maps = [] {
-    auto m = motion::loadJointMaps(sourceDir() + "/configs/jointmaps");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().format());
-    return m.ok() ? *m : std::vector<motion::JointMap>{};
-  }();
-  return maps;
-}
-
 // The skeleton family of each shared clip, from the table in docs/data.md §7.4.
 std::string familyOf(const std::string& file) {
   if (file.find("daz165") != std::string::npos) return "daz";

@@ -18,15 +18,6 @@
 namespace mocast::testing {
 namespace {
 
-const std::vector<motion::JointMap>& shippedMaps() {
-  static const std::vector<motion::JointMap> maps = [] {
-    auto m = motion::loadJointMaps(sourceDir() + "/configs/jointmaps");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().format());
-    return m.ok() ? *m : std::vector<motion::JointMap>{};
-  }();
-  return maps;
-}
-
 const motion::JointSet* const kSets[] = {&motion::h36m22(), &motion::cmu25()};
 
 motion::Skeleton renamed(motion::Skeleton s) {
