@@ -78,8 +78,8 @@ def main():
         env.pop("WAYLAND_DISPLAY", None)
         models = args.model + ["zero-velocity"]
 
-        # Start-up: the clip on the command line, one frame shown, then exit. No models, as
-        # `mocast view CLIP` (the plugin loads only when a model is opened).
+        # Start-up: the clip on the command line, one frame shown, then exit, as `mocast view
+        # CLIP`: the model it picks is chosen and loaded on a loader thread, after that frame.
         r, first, _, err = run_view(args, env, [args.clip], [{"frames": 1}], "first_frame")
         if err:
             emit(args, "cold_start", error=err)
@@ -91,7 +91,8 @@ def main():
         steps = [{"open": m} for m in models] + [
             {"wait_models": True}, {"wait_forecasts": True}, {"frames": 5}, {"key": "Space"},
             {"frames": args.frames}, {"expect": {"playing": True, "tracks": len(models)}}]
-        r, _, rss, err = run_view(args, env, [args.clip], steps, "gui")
+        # --no-pick: the script opens the models; none is picked for the clip beside them.
+        r, _, rss, err = run_view(args, env, ["--no-pick", args.clip], steps, "gui")
         if err:
             emit(args, "gui_frame", error=err)
             return 1
@@ -113,7 +114,7 @@ def main():
         onion_steps = steps[:-3] + [{"command": "toggle-onion"}, {"key": "Space"},
                                     {"frames": args.frames},
                                     {"expect": {"playing": True, "onion": True}}]
-        r, _, _, err = run_view(args, env, [args.clip], onion_steps, "gui_onion")
+        r, _, _, err = run_view(args, env, ["--no-pick", args.clip], onion_steps, "gui_onion")
         if err:
             emit(args, "gui_frame_onion", error=err)
             return 1
@@ -130,7 +131,8 @@ def main():
         # the viewer itself uses, in frame time and RSS.
         zv_steps = [{"open": "zero-velocity"}] + steps[len(models):-1] + [
             {"expect": {"playing": True, "tracks": 1}}]
-        r, _, zv_rss, err = run_view(args, env, [args.clip], zv_steps, "gui_zero_velocity")
+        r, _, zv_rss, err = run_view(args, env, ["--no-pick", args.clip], zv_steps,
+                                     "gui_zero_velocity")
         if err:
             emit(args, "gui_frame_zero_velocity", error=err)
             return 1

@@ -95,6 +95,9 @@ CommandRun setupViewCommand(CLI::App* cmd) {
                   "write the script's result as JSON here");
   cmd->add_flag("--hidden", o->viewer.hidden, "no visible window (for tests)");
   cmd->add_flag("--no-save", o->viewer.noSave, "do not save settings on exit");
+  cmd->add_flag(
+      "--no-pick", [o](std::int64_t) { o->viewer.pick = false; },
+      "open a clip given alone without picking a model for it");
   cmd->add_option("--offscreen-out", o->offscreenOut,
                   "where the no-display demo writes its images (default mocast-demo)");
   cmd->preparse_callback([o](size_t) { o->settings.load(); });

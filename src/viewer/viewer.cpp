@@ -151,24 +151,33 @@ void Viewer::openPaths(const std::vector<std::string>& paths) {
     openPath(p);
     modelNamed |= p == kZeroVelocity || isCheckpointFolder(p);
   }
-  if (!paths.empty() && !modelNamed && session_.hasClip() && session_.tracks().empty() &&
-      loading_ == 0)
+  if (options_.pick && !paths.empty() && !modelNamed && session_.hasClip() &&
+      session_.tracks().empty() && loading_ == 0)
     pickModelForClip();
 }
 
-// The committed model that forecast the clip's first half best, and why (docs/viewer.md §3.7).
+// The committed model that forecast the clip's first half best, and why (docs/viewer.md §3.7),
+// chosen and loaded on a loader thread: scoring the candidates takes a while on a long clip.
 void Viewer::pickModelForClip() {
   ClipBenchmarkOptions o;
   o.load = loadOptionsFor(session_.clip().path);
   o.mapping = options_.mapping;
   o.precision = options_.precision;
-  state_.status = "picking a model for " + session_.clip().path;
-  auto choice = pickModel(session_.clip().path, committedCheckpoints(), -1, o);
-  if (!choice) return message(choice.error().format());
-  state_.picked = "picked " + choice->name + ": " + choice->why;
-  state_.status = "picked " + choice->name;
-  std::fprintf(stderr, "%s\n", state_.picked.c_str());
-  loadCheckpointAsync(choice->checkpoint);
+  const std::string clip = session_.clip().path;
+  state_.status = "picking a model for " + clip;
+  ++loading_;
+  loaders_.emplace_back([this, clip, o] {
+    Loaded l;
+    auto choice = pickModel(clip, committedCheckpoints(), -1, o);
+    if (choice) {
+      l = loadNow(choice->checkpoint);
+      l.picked = "picked " + choice->name + ": " + choice->why;
+    } else {
+      l.error = choice.error().format();
+    }
+    std::lock_guard<std::mutex> lock(loadMutex_);
+    loaded_.push_back(std::move(l));
+  });
 }
 
 void Viewer::openPath(const std::string& path) {
@@ -263,24 +272,29 @@ void Viewer::addZeroVelocity() {
   restartForecasts();
 }
 
+Viewer::Loaded Viewer::loadNow(const std::string& path) const {
+  Loaded l;
+  l.path = path;
+  auto api = modelApi();
+  if (!api) {
+    l.error = api.error().format();
+  } else {
+    auto p = (*api)->loadPredictor(path, options_.precision);
+    if (p)
+      l.predictor = std::move(*p);
+    else
+      l.error = p.error().format();
+  }
+  // Reading a checkpoint goes through megabytes of temporaries in this thread's own malloc arena,
+  // which glibc keeps resident after the thread ends unless asked.
+  returnFreedMemory();
+  return l;
+}
+
 void Viewer::loadCheckpointAsync(const std::string& path) {
   ++loading_;
   loaders_.emplace_back([this, path] {
-    Loaded l;
-    l.path = path;
-    auto api = modelApi();
-    if (!api) {
-      l.error = api.error().format();
-    } else {
-      auto p = (*api)->loadPredictor(path, options_.precision);
-      if (p)
-        l.predictor = std::move(*p);
-      else
-        l.error = p.error().format();
-    }
-    // Reading a checkpoint goes through megabytes of temporaries in this thread's own malloc arena,
-    // which glibc keeps resident after the thread ends unless asked.
-    returnFreedMemory();
+    Loaded l = loadNow(path);
     std::lock_guard<std::mutex> lock(loadMutex_);
     loaded_.push_back(std::move(l));
   });
@@ -308,6 +322,10 @@ void Viewer::adoptLoadedModels() {
     if (Status s = session_.addTrack(std::move(l.predictor), l.path); !s.ok()) {
       message(s.error().format());
       continue;
+    }
+    if (!l.picked.empty()) {
+      state_.picked = l.picked;
+      std::fprintf(stderr, "%s\n", l.picked.c_str());
     }
     session_.tracks().back().color = palette().modelColor(name, int(session_.tracks().size()) - 1);
     state_.status = "loaded " + name;

@@ -41,6 +41,7 @@ struct ViewerOptions {
   std::string scriptReport;        // where the script's result JSON goes
   bool hidden = false;             // no visible window (tests)
   bool noSave = false;             // do not write settings back
+  bool pick = true;                // a clip given alone gets the committed model that fits it
   motion::LoadOptions load;        // how clips are read (--units, --up, ...)
   motion::MappingOptions mapping;  // how BVH clips meet the models (--map, --no-bone-scale, ...)
   model::Precision precision = model::Precision::Auto;  // the GCNs' arithmetic (--precision)
@@ -143,7 +144,9 @@ class Viewer {
     std::string path;
     std::unique_ptr<model::Predictor> predictor;
     std::string error;
+    std::string picked;  // why the picker chose it ("" when the user named it)
   };
+  Loaded loadNow(const std::string& path) const;  // on a loader thread
   mutable std::mutex loadMutex_;
   std::deque<Loaded> loaded_;
   std::atomic<int> loading_{0};
