@@ -3,6 +3,7 @@
 // panel never shows the score of a model set that is gone.
 #include "session/clip_check.h"
 
+#include "base/heap_policy.h"
 #include "session/model_plugin.h"
 
 namespace mocast::app {
@@ -50,6 +51,10 @@ void ClipCheck::work() {
       generation = generation_;
     }
     auto score = scoreClip(request.clip, request.checkpoints, request.options);
+    // The scoring's models and sessions are gone; their pages stay in this thread's malloc arena
+    // unless handed back.
+    if (model::ModelApi* api = loadedModelApi()) api->releaseCachedMemory();
+    returnFreedMemory();
     std::lock_guard<std::mutex> lock(mutex_);
     if (generation != generation_) continue;
     if (score)
