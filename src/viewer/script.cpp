@@ -194,7 +194,7 @@ bool ViewerScript::waitStepHolds(Viewer& viewer, const nlohmann::json& s,
   if (s.contains("wait_forecasts"))
     return stillWaiting(viewer.forecastProgress().finished(), 900, "the forecasts", where);
   if (s.contains("wait_clip_check"))
-    return stillWaiting(!viewer.clipCheck().running(), 300, "the clip check", where);
+    return stillWaiting(!viewer.clipCheckBusy(), 300, "the clip check", where);
   return false;
 }
 

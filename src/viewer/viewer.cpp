@@ -395,6 +395,10 @@ ViewSettings Viewer::viewSettings() const {
 void Viewer::frame(double dt) {
   ++frameIndex_;
   adoptLoadedModels();
+  if (clipCheckPending_ && forecastProgress().finished()) {
+    clipCheckPending_ = false;
+    checkClip();
+  }
   pollExport();
   if (script_) script_->step(*this);
   ImGui_ImplOpenGL3_NewFrame();
@@ -609,7 +613,8 @@ void Viewer::checkClip() {
 
 void Viewer::restartForecasts() {
   stopForecasts();
-  checkClip();
+  clipCheck_.start("", {}, {});  // the verdicts of the old models go; new ones follow the forecasts
+  clipCheckPending_ = true;
   if (!session_.hasClip() || session_.tracks().empty()) return;
   forecastDone_ = 0;
   forecastTotal_ = (session_.lastStart() + 1) * int(session_.tracks().size());

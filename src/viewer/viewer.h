@@ -105,6 +105,7 @@ class Viewer {
   const render::OrbitCamera& camera() const { return camera_; }
   PlotTexture& rollingPlot() { return rollingPlotTexture_; }  // the error-over-the-clip series
   const ClipCheck& clipCheck() const { return clipCheck_; }   // the models against the baselines
+  bool clipCheckBusy() const { return clipCheckPending_ || clipCheck_.running(); }
 
  private:
   void frame(double dt);
@@ -157,8 +158,10 @@ class Viewer {
   std::atomic<bool> cancelForecasts_{false};
   std::atomic<int> forecastDone_{0}, forecastTotal_{0};
 
-  // The open clip scored against the baselines, in the background (checkClip).
+  // The open clip scored against the baselines, in the background (checkClip), once the
+  // forecasts are done: side by side, the two would hold the models' memory twice.
   ClipCheck clipCheck_;
+  bool clipCheckPending_ = false;
 
   // The export behind the Export dialog.
   ExportForm exportForm_;
