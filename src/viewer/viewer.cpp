@@ -598,7 +598,7 @@ ForecastWorkers Viewer::forecastWorkers() const {
 }
 
 // The model panel's verdicts: the clip's checkpoints against both baselines, as `mocast eval
-// --clips` scores them, in the background (docs/viewer.md §3.7).
+// --clips` scores them (float32, its default), in the background (docs/viewer.md §3.7).
 void Viewer::checkClip() {
   std::vector<std::string> checkpoints;
   for (const Track& t : session_.tracks())
@@ -606,7 +606,6 @@ void Viewer::checkClip() {
   if (!session_.hasClip()) checkpoints.clear();
   ClipBenchmarkOptions o;
   o.mapping = options_.mapping;
-  o.precision = options_.precision;
   if (session_.hasClip()) o.load = loadOptionsFor(session_.clip().path);
   clipCheck_.start(session_.hasClip() ? session_.clip().path : "", checkpoints, o);
 }

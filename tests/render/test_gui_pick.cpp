@@ -59,9 +59,7 @@ TEST(ViewerPick, FlagsAModelThatLosesToABaseline) {
   EXPECT_EQ(r["state"]["picked"], "") << "a model was named: nothing is picked";
 
   testing::useBuiltModelPlugin();
-  app::ClipBenchmarkOptions asTheViewer;
-  asTheViewer.precision = model::Precision::Auto;  // the viewer's default arithmetic
-  auto expected = app::scoreClip(clip, {ltd}, asTheViewer);
+  auto expected = app::scoreClip(clip, {ltd});  // float32, as eval --clips and the panel
   ASSERT_TRUE(expected.ok()) << expected.error().format();
   const nlohmann::json& rows = r["state"]["clip_check"];
   ASSERT_EQ(rows.size(), 1u) << r.dump(1);
