@@ -12,7 +12,6 @@
 
 #include "base/heap_policy.h"
 #include "base/user_error.h"
-#include "motion/load.h"
 #include "session/clip_benchmark.h"
 #include "session/model_picker.h"
 #include "session/model_plugin.h"
@@ -84,9 +83,7 @@ struct PickedScore {
 
 Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std::string>& all,
                                  const ClipBenchmarkOptions& options) {
-  MOCAST_ASSIGN_OR_RETURN(motion::Clip c, motion::loadClip(clip, options.load));
-  const int half = c.frameCount / 2;
-  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(clip, all, half, options));
+  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(clip, all, -1, options));
   PickedScore picked{clip, {}, {}, ""};
   if (!judged.choice) {
     picked.skipped = "too little past to pick on (" + std::to_string(judged.past.windows) +
@@ -95,7 +92,7 @@ Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std:
   }
   picked.choice = *judged.choice;
   ClipBenchmarkOptions later = options;
-  later.firstFrame = half;
+  later.firstFrame = judged.before;  // the first half's end
   MOCAST_ASSIGN_OR_RETURN(picked.score, scoreClip(clip, {picked.choice.checkpoint}, later));
   picked.skipped = picked.score.skipped;
   return picked;

@@ -9,24 +9,27 @@
 namespace mocast::app {
 
 ClipCheck::~ClipCheck() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_.reset();
-    ++generation_;
-  }
+  clear();
   if (worker_.joinable()) worker_.join();
+}
+
+void ClipCheck::clear() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  clearLocked();
+}
+
+void ClipCheck::clearLocked() {
+  ++generation_;
+  result_.reset();
+  error_.clear();
+  pending_.reset();
 }
 
 void ClipCheck::start(const std::string& clip, const std::vector<std::string>& checkpoints,
                       const ClipBenchmarkOptions& options) {
   std::lock_guard<std::mutex> lock(mutex_);
-  ++generation_;
-  result_.reset();
-  error_.clear();
-  if (checkpoints.empty()) {
-    pending_.reset();
-    return;
-  }
+  clearLocked();
+  if (checkpoints.empty()) return;
   pending_ = Request{clip, checkpoints, options};
   if (running_) return;                    // the worker takes it next
   if (worker_.joinable()) worker_.join();  // finished: running_ was cleared under the lock

@@ -22,9 +22,11 @@ class ClipCheck {
   ~ClipCheck();
 
   // Scores `checkpoints` on `clip` in the background; a request made while one runs replaces
-  // it, and the result of the older one is dropped. No checkpoints: clears the result.
+  // it, and the result of the older one is dropped. No checkpoints: as clear().
   void start(const std::string& clip, const std::vector<std::string>& checkpoints,
              const ClipBenchmarkOptions& options);
+  // Drops the result and any request not yet taken; a score running now is dropped when done.
+  void clear();
   bool running() const;
   // The last finished score of the current request; none while it runs or if it failed.
   std::optional<ClipScore> result() const;
@@ -37,6 +39,7 @@ class ClipCheck {
     ClipBenchmarkOptions options;
   };
   void work();
+  void clearLocked();  // clear() under mutex_
 
   mutable std::mutex mutex_;
   std::optional<Request> pending_;

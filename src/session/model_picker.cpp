@@ -84,7 +84,7 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
   past.endFrame = before >= 0 ? before : clip.frameCount / 2;
   past.minWindows = 10;
   MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreClip(path, candidates, past));
-  PastJudgement judged{std::move(score), std::nullopt};
+  PastJudgement judged{std::move(score), past.endFrame, std::nullopt};
   if (judged.past.skipped.empty() && judged.past.windows >= kMinPastWindows)
     judged.choice = bestOnPast(judged.past, past.endFrame, candidates.size());
   return judged;

@@ -23,6 +23,7 @@ struct ModelChoice {
 // clip), and the choice, or none where that past has too few windows to judge on.
 struct PastJudgement {
   ClipScore past;
+  int before = 0;  // the clip frame the past ends at (`before`, or half the clip for -1)
   std::optional<ModelChoice> choice;
 };
 Result<PastJudgement> judgeOnPast(const std::string& path,

@@ -600,19 +600,19 @@ ForecastWorkers Viewer::forecastWorkers() const {
 // The model panel's verdicts: the clip's checkpoints against both baselines, as `mocast eval
 // --clips` scores them (float32, its default), in the background (docs/viewer.md §3.7).
 void Viewer::checkClip() {
+  if (!session_.hasClip()) return clipCheck_.clear();
   std::vector<std::string> checkpoints;
   for (const Track& t : session_.tracks())
     if (!t.predictor->info().checkpoint.empty()) checkpoints.push_back(t.source);
-  if (!session_.hasClip()) checkpoints.clear();
   ClipBenchmarkOptions o;
   o.mapping = options_.mapping;
-  if (session_.hasClip()) o.load = loadOptionsFor(session_.clip().path);
-  clipCheck_.start(session_.hasClip() ? session_.clip().path : "", checkpoints, o);
+  o.load = loadOptionsFor(session_.clip().path);
+  clipCheck_.start(session_.clip().path, checkpoints, o);
 }
 
 void Viewer::restartForecasts() {
   stopForecasts();
-  clipCheck_.start("", {}, {});  // the verdicts of the old models go; new ones follow the forecasts
+  clipCheck_.clear();  // the verdicts of the old models go; new ones follow the forecasts
   clipCheckPending_ = true;
   if (!session_.hasClip() || session_.tracks().empty()) return;
   forecastDone_ = 0;
