@@ -49,10 +49,12 @@ class ClipScorer {
  public:
   ClipScorer(const std::string& path, const ClipBenchmarkOptions& options)
       : path_(path), options_(options) {}
-  Result<ClipScore> run(const std::vector<std::string>& checkpoints);
+  // The checkpoints are opened here; shared models are run as they are.
+  Result<ClipScore> run(const std::vector<std::string>& checkpoints,
+                        std::vector<SharedModel> shared);
 
  private:
-  Status openGroups(const std::vector<std::string>& checkpoints, model::Dataset hint);
+  Status addModel(SharedModel model);
   Status addModel(std::unique_ptr<model::Predictor> p, const std::string& source);
   Status addBaselines(model::Dataset hint);
   void skipGroupsTooLong();
@@ -69,34 +71,31 @@ class ClipScorer {
 };
 
 Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::string& source) {
-  const std::string set = p->info().jointSet.name;
-  auto it = groupOf_.find(groupKey(p->info()));
+  return addModel(SharedModel{source, std::move(p), std::make_shared<std::mutex>()});
+}
+
+Status ClipScorer::addModel(SharedModel model) {
+  const model::PredictorInfo& info = model.predictor->info();
+  const std::string set = info.jointSet.name;
+  auto it = groupOf_.find(groupKey(info));
   if (it == groupOf_.end()) {
     Group g;
     g.session = std::make_unique<Session>();
     MOCAST_TRY(g.session->openClip(path_, options_.load, options_.mapping));
-    it = groupOf_.emplace(groupKey(p->info()), groups_.size()).first;
+    it = groupOf_.emplace(groupKey(info), groups_.size()).first;
     groups_.push_back(std::move(g));
   }
   Group& g = groups_[it->second];
   ClipModelScore row;
-  row.model = p->info().name;
-  row.source = source;
+  row.model = info.name;
+  row.source = model.source;
   row.jointSet = set;
-  row.baseline = model::isBaseline(p->info().spec.arch);
-  MOCAST_TRY(g.session->addTrack(std::move(p), source));
+  row.baseline = model::isBaseline(info.spec.arch);
+  MOCAST_TRY(g.session->addTrack(std::move(model)));
   row.fit = modelFit(*g.session, g.session->tracks().back().predictor->info());
   g.rows.push_back(score_.models.size());
   score_.models.push_back(row);
   return okStatus();
-}
-
-Status ClipScorer::openGroups(const std::vector<std::string>& checkpoints, model::Dataset hint) {
-  for (const std::string& c : checkpoints) {
-    MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(c, hint, nullptr, options_.precision));
-    MOCAST_TRY(addModel(std::move(p), c));
-  }
-  return addBaselines(hint);
 }
 
 // Both baselines in every group, with the window of its first model (the dataset's defaults when
@@ -201,10 +200,20 @@ void ClipScorer::scoreTrack(Group& g, size_t track) {
   row.lastMm = lastCount ? lastSum / lastCount : std::nan("");
 }
 
-Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints) {
-  MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path_, options_.load));
+Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints,
+                                  std::vector<SharedModel> shared) {
   score_.clip = path_;
-  MOCAST_TRY(openGroups(checkpoints, datasetHint(clip.format)));
+  model::Dataset hint{};
+  {  // only its format: each group's session holds the clip, and one copy less is held here
+    MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path_, options_.load));
+    hint = datasetHint(clip.format);
+  }
+  for (const std::string& c : checkpoints) {
+    MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(c, hint, nullptr, options_.precision));
+    MOCAST_TRY(addModel(std::move(p), c));
+  }
+  for (SharedModel& m : shared) MOCAST_TRY(addModel(std::move(m)));
+  MOCAST_TRY(addBaselines(hint));
   skipGroupsTooLong();
   chooseWindows();
   if (!score_.skipped.empty()) return score_;
@@ -243,7 +252,12 @@ void ClipScorer::dropRepeatedBaselines() {
 
 Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
                             const ClipBenchmarkOptions& options) {
-  return ClipScorer(path, options).run(checkpoints);
+  return ClipScorer(path, options).run(checkpoints, {});
+}
+
+Result<ClipScore> scoreClip(const std::string& path, const std::vector<SharedModel>& models,
+                            const ClipBenchmarkOptions& options) {
+  return ClipScorer(path, options).run({}, models);
 }
 
 std::string baselineWarning(const ClipScore& score, const ClipModelScore& m) {

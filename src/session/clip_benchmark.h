@@ -13,6 +13,7 @@
 #include "motion/load_options.h"
 #include "motion/mapped_motion.h"
 #include "session/model_fit.h"
+#include "session/session.h"
 
 namespace mocast::app {
 
@@ -56,6 +57,10 @@ struct ClipBenchmarkOptions {
 
 // Scores `checkpoints` (folders; built-in baselines are always added) on the clip at `path`.
 Result<ClipScore> scoreClip(const std::string& path, const std::vector<std::string>& checkpoints,
+                            const ClipBenchmarkOptions& options = {});
+// The same for models another session holds (the viewer's own, at its precision), run under
+// their locks; options.precision is then unused.
+Result<ClipScore> scoreClip(const std::string& path, const std::vector<SharedModel>& models,
                             const ClipBenchmarkOptions& options = {});
 
 // "no better than constant velocity on this clip: 45.8 mm against 41.8 over 400 ms (20 windows)"

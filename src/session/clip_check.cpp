@@ -25,12 +25,12 @@ void ClipCheck::clearLocked() {
   pending_.reset();
 }
 
-void ClipCheck::start(const std::string& clip, const std::vector<std::string>& checkpoints,
+void ClipCheck::start(const std::string& clip, std::vector<SharedModel> models,
                       const ClipBenchmarkOptions& options) {
   std::lock_guard<std::mutex> lock(mutex_);
   clearLocked();
-  if (checkpoints.empty()) return;
-  pending_ = Request{clip, checkpoints, options};
+  if (models.empty()) return;
+  pending_ = Request{clip, std::move(models), options};
   if (running_) return;                    // the worker takes it next
   if (worker_.joinable()) worker_.join();  // finished: running_ was cleared under the lock
   running_ = true;
@@ -53,9 +53,10 @@ void ClipCheck::work() {
       pending_.reset();
       generation = generation_;
     }
-    auto score = scoreClip(request.clip, request.checkpoints, request.options);
-    // The scoring's models and sessions are gone; their pages stay in this thread's malloc arena
-    // unless handed back.
+    auto score = scoreClip(request.clip, request.models, request.options);
+    request.models.clear();  // a model the viewer removed meanwhile goes now
+    // The scoring's sessions are gone; their pages stay in this thread's malloc arena unless
+    // handed back.
     if (model::ModelApi* api = loadedModelApi()) api->releaseCachedMemory();
     returnFreedMemory();
     std::lock_guard<std::mutex> lock(mutex_);

@@ -1,7 +1,8 @@
 // The open clip scored the way `mocast eval --clips` scores it, on a thread of its own, whenever
 // the clip or its models change: each model's error over the clip beside both baselines, and its
-// fit. The viewer's model panel reads it to flag a model that loses to a baseline and to show the
-// fit's warnings (docs/viewer.md §3.7).
+// fit. It runs the viewer's own models (shared with its session, not loaded again). The viewer's
+// model panel reads it to flag a model that loses to a baseline and to show the fit's warnings
+// (docs/viewer.md §3.7).
 #pragma once
 
 #include <mutex>
@@ -21,9 +22,9 @@ class ClipCheck {
   ClipCheck& operator=(const ClipCheck&) = delete;
   ~ClipCheck();
 
-  // Scores `checkpoints` on `clip` in the background; a request made while one runs replaces
-  // it, and the result of the older one is dropped. No checkpoints: as clear().
-  void start(const std::string& clip, const std::vector<std::string>& checkpoints,
+  // Scores `models` on `clip` in the background; a request made while one runs replaces it, and
+  // the result of the older one is dropped. No models: as clear().
+  void start(const std::string& clip, std::vector<SharedModel> models,
              const ClipBenchmarkOptions& options);
   // Drops the result and any request not yet taken; a score running now is dropped when done.
   void clear();
@@ -35,7 +36,7 @@ class ClipCheck {
  private:
   struct Request {
     std::string clip;
-    std::vector<std::string> checkpoints;
+    std::vector<SharedModel> models;
     ClipBenchmarkOptions options;
   };
   void work();

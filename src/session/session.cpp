@@ -91,7 +91,17 @@ void Session::findStaticRoots() {
 }
 
 Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source) {
-  const model::PredictorInfo& info = predictor->info();
+  return addTrack(SharedModel{source, std::move(predictor), std::make_shared<std::mutex>()});
+}
+
+SharedModel Session::share(size_t track) const {
+  const Track& t = tracks_.at(track);
+  return SharedModel{t.source, t.predictor, t.predictorMutex_};
+}
+
+Status Session::addTrack(SharedModel model) {
+  const std::string& source = model.source;
+  const model::PredictorInfo& info = model.predictor->info();
   if (clip_ && clip_->format == motion::Format::Bvh) {
     if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet)) {
       const std::string& other = mapped_->jointSet().name;
@@ -118,8 +128,8 @@ Status Session::addTrack(std::unique_ptr<model::Predictor> predictor, const std:
   Track t;
   t.name = info.name;
   t.source = source;
-  t.predictor = std::move(predictor);
-  t.predictorMutex_ = std::make_shared<std::mutex>();
+  t.predictor = std::move(model.predictor);
+  t.predictorMutex_ = std::move(model.lock);
   const int inputBefore = inputN(), predictionBefore = predictionStart();
   {
     std::lock_guard<std::mutex> lock(cacheMutex_);

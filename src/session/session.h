@@ -37,6 +37,15 @@ struct Forecast {
 
 class Session;
 
+// A model as a session holds it, to be held by another session too: the predictor and the lock
+// that lets one call of it run at a time. The viewer's clip check scores the viewer's own models
+// this way, instead of loading them twice.
+struct SharedModel {
+  std::string source;  // checkpoint folder, or the baseline's name
+  std::shared_ptr<model::Predictor> predictor;
+  std::shared_ptr<std::mutex> lock;
+};
+
 struct Track {
   std::string name;    // meta.json name, or "zero-velocity"
   std::string source;  // checkpoint folder, or "zero-velocity"
@@ -70,6 +79,9 @@ class Session {
   // Adds a model; it must predict the clip's joint set. The prediction start stays; the other
   // tracks' forecasts are dropped only when the model observes more frames than they all do.
   Status addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source);
+  // The same for a model another session holds (see share): both run it, one call at a time.
+  Status addTrack(SharedModel model);
+  SharedModel share(size_t track) const;
   void removeTrack(size_t index);
 
   bool hasClip() const { return clip_ != nullptr; }

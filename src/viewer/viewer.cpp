@@ -598,16 +598,18 @@ ForecastWorkers Viewer::forecastWorkers() const {
 }
 
 // The model panel's verdicts: the clip's checkpoints against both baselines, as `mocast eval
-// --clips` scores them (float32, its default), in the background (docs/viewer.md §3.7).
+// --clips` scores them, in the background, with the viewer's own models at their precision
+// (docs/viewer.md §3.7).
 void Viewer::checkClip() {
   if (!session_.hasClip()) return clipCheck_.clear();
-  std::vector<std::string> checkpoints;
-  for (const Track& t : session_.tracks())
-    if (!t.predictor->info().checkpoint.empty()) checkpoints.push_back(t.source);
+  std::vector<SharedModel> models;
+  for (size_t t = 0; t < session_.tracks().size(); ++t)
+    if (!session_.tracks()[t].predictor->info().checkpoint.empty())
+      models.push_back(session_.share(t));
   ClipBenchmarkOptions o;
   o.mapping = options_.mapping;
   o.load = loadOptionsFor(session_.clip().path);
-  clipCheck_.start(session_.clip().path, checkpoints, o);
+  clipCheck_.start(session_.clip().path, std::move(models), o);
 }
 
 void Viewer::restartForecasts() {

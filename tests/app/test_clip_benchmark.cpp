@@ -38,7 +38,7 @@ double windowError(const motion::Positions& truth, const motion::JointSet& set, 
 
 TEST(ClipBenchmark, BaselinesOnADatasetClipMatchTheirErrorsFromForwardKinematics) {
   const std::string path = sharedData() + "/h36m/S5/walking_1.txt";
-  auto score = app::scoreClip(path, {});
+  auto score = app::scoreClip(path, std::vector<std::string>{});
   ASSERT_TRUE(score.ok()) << score.error().format();
   ASSERT_EQ(score->models.size(), 2u);
   EXPECT_GE(score->windows, 20);

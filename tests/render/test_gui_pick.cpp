@@ -59,7 +59,10 @@ TEST(ViewerPick, FlagsAModelThatLosesToABaseline) {
   EXPECT_EQ(r["state"]["picked"], "") << "a model was named: nothing is picked";
 
   testing::useBuiltModelPlugin();
-  auto expected = app::scoreClip(clip, {ltd});  // float32, as eval --clips and the panel
+  // The panel scores the viewer's own models, so at the viewer's default precision.
+  app::ClipBenchmarkOptions options;
+  options.precision = model::Precision::Auto;
+  auto expected = app::scoreClip(clip, std::vector<std::string>{ltd}, options);
   ASSERT_TRUE(expected.ok()) << expected.error().format();
   const nlohmann::json& rows = r["state"]["clip_check"];
   ASSERT_EQ(rows.size(), 1u) << r.dump(1);
