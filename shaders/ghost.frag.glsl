@@ -1,6 +1,6 @@
 #version 330 core
-// Onion-skin ghosts and trails: see-through capsules, hundreds of them and thin, so only their
-// silhouette is found (the ray's closest approach to the axis, anti-aliased as in
+// Onion-skin ghosts and trails: see-through capsules on the quads of ghost.vert.glsl, hundreds of
+// them and thin, so only their silhouette is found (the ray's closest approach to the axis, anti-aliased as in
 // skeleton.frag.glsl) and they are shaded flat, a little lighter along the axis. They write no
 // depth, so the depth test can reject their pixels behind solid figures before this runs.
 in vec3 vWorld;
@@ -8,7 +8,6 @@ flat in vec3 vStart;
 flat in vec3 vEnd;
 flat in float vRadius;
 flat in vec4 vColor;
-flat in vec4 vRim;
 
 uniform vec3 uEye;
 uniform float uPixelAngle;

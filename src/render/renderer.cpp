@@ -161,7 +161,7 @@ void Renderer::buildMeshes() {
 
 Status Renderer::init() {
   MOCAST_TRY(skeletonShader_.build("skeleton"));
-  MOCAST_TRY(ghostShader_.build("skeleton", "ghost"));
+  MOCAST_TRY(ghostShader_.build("ghost"));
   MOCAST_TRY(floorShader_.build("floor"));
   MOCAST_TRY(shadowShader_.build("shadow"));
   glGenBuffers(1, &instanceBuffer_);
@@ -277,12 +277,17 @@ void Renderer::drawView(const Scene& scene, const View& view) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glBindVertexArray(box_.vao);
   drawParts(skeletonShader_, parts, instanceBuffer_, box_.indexCount, viewProj, eye, pixelAngle);
-  glDepthMask(GL_FALSE);  // ghosts hide nothing, so the depth test can run before their shader
-  drawParts(ghostShader_, ghosts, instanceBuffer_, box_.indexCount, viewProj, eye, pixelAngle);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
   glCullFace(GL_BACK);
   glDisable(GL_CULL_FACE);
+  // Ghosts are camera-facing quads (shaders/ghost.vert.glsl). They hide nothing, so no depth is
+  // written and the depth test can run before their shader.
+  glBindVertexArray(quad_.vao);
+  glEnableVertexAttribArray(2);  // the floor pass turns the instances' first attribute off
+  glVertexAttribDivisor(2, 1);
+  glDepthMask(GL_FALSE);
+  drawParts(ghostShader_, ghosts, instanceBuffer_, quad_.indexCount, viewProj, eye, pixelAngle);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
   glBindVertexArray(0);
 }
 
