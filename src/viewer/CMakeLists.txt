@@ -10,6 +10,7 @@ add_library(mocast_viewer STATIC
   plot_texture.cpp
   plot_widgets.cpp
   script.cpp
+  script_steps.cpp
   settings.cpp
   viewer.cpp
 )

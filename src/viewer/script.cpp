@@ -17,6 +17,7 @@
 #include "viewer/commands.h"
 #include "viewer/comparison.h"
 #include "viewer/joint_table.h"
+#include "viewer/script_steps.h"
 #include "viewer/viewer.h"
 
 namespace mocast::app {
@@ -30,6 +31,8 @@ Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path
   auto s = std::make_unique<ViewerScript>();
   s->path_ = path;
   s->steps_ = j.is_array() ? j : j["steps"];
+  if (std::string error = checkScriptSteps(s->steps_); !error.empty())
+    return makeError(path, 0, 0, error, "see src/viewer/script.h for the step kinds");
   return s;
 }
 

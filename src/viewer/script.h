@@ -4,7 +4,8 @@
 // state, frame wall and CPU times) and the viewer exits with status 0 only if every step worked and
 // no GL error occurred.
 //
-// Steps: {"open": PATH}, {"wait_models": true}, {"wait_forecasts": true}, {"frames": N},
+// Steps (their shapes are checked on load: script_steps.cpp): {"open": PATH},
+// {"wait_models": true}, {"wait_forecasts": true}, {"wait_clip_check": true}, {"frames": N},
 // {"command": ID}, {"key": "E", "shift": false, "ctrl": false}, {"drag": [DX, DY]},
 // {"scroll": STEPS}, {"set_start": S}, {"set_horizon": H}, {"toggle_track": I},
 // {"set_units": {"units": "mm", "up": "z"}} ("" = detected), {"screenshot": PATH},

@@ -57,6 +57,15 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   setHeapUse(HeapUse::Interactive);
   options_ = std::move(options);
   settings_ = std::move(settings);
+  // A script with a malformed step is refused before a window opens.
+  if (!options_.script.empty()) {
+    auto script = ViewerScript::load(options_.script);
+    if (!script) {
+      std::fprintf(stderr, "%s\n", script.error().format().c_str());
+      return 2;
+    }
+    script_ = std::move(*script);
+  }
   auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
                                               "mocast", !options_.hidden);
   if (!window) {
@@ -89,14 +98,6 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     viewer->openPaths(std::vector<std::string>(paths, paths + count));
   });
 
-  if (!options_.script.empty()) {
-    auto script = ViewerScript::load(options_.script);
-    if (!script) {
-      std::fprintf(stderr, "%s\n", script.error().format().c_str());
-      return 2;
-    }
-    script_ = std::move(*script);
-  }
   if (options_.files.empty() && !script_) openDemo();
   openPaths(options_.files);
 

@@ -4,6 +4,7 @@
 // screenshots themselves.
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -137,6 +138,31 @@ TEST(ViewerWindow, UnitsPickedInTheWindowAreKeptForThatFile) {
                                otherFile);
   ASSERT_TRUE(r.is_object());
   EXPECT_TRUE(r["failures"].empty()) << "another file kept its guess: " << r["failures"].dump(1);
+}
+
+// A script step of the wrong shape is the author's error: refused with its number before a
+// window opens, exit 2, not a crash half-way through the run.
+TEST(ViewerScript, RefusesAStepOfTheWrongShapeBeforeOpening) {
+  const std::string scratch = testing::scratchDir("gui-bad-script");
+  struct Case {
+    const char* steps;
+    const char* error;
+  };
+  const Case cases[] = {
+      {R"([{"frames": 2}, {"drag": {"from": [1, 2]}}])",
+       "step 2: drag is [DX, DY], not {\"from\":[1,2]}"},
+      {R"([{"wait_models": true}, {"expect": {"tracks": "2"}}])",
+       "step 2 expect: tracks is a track count, not \"2\""},
+      {R"([{"export": {"tracks": [0, -1]}}])", "step 1 export: tracks is [I, ...], not [0,-1]"},
+      {R"([{"frames": 1}, {"fly": true}])", "step 2: unknown key fly"},
+      {R"([3])", "step 1 is not an object"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = scratch + "/script.json";
+    std::ofstream(path) << c.steps;
+    testing::CliRun r = testing::mocast("view --hidden --no-save --script " + testing::q(path));
+    testing::expectUserError(r, path + ":0:0: error: " + c.error);
+  }
 }
 
 }  // namespace
