@@ -46,6 +46,7 @@ const std::set<std::string> kKeys = {"name",
                                      "max_train_windows",
                                      "validation_stride",
                                      "half_weights",
+                                     "init_weights",
                                      "comment"};
 const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files", "validation_files",
                                         "test_files"};
@@ -59,6 +60,10 @@ class ConfigReader {
   Result<TrainConfig> read();
 
  private:
+  std::string relativeToConfig(const std::string& path) const {
+    return fs::path(path).is_absolute() ? path
+                                        : (fs::path(baseDir_) / path).lexically_normal().string();
+  }
   Error bad(const std::string& key, const std::string& what) const {
     return makeError(path_, 0, 0, "config '" + key + "' " + what,
                      "see configs/train/*.json for examples");
@@ -185,9 +190,9 @@ Status ConfigReader::readData() {
   c_.validationStride = j_.value("validation_stride", c_.validationStride);
   std::string dataDir = j_.value("data_dir", std::string());
   if (dataDir.empty()) return bad("data_dir", "is missing");
-  c_.dataDir = fs::path(dataDir).is_absolute()
-                   ? dataDir
-                   : (fs::path(baseDir_) / dataDir).lexically_normal().string();
+  c_.dataDir = relativeToConfig(dataDir);
+  if (std::string init = j_.value("init_weights", std::string()); !init.empty())
+    c_.initWeights = relativeToConfig(init);
   return okStatus();
 }
 

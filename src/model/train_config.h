@@ -48,7 +48,11 @@ struct TrainConfig {
   int maxTrainWindows = 0;       // "max_train_windows": 0 = all windows each epoch
   int validationStride = 1;      // "validation_stride": take every k-th validation window
   bool halfWeights = false;      // "half_weights": store the final weights as float16
-  nlohmann::json source;         // the config as read
+  // "init_weights": a checkpoint folder (relative to the config file's folder) of the same
+  // architecture and shape whose weights start the training instead of random ones: a
+  // fine-tune. "" = random.
+  std::string initWeights;
+  nlohmann::json source;  // the config as read
 };
 
 // Reads a config file; relative data_dir is resolved against the file's folder.

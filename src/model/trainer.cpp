@@ -123,6 +123,7 @@ class Trainer {
   Status loadData();
   void makeModel();
   Status resume();
+  Status initFromCheckpoint();
   void printSummary() const;
   double trainEpoch(int epoch);
   std::optional<double> validate();
@@ -267,9 +268,10 @@ void Trainer::makeModel() {
   info_.fps = config_.dataset == Dataset::Bvh ? motion::trainingFramesHz(set_) : 25.0;
 }
 
-// Weights, optimizer state and the schedule where the resumed run stopped.
+// Weights, optimizer state and the schedule where the resumed run stopped; a new run that
+// fine-tunes starts from its init_weights checkpoint instead.
 Status Trainer::resume() {
-  if (resumeDir_.empty()) return okStatus();
+  if (resumeDir_.empty()) return initFromCheckpoint();
   MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(resumeDir_ + "/weights.pt"));
   MOCAST_TRY(applyStateDict(*net_, weights, resumeDir_ + "/weights.pt"));
   try {
@@ -289,6 +291,16 @@ Status Trainer::resume() {
   for (auto& group : optimizer_->param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
   std::fprintf(stderr, "resuming after epoch %d (lr %.6g)\n", firstEpoch_, lr_);
+  return okStatus();
+}
+
+Status Trainer::initFromCheckpoint() {
+  if (config_.initWeights.empty()) return okStatus();
+  const std::string dir = resolveCheckpointFolder(config_.initWeights);
+  MOCAST_ASSIGN_OR_RETURN(CheckpointMeta meta, readMeta(dir));
+  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(dir + "/" + meta.weightsFile));
+  MOCAST_TRY(applyStateDict(*net_, weights, dir + "/" + meta.weightsFile));
+  std::fprintf(stderr, "starting from the weights of %s (%s)\n", meta.name.c_str(), dir.c_str());
   return okStatus();
 }
 
@@ -449,6 +461,8 @@ CheckpointMeta Trainer::checkpointMeta(int epoch, const EpochResult& r,
                             {"train_files", config_.trainFiles},
                             {"validation_files", config_.validationFiles},
                             {"test_files", config_.testFiles}};
+  if (!config_.initWeights.empty())
+    meta.training["init_weights"] = fs::absolute(config_.initWeights).lexically_normal().string();
   meta.evaluation = tableToJson(r.test);
   return meta;
 }

@@ -73,19 +73,27 @@ constexpr std::array kExportFields{
 
 bool fits(const nlohmann::json& v, Shape shape) {
   switch (shape) {
-    case Shape::Any: return true;
-    case Shape::Bool: return v.is_boolean();
-    case Shape::Int: return v.is_number_integer();
-    case Shape::Number: return v.is_number();
-    case Shape::String: return v.is_string();
-    case Shape::Object: return v.is_object();
-    case Shape::Pair: return v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
+    case Shape::Any:
+      return true;
+    case Shape::Bool:
+      return v.is_boolean();
+    case Shape::Int:
+      return v.is_number_integer();
+    case Shape::Number:
+      return v.is_number();
+    case Shape::String:
+      return v.is_string();
+    case Shape::Object:
+      return v.is_object();
+    case Shape::Pair:
+      return v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
     case Shape::IntList:
       if (!v.is_array()) return false;
       for (const auto& e : v)
         if (!e.is_number_unsigned()) return false;
       return true;
-    case Shape::BoolOrObject: return v.is_boolean() || v.is_object();
+    case Shape::BoolOrObject:
+      return v.is_boolean() || v.is_object();
   }
   return false;
 }
