@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "base/user_error.h"
+#include "model/checkpoint_meta.h"
 #include "motion/load.h"
 #include "session/predictors.h"
 #include "session/resources.h"
@@ -45,6 +46,26 @@ double horizonSeconds(const Session& s, const Track& track) {
   return info.spec.outputN / modelFps;
 }
 
+// Why `info`'s model is not scored on the clip at `path` ("" when it is): its checkpoint was
+// trained (or validated) on this very file of a BVH collection, so its error there says nothing
+// about clips it has not seen.
+std::string seenInTraining(const model::PredictorInfo& info, const std::string& path) {
+  if (info.checkpoint.empty()) return "";
+  auto meta = model::readMeta(info.checkpoint);
+  if (!meta || !meta->training.contains("bvh")) return "";
+  const nlohmann::json& bvh = meta->training["bvh"];
+  const std::filesystem::path clip(path);
+  const std::filesystem::path folder(bvh.value("folder", std::string()));
+  if (folder.filename() != clip.parent_path().filename()) return "";
+  const std::string file = clip.filename().string();
+  for (const char* split : {"train_files", "validation_files"})
+    for (const auto& f : bvh.value(split, nlohmann::json::array()))
+      if (f.is_string() && f.get<std::string>() == file)
+        return std::string("it was ") + (split[0] == 't' ? "trained" : "validated") +
+               " on this clip";
+  return "";
+}
+
 class ClipScorer {
  public:
   ClipScorer(const std::string& path, const ClipBenchmarkOptions& options)
@@ -77,6 +98,16 @@ Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::stri
 Status ClipScorer::addModel(SharedModel model) {
   const model::PredictorInfo& info = model.predictor->info();
   const std::string set = info.jointSet.name;
+  if (std::string seen = seenInTraining(info, path_); !seen.empty()) {
+    ClipModelScore row;
+    row.model = info.name;
+    row.source = model.source;
+    row.jointSet = set;
+    row.meanMm = row.lastMm = row.zeroVelocityMm = row.constantVelocityMm = std::nan("");
+    row.skipped = seen;
+    score_.models.push_back(row);
+    return okStatus();
+  }
   auto it = groupOf_.find(groupKey(info));
   if (it == groupOf_.end()) {
     Group g;

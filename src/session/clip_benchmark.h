@@ -28,7 +28,8 @@ struct ClipModelScore {
   double zeroVelocityMm = 0.0, constantVelocityMm = 0.0;
   ModelFit fit;
   // Why the model was not scored ("" when it was): it observes more frames than the clip has
-  // before its last window. Its errors are then NaN.
+  // before its last window, or it was trained or validated on this clip (meta.json's
+  // training.bvh lists its files). Its errors are then NaN.
   std::string skipped;
 
   bool beatsBaselines() const { return meanMm < zeroVelocityMm && meanMm < constantVelocityMm; }

@@ -177,5 +177,39 @@ TEST(ClipBenchmark, LeavesOutAModelThatObservesMoreThanTheClipHolds) {
   EXPECT_GE(scored, 6);   // four GCNs and their baselines
 }
 
+// A checkpoint whose meta.json says it trained on a clip of a BVH collection is not scored on
+// that clip (its error there would flatter it), and is scored as before on the collection's
+// other clips.
+TEST(ClipBenchmark, LeavesOutAModelOnTheClipsItWasTrainedOn) {
+  const std::string original =
+      envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints/ltd-h36m-3d-10-10";
+  const std::string copy = scratchDir("trained-on") + "/ltd-h36m-3d-10-10";
+  fs::remove_all(copy);
+  fs::copy(original, copy);
+  nlohmann::json meta = nlohmann::json::parse(std::ifstream(copy + "/meta.json"));
+  const std::string folder = sharedData() + "/bvh/bandai-dataset-1";
+  meta["training"]["bvh"] = {{"folder", folder},
+                             {"train_files", {"dataset-1_bow_old_001.bvh"}},
+                             {"validation_files", {"dataset-1_bow_sad_001.bvh"}}};
+  std::ofstream(copy + "/meta.json") << meta.dump(1);
+  app::ClipBenchmarkOptions options;
+  options.minWindows = 5;
+  for (const char* name : {"dataset-1_bow_old_001.bvh", "dataset-1_bow_sad_001.bvh"}) {
+    auto seen = app::scoreClip(folder + "/" + name, std::vector<std::string>{copy}, options);
+    ASSERT_TRUE(seen.ok()) << seen.error().format();
+    ASSERT_FALSE(seen->models.empty());
+    EXPECT_TRUE(std::isnan(seen->models[0].meanMm)) << name;
+    EXPECT_NE(seen->models[0].skipped.find(" on this clip"), std::string::npos)
+        << name << ": " << seen->models[0].skipped;
+    EXPECT_TRUE(seen->models.back().baseline && seen->models.back().skipped.empty()) << name;
+  }
+  const std::string unseen = folder + "/dataset-1_bow_proud_001.bvh";
+  auto mine = app::scoreClip(unseen, std::vector<std::string>{copy}, options);
+  auto theirs = app::scoreClip(unseen, std::vector<std::string>{original}, options);
+  ASSERT_TRUE(mine.ok() && theirs.ok());
+  EXPECT_TRUE(mine->models[0].skipped.empty()) << mine->models[0].skipped;
+  EXPECT_DOUBLE_EQ(mine->models[0].meanMm, theirs->models[0].meanMm);
+}
+
 }  // namespace
 }  // namespace mocast::testing
