@@ -67,6 +67,9 @@ ModelChoice bestOnPast(const ClipScore& score, int before, size_t candidates) {
                     " over " + std::to_string(int(std::lround(score.horizonMs))) +
                     " ms, the lowest of the " + std::to_string(candidates) +
                     " models (the better baseline: " + millimetres(bestBaseline) + ")";
+  // A pick that loses to a baseline on the past is the best there is, not a good forecast.
+  if (best->meanMm >= bestBaseline)
+    why += "; no committed model beats that baseline on this clip, so trust its forecasts less";
   for (const std::string& w : best->fit.warnings) why += "; " + w;
   return ModelChoice{best->source, best->model, why};
 }

@@ -123,12 +123,14 @@ std::vector<std::string> committed() {
   return out;
 }
 
-// The picker on a 25 Hz, a 30 Hz and a 120 Hz clip: the model it picks is the one whose error on
-// the clip's past (scored separately here) is lowest, the reason says so, and a clip with too
-// little past falls back to the model whose training rate is nearest the clip's.
+// The picker on a 25 Hz, two 30 Hz and a 120 Hz clip: the model it picks is the one whose error on
+// the clip's past (scored separately here) is lowest, the reason says so (and says when even that
+// model loses to a baseline there), and a clip with too little past falls back to the model whose
+// training rate is nearest the clip's.
 TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
   for (const char* name : {"cmu_02_03_run_jog_daz165.bvh", "bandai1_walk_normal_001.bvh",
-                           "cmu_131_01_mj_style_start_walk_stop.bvh"}) {
+                           "cmu_131_01_mj_style_start_walk_stop.bvh",
+                           "bandai-dataset-1/dataset-1_guide_sad_001.bvh"}) {
     SCOPED_TRACE(name);
     const std::string clip = sharedData() + "/bvh/" + name;
     const int before = 150;
@@ -140,11 +142,18 @@ TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
     auto score = app::scoreClip(clip, committed(), past);
     ASSERT_TRUE(score.ok()) << score.error().format();
     const app::ClipModelScore* best = nullptr;
-    for (const app::ClipModelScore& m : score->models)
+    double bestBaseline = 1e30;
+    for (const app::ClipModelScore& m : score->models) {
+      if (m.baseline) bestBaseline = std::min(bestBaseline, m.meanMm);
       if (!m.baseline && m.skipped.empty() && (!best || m.meanMm < best->meanMm)) best = &m;
+    }
     ASSERT_NE(best, nullptr);
     EXPECT_EQ(choice->checkpoint, best->source);
     EXPECT_NE(choice->why.find("before frame 150"), std::string::npos) << choice->why;
+    // A pick that loses to a baseline on the past says so (the slow Bandai guide clip does).
+    EXPECT_EQ(choice->why.find("trust its forecasts less") != std::string::npos,
+              best->meanMm >= bestBaseline)
+        << choice->why;
   }
   // 12 frames of past at 30 Hz are too few windows: by rate, 25 Hz (H3.6M) is nearest 30 Hz.
   auto early = app::pickModel(sharedData() + "/bvh/bandai1_walk_normal_001.bvh", committed(), 12);
