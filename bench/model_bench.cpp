@@ -90,7 +90,8 @@ torch::Tensor trajectoryLoss(const torch::Tensor& predicted, const torch::Tensor
 void trainStep(GcnNet& net, torch::optim::Adam& optimizer, const torch::Tensor& target,
                const DctBasis& dct, int inN, int outN) {
   auto observed = target.slice(1, 0, inN);
-  auto out = net.forward(toCoefficients(padObserved(observed, outN), dct));
+  auto out =
+      net.forward(toCoefficients(padObserved(observed, outN, ObservedPadding::LastFrame), dct));
   auto loss = trajectoryLoss(toTrajectories(out, dct), target);
   optimizer.zero_grad();
   loss.backward();

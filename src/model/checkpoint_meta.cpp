@@ -21,6 +21,7 @@ nlohmann::json metaToJson(const CheckpointMeta& m) {
     hyper["leaky_slope"] = s.leakySlope;
   }
   if (s.arch == Arch::Simlpe) hyper["step_n"] = s.stepN;
+  if (s.padding != ObservedPadding::LastFrame) hyper["padding"] = kObservedPaddingNames[s.padding];
   nlohmann::json j = {{"magic", kCheckpointMagic},
                       {"format_version", kCheckpointVersion},
                       {"name", m.name},
@@ -129,6 +130,13 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   }
   if (m.spec.arch == Arch::Simlpe)
     MOCAST_TRY(r.get(h, "step_n", m.spec.stepN, "must be an integer"));
+  if (h.contains("padding")) {  // absent: LearnTrajDep's last-frame padding
+    std::string padding;
+    MOCAST_TRY(r.get(h, "padding", padding, "must be a string"));
+    std::optional<ObservedPadding> parsed = kObservedPaddingNames.parse(padding);
+    if (!parsed) return r.bad("hyper.padding", "must be " + kObservedPaddingNames.choices());
+    m.spec.padding = *parsed;
+  }
   auto limits = [&](const std::string& key, int v, int lo, int hi) -> Status {
     if (v < lo || v > hi)
       return r.bad(key, "is " + std::to_string(v) + "; expected " + std::to_string(lo) + " to " +

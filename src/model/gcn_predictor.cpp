@@ -105,12 +105,16 @@ DctBasis DctBasis::make(int seqLen, int dctN) {
   return b;
 }
 
-torch::Tensor padObserved(const torch::Tensor& observed, int outputN) {
+torch::Tensor padObserved(const torch::Tensor& observed, int outputN, ObservedPadding padding) {
   int64_t inN = observed.size(1);
   auto last = observed.select(1, inN - 1)
                   .unsqueeze(1)
                   .expand({observed.size(0), outputN, observed.size(2)});
-  return torch::cat({observed, last}, 1);
+  if (padding == ObservedPadding::LastFrame || inN < 2) return torch::cat({observed, last}, 1);
+  // Frame inN - 1 + k is the last frame plus k last steps, k = 1..outputN.
+  auto step = (observed.select(1, inN - 1) - observed.select(1, inN - 2)).unsqueeze(1);
+  auto k = torch::arange(1, outputN + 1, observed.options()).view({1, outputN, 1});
+  return torch::cat({observed, last + k * step}, 1);
 }
 
 torch::Tensor toCoefficients(const torch::Tensor& padded, const DctBasis& dct) {
@@ -147,7 +151,8 @@ void GcnPredictor::predictNodes(const float* observed, int batch, float* future)
     const int count = std::min(kWindowsPerForward, batch - first);
     auto obs = torch::from_blob(const_cast<float*>(observed) + size_t(first) * inN * n,
                                 {count, inN, n}, torch::kFloat32);
-    auto traj = toTrajectories(net_->forward(toCoefficients(padObserved(obs, outN), dct_)), dct_);
+    auto traj = toTrajectories(
+        net_->forward(toCoefficients(padObserved(obs, outN, info_.spec.padding), dct_)), dct_);
     auto out = traj.slice(1, inN, inN + outN).contiguous();
     std::memcpy(future + size_t(first) * outN * n, out.data_ptr<float>(),
                 sizeof(float) * size_t(count) * outN * n);

@@ -37,8 +37,9 @@ struct DctBasis {
 torch::Tensor toCoefficients(const torch::Tensor& paddedWindows, const DctBasis& dct);
 // Coefficients [N, B, dct_n] → trajectories [B, T, N].
 torch::Tensor toTrajectories(const torch::Tensor& coefficients, const DctBasis& dct);
-// Observed [B, inputN, N] → padded [B, inputN + outputN, N] (the last frame repeated).
-torch::Tensor padObserved(const torch::Tensor& observed, int outputN);
+// Observed [B, inputN, N] → padded [B, inputN + outputN, N]: the last frame repeated, or the last
+// step carried on (ObservedPadding).
+torch::Tensor padObserved(const torch::Tensor& observed, int outputN, ObservedPadding padding);
 
 class GcnPredictor final : public Predictor {
  public:

@@ -38,6 +38,16 @@ inline constexpr EnumNames<DenseFirstLayer, 2> kDenseFirstLayerNames{{"keep", "b
 static_assert(kDenseFirstLayerNames.size() == std::size_t(DenseFirstLayer::Bottleneck) + 1,
               "a name per DenseFirstLayer");
 
+// How a GCN extends its observed frames over the horizon before the DCT (docs/models.md §1.1):
+// the network's output is a correction of this extension. LearnTrajDep repeats the last frame
+// (a zero-velocity start); constant velocity carries the last observed step on, so a model of
+// slow, smooth motion starts from that baseline instead of from standing still.
+enum class ObservedPadding { LastFrame, ConstantVelocity };
+inline constexpr EnumNames<ObservedPadding, 2> kObservedPaddingNames{
+    {"last-frame", "constant-velocity"}};
+static_assert(kObservedPaddingNames.size() == std::size_t(ObservedPadding::ConstantVelocity) + 1,
+              "a name per ObservedPadding");
+
 struct ModelSpec {
   Arch arch = Arch::Ltd;
   std::string jointSet = "h36m-22";
@@ -54,6 +64,7 @@ struct ModelSpec {
   double leakySlope = 0.01;
   // siMLPe only (docs/models.md §12): frames per network call, rolled to outputN.
   int stepN = 10;
+  ObservedPadding padding = ObservedPadding::LastFrame;  // LTD and Dense-GCN
 
   int seqLen() const { return inputN + outputN; }
 };

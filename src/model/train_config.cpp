@@ -47,6 +47,7 @@ const std::set<std::string> kKeys = {"name",
                                      "validation_stride",
                                      "half_weights",
                                      "init_weights",
+                                     "padding",
                                      "comment"};
 const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files", "validation_files",
                                         "test_files"};
@@ -118,6 +119,10 @@ Status ConfigReader::readModel() {
   c_.spec.firstLayer = *first;
   c_.spec.growth = j_.value("growth", c_.spec.growth);
   c_.spec.leakySlope = j_.value("leaky_slope", c_.spec.leakySlope);
+  std::optional<ObservedPadding> padding =
+      kObservedPaddingNames.parse(j_.value("padding", std::string("last-frame")));
+  if (!padding) return bad("padding", "must be " + kObservedPaddingNames.choices());
+  c_.spec.padding = *padding;
   return okStatus();
 }
 

@@ -346,7 +346,8 @@ double Trainer::trainEpoch(int epoch) {
     fillBatch(data_, order, from, batch, T, n, buffer.data());
     auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
     auto observed = target.slice(1, 0, config_.spec.inputN);
-    auto out = net_->forward(toCoefficients(padObserved(observed, config_.spec.outputN), dct_));
+    auto out = net_->forward(
+        toCoefficients(padObserved(observed, config_.spec.outputN, config_.spec.padding), dct_));
     auto loss = trajectoryLoss(toTrajectories(out, dct_), target);
     optimizer_->zero_grad();
     loss.backward();
@@ -371,8 +372,9 @@ std::optional<double> Trainer::validate() {
     int batch = int(std::min<size_t>(256, data_.validation.size() - from));
     fillBatch(data_, data_.validation, from, batch, T, n, buffer.data());
     auto target = torch::from_blob(buffer.data(), {batch, T, n}, torch::kFloat32);
-    auto out = net_->forward(toCoefficients(
-        padObserved(target.slice(1, 0, config_.spec.inputN), config_.spec.outputN), dct_));
+    auto out = net_->forward(toCoefficients(padObserved(target.slice(1, 0, config_.spec.inputN),
+                                                        config_.spec.outputN, config_.spec.padding),
+                                            dct_));
     sum += trajectoryLoss(toTrajectories(out, dct_), target).item<double>() * batch;
     count += size_t(batch);
   }

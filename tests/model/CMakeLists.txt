@@ -38,6 +38,7 @@ if(MOCAST_WITH_TORCH)
     test_gcn_reference.cpp
     test_graph_conv.cpp
     test_overfit.cpp
+    test_padding.cpp
     test_predict_cli.cpp
     test_simlpe.cpp
     test_tensor_cache.cpp

@@ -41,6 +41,7 @@ TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
     m.spec.growth = 64;
     m.spec.firstLayer = DenseFirstLayer::Keep;
     m.spec.leakySlope = 0.2;
+    m.spec.padding = ObservedPadding::ConstantVelocity;
     auto back = metaFromJson(metaToJson(m), "meta.json");
     ASSERT_TRUE(back.ok()) << back.error().format();
     EXPECT_EQ(back->spec.arch, arch);
@@ -50,6 +51,7 @@ TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
     EXPECT_EQ(back->spec.jointSet, "cmu-25");
     EXPECT_EQ(back->skeletonJoints, 38);
     EXPECT_EQ(back->parameters, m.parameters);
+    EXPECT_EQ(back->spec.padding, ObservedPadding::ConstantVelocity);
     if (arch == Arch::Dense) {
       EXPECT_EQ(back->spec.growth, 64);
       EXPECT_EQ(back->spec.firstLayer, DenseFirstLayer::Keep);

@@ -39,7 +39,8 @@ class GraphConvOnCommittedWeights : public ::testing::Test {
   // and the first layer's output on them, scaled to unit spread [N, B, 256].
   torch::Tensor coefficients(int batch, unsigned seed) {
     torch::Tensor windows = cmuTrainWindows(batch, spec_.seqLen(), seed);
-    return toCoefficients(padObserved(windows.slice(1, 0, spec_.inputN), spec_.outputN), dct_);
+    return toCoefficients(
+        padObserved(windows.slice(1, 0, spec_.inputN), spec_.outputN, spec_.padding), dct_);
   }
   torch::Tensor hidden(int batch, unsigned seed) {
     torch::Tensor h = referenceFloat64(coefficients(batch, seed), layer("gc_in")).to(torch::kFloat);

@@ -141,7 +141,8 @@ inline torch::Tensor cmuTrainWindows(int count, int seqLen, unsigned seed) {
 inline torch::Tensor ltdLoss(model::GcnNet& net, const model::ModelSpec& spec,
                              const model::DctBasis& dct, const torch::Tensor& windows) {
   auto observed = windows.slice(1, 0, spec.inputN);
-  auto out = net.forward(model::toCoefficients(model::padObserved(observed, spec.outputN), dct));
+  auto out = net.forward(
+      model::toCoefficients(model::padObserved(observed, spec.outputN, spec.padding), dct));
   auto traj = model::toTrajectories(out, dct);
   return (traj - windows).reshape({windows.size(0), windows.size(1), -1, 3}).norm(2, 3).mean();
 }

@@ -1,0 +1,47 @@
+// How a GCN extends its observed frames before the DCT (ObservedPadding, docs/models.md §1.1), on
+// windows of a real CMU clip, against the extension written out frame by frame here: the last
+// frame repeated (LearnTrajDep), or the last observed step carried on (constant velocity).
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "model/dataset.h"
+#include "model/gcn_predictor.h"
+#include "motion/joint_set.h"
+#include "test_support.h"
+
+namespace mocast::model {
+namespace {
+
+TEST(ObservedPadding, ExtendsRealWindowsByTheLastFrameOrTheLastStep) {
+  auto seq = loadDatasetSequence(testing::sharedData() + "/cmu/test/basketball/basketball_1.txt");
+  ASSERT_TRUE(seq.ok()) << seq.error().format();
+  const motion::JointSet& set = motion::cmu25();
+  const int inN = 10, outN = 25, nodes = set.nodeCount();
+  const int firsts[] = {40, 200};
+  std::vector<float> values;
+  for (int first : firsts)
+    for (int f = first; f < first + inN; ++f)
+      for (int j : set.used)
+        for (int a = 0; a < 3; ++a) values.push_back(float(seq->at(f, j)[a]));
+  auto observed = torch::from_blob(values.data(), {2, inN, nodes}, torch::kFloat32);
+  auto held = padObserved(observed, outN, ObservedPadding::LastFrame);
+  auto carried = padObserved(observed, outN, ObservedPadding::ConstantVelocity);
+  ASSERT_EQ(held.sizes(), (std::vector<int64_t>{2, inN + outN, nodes}));
+  ASSERT_EQ(carried.sizes(), held.sizes());
+  double moved = 0.0;
+  for (int b = 0; b < 2; ++b)
+    for (int t = 0; t < inN + outN; ++t)
+      for (int n = 0; n < nodes; ++n) {
+        auto at = [&](int frame) { return values[size_t((b * inN + frame) * nodes + n)]; };
+        const float last = at(inN - 1), step = at(inN - 1) - at(inN - 2);
+        const float hold = t < inN ? at(t) : last;
+        const float carry = t < inN ? at(t) : last + float(t - inN + 1) * step;
+        ASSERT_FLOAT_EQ(held[b][t][n].item<float>(), hold) << b << " " << t << " " << n;
+        ASSERT_NEAR(carried[b][t][n].item<float>(), carry, 1e-3) << b << " " << t << " " << n;
+        moved = std::max(moved, double(std::abs(carry - hold)));
+      }
+  EXPECT_GT(moved, 10.0);  // the clip moves: the two extensions differ by centimetres
+}
+
+}  // namespace
+}  // namespace mocast::model
