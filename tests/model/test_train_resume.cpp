@@ -1,6 +1,7 @@
 // `mocast train --resume DIR` without --config, through the built `mocast`: the run continues
 // from the recorded config and state, and 2 + 2 epochs end exactly where 4 epochs straight do
-// (the schedule, shuffling and dropout all resume). Uses the tiny Bandai config.
+// (the schedule, shuffling and dropout all resume); and "init_weights" starts a run from another
+// checkpoint's weights. Uses the tiny Bandai config.
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,52 @@ TEST(TrainResume, TwoPlusTwoEpochsEqualFourStraight) {
   EXPECT_EQ(meta["training"]["epochs"], 4);
   EXPECT_EQ(meta["training"]["history"].size(), 4u);
   EXPECT_EQ(meta["training"]["config_dir"], sourceDir() + "/configs/train");
+}
+
+// "init_weights" starts a run from another checkpoint's weights: with a learning rate too small
+// to move them, one epoch later the parameters are still that checkpoint's, where a run without
+// it starts elsewhere. A checkpoint of another shape is refused before training.
+TEST(TrainInit, InitWeightsStartFromTheNamedCheckpoint) {
+  const std::string tiny = sourceDir() + "/configs/train/bandai-ltd-h36m-22-tiny.json";
+  const std::string dir = scratchDir("train-init");
+  const std::string mocast = shellQuote(mocastBinary());
+  ProcessResult base = runProcess(mocast + " train --config " + shellQuote(tiny) + " --out " +
+                                  shellQuote(dir + "/base") + " --epochs 1 --json");
+  ASSERT_EQ(base.status, 0) << base.err;
+  auto train = [&](const std::string& name, const nlohmann::json& change) {
+    const std::string config = bvhConfigVariant(tiny, "init-" + name, change);
+    return runProcess(mocast + " train --config " + shellQuote(config) + " --out " +
+                      shellQuote(dir + "/" + name) + " --epochs 1 --json");
+  };
+  ProcessResult tuned = train("tuned", {{"init_weights", dir + "/base"}, {"lr", 1e-12}});
+  ASSERT_EQ(tuned.status, 0) << tuned.err;
+  ProcessResult fresh = train("fresh", {{"lr", 1e-12}, {"seed", 2}});
+  ASSERT_EQ(fresh.status, 0) << fresh.err;
+
+  auto from = readTensors(dir + "/base/weights.pt");
+  auto kept = readTensors(dir + "/tuned/weights.pt"),
+       other = readTensors(dir + "/fresh/weights.pt");
+  double keptMax = 0.0, otherMax = 0.0;
+  int compared = 0;
+  for (const auto& [name, t] : from) {
+    if (name.find("running") != std::string::npos || name.find("num_batches") != std::string::npos)
+      continue;  // BatchNorm's statistics follow the data in any training pass
+    ASSERT_EQ(kept[name].values.size(), t.values.size()) << name;
+    for (size_t i = 0; i < t.values.size(); ++i) {
+      keptMax = std::max(keptMax, std::abs(kept[name].values[i] - t.values[i]));
+      otherMax = std::max(otherMax, std::abs(other[name].values[i] - t.values[i]));
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 5);
+  EXPECT_LT(keptMax, 1e-6);
+  EXPECT_GT(otherMax, 1e-2);
+  nlohmann::json meta = nlohmann::json::parse(readText(dir + "/tuned/meta.json"));
+  EXPECT_EQ(meta["training"]["init_weights"], dir + "/base");
+
+  ProcessResult wrong =
+      train("wrong", {{"init_weights", sourceDir() + "/assets/checkpoints/ltd-h36m-3d-10-10"}});
+  expectCliError(wrong, "weights.pt", "has shape");
 }
 
 }  // namespace
