@@ -103,8 +103,7 @@ Status ClipScorer::addModel(SharedModel model) {
     row.model = info.name;
     row.source = model.source;
     row.jointSet = set;
-    row.meanMm = row.lastMm = row.zeroVelocityMm = row.constantVelocityMm = std::nan("");
-    row.skipped = seen;
+    row.leaveOut(seen);
     score_.models.push_back(row);
     return okStatus();
   }
@@ -168,10 +167,9 @@ void ClipScorer::skipGroupsTooLong() {
     if (needs(g) <= limit) continue;
     g.skipped = true;
     for (size_t row : g.rows) {
-      ClipModelScore& m = score_.models[row];
-      m.meanMm = m.lastMm = m.zeroVelocityMm = m.constantVelocityMm = std::nan("");
-      m.skipped = "it needs " + std::to_string(needs(g)) + " frames of the clip, which has " +
-                  std::to_string(limit) + (limit < frames ? " to score on" : "");
+      score_.models[row].leaveOut("it needs " + std::to_string(needs(g)) +
+                                  " frames of the clip, which has " + std::to_string(limit) +
+                                  (limit < frames ? " to score on" : ""));
     }
   }
 }
@@ -197,10 +195,7 @@ void ClipScorer::chooseWindows() {
   if (last < first) {
     score_.skipped = "the clip is too short to score: it needs " +
                      std::to_string(first + score_.horizonFrames) + " frames";
-    for (ClipModelScore& m : score_.models) {
-      m.meanMm = m.lastMm = m.zeroVelocityMm = m.constantVelocityMm = std::nan("");
-      if (m.skipped.empty()) m.skipped = score_.skipped;
-    }
+    for (ClipModelScore& m : score_.models) m.leaveOut(score_.skipped);
     return;
   }
   score_.step = std::max(1, (last - first) / std::max(1, options_.minWindows - 1));

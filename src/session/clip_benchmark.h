@@ -5,6 +5,7 @@
 // clips runs it.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct ClipModelScore {
   std::string skipped;
 
   bool beatsBaselines() const { return meanMm < zeroVelocityMm && meanMm < constantVelocityMm; }
+  // Not scored, for `why` (kept when a reason is there already): every error NaN.
+  void leaveOut(const std::string& why) {
+    meanMm = lastMm = zeroVelocityMm = constantVelocityMm = std::nan("");
+    if (skipped.empty()) skipped = why;
+  }
 };
 
 struct ClipScore {
