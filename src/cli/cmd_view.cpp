@@ -50,11 +50,10 @@ int renderDemoOffscreen(const std::string& outDir, const std::vector<std::string
   const model::Dataset hint = datasetHint(session.clip().format);
   auto models = openPredictors(checkpoints, true, hint, options.precision);
   if (!models) return reportError(models.error());
-  int index = 0;
   for (auto& m : *models) {
     std::string name = m->info().name;
     if (Status s = session.addTrack(std::move(m), name); !s.ok()) return reportError(s.error());
-    session.tracks().back().color = palette().modelColor(name, index++);
+    session.tracks().back().color = newTrackColor(session);
   }
   session.setPredictionStart(std::max(session.inputN(), session.frameCount() / 3));
   auto frames = OffscreenFrames::create(800, 600);

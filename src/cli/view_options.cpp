@@ -61,11 +61,10 @@ Status ViewOptions::openSession(Session& session) const {
   MOCAST_TRY(session.openClip(clip, load, mapping));
   const model::Dataset hint = datasetHint(session.clip().format);
   MOCAST_ASSIGN_OR_RETURN(auto models, openPredictors(checkpoints, zeroVelocity, hint, precision));
-  int index = 0;
   for (auto& m : models) {
     std::string source = m->info().checkpoint.empty() ? m->info().name : m->info().checkpoint;
     MOCAST_TRY(session.addTrack(std::move(m), source));
-    session.tracks().back().color = palette().modelColor(session.tracks().back().name, index++);
+    session.tracks().back().color = newTrackColor(session);
   }
   if (start >= 0) {
     if (start > session.lastStart())

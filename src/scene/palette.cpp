@@ -31,6 +31,22 @@ glm::vec4 Palette::modelColor(const std::string& name, int index) const {
   return glm::vec4(0.0f, 0.62f, 0.45f, 1.0f);
 }
 
+glm::vec4 newTrackColor(const Session& session) {
+  const std::vector<Track>& tracks = session.tracks();
+  const Palette& p = palette();
+  auto taken = [&](const glm::vec4& c) {
+    for (size_t t = 0; t + 1 < tracks.size(); ++t)
+      if (tracks[t].color == c) return true;
+    return false;
+  };
+  const int index = int(tracks.size()) - 1;
+  const glm::vec4 family = p.modelColor(tracks.back().name, index);
+  if (!taken(family)) return family;
+  for (const glm::vec4& c : p.others)
+    if (!taken(c)) return c;
+  return family;
+}
+
 const Palette& palette() {
   static const Palette p = [] {
     Palette out;

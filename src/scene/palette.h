@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "render/colormap.h"
+#include "session/session.h"
 
 namespace mocast::app {
 
@@ -29,6 +30,11 @@ struct Palette {
   // "zero-velocity", other).
   glm::vec4 modelColor(const std::string& name, int index) const;
 };
+
+// The colour of the session's newest track: its family's (modelColor), or, when another track
+// already shows that colour (two LearnTraj fine-tunes side by side), the first "other" colour
+// no track has, so that every legend entry can be told apart.
+glm::vec4 newTrackColor(const Session& session);
 
 // Loads configs/palette.json (falls back to the built-in colours, with a warning, if absent).
 const Palette& palette();

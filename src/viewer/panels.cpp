@@ -353,11 +353,12 @@ struct ViewerPanels {
   static void clipVerdict(const ClipScore& score, const Track& t) {
     for (const ClipModelScore& m : score.models) {
       if (m.source != t.source || m.baseline) continue;
-      ImGui::TextWrapped(
-          "frames at %g Hz, the clip at %g Hz (resampled %.2fx); %d of %d joints "
-          "placed, %d synthesized",
-          m.fit.modelFps, m.fit.clipFps, m.fit.resampling, m.fit.covered, m.fit.required,
-          m.fit.synthesized);
+      if (m.fit.required > 0)  // a model left out before it met the clip has no fit
+        ImGui::TextWrapped(
+            "frames at %g Hz, the clip at %g Hz (resampled %.2fx); %d of %d joints "
+            "placed, %d synthesized",
+            m.fit.modelFps, m.fit.clipFps, m.fit.resampling, m.fit.covered, m.fit.required,
+            m.fit.synthesized);
       for (const std::string& w : m.fit.warnings) warningText(w);
       if (!m.skipped.empty()) {
         ImGui::TextWrapped("not scored against the baselines: %s", m.skipped.c_str());

@@ -328,7 +328,7 @@ void Viewer::adoptLoadedModels() {
       state_.picked = l.picked;
       std::fprintf(stderr, "%s\n", l.picked.c_str());
     }
-    session_.tracks().back().color = palette().modelColor(name, int(session_.tracks().size()) - 1);
+    session_.tracks().back().color = newTrackColor(session_);
     state_.status = "loaded " + name;
   }
   restartForecasts();
