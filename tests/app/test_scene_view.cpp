@@ -10,6 +10,7 @@
 
 #include "scene/framing.h"
 #include "scene/onion.h"
+#include "scene/palette.h"
 #include "scene/scene_builder.h"
 #include "session/landmarks.h"
 #include "session/predictors.h"
@@ -228,6 +229,23 @@ TEST_F(Compared, TheJointTableHasAValuePerModelAndSortsByAnyColumn) {
       EXPECT_GE(key(sorted.rows[r - 1]), key(sorted.rows[r])) << column;
     }
   }
+}
+
+// Tracks of one family (here three zero-velocity tracks, then a constant-velocity one) each get a
+// colour no other track shows, the first its family's: the legend tells every one apart.
+TEST(Palette, EveryTrackOfOneFamilyGetsAColourOfItsOwn) {
+  Session s;
+  ASSERT_TRUE(s.openClip(sharedData() + kJump).ok());
+  for (const char* name : {kZeroVelocity, kZeroVelocity, kZeroVelocity, kConstantVelocity}) {
+    auto p = openPredictor(name, datasetHint(s.clip().format));
+    ASSERT_TRUE(p.ok()) << p.error().format();
+    ASSERT_TRUE(s.addTrack(std::move(*p), name).ok());
+    s.tracks().back().color = newTrackColor(s);
+  }
+  EXPECT_EQ(s.tracks()[0].color, palette().zeroVelocity);
+  for (size_t a = 0; a < s.tracks().size(); ++a)
+    for (size_t b = a + 1; b < s.tracks().size(); ++b)
+      EXPECT_NE(s.tracks()[a].color, s.tracks()[b].color) << a << " and " << b;
 }
 
 }  // namespace
