@@ -14,18 +14,12 @@ uniform float uPixelAngle;
 
 out vec4 fragColor;
 
+#include "capsule_ray.glsl"
+
 void main() {
   vec3 dir = normalize(vWorld - uEye);
-  vec3 axis = vEnd - vStart;
-  vec3 fromStart = uEye - vStart;
-  float axis2 = dot(axis, axis), axisDir = dot(axis, dir);
-  float axisEye = dot(axis, fromStart), dirEye = dot(dir, fromStart);
-  float denominator = axis2 - axisDir * axisDir;
-  float s = denominator > 1e-6 * max(axis2, 1e-6)
-                ? clamp((axisEye - dirEye * axisDir) / denominator, 0.0, 1.0)
-                : 0.0;
-  float tClosest = max(s * axisDir - dirEye, 0.0);
-  float miss = distance(uEye + tClosest * dir, vStart + s * axis) - vRadius;
+  RayNearAxis closest = rayNearAxis(uEye, dir, vStart, vEnd, vRadius);
+  float tClosest = closest.t, miss = closest.miss;
   float coverage = clamp(0.5 - miss / (tClosest * uPixelAngle), 0.0, 1.0);
   if (coverage <= 0.0) discard;
   float shade = 0.8 + 0.35 * clamp(-miss / max(vRadius, 1e-3), 0.0, 1.0);

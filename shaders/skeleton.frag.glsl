@@ -18,6 +18,8 @@ uniform float uPixelAngle;
 
 out vec4 fragColor;
 
+#include "capsule_ray.glsl"
+
 // Where the ray eye + t * dir (|dir| = 1) enters the sphere, or -1 if it misses.
 float enterSphere(vec3 dir, vec3 center, float radius) {
   vec3 fromCenter = uEye - center;
@@ -62,18 +64,9 @@ vec3 closestOnAxis(vec3 p) {
 
 void main() {
   vec3 dir = normalize(vWorld - uEye);
-  // Closest approach of the ray and the axis segment (s along the segment, t along the ray).
-  vec3 axis = vEnd - vStart;
-  vec3 fromStart = uEye - vStart;
-  float axis2 = dot(axis, axis), axisDir = dot(axis, dir);
-  float axisEye = dot(axis, fromStart), dirEye = dot(dir, fromStart);
-  float denominator = axis2 - axisDir * axisDir;
-  float s = denominator > 1e-6 * max(axis2, 1e-6)
-                ? clamp((axisEye - dirEye * axisDir) / denominator, 0.0, 1.0)
-                : 0.0;
-  float tClosest = max(s * axisDir - dirEye, 0.0);
+  RayNearAxis closest = rayNearAxis(uEye, dir, vStart, vEnd, vRadius);
+  float tClosest = closest.t, miss = closest.miss;  // miss < 0: the ray hits
   vec3 nearest = uEye + tClosest * dir;
-  float miss = distance(nearest, vStart + s * axis) - vRadius;  // < 0: the ray hits
   float coverage = clamp(0.5 - miss / (tClosest * uPixelAngle), 0.0, 1.0);
   if (coverage <= 0.0) discard;
 

@@ -2,7 +2,9 @@
 // are reported as values so a broken driver shows up in the error panel instead of aborting.
 #include "render/shader.h"
 
+#include <algorithm>
 #include <cstring>
+#include <string_view>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -18,10 +20,37 @@ const char* findSource(const std::string& file) {
   return nullptr;
 }
 
-Result<GLuint> compile(GLenum type, const std::string& file) {
+// `file`'s text with each line `#include "NAME"` replaced by the embedded NAME (one level: the
+// shaders share code, such as shaders/capsule_ray.glsl, without GLSL having includes).
+Result<std::string> expandedSource(const std::string& file) {
   const char* source = findSource(file);
   if (!source)
     return makeError(file, 0, 0, "shader not embedded", "add it to shaders/ and re-run cmake");
+  std::string out;
+  const std::string directive = "#include \"";
+  std::string_view rest(source);
+  while (!rest.empty()) {
+    const size_t end = std::min(rest.find('\n'), rest.size());
+    std::string_view line = rest.substr(0, end);
+    rest.remove_prefix(std::min(end + 1, rest.size()));
+    if (line.rfind(directive, 0) == 0 && line.size() > directive.size() + 1) {
+      const std::string name(line.substr(directive.size(), line.size() - directive.size() - 1));
+      const char* included = findSource(name);
+      if (!included)
+        return makeError("shaders/" + file, 0, 0, "includes " + name + ", which is not embedded",
+                         "add it to shaders/ and re-run cmake");
+      out += included;
+    } else {
+      out += line;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+Result<GLuint> compile(GLenum type, const std::string& file) {
+  MOCAST_ASSIGN_OR_RETURN(std::string text, expandedSource(file));
+  const char* source = text.c_str();
   GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
