@@ -12,6 +12,7 @@
 #include "motion/load.h"
 #include "motion/metrics.h"
 #include "session/joint_maps.h"
+#include "session/predictors.h"
 
 namespace mocast::app {
 
@@ -102,6 +103,7 @@ SharedModel Session::share(size_t track) const {
 Status Session::addTrack(SharedModel model) {
   const std::string& source = model.source;
   const model::PredictorInfo& info = model.predictor->info();
+  MOCAST_TRY(baselinesLike(*model.predictor));
   if (clip_ && clip_->format == motion::Format::Bvh) {
     if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet)) {
       const std::string& other = mapped_->jointSet().name;
@@ -138,6 +140,29 @@ Status Session::addTrack(SharedModel model) {
   }
   keepPredictionStart(inputBefore, predictionBefore);
   horizon_ = std::clamp(horizon_, 1, outputN());
+  return okStatus();
+}
+
+// A baseline has no joint set or window of its own; named before a checkpoint (the viewer adds
+// it at once, while checkpoints still load), it took the dataset's defaults. The first model
+// with weights gives them instead, so that the two can be compared (docs/models.md §6.4).
+Status Session::baselinesLike(const model::Predictor& model) {
+  if (model.info().checkpoint.empty()) return okStatus();
+  for (const Track& t : tracks_)
+    if (!t.predictor->info().checkpoint.empty()) return okStatus();
+  const model::Dataset hint = clip_ ? datasetHint(clip_->format) : model::Dataset::Cmu;
+  std::vector<std::unique_ptr<model::Predictor>> remade;
+  for (const Track& t : tracks_) {
+    MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(t.source, hint, &model));
+    remade.push_back(std::move(p));
+  }
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    tracks_[i].predictor = std::move(remade[i]);
+    tracks_[i].predictorMutex_ = std::make_shared<std::mutex>();
+    clearForecasts(tracks_[i]);
+  }
+  mapped_.reset();  // addTrack maps the clip to the model's joint set
   return okStatus();
 }
 

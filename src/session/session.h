@@ -78,6 +78,7 @@ class Session {
                   const motion::MappingOptions& mapping = {});
   // Adds a model; it must predict the clip's joint set. The prediction start stays; the other
   // tracks' forecasts are dropped only when the model observes more frames than they all do.
+  // The first model with weights makes the baselines before it take its joint set and window.
   Status addTrack(std::unique_ptr<model::Predictor> predictor, const std::string& source);
   // The same for a model another session holds (see share): both run it, one call at a time.
   Status addTrack(SharedModel model);
@@ -167,6 +168,8 @@ class Session {
   // (or all, with `keep`), and evicts the ones farthest from it beyond kResidentForecasts.
   void store(size_t track, const std::vector<int>& starts,
              const std::vector<std::shared_ptr<const Forecast>>& made, bool keep);
+  // Remakes the baseline tracks like `model` when no track has weights yet (see addTrack).
+  Status baselinesLike(const model::Predictor& model);
   // Binds the clip to a joint map for `set` when it is a BVH clip (no-op otherwise).
   Status mapClipTo(const motion::JointSet& set);
   // Model frames → session frames for window lengths (1 when no map is in use).

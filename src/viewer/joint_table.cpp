@@ -12,7 +12,9 @@
 
 namespace mocast::app {
 
-std::string shortTrackName(const Track& track) {
+namespace {
+
+std::string familyName(const Track& track) {
   if (track.name.size() <= 12) return track.name;
   switch (track.predictor->info().spec.arch) {
     case model::Arch::Ltd:
@@ -27,6 +29,53 @@ std::string shortTrackName(const Track& track) {
       return "const-velocity";
   }
   return track.name;
+}
+
+// The '-'-separated parts of `name` that the other names do not all share at their start and
+// end: "bandai-a" of "ltd-h36m-bandai-a-3d-10-10" beside "ltd-h36m-bandai-b-3d-10-10".
+std::string ownParts(const std::string& name, const std::vector<std::string>& others) {
+  auto split = [](const std::string& n) {
+    std::vector<std::string> parts;
+    for (size_t at = 0, dash; at <= n.size(); at = dash + 1) {
+      dash = std::min(n.find('-', at), n.size());
+      parts.push_back(n.substr(at, dash - at));
+    }
+    return parts;
+  };
+  const std::vector<std::string> mine = split(name);
+  size_t front = mine.size(), back = mine.size();
+  for (const std::string& o : others) {
+    const std::vector<std::string> theirs = split(o);
+    size_t f = 0, b = 0;
+    while (f < mine.size() && f < theirs.size() && mine[f] == theirs[f]) ++f;
+    while (b < mine.size() - f && b < theirs.size() &&
+           mine[mine.size() - 1 - b] == theirs[theirs.size() - 1 - b])
+      ++b;
+    front = std::min(front, f);
+    back = std::min(back, b);
+  }
+  std::string out;
+  for (size_t k = front; k + back < mine.size(); ++k) out += (out.empty() ? "" : "-") + mine[k];
+  return out;
+}
+
+}  // namespace
+
+std::string shortTrackName(const Session& session, size_t track) {
+  const std::vector<Track>& tracks = session.tracks();
+  const std::string family = familyName(tracks[track]);
+  std::vector<std::string> kin;  // the other tracks shown under the same short name
+  int ordinal = 1;
+  for (size_t t = 0; t < tracks.size(); ++t) {
+    if (t == track || familyName(tracks[t]) != family) continue;
+    kin.push_back(tracks[t].name);
+    if (t < track && tracks[t].name == tracks[track].name) ++ordinal;
+  }
+  if (kin.empty()) return family;
+  const std::string own = ownParts(tracks[track].name, kin);
+  std::string out = own.empty() ? family : family + " " + own;
+  if (ordinal > 1) out += " " + std::to_string(ordinal);
+  return out;
 }
 
 JointTable jointTable(Session& session, int compareA, int compareB, int sortColumn) {
@@ -129,7 +178,7 @@ void setupColumns(const Session& s, const JointTable& table, bool difference) {
   ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed, nameWidth);
   const float value = ImGui::CalcTextSize("-0000").x;
   for (size_t c = 0; c < table.tracks.size(); ++c) {
-    const std::string header = shortTrackName(s.tracks()[table.tracks[c]]);
+    const std::string header = shortTrackName(s, table.tracks[c]);
     ImGui::TableSetupColumn(header.c_str(), ImGuiTableColumnFlags_WidthFixed,
                             std::max(value, ImGui::CalcTextSize(header.c_str()).x));
   }
@@ -147,11 +196,12 @@ void headerRow(Viewer& v, const JointTable& table, bool difference) {
     const Track& t = s.tracks()[table.tracks[c]];
     ImGui::TableSetColumnIndex(int(c) + 1);
     const std::string tip = t.name + ": error in mm; click to sort by it";
-    sortHeader(shortTrackName(t).c_str(), int(c), toImVec4(t.color), v, tip.c_str());
+    sortHeader(shortTrackName(s, table.tracks[c]).c_str(), int(c), toImVec4(t.color), v,
+               tip.c_str());
   }
   if (!difference) return;
-  const std::string a = shortTrackName(s.tracks()[table.tracks[size_t(table.differenceA)]]);
-  const std::string b = shortTrackName(s.tracks()[table.tracks[size_t(table.differenceB)]]);
+  const std::string a = shortTrackName(s, table.tracks[size_t(table.differenceA)]);
+  const std::string b = shortTrackName(s, table.tracks[size_t(table.differenceB)]);
   ImGui::TableSetColumnIndex(int(table.tracks.size()) + 1);
   const std::string tip = a + " minus " + b + " (mm): positive where " + a +
                           " is worse; pick the pair under Compare windows";

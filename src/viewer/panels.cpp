@@ -513,9 +513,8 @@ struct ViewerPanels {
     label("B");
     trackCombo(s, "##compare-b", st.compareB, true);
     const bool difference = st.compareB >= 0 && st.compareB != st.compareA;
-    const std::string a = shortTrackName(s.tracks()[size_t(st.compareA)]);
-    const std::string what =
-        difference ? a + " - " + shortTrackName(s.tracks()[size_t(st.compareB)]) : a;
+    const std::string a = shortTrackName(s, size_t(st.compareA));
+    const std::string what = difference ? a + " - " + shortTrackName(s, size_t(st.compareB)) : a;
     ImGui::TextWrapped(
         "windows by %s (mean over the horizon, mm), worst first; N: next worse, "
         "Shift+N: next better",

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -218,6 +219,44 @@ TEST(ClipBenchmark, LeavesOutAModelOnTheClipsItWasTrainedOn) {
   ASSERT_TRUE(mine.ok() && theirs.ok());
   EXPECT_TRUE(mine->models[0].skipped.empty()) << mine->models[0].skipped;
   EXPECT_DOUBLE_EQ(mine->models[0].meanMm, theirs->models[0].meanMm);
+}
+
+// The viewer adds a baseline named on its command line at once, while the checkpoints beside it
+// still load; the first checkpoint then gives the baseline its joint set and window, and the clip
+// is mapped for it (before, the baseline bound the clip to cmu-25 and the h36m-22 model was
+// refused). Its forecasts are then those of a baseline added after the model.
+TEST(MappedSession, ABaselineNamedFirstTakesTheJointSetOfTheFirstCheckpoint) {
+  useBuiltModelPlugin();
+  setenv("MOCAST_JOINTMAPS", (sourceDir() + "/configs/jointmaps").c_str(), 0);
+  const std::string checkpoint =
+      envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints/ltd-h36m-3d-10-10";
+  const std::string clip = sharedData() + "/bvh/bandai-dataset-1/dataset-1_walk_old_001.bvh";
+  app::Session first, after;
+  ASSERT_TRUE(first.openClip(clip).ok() && after.openClip(clip).ok());
+  auto zero = app::openPredictor(app::kZeroVelocity, app::datasetHint(first.clip().format));
+  ASSERT_TRUE(zero.ok());
+  ASSERT_TRUE(first.addTrack(std::move(*zero), app::kZeroVelocity).ok());
+  ASSERT_EQ(first.mapped()->jointSet().name, "cmu-25");
+  auto model = app::openPredictor(checkpoint, model::Dataset::H36m);
+  ASSERT_TRUE(model.ok()) << model.error().format();
+  app::SharedModel shared{checkpoint, std::move(*model), std::make_shared<std::mutex>()};
+  Status added = first.addTrack(shared);
+  ASSERT_TRUE(added.ok()) << added.error().format();
+  EXPECT_EQ(first.mapped()->jointSet().name, "h36m-22");
+  EXPECT_EQ(first.tracks()[0].predictor->info().jointSet.name, "h36m-22");
+
+  ASSERT_TRUE(after.addTrack(shared).ok());
+  auto like = app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu, shared.predictor.get());
+  ASSERT_TRUE(like.ok() && after.addTrack(std::move(*like), app::kZeroVelocity).ok());
+  ASSERT_EQ(first.inputN(), after.inputN());
+  ASSERT_EQ(first.outputN(), after.outputN());
+  for (int start : {0, first.lastStart() / 2, first.lastStart()}) {
+    auto mine = first.forecast(0, start), theirs = after.forecast(1, start);
+    ASSERT_TRUE(mine && theirs);
+    ASSERT_EQ(mine->predicted.xyz.size(), theirs->predicted.xyz.size());
+    for (size_t i = 0; i < mine->predicted.xyz.size(); ++i)
+      ASSERT_FLOAT_EQ(mine->predicted.xyz[i], theirs->predicted.xyz[i]) << start << " " << i;
+  }
 }
 
 }  // namespace

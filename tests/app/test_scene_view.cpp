@@ -248,5 +248,30 @@ TEST(Palette, EveryTrackOfOneFamilyGetsAColourOfItsOwn) {
       EXPECT_NE(s.tracks()[a].color, s.tracks()[b].color) << a << " and " << b;
 }
 
+// The per-joint table's headers tell tracks of one family apart: by the part of the checkpoint
+// name the others lack, or by a number where two tracks have one name.
+TEST(JointTableHeaders, TellTracksOfOneFamilyApart) {
+  setenv("MOCAST_MODEL_PLUGIN", (testing::buildDir() + "/libmocast_model.so").c_str(), 0);
+  setenv("MOCAST_JOINTMAPS", (testing::sourceDir() + "/configs/jointmaps").c_str(), 0);
+  Session s;
+  ASSERT_TRUE(s.openClip(sharedData() + "/bvh/bandai-dataset-1/dataset-1_bye_normal_001.bvh").ok());
+  const std::string dir = testing::sourceDir() + "/assets/checkpoints/";
+  for (const char* name : {"ltd-h36m-3d-10-10", "ltd-h36m-bandai-a-3d-10-10",
+                           "ltd-h36m-bandai-b-3d-10-10", "dense-h36m-3d-10-10"}) {
+    auto p = openPredictor(dir + name, model::Dataset::H36m);
+    ASSERT_TRUE(p.ok()) << p.error().format();
+    ASSERT_TRUE(s.addTrack(std::move(*p), dir + name).ok());
+  }
+  for (int k = 0; k < 2; ++k) {
+    auto p = openPredictor(kZeroVelocity, model::Dataset::H36m, s.tracks()[0].predictor.get());
+    ASSERT_TRUE(p.ok() && s.addTrack(std::move(*p), kZeroVelocity).ok());
+  }
+  std::vector<std::string> headers;
+  for (size_t t = 0; t < s.tracks().size(); ++t) headers.push_back(shortTrackName(s, t));
+  EXPECT_EQ(headers,
+            (std::vector<std::string>{"LearnTraj", "LearnTraj bandai-a", "LearnTraj bandai-b",
+                                      "Dense-GCN", "zero-velocity", "zero-velocity 2"}));
+}
+
 }  // namespace
 }  // namespace mocast::app
