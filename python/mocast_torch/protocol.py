@@ -28,10 +28,11 @@ def randint_table(specs):
     return out
 
 
-def frames_25hz(path):
+def frames_25hz(path, step=2):
+    """Frames of every step-th row (LTD keeps every second: "25 Hz")."""
     with open(path) as f:
         rows = sum(1 for line in f if line.strip())
-    return len(range(0, rows, 2))
+    return len(range(0, rows, step))
 
 
 def find_indices(frame_num1, frame_num2, input_n, draws):
@@ -52,6 +53,18 @@ def cmu_starts(frames, input_n):
     rng = np.random.RandomState(SEED)
     draws = rng.randint(0, frames - 75, size=8)
     return [int(d) + 50 - input_n for d in draws]
+
+
+def cmu_starts_at_step(frames_ltd, frames, step, input_n, output_n=25):
+    """At another frame step than LTD's 2, each window predicts from the moment of the file LTD's
+    draw predicts from, on the nearest frame, kept inside the file; None if no window fits."""
+    if frames < input_n + output_n:
+        return None
+    out = []
+    for start in cmu_starts(frames_ltd, 0):
+        at = round(start * 2 / step)
+        out.append(min(max(at, input_n), frames - output_n) - input_n)
+    return out
 
 
 def numbered_files(folder, action):
@@ -92,8 +105,9 @@ def windows(data_dir):
                             "hri256_in10": find_indices(n1, n2, 10, 128),
                             "hri256_in50": find_indices(n1, n2, 50, 128)})
     for action, k, path in cmu_test_files(os.path.join(data_dir, "cmu")):
-        n = frames_25hz(path)
-        out["cmu"].append({"action": action, "file": k, "frames": n, "ltd8_in10": cmu_starts(n, 10)})
+        n, n24 = frames_25hz(path), frames_25hz(path, 5)
+        out["cmu"].append({"action": action, "file": k, "frames": n, "ltd8_in10": cmu_starts(n, 10),
+                           "frames_step5": n24, "step5_in10": cmu_starts_at_step(n, n24, 5, 10)})
     return out
 
 

@@ -247,6 +247,12 @@ Result<std::vector<model::Predictor*>> checkModels(
     if (!same)
       return makeError(where, 0, 0, "checkpoint expects " + nodes + "; this data gives " + expected,
                        "evaluate it on the dataset it was trained on");
+    if (!models.empty() && info.frameStep != models.front()->info().frameStep)
+      return makeError(where, 0, 0,
+                       "checkpoint sees " + motion::everyNthFrame(info.frameStep) +
+                           " of the files; the first model " +
+                           motion::everyNthFrame(models.front()->info().frameStep),
+                       "evaluate models of one frame step together");
     inputN = std::max(inputN, info.spec.inputN);
     models.push_back(p.get());
   }
@@ -358,14 +364,20 @@ Result<EvalReport> evaluateModels(const EvalOptions& o, model::Dataset dataset,
   MOCAST_ASSIGN_OR_RETURN(
       r.set, dataset == model::Dataset::Bvh
                  ? bvhTestSet(o.data, o.checkpoints, models.front()->info().jointSet, inputN)
-                 : model::buildTestSet(dataset, o.data, protocol, inputN, 0));
+                 : model::buildTestSet(dataset, o.data, protocol, inputN, 0, 5,
+                                       models.front()->info().frameStep));
   r.table = model::evaluate(models, r.set);
-  r.published = publishedRows(r.dataset, o.protocol, r.table.horizonsMs, r.set.actions);
+  // The published rows count LTD's frames, 40 ms apart; another step's are other frames.
+  if (r.set.frameStep == motion::kDatasetFrameStep)
+    r.published = publishedRows(r.dataset, o.protocol, r.table.horizonsMs, r.set.actions);
   r.note = "MPJPE in mm averaged over all " +
            std::to_string(models.front()->info().jointSet.skeletonJoints) +
            " skeleton joints (LearnTrajDep's convention); " + std::to_string(r.set.windows.size()) +
            " test windows";
   r.note += inputLengthsNote(models, inputN);
+  if (r.set.frameStep != motion::kDatasetFrameStep)
+    r.note += "; " + motion::everyNthFrame(r.set.frameStep) + " of the files, " +
+              std::to_string(int(std::lround(r.set.frameMs))) + " ms apart";
   for (const model::Predictor* m : models)  // zero-velocity has no arithmetic to speak of
     if (!m->info().checkpoint.empty()) r.precision = m->info().precision;
   if (r.precision != model::Precision::Float32)

@@ -36,6 +36,7 @@ nlohmann::json metaToJson(const CheckpointMeta& m) {
                       {"skeleton", {{"format", m.skeleton}, {"joints", m.skeletonJoints}}},
                       {"units", m.units},
                       {"fps", m.fps},
+                      {"frame_step", m.frameStep},
                       {"fps_convention", m.fpsConvention},
                       {"parameters", m.parameters},
                       {"weights", {{"file", m.weightsFile}, {"dtype", m.weightsDtype}}},
@@ -170,6 +171,12 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   m.skeletonJoints = m.jointSet.skeletonJoints;
   if (j.contains("units") && j["units"].is_string()) m.units = j["units"];
   if (j.contains("fps") && j["fps"].is_number()) m.fps = j["fps"];
+  if (j.contains("frame_step")) {
+    if (!j["frame_step"].is_number_integer() || j["frame_step"].get<int>() < 1 ||
+        j["frame_step"].get<int>() > 12)
+      return r.bad("frame_step", "must be a whole number from 1 to 12");
+    m.frameStep = j["frame_step"];
+  }
   if (j.contains("fps_convention") && j["fps_convention"].is_string())
     m.fpsConvention = j["fps_convention"];
   if (j.contains("parameters") && j["parameters"].is_number_integer())

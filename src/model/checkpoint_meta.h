@@ -28,6 +28,7 @@ struct CheckpointMeta {
   int skeletonJoints = 32;
   std::string units = "mm";
   double fps = 25.0;
+  int frameStep = motion::kDatasetFrameStep;  // every frameStep-th frame of the dataset files
   std::string fpsConvention =
       "every second frame of the 50 Hz files, labelled 40 ms apart (LearnTrajDep)";
   long long parameters = 0;

@@ -68,22 +68,26 @@ FileListing listCmu(const std::string& dataDir, const std::string& split,
   return out;
 }
 
-Result<motion::Positions> loadDatasetSequence(const std::string& path) {
+Result<motion::Positions> loadDatasetSequence(const std::string& path, int frameStep) {
   MOCAST_ASSIGN_OR_RETURN(auto clip, motion::loadClip(path));
   if (clip.format == motion::Format::Bvh)
     return makeError(path, 0, 0, "expected an H3.6M or CMU exp-map file",
                      "dataset folders hold .txt exp-map clips");
+  if (frameStep != clip.datasetStep) {  // not LTD's step: the frames keep their true rate
+    clip.datasetStep = frameStep;
+    clip.datasetFps = clip.fps / frameStep;
+  }
   motion::FkOptions fk;
   fk.zeroRoot = true;
   fk.datasetRate = true;
   return motion::forwardKinematics(clip, fk);
 }
 
-Result<LoadedSplit> loadSplit(const FileListing& listing) {
+Result<LoadedSplit> loadSplit(const FileListing& listing, int frameStep) {
   LoadedSplit out;
   out.listing = listing;
   for (const SequenceFile& f : listing.files) {
-    MOCAST_ASSIGN_OR_RETURN(auto seq, loadDatasetSequence(f.path));
+    MOCAST_ASSIGN_OR_RETURN(auto seq, loadDatasetSequence(f.path, frameStep));
     out.sequences.push_back(std::move(seq));
   }
   return out;

@@ -10,6 +10,7 @@
 #include "base/enum_names.h"
 #include "base/result.h"
 #include "motion/clip.h"
+#include "motion/joint_set.h"
 #include "motion/positions.h"
 
 namespace mocast::model {
@@ -44,13 +45,16 @@ FileListing listCmu(const std::string& dataDir, const std::string& split,
                     const std::vector<std::string>& actions = cmuActions());
 
 // A file's frames at 25 Hz (every second frame), root translation and rotation zeroed, in mm.
-Result<motion::Positions> loadDatasetSequence(const std::string& path);
+// Another `frameStep` keeps every frameStep-th frame, labelled at its true rate (CMU 5: 24 Hz).
+Result<motion::Positions> loadDatasetSequence(const std::string& path,
+                                              int frameStep = motion::kDatasetFrameStep);
 
 // A whole split, loaded (sequences[i] belongs to listing.files[i]).
 struct LoadedSplit {
   FileListing listing;
   std::vector<motion::Positions> sequences;
 };
-Result<LoadedSplit> loadSplit(const FileListing& listing);
+Result<LoadedSplit> loadSplit(const FileListing& listing,
+                              int frameStep = motion::kDatasetFrameStep);
 
 }  // namespace mocast::model

@@ -15,9 +15,9 @@ std::vector<int> horizonFrames(int outputN) {
   return f;
 }
 
-std::vector<int> horizonMs(int outputN) {
+std::vector<int> horizonMs(int outputN, double frameMs) {
   std::vector<int> ms;
-  for (int f : horizonFrames(outputN)) ms.push_back((f + 1) * 40);
+  for (int f : horizonFrames(outputN)) ms.push_back(int(std::lround((f + 1) * frameMs)));
   return ms;
 }
 
@@ -83,7 +83,7 @@ EvalTable evaluate(const std::vector<Predictor*>& predictors, const TestSet& set
   int maxOut = 0;
   for (Predictor* p : predictors) maxOut = std::max(maxOut, p->info().spec.outputN);
   std::vector<int> frames = horizonFrames(maxOut);
-  table.horizonsMs = horizonMs(maxOut);
+  table.horizonsMs = horizonMs(maxOut, set.frameMs);
   for (Predictor* p : predictors) {
     auto errors = windowErrors(*p, set);
     const int outN = p->info().spec.outputN;

@@ -14,7 +14,7 @@ namespace mocast::model {
 
 // Frames (0-based within the future) at which errors are reported, and their labels in ms.
 std::vector<int> horizonFrames(int outputN);
-std::vector<int> horizonMs(int outputN);
+std::vector<int> horizonMs(int outputN, double frameMs = 40.0);
 
 struct EvalRow {
   std::string model;

@@ -16,6 +16,7 @@ PredictorInfo infoFromMeta(const CheckpointMeta& meta, const std::string& checkp
   info.spec = meta.spec;
   info.jointSet = meta.jointSet;
   info.fps = meta.fps;
+  info.frameStep = meta.frameStep;
   info.checkpoint = checkpointDir;
   return info;
 }
@@ -71,7 +72,8 @@ namespace {
 // frame minus the one before), 0 for zero velocity and 1 for constant velocity.
 class Baseline final : public Predictor {
  public:
-  Baseline(Arch arch, const motion::JointSet& set, int inputN, int outputN, double fps)
+  Baseline(Arch arch, const motion::JointSet& set, int inputN, int outputN, double fps,
+           int frameStep)
       : velocityWeight_(arch == Arch::ConstantVelocity && inputN >= 2 ? 1.0f : 0.0f) {
     info_.name = std::string(archName(arch));
     info_.spec.arch = arch;
@@ -81,6 +83,7 @@ class Baseline final : public Predictor {
     info_.spec.outputN = outputN;
     info_.jointSet = set;
     info_.fps = fps;
+    info_.frameStep = frameStep;
   }
   const PredictorInfo& info() const override { return info_; }
   void predictNodes(const float* observed, int batch, float* future) override {
@@ -104,13 +107,13 @@ class Baseline final : public Predictor {
 }  // namespace
 
 std::unique_ptr<Predictor> makeZeroVelocity(const motion::JointSet& set, int inputN, int outputN,
-                                            double fps) {
-  return std::make_unique<Baseline>(Arch::ZeroVelocity, set, inputN, outputN, fps);
+                                            double fps, int frameStep) {
+  return std::make_unique<Baseline>(Arch::ZeroVelocity, set, inputN, outputN, fps, frameStep);
 }
 
 std::unique_ptr<Predictor> makeConstantVelocity(const motion::JointSet& set, int inputN,
-                                                int outputN, double fps) {
-  return std::make_unique<Baseline>(Arch::ConstantVelocity, set, inputN, outputN, fps);
+                                                int outputN, double fps, int frameStep) {
+  return std::make_unique<Baseline>(Arch::ConstantVelocity, set, inputN, outputN, fps, frameStep);
 }
 
 }  // namespace mocast::model

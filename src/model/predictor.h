@@ -18,9 +18,15 @@ struct PredictorInfo {
   std::string name;  // meta.json name, e.g. "ltd-cmu-3d-10-25", or "zero-velocity"
   ModelSpec spec;
   motion::JointSet jointSet;
-  double fps = 25.0;       // the rate the model's frames are at (dataset convention)
-  std::string checkpoint;  // folder it was loaded from ("" for built-ins)
+  double fps = 25.0;  // the rate the model's frames are at (dataset convention)
+  // Every frameStep-th frame of the H3.6M or CMU files (BVH-trained models: the step whose rate
+  // they were sampled at, motion::trainingFramesHz).
+  int frameStep = motion::kDatasetFrameStep;
+  std::string checkpoint;                    // folder it was loaded from ("" for built-ins)
   Precision precision = Precision::Float32;  // resolved (never Auto)
+
+  // The true rate of the model's frames: a clip from elsewhere is resampled to it.
+  double framesHz() const { return motion::trainingFramesHz(jointSet, frameStep); }
 };
 
 struct CheckpointMeta;
@@ -52,10 +58,12 @@ void scatterNodes(const motion::JointSet& set, const float* nodes, float* skelet
 
 // Zero-velocity: every future frame repeats the last observed one.
 std::unique_ptr<Predictor> makeZeroVelocity(const motion::JointSet& set, int inputN, int outputN,
-                                            double fps = 25.0);
+                                            double fps = 25.0,
+                                            int frameStep = motion::kDatasetFrameStep);
 
 // Constant velocity: the last observed velocity (last frame minus the one before) carried on.
 std::unique_ptr<Predictor> makeConstantVelocity(const motion::JointSet& set, int inputN,
-                                                int outputN, double fps = 25.0);
+                                                int outputN, double fps = 25.0,
+                                                int frameStep = motion::kDatasetFrameStep);
 
 }  // namespace mocast::model

@@ -1,6 +1,8 @@
 // Test-window selection (see protocol.h).
 #include "model/protocol.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "model/numpy_random.h"
@@ -22,6 +24,17 @@ std::vector<int> h36mWindowStarts(int frames1, int frames2, int draws, int input
   return first;
 }
 
+namespace {
+
+void leaveOutAction(TestSet& set, const std::string& action) {
+  auto it = std::find(set.actions.begin(), set.actions.end(), action);
+  if (it == set.actions.end()) return;
+  set.actions.erase(it);
+  set.incomplete.push_back(action);
+}
+
+}  // namespace
+
 std::vector<int> cmuWindowStarts(int frames, int inputN) {
   NumpyRandomState rng(kSeed);
   std::vector<int> out;
@@ -30,11 +43,14 @@ std::vector<int> cmuWindowStarts(int frames, int inputN) {
 }
 
 Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protocol protocol,
-                             int inputN, int outputN, int subject) {
+                             int inputN, int outputN, int subject, int frameStep) {
   TestSet set;
   set.dataset = dataset;
   set.protocol = protocol;
   set.inputN = inputN;
+  set.frameStep = frameStep;
+  if (frameStep != motion::kDatasetFrameStep)
+    set.frameMs = 1000.0 * frameStep / (dataset == Dataset::Cmu ? 120.0 : 50.0);
   if (dataset == Dataset::H36m) {
     FileListing all = listH36m(dataDir, {subject});
     set.missingFiles = all.missing;
@@ -52,7 +68,7 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
       used.files.push_back(all.files[it->second[1]]);
       used.files.push_back(all.files[it->second[2]]);
     }
-    MOCAST_ASSIGN_OR_RETURN(auto split, loadSplit(used));
+    MOCAST_ASSIGN_OR_RETURN(auto split, loadSplit(used, frameStep));
     set.split = std::move(split);
     int draws = protocol == Protocol::Ltd8 ? 4 : 128;
     for (size_t a = 0; a < set.actions.size(); ++a) {
@@ -79,16 +95,34 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
       for (const auto& f : test.files) found = found || f.action == a;
       (found ? set.actions : set.incomplete).push_back(a);
     }
-    MOCAST_ASSIGN_OR_RETURN(auto split, loadSplit(test));
+    MOCAST_ASSIGN_OR_RETURN(auto split, loadSplit(test, frameStep));
     set.split = std::move(split);
+    // The draws are over LTD's frames; at another step each window predicts from the same moment
+    // of the file, kept inside it (docs/models.md §7.2).
+    std::vector<int> ltdFrames;
+    if (frameStep == motion::kDatasetFrameStep) {
+      for (const auto& seq : set.split.sequences) ltdFrames.push_back(seq.frames);
+    } else {
+      MOCAST_ASSIGN_OR_RETURN(auto ltd, loadSplit(test));
+      for (const auto& seq : ltd.sequences) ltdFrames.push_back(seq.frames);
+    }
     for (size_t i = 0; i < set.split.sequences.size(); ++i) {
-      int n = set.split.sequences[i].frames;
-      if (n <= 75)
+      const int n = set.split.sequences[i].frames, horizon = 25;
+      if (ltdFrames[i] <= 75)
         return makeError(test.files[i].path, 0, 0, "sequence too short for the CMU protocol",
                          "the CMU protocol needs more than 75 frames at 25 Hz");
-      for (int s : cmuWindowStarts(n, inputN))
-        set.windows.push_back(
-            {test.files[i].action, test.files[i].subaction, test.files[i].path, s, int(i)});
+      if (n < inputN + horizon) {  // at another step: its action is left out, as a missing one
+        leaveOutAction(set, test.files[i].action);
+        continue;
+      }
+      for (int predictFrom : cmuWindowStarts(ltdFrames[i], 0)) {
+        if (frameStep != motion::kDatasetFrameStep)
+          predictFrom = std::clamp(
+              int(std::lround(predictFrom * double(motion::kDatasetFrameStep) / frameStep)), inputN,
+              n - horizon);
+        set.windows.push_back({test.files[i].action, test.files[i].subaction, test.files[i].path,
+                               predictFrom - inputN, int(i)});
+      }
     }
   }
   (void)outputN;

@@ -31,6 +31,8 @@ struct TestSet {
   // Observed frames of each window (firstFrame on): a model that observes fewer sees the last of
   // them, so every model predicts the same frames (docs/models.md §12.5).
   int inputN = 10;
+  int frameStep = motion::kDatasetFrameStep;  // every frameStep-th frame of the files
+  double frameMs = 40.0;  // per frame as labelled: LTD's 40 at its step, the true spacing else
   std::vector<std::string> actions;     // actions with a full set of windows, in LTD's order
   std::vector<std::string> incomplete;  // actions left out because files are missing
   std::vector<std::string> missingFiles;
@@ -42,8 +44,10 @@ struct TestSet {
 std::vector<int> h36mWindowStarts(int frames1, int frames2, int draws, int inputN);
 std::vector<int> cmuWindowStarts(int frames, int inputN);
 
-// H3.6M: subject 5 of `dataDir` (the folder holding S1, S5, ...). CMU: `dataDir`/test.
+// H3.6M: subject 5 of `dataDir` (the folder holding S1, S5, ...). CMU: `dataDir`/test (no
+// subject). The windows are drawn over every `frameStep`-th frame of the files (LTD's: 2).
 Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protocol protocol,
-                             int inputN, int outputN, int subject = 5);
+                             int inputN, int outputN, int subject = 5,
+                             int frameStep = motion::kDatasetFrameStep);
 
 }  // namespace mocast::model

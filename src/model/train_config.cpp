@@ -44,6 +44,7 @@ const std::set<std::string> kKeys = {"name",
                                      "test_subject",
                                      "holdout_fraction",
                                      "max_train_windows",
+                                     "frame_step",
                                      "validation_stride",
                                      "half_weights",
                                      "init_weights",
@@ -192,6 +193,7 @@ Status ConfigReader::readData() {
   c_.testSubject = j_.value("test_subject", c_.testSubject);
   c_.holdoutFraction = j_.value("holdout_fraction", c_.holdoutFraction);
   c_.maxTrainWindows = j_.value("max_train_windows", c_.maxTrainWindows);
+  c_.frameStep = j_.value("frame_step", c_.frameStep);
   c_.validationStride = j_.value("validation_stride", c_.validationStride);
   std::string dataDir = j_.value("data_dir", std::string());
   if (dataDir.empty()) return bad("data_dir", "is missing");
@@ -215,7 +217,10 @@ Status ConfigReader::checkValues() const {
   if (c.holdoutFraction < 0 || c.holdoutFraction >= 1)
     return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");
+  if (c.frameStep < 1 || c.frameStep > 12) return bad("frame_step", "must be 1 to 12");
   if (c.dataset != Dataset::Bvh) return okStatus();
+  if (c.frameStep != motion::kDatasetFrameStep)
+    return bad("frame_step", "applies to the H3.6M and CMU files; BVH clips are resampled");
   if (c.trainFiles.empty())
     return bad("train_files", "must name at least one .bvh file in data_dir");
   if (c.testFiles.empty()) return bad("test_files", "must name at least one .bvh file in data_dir");

@@ -46,8 +46,10 @@ struct TrainConfig {
                                  // file when no validation subject is present (CMU: only when
                                  // the config names it, as LTD's CMU schedule validates nothing)
   int maxTrainWindows = 0;       // "max_train_windows": 0 = all windows each epoch
-  int validationStride = 1;      // "validation_stride": take every k-th validation window
-  bool halfWeights = false;      // "half_weights": store the final weights as float16
+  // "frame_step": every k-th frame of the H3.6M or CMU files (LTD: 2; CMU 5 is 24 Hz).
+  int frameStep = motion::kDatasetFrameStep;
+  int validationStride = 1;  // "validation_stride": take every k-th validation window
+  bool halfWeights = false;  // "half_weights": store the final weights as float16
   // "init_weights": a checkpoint folder (relative to the config file's folder) of the same
   // architecture and shape whose weights start the training instead of random ones: a
   // fine-tune. "" = random.

@@ -235,14 +235,14 @@ Status Trainer::loadData() {
   else if (!data_.mapUsed.empty())
     std::fprintf(stderr, "joint map: %s\n", data_.mapUsed.c_str());
   const ModelSpec& s = config_.spec;
-  auto testSet =
-      config_.dataset == Dataset::H36m
-          ? buildTestSet(Dataset::H36m, config_.dataDir, Protocol::Ltd8, s.inputN, s.outputN,
-                         config_.testSubject)
-      : config_.dataset == Dataset::Cmu
-          ? buildTestSet(Dataset::Cmu, config_.dataDir, Protocol::Ltd8, s.inputN, s.outputN)
-          : buildBvhTestSet(config_.dataDir, config_.testFiles, set_, maps_, data_.mapUsed,
-                            s.inputN);
+  auto testSet = config_.dataset == Dataset::H36m
+                     ? buildTestSet(Dataset::H36m, config_.dataDir, Protocol::Ltd8, s.inputN,
+                                    s.outputN, config_.testSubject, config_.frameStep)
+                 : config_.dataset == Dataset::Cmu
+                     ? buildTestSet(Dataset::Cmu, config_.dataDir, Protocol::Ltd8, s.inputN,
+                                    s.outputN, 0, config_.frameStep)
+                     : buildBvhTestSet(config_.dataDir, config_.testFiles, set_, maps_,
+                                       data_.mapUsed, s.inputN);
   if (!testSet) return testSet.error();
   testSet_ = std::move(*testSet);
   return okStatus();
@@ -264,8 +264,12 @@ void Trainer::makeModel() {
   info_.name = config_.name;
   info_.spec = config_.spec;
   info_.jointSet = set_;
-  // BVH collections are sampled at the rate prediction feeds the set's models (MappedMotion).
-  info_.fps = config_.dataset == Dataset::Bvh ? motion::trainingFramesHz(set_) : 25.0;
+  // BVH collections are sampled at the rate prediction feeds the set's models (MappedMotion);
+  // dataset frames are labelled 40 ms apart at LTD's step, at their true rate at another.
+  info_.frameStep = config_.frameStep;
+  const bool labelled =
+      config_.dataset != Dataset::Bvh && config_.frameStep == motion::kDatasetFrameStep;
+  info_.fps = labelled ? 25.0 : motion::trainingFramesHz(set_, config_.frameStep);
 }
 
 // Weights, optimizer state and the schedule where the resumed run stopped; a new run that
@@ -428,9 +432,16 @@ CheckpointMeta Trainer::checkpointMeta(int epoch, const EpochResult& r,
   meta.dataset = datasetName(config_.dataset);
   meta.skeleton = meta.dataset;
   meta.skeletonJoints = set_.skeletonJoints;
+  meta.frameStep = info_.frameStep;
   if (config_.dataset == Dataset::Cmu)
     meta.fpsConvention =
         "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
+  if (config_.dataset != Dataset::Bvh && info_.frameStep != motion::kDatasetFrameStep) {
+    meta.fps = info_.fps;
+    meta.fpsConvention = motion::everyNthFrame(info_.frameStep) + " of the " +
+                         (config_.dataset == Dataset::Cmu ? "120" : "50") +
+                         " Hz files, at their true rate";
+  }
   if (config_.dataset == Dataset::Bvh) {
     meta.skeleton = set_.own ? "bvh" : set_.skeleton == motion::Format::H36m ? "h36m" : "cmu";
     meta.fps = info_.fps;

@@ -53,9 +53,10 @@ void listDatasetFiles(const TrainConfig& c, FileListing& train, FileListing& val
   addSubjects(c.validationSubjects, validation, "validation subject ");
 }
 
-Status loadSequences(const FileListing& listing, const motion::JointSet& set, TrainData& d) {
+Status loadSequences(const FileListing& listing, const motion::JointSet& set, int frameStep,
+                     TrainData& d) {
   for (const SequenceFile& f : listing.files) {
-    MOCAST_ASSIGN_OR_RETURN(motion::Positions p, loadDatasetSequence(f.path));
+    MOCAST_ASSIGN_OR_RETURN(motion::Positions p, loadDatasetSequence(f.path, frameStep));
     d.sequences.push_back(toNodes(p, set));
   }
   return okStatus();
@@ -133,14 +134,14 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
                        c.dataset == Dataset::H36m
                            ? "data_dir must hold S1/, S6/, ... with <action>_<n>.txt"
                            : "data_dir must hold train/<action>/<action>_<n>.txt");
-    MOCAST_TRY(loadSequences(trainFiles, set, d));
+    MOCAST_TRY(loadSequences(trainFiles, set, c.frameStep, d));
     d.trainFiles = int(trainFiles.files.size());
   }
   const bool namedValidation = !validationFiles.files.empty() || !c.validationFiles.empty();
   const bool holdoutAsked = c.dataset != Dataset::Cmu || c.source.contains("holdout_fraction");
   addHoldoutWindows(c, holdoutAsked && !namedValidation && c.holdoutFraction > 0, d);
   if (namedValidation) {
-    if (c.dataset != Dataset::Bvh) MOCAST_TRY(loadSequences(validationFiles, set, d));
+    if (c.dataset != Dataset::Bvh) MOCAST_TRY(loadSequences(validationFiles, set, c.frameStep, d));
     addNamedValidationWindows(c, d);
   } else if (d.validationKind.empty()) {
     d.validationKind = "none (the test protocol is reported instead)";

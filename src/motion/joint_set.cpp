@@ -69,8 +69,18 @@ std::vector<std::string> jointSetNames() {
   return {"h36m-22", "cmu-25"};
 }
 
-double trainingFramesHz(const JointSet& set) {
-  return set.skeleton == Format::Cmu ? 60.0 : 25.0;
+std::string everyNthFrame(int step) {
+  if (step <= 1) return "every frame";
+  if (step == 2) return "every second frame";
+  const char* suffix = step == 3 ? "rd" : "th";
+  return "every " + std::to_string(step) + suffix + " frame";
+}
+
+double trainingFramesHz(const JointSet& set, int frameStep) {
+  const int step = std::max(1, frameStep);
+  if (set.skeleton == Format::Cmu) return 120.0 / step;
+  if (set.skeleton == Format::H36m) return 50.0 / step;
+  return 25.0;
 }
 
 std::optional<JointSet> jointSetFor(Format f) {

@@ -45,10 +45,15 @@ const JointSet& h36m22();
 const JointSet& cmu25();
 std::optional<JointSet> findJointSet(std::string_view name);
 std::vector<std::string> jointSetNames();
+// LTD keeps every second frame of the H3.6M and CMU files (docs/models.md §8); a model may be
+// trained on every `frame_step`-th instead (docs/models.md §4.5).
+inline constexpr int kDatasetFrameStep = 2;
+// "every frame", "every second frame", "every 5th frame": for messages and meta.json.
+std::string everyNthFrame(int step);
 // The true rate of the frames the models of `set` were trained on: H3.6M files are 50 Hz, CMU
-// files 120 Hz, and LTD keeps every second frame of both (docs/models.md §8), so 25 and 60 Hz,
-// whatever the "40 ms" labels say. A clip from elsewhere is resampled to this rate.
-double trainingFramesHz(const JointSet& set);
+// files 120 Hz, so 25 and 60 Hz at LTD's step, whatever the "40 ms" labels say; a collection's
+// own joints are sampled at 25 Hz. A clip from elsewhere is resampled to this rate.
+double trainingFramesHz(const JointSet& set, int frameStep = kDatasetFrameStep);
 // The joint set a dataset clip is predicted with.
 std::optional<JointSet> jointSetFor(Format f);
 

@@ -20,7 +20,7 @@ namespace mocast::app {
 
 namespace {
 
-// The models of one joint set and one input length, in one session, and where their rows go in
+// The models of one joint set, input length and rate, in one session, and where their rows go in
 // the score. Separate input lengths let a clip too short for a long-input model still score the
 // others.
 struct Group {
@@ -30,8 +30,10 @@ struct Group {
   bool skipped = false;                           // too few frames for its models
 };
 
+// Models share a session when it can feed them the same frames: one joint set, window and rate.
 std::string groupKey(const model::PredictorInfo& info) {
-  return info.jointSet.name + "/" + std::to_string(info.spec.inputN);
+  return info.jointSet.name + "/" + std::to_string(info.spec.inputN) + "/" +
+         std::to_string(info.frameStep);
 }
 
 // Real frames per second of a session's frames (the CMU convention labels 25 what is 60).

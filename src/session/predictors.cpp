@@ -23,10 +23,12 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
     auto make = name == kZeroVelocity ? model::makeZeroVelocity : model::makeConstantVelocity;
     if (like) {
       const auto& info = like->info();
-      return make(info.jointSet, info.spec.inputN, info.spec.outputN, info.fps);
+      return make(info.jointSet, info.spec.inputN, info.spec.outputN, info.fps, info.frameStep);
     }
-    if (datasetHint == model::Dataset::Cmu) return make(motion::cmu25(), 10, 25, 25.0);
-    if (datasetHint == model::Dataset::H36m) return make(motion::h36m22(), 10, 10, 25.0);
+    if (datasetHint == model::Dataset::Cmu)
+      return make(motion::cmu25(), 10, 25, 25.0, motion::kDatasetFrameStep);
+    if (datasetHint == model::Dataset::H36m)
+      return make(motion::h36m22(), 10, 10, 25.0, motion::kDatasetFrameStep);
     return usageError(name + " needs to know the dataset",
                       "add a --checkpoint, or name the data folder");
   }

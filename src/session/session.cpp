@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -30,13 +31,21 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
     if (clip.format == motion::Format::Bvh) {
       if (mapped) continue;  // every track predicts the same joint set (addTrack checks)
       MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(clip, want, m.map));
-      MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(clip, std::move(b), m));
+      motion::MappingOptions atRate = m;
+      if (atRate.modelFps <= 0) atRate.modelFps = t.predictor->info().framesHz();
+      MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(clip, std::move(b), atRate));
       mapped = std::move(made);
     } else if (auto set = motion::jointSetFor(clip.format); !set || set->name != want.name) {
       return makeError(path, 0, 0,
                        "model " + t.name + " expects " + want.name + "; this clip gives " +
                            (set ? set->name : "another joint set"),
                        "remove the model first, or open a clip of its dataset");
+    } else if (t.predictor->info().frameStep != clip.datasetStep) {
+      return makeError(path, 0, 0,
+                       "model " + t.name + " sees " +
+                           motion::everyNthFrame(t.predictor->info().frameStep) +
+                           " of the dataset files, not LTD's every second",
+                       "remove the model first, or open a BVH clip with it");
     }
   }
   clip_ = std::make_unique<motion::Clip>(std::move(clip));
@@ -114,7 +123,17 @@ Status Session::addTrack(SharedModel model) {
                            " for the other models",
                        "compare models of one joint set");
     }
-    if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info.jointSet));
+    if (!tracks_.empty() && mapped_ && std::fabs(modelFps(info) - mapped_->modelFps()) > 1e-6) {
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "this model's frames are %g Hz; the clip is resampled to %g Hz for the "
+                    "other models",
+                    modelFps(info), mapped_->modelFps());
+      return makeError(source, 0, 0, what,
+                       "compare models of one rate, or feed every model one rate with "
+                       "--model-fps");
+    }
+    if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info));
   } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
     if (!set || set->name != info.jointSet.name)  // the clip gives the other joints
@@ -126,6 +145,12 @@ Status Session::addTrack(SharedModel model) {
                    : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) +
                          " joints"),
           "open a clip of the model's dataset, or a model trained on this clip's skeleton");
+    if (info.frameStep != clip_->datasetStep)
+      return makeError(source, 0, 0,
+                       "this model sees " + motion::everyNthFrame(info.frameStep) +
+                           " of the dataset files; this clip shows " +
+                           motion::everyNthFrame(clip_->datasetStep),
+                       "score it on its test set with mocast eval, or open a BVH clip with it");
   }
   Track t;
   t.name = info.name;
@@ -214,10 +239,16 @@ double Session::realFrameMs() const {
   return 1000.0 * clip_->datasetStep / clip_->fps;
 }
 
-Status Session::mapClipTo(const motion::JointSet& set) {
+double Session::modelFps(const model::PredictorInfo& model) const {
+  return mapping_.modelFps > 0 ? mapping_.modelFps : model.framesHz();
+}
+
+Status Session::mapClipTo(const model::PredictorInfo& model) {
   if (!clip_ || clip_->format != motion::Format::Bvh) return okStatus();
-  MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(*clip_, set, mapping_.map));
-  MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(*clip_, std::move(b), mapping_));
+  MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(*clip_, model.jointSet, mapping_.map));
+  motion::MappingOptions m = mapping_;
+  m.modelFps = modelFps(model);
+  MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(*clip_, std::move(b), m));
   mapped_ = std::move(made);
   return okStatus();
 }

@@ -170,8 +170,11 @@ class Session {
              const std::vector<std::shared_ptr<const Forecast>>& made, bool keep);
   // Remakes the baseline tracks like `model` when no track has weights yet (see addTrack).
   Status baselinesLike(const model::Predictor& model);
-  // Binds the clip to a joint map for `set` when it is a BVH clip (no-op otherwise).
-  Status mapClipTo(const motion::JointSet& set);
+  // Binds the clip to a joint map for the model's joint set at its rate when it is a BVH clip
+  // (no-op otherwise).
+  Status mapClipTo(const model::PredictorInfo& model);
+  // The rate a BVH clip is resampled to for `model`: --model-fps, or the model's own.
+  double modelFps(const model::PredictorInfo& model) const;
   // Model frames → session frames for window lengths (1 when no map is in use).
   double framesPerModelFrame() const;
 

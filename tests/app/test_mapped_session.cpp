@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
+#include "model/predictor.h"
 #include "motion/fk.h"
 #include "session/predictors.h"
 #include "session/session.h"
@@ -141,6 +142,31 @@ TEST(MappedSession, ASnapshotForecastsThroughTheSameMap) {
   ASSERT_EQ(made->predicted.xyz.size(), own->predicted.xyz.size());
   for (size_t i = 0; i < own->predicted.xyz.size(); ++i)
     ASSERT_EQ(made->predicted.xyz[i], own->predicted.xyz[i]) << i;
+}
+
+// A model of every fifth CMU frame (24 Hz) sees a BVH clip resampled to 24 Hz, and its window spans
+// the clip frames of 10 model frames at that rate; beside it a model of LTD's 60 Hz frames is
+// refused, as is a CMU dataset clip, which the session shows at LTD's step.
+TEST(MappedSession, AModelOfAnotherFrameStepIsFedAtItsOwnRate) {
+  auto at24 = [] { return model::makeZeroVelocity(motion::cmu25(), 10, 25, 24.0, 5); };
+  app::Session s;
+  ASSERT_TRUE(s.openClip(sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh").ok());
+  ASSERT_TRUE(s.addTrack(at24(), app::kZeroVelocity).ok());
+  EXPECT_DOUBLE_EQ(s.mapped()->modelFps(), 24.0);
+  EXPECT_DOUBLE_EQ(s.mapped()->clipFps(), 120.0);
+  EXPECT_EQ(s.inputN(), 9 * 5 + 1);
+  EXPECT_EQ(s.outputN(), 25 * 5);
+  Status other = s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu).value(),
+                            app::kZeroVelocity);
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.error().what.find("24 Hz"), std::string::npos) << other.error().what;
+
+  app::Session dataset;
+  ASSERT_TRUE(dataset.openClip(sharedData() + "/cmu/test/walking/walking_1.txt").ok());
+  Status refused = dataset.addTrack(at24(), app::kZeroVelocity);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().what.find("every 5th frame"), std::string::npos)
+      << refused.error().what;
 }
 
 }  // namespace

@@ -100,6 +100,8 @@ TEST(BvhTraining, UserErrorsAreReportedWithAHint) {
                  "no joint map covers");
   expectCliError(train(variant("overlap", {{"test_files", {"bandai1_run_happy_001.bvh"}}}), out),
                  "config.json", "also a training file");
+  expectCliError(train(variant("step", {{"frame_step", 5}}), out), "config.json",
+                 "BVH clips are resampled");
 }
 
 }  // namespace

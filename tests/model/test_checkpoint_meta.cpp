@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "model/checkpoint_meta.h"
+#include "model/predictor.h"
 #include "model_test_util.h"
 #include "motion/load.h"
 #include "motion/own_joints.h"
@@ -42,6 +43,7 @@ TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
     m.spec.firstLayer = DenseFirstLayer::Keep;
     m.spec.leakySlope = 0.2;
     m.spec.padding = ObservedPadding::ConstantVelocity;
+    m.frameStep = 5;
     auto back = metaFromJson(metaToJson(m), "meta.json");
     ASSERT_TRUE(back.ok()) << back.error().format();
     EXPECT_EQ(back->spec.arch, arch);
@@ -52,6 +54,8 @@ TEST(CheckpointMeta, RoundTripKeepsTheSpec) {
     EXPECT_EQ(back->skeletonJoints, 38);
     EXPECT_EQ(back->parameters, m.parameters);
     EXPECT_EQ(back->spec.padding, ObservedPadding::ConstantVelocity);
+    EXPECT_EQ(back->frameStep, 5);
+    EXPECT_DOUBLE_EQ(infoFromMeta(*back, "dir").framesHz(), 24.0);
     if (arch == Arch::Dense) {
       EXPECT_EQ(back->spec.growth, 64);
       EXPECT_EQ(back->spec.firstLayer, DenseFirstLayer::Keep);
@@ -182,6 +186,9 @@ const BadMeta kBadMetas[] = {
      "'joint_set' is 'cmu-31'"},
     {"wrong-type", [](nlohmann::json& j) { j["input_n"] = "ten"; }, "'input_n' must be an integer"},
     {"newer-version", [](nlohmann::json& j) { j["format_version"] = 99; }, "format_version 99"},
+    {"zero-frame-step", [](nlohmann::json& j) { j["frame_step"] = 0; }, "'frame_step' must be"},
+    {"fractional-frame-step", [](nlohmann::json& j) { j["frame_step"] = 2.5; },
+     "'frame_step' must be"},
 };
 
 TEST(CheckpointMeta, EveryBrokenFieldIsNamedWithAHint) {

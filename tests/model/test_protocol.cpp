@@ -111,6 +111,38 @@ TEST(TestWindows, BuildTestSetUsesTheRealFilesAndDrawOrder) {
   }
 }
 
+// At frame step 5 (24 Hz) each CMU window predicts from the moment of the file LTD's draw does,
+// on the nearest frame, as the reference computes it; a file too short for one window of 10 + 25
+// frames (running_1, 33 frames) leaves its action out. The frames are every fifth of the file,
+// labelled at their true rate.
+TEST(TestSets, CmuWindowsAtAnotherFrameStepPredictFromLtdsMoments) {
+  const nlohmann::json& ref = referenceWindows();
+  auto cmu = buildTestSet(Dataset::Cmu, sharedData() + "/cmu", Protocol::Ltd8, 10, 25, 0, 5);
+  ASSERT_TRUE(cmu.ok()) << cmu.error().format();
+  EXPECT_EQ(cmu->incomplete,
+            (std::vector<std::string>{"basketball_signal", "directing_traffic", "running"}));
+  EXPECT_NEAR(cmu->frameMs, 1000.0 / 24, 1e-9);
+  size_t w = 0;
+  for (size_t f = 0; f < ref["cmu"].size(); ++f) {
+    const nlohmann::json& r = ref["cmu"][f];
+    EXPECT_EQ(cmu->split.sequences[f].frames, r["frames_step5"].get<int>()) << r["action"];
+    EXPECT_DOUBLE_EQ(cmu->split.sequences[f].fps, 24.0);
+    if (r["step5_in10"].is_null()) continue;
+    for (int k = 0; k < 8; ++k, ++w) {
+      ASSERT_LT(w, cmu->windows.size());
+      EXPECT_EQ(cmu->windows[w].action, r["action"].get<std::string>());
+      EXPECT_EQ(cmu->windows[w].firstFrame, r["step5_in10"][k].get<int>()) << r["action"] << k;
+    }
+  }
+  EXPECT_EQ(w, cmu->windows.size());
+  auto every = loadDatasetSequence(sharedData() + "/cmu/test/walking/walking_1.txt", 1);
+  ASSERT_TRUE(every.ok());
+  const motion::Positions& fifth = cmu->split.sequences[4];
+  for (int k : {0, 1, 37, fifth.frames - 1})
+    for (int i = 0; i < 3 * fifth.joints; ++i)
+      ASSERT_FLOAT_EQ(fifth.frame(k)[i], every->frame(5 * k)[i]) << k;
+}
+
 // `mocast eval --list-windows --json` → [[action, subaction, first_frame], ...].
 std::vector<std::tuple<std::string, int, int>> listedWindows(const std::string& args) {
   auto r = runProcess(shellQuote(mocastBinary()) + " eval --list-windows --json " + args);

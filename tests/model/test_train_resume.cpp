@@ -2,6 +2,7 @@
 // from the recorded config and state, and 2 + 2 epochs end exactly where 4 epochs straight do
 // (the schedule, shuffling and dropout all resume); and "init_weights" starts a run from another
 // checkpoint's weights. Uses the tiny Bandai config.
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -97,6 +98,48 @@ TEST(TrainInit, InitWeightsStartFromTheNamedCheckpoint) {
   ProcessResult wrong =
       train("wrong", {{"init_weights", sourceDir() + "/assets/checkpoints/ltd-h36m-3d-10-10"}});
   expectCliError(wrong, "weights.pt", "has shape");
+}
+
+// "frame_step": 5 trains a CMU model on every fifth frame of the files (24 Hz). meta.json says so,
+// and `mocast eval` scores it on the test files at that step: horizons labelled at the frames'
+// true spacing, no published rows beside them (they count LTD's frames), and zero-velocity made
+// like it. One epoch over 64 windows, from the committed 60 Hz model's weights.
+TEST(TrainFrameStep, ACmuModelOfEveryFifthFrameIsTrainedAndScoredAt24Hz) {
+  nlohmann::json config =
+      nlohmann::json::parse(readText(sourceDir() + "/configs/train/cmu-ltd-24hz-3d-10-25.json"));
+  config.merge_patch({{"name", "tiny-24hz"},
+                      {"epochs", 1},
+                      {"max_train_windows", 64},
+                      {"data_dir", sharedData() + "/cmu"},
+                      {"init_weights", sourceDir() + "/assets/checkpoints/ltd-cmu-3d-10-25"}});
+  const std::string dir = scratchDir("train-frame-step");
+  writeText(dir + "/config.json", config.dump(1));
+  const std::string mocast = shellQuote(mocastBinary());
+  ProcessResult trained =
+      runProcess(mocast + " train --config " + shellQuote(dir + "/config.json") + " --out " +
+                 shellQuote(dir + "/ckpt") + " --json");
+  ASSERT_EQ(trained.status, 0) << trained.err;
+  nlohmann::json meta = nlohmann::json::parse(readText(dir + "/ckpt/meta.json"));
+  EXPECT_EQ(meta["frame_step"], 5);
+  EXPECT_DOUBLE_EQ(meta["fps"].get<double>(), 24.0);
+
+  ProcessResult eval =
+      runProcess(mocast + " eval --checkpoint " + shellQuote(dir + "/ckpt") + " --data " +
+                 shellQuote(sharedData() + "/cmu") + " --zero-velocity --json");
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  nlohmann::json table = nlohmann::json::parse(eval.out);
+  EXPECT_EQ(table["horizons_ms"], nlohmann::json({83, 167, 333, 417, 583, 1042}));
+  EXPECT_TRUE(table["published"].empty());
+  EXPECT_NE(table["note"].get<std::string>().find("every 5th frame"), std::string::npos);
+  std::set<std::string> models;
+  for (const auto& row : table["rows"]) models.insert(row["model"].get<std::string>());
+  EXPECT_EQ(models, (std::set<std::string>{"tiny-24hz", "zero-velocity"}));
+  // A 60 Hz model beside it is refused: one test set cannot hold both steps.
+  ProcessResult mixed =
+      runProcess(mocast + " eval --checkpoint " + shellQuote(dir + "/ckpt") + " --checkpoint " +
+                 shellQuote(sourceDir() + "/assets/checkpoints/ltd-cmu-3d-10-25") + " --data " +
+                 shellQuote(sharedData() + "/cmu"));
+  expectCliError(mixed, "ltd-cmu-3d-10-25", "every second frame");
 }
 
 }  // namespace
