@@ -34,6 +34,7 @@ if(MOCAST_WITH_TORCH)
     test_bvh_own_joints.cpp
     test_bvh_training.cpp
     test_checkpoint_roundtrip.cpp
+    test_committed_checkpoints.cpp
     test_gcn_ops.cpp
     test_gcn_reference.cpp
     test_graph_conv.cpp
