@@ -112,6 +112,7 @@ SharedModel Session::share(size_t track) const {
 Status Session::addTrack(SharedModel model) {
   const std::string& source = model.source;
   const model::PredictorInfo& info = model.predictor->info();
+  const int inputBefore = inputN(), predictionBefore = predictionStart();
   MOCAST_TRY(baselinesLike(*model.predictor));
   if (clip_ && clip_->format == motion::Format::Bvh) {
     if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet)) {
@@ -157,7 +158,6 @@ Status Session::addTrack(SharedModel model) {
   t.source = source;
   t.predictor = std::move(model.predictor);
   t.predictorMutex_ = std::move(model.lock);
-  const int inputBefore = inputN(), predictionBefore = predictionStart();
   {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     tracks_.push_back(std::move(t));
