@@ -71,8 +71,8 @@ double meanError(app::Session& s, size_t track, const std::vector<int>& starts) 
 
 TEST(MappedModels, CmuCheckpointsBeatZeroVelocityOnACgspeedBvhClip) {
   std::vector<std::string> checkpoints = cmuCheckpoints();
-  ASSERT_EQ(checkpoints.size(), 2u)
-      << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints under "
+  ASSERT_GE(checkpoints.size(), 2u)
+      << "expected the committed LearnTraj and Dense-GCN cmu-25 checkpoints (and any other) under "
          "$MOCAST_HOME/assets/checkpoints (MOCAST_HOME="
       << envOr("MOCAST_HOME", sourceDir()) << ")";
   useBuiltModelPlugin();
