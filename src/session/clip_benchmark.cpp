@@ -250,8 +250,11 @@ Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints,
   for (Group& g : groups_)
     for (size_t row : g.rows) {
       if (g.skipped) continue;
-      score_.models[row].zeroVelocityMm = score_.models[g.rows[g.zeroVelocity]].meanMm;
-      score_.models[row].constantVelocityMm = score_.models[g.rows[g.constantVelocity]].meanMm;
+      ClipModelScore& m = score_.models[row];
+      m.zeroVelocityMm = score_.models[g.rows[g.zeroVelocity]].meanMm;
+      m.constantVelocityMm = score_.models[g.rows[g.constantVelocity]].meanMm;
+      m.horizonMs = score_.horizonMs;
+      m.windows = score_.windows;
     }
   dropRepeatedBaselines();
   return score_;

@@ -27,6 +27,8 @@ struct ClipModelScore {
   double lastMm = 0.0;  // at the horizon's last frame
   // The baselines through this model's joint set: on the same clip joints and windows.
   double zeroVelocityMm = 0.0, constantVelocityMm = 0.0;
+  double horizonMs = 0.0;  // the horizon and windows these errors are over (the score's)
+  int windows = 0;
   ModelFit fit;
   // Why the model was not scored ("" when it was): it observes more frames than the clip has
   // before its last window, or it was trained or validated on this clip (meta.json's

@@ -50,28 +50,51 @@ std::vector<std::string> fitting(const motion::Clip& clip, const std::vector<std
   return out;
 }
 
-// The candidate with the lowest error on the past, and why.
+double betterBaseline(const ClipModelScore& m) {
+  return std::min(m.zeroVelocityMm, m.constantVelocityMm);
+}
+
+// The candidate furthest below the better baseline on the past, each at its own horizon, and why.
 ModelChoice bestOnPast(const ClipScore& score, int before, size_t candidates) {
   const ClipModelScore* best = nullptr;
-  double bestBaseline = 1e30;
-  for (const ClipModelScore& m : score.models) {
-    if (!m.skipped.empty()) continue;
-    if (m.baseline) {
-      bestBaseline = std::min(bestBaseline, m.meanMm);
-      continue;
-    }
-    if (!best || m.meanMm < best->meanMm) best = &m;
-  }
-  std::string why = "on " + std::to_string(score.windows) + " windows of the clip before frame " +
+  for (const ClipModelScore& m : score.models)
+    if (!m.baseline && m.skipped.empty() &&
+        (!best || m.meanMm / betterBaseline(m) < best->meanMm / betterBaseline(*best)))
+      best = &m;
+  const double baseline = betterBaseline(*best);
+  char margin[64];
+  std::snprintf(margin, sizeof margin, "%.0f%% %s",
+                std::fabs(100.0 * (1.0 - best->meanMm / baseline)),
+                best->meanMm < baseline ? "below" : "above");
+  std::string why = "on " + std::to_string(best->windows) + " windows of the clip before frame " +
                     std::to_string(before) + " it forecast " + millimetres(best->meanMm) +
-                    " over " + std::to_string(int(std::lround(score.horizonMs))) +
-                    " ms, the lowest of the " + std::to_string(candidates) +
-                    " models (the better baseline: " + millimetres(bestBaseline) + ")";
+                    " over " + std::to_string(int(std::lround(best->horizonMs))) + " ms, " +
+                    margin + " the better baseline (" + millimetres(baseline) +
+                    "), the widest margin of the " + std::to_string(candidates) + " models";
   // A pick that loses to a baseline on the past is the best there is, not a good forecast.
-  if (best->meanMm >= bestBaseline)
+  if (best->meanMm >= baseline)
     why += "; no committed model beats that baseline on this clip, so trust its forecasts less";
   for (const std::string& w : best->fit.warnings) why += "; " + w;
   return ModelChoice{best->source, best->model, why};
+}
+
+// Each candidate scored on its own, so at its own horizon beside the baselines at that horizon:
+// what the viewer shows for it, and what eval --clips --pick scores. One row per candidate.
+Result<ClipScore> scoreEachOnItsHorizon(const std::string& path,
+                                        const std::vector<std::string>& candidates,
+                                        const ClipBenchmarkOptions& options) {
+  ClipScore all;
+  for (const std::string& c : candidates) {
+    MOCAST_ASSIGN_OR_RETURN(ClipScore own, scoreClip(path, {c}, options));
+    if (all.models.empty() || (!all.skipped.empty() && own.skipped.empty())) {
+      std::vector<ClipModelScore> kept = std::move(all.models);
+      all = own;
+      all.models = std::move(kept);
+    }
+    all.windows = std::max(all.windows, own.windows);
+    all.models.push_back(own.models.front());
+  }
+  return all;
 }
 
 }  // namespace
@@ -86,7 +109,7 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
   ClipBenchmarkOptions past = options;
   past.endFrame = before >= 0 ? before : clip.frameCount / 2;
   past.minWindows = 10;
-  MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreClip(path, candidates, past));
+  MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreEachOnItsHorizon(path, candidates, past));
   PastJudgement judged{std::move(score), past.endFrame, std::nullopt};
   if (judged.past.skipped.empty() && judged.past.windows >= kMinPastWindows)
     judged.choice = bestOnPast(judged.past, past.endFrame, candidates.size());

@@ -1,6 +1,7 @@
 // Which model to show when none is named: the committed model that forecast the clip's own past
-// best. The clip benchmark scores every candidate on windows that end before the moment to
-// forecast (no look ahead), and the lowest error wins; with too little past, the model whose
+// best. The clip benchmark scores each candidate on windows that end before the moment to
+// forecast (no look ahead), over its own horizon beside the baselines over the same horizon, and
+// the one furthest below the better baseline wins; with too little past, the model whose
 // training rate is nearest the clip's. The choice says why (docs/viewer.md §3.7).
 #pragma once
 
@@ -22,7 +23,7 @@ struct ModelChoice {
 // The candidates scored on the frames before `before` (a clip frame; -1: the first half of the
 // clip), and the choice, or none where that past has too few windows to judge on.
 struct PastJudgement {
-  ClipScore past;
+  ClipScore past;  // one row per candidate, each at its own horizon and windows
   int before = 0;  // the clip frame the past ends at (`before`, or half the clip for -1)
   std::optional<ModelChoice> choice;
 };

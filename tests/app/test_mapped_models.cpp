@@ -125,7 +125,8 @@ std::vector<std::string> committed() {
 }
 
 // The picker on a 25 Hz, two 30 Hz and a 120 Hz clip: the model it picks is the one whose error on
-// the clip's past (scored separately here) is lowest, the reason says so (and says when even that
+// the clip's past, over its own horizon, is furthest below the better baseline's over the same
+// horizon (each candidate scored separately here), the reason says so (and says when even that
 // model loses to a baseline there), and a clip with too little past falls back to the model whose
 // training rate is nearest the clip's.
 TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
@@ -140,20 +141,31 @@ TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
     app::ClipBenchmarkOptions past;
     past.endFrame = before;
     past.minWindows = 10;
-    auto score = app::scoreClip(clip, committed(), past);
-    ASSERT_TRUE(score.ok()) << score.error().format();
-    const app::ClipModelScore* best = nullptr;
-    double bestBaseline = 1e30;
-    for (const app::ClipModelScore& m : score->models) {
-      if (m.baseline) bestBaseline = std::min(bestBaseline, m.meanMm);
-      if (!m.baseline && m.skipped.empty() && (!best || m.meanMm < best->meanMm)) best = &m;
+    // Each candidate alone: over its own horizon, beside the baselines over the same horizon.
+    std::string best;
+    double bestRatio = 1e30, bestMm = 0.0, bestBaseline = 0.0;
+    for (const std::string& candidate : committed()) {
+      auto score = app::scoreClip(clip, {candidate}, past);
+      ASSERT_TRUE(score.ok()) << score.error().format();
+      const app::ClipModelScore& m = score->models.front();
+      if (!m.skipped.empty()) continue;
+      ASSERT_TRUE(score->models.size() >= 3 && score->models[1].baseline);
+      double baseline = 1e30;
+      for (const app::ClipModelScore& b : score->models)
+        if (b.baseline) baseline = std::min(baseline, b.meanMm);
+      if (m.meanMm / baseline < bestRatio)
+        best = candidate, bestRatio = m.meanMm / baseline, bestMm = m.meanMm,
+        bestBaseline = baseline;
     }
-    ASSERT_NE(best, nullptr);
-    EXPECT_EQ(choice->checkpoint, best->source);
+    ASSERT_FALSE(best.empty());
+    EXPECT_EQ(choice->checkpoint, best);
     EXPECT_NE(choice->why.find("before frame 150"), std::string::npos) << choice->why;
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "forecast %.1f mm", bestMm);
+    EXPECT_NE(choice->why.find(mm), std::string::npos) << choice->why;
     // A pick that loses to a baseline on the past says so (the slow Bandai guide clip does).
     EXPECT_EQ(choice->why.find("trust its forecasts less") != std::string::npos,
-              best->meanMm >= bestBaseline)
+              bestMm >= bestBaseline)
         << choice->why;
   }
   // 12 frames of past at 30 Hz are too few windows: by rate, 25 Hz (H3.6M) is nearest 30 Hz.

@@ -46,9 +46,9 @@ TEST(CommittedCheckpoints, EachBeatsZeroVelocityAtEveryHorizonOnItsTestSet) {
   ASSERT_GE(checkpoints.size(), 9u);
   for (const std::string& dir : checkpoints) {
     const nlohmann::json meta = nlohmann::json::parse(readText(dir + "/meta.json"));
-    ProcessResult r = runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " +
-                                 shellQuote(dir) + " --data " + shellQuote(testFolder(meta)) +
-                                 " --zero-velocity --json");
+    ProcessResult r =
+        runProcess(shellQuote(mocastBinary()) + " eval --checkpoint " + shellQuote(dir) +
+                   " --data " + shellQuote(testFolder(meta)) + " --zero-velocity --json");
     ASSERT_EQ(r.status, 0) << dir << "\n" << r.err;
     const nlohmann::json table = nlohmann::json::parse(r.out);
     const nlohmann::json* model = averageRow(table, meta["name"]);
