@@ -42,7 +42,9 @@ Result<Demo> prepareDemo() {
     for (const auto& e : fs::directory_iterator(root, ec)) {
       if (!e.is_directory()) continue;
       auto meta = model::readMeta(e.path().string());
-      if (meta && meta->spec.jointSet == "cmu-25") found.push_back(e.path().string());
+      // The demo clip is CMU text, shown at LTD's step: models of other steps cannot read it.
+      if (meta && meta->spec.jointSet == "cmu-25" && meta->frameStep == motion::kDatasetFrameStep)
+        found.push_back(e.path().string());
     }
   std::sort(found.begin(), found.end());
   d.checkpoints = found;

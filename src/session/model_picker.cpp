@@ -40,13 +40,15 @@ ModelChoice byRate(const ClipScore& s) {
 }
 
 // The candidates a clip can be fed to: any for a BVH clip (through a joint map), those of its own
-// joint set for a dataset clip.
+// joint set and frame step for a dataset clip.
 std::vector<std::string> fitting(const motion::Clip& clip, const std::vector<std::string>& all) {
   std::optional<motion::JointSet> own = motion::jointSetFor(clip.format);
   if (!own) return all;
   std::vector<std::string> out;
   for (const std::string& c : all)
-    if (auto meta = model::readMeta(c); meta && meta->spec.jointSet == own->name) out.push_back(c);
+    if (auto meta = model::readMeta(c);
+        meta && meta->spec.jointSet == own->name && meta->frameStep == clip.datasetStep)
+      out.push_back(c);
   return out;
 }
 
