@@ -303,6 +303,7 @@ void printEvalJson(const EvalOptions& o, const EvalReport& r) {
                               {"published", pub},
                               {"actions", r.set.actions},
                               {"incomplete_actions", r.set.incomplete},
+                              {"too_short_actions", r.set.tooShort},
                               {"missing_files", r.set.missingFiles},
                               {"precision", model::precisionName(r.precision)},
                               {"note", r.note}}
@@ -315,7 +316,11 @@ void printEvalText(const EvalOptions& o, const EvalReport& r) {
               r.note.c_str());
   if (!r.set.incomplete.empty()) {
     std::printf("not evaluated, files missing from the data:");
-    for (const auto& a : r.set.incomplete) std::printf(" %s", a.c_str());
+    for (const auto& a : r.set.incomplete)
+      if (std::find(r.set.tooShort.begin(), r.set.tooShort.end(), a) == r.set.tooShort.end())
+        std::printf(" %s", a.c_str());
+    if (!r.set.tooShort.empty()) std::printf("; too short for a window at this frame step:");
+    for (const auto& a : r.set.tooShort) std::printf(" %s", a.c_str());
     const bool same = std::any_of(r.published.begin(), r.published.end(), [](const auto& row) {
       return row.action == "average (same actions)";
     });

@@ -31,6 +31,7 @@ void leaveOutAction(TestSet& set, const std::string& action) {
   if (it == set.actions.end()) return;
   set.actions.erase(it);
   set.incomplete.push_back(action);
+  set.tooShort.push_back(action);
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ struct TestSet {
   int frameStep = motion::kDatasetFrameStep;  // every frameStep-th frame of the files
   double frameMs = 40.0;  // per frame as labelled: LTD's 40 at its step, the true spacing else
   std::vector<std::string> actions;     // actions with a full set of windows, in LTD's order
-  std::vector<std::string> incomplete;  // actions left out because files are missing
+  std::vector<std::string> incomplete;  // actions left out because files are missing, or too short
+  std::vector<std::string> tooShort;    // those of them whose files hold no window at frameStep
   std::vector<std::string> missingFiles;
   std::vector<TestWindow> windows;
   LoadedSplit split;  // the test sequences

@@ -121,6 +121,7 @@ TEST(TestSets, CmuWindowsAtAnotherFrameStepPredictFromLtdsMoments) {
   ASSERT_TRUE(cmu.ok()) << cmu.error().format();
   EXPECT_EQ(cmu->incomplete,
             (std::vector<std::string>{"basketball_signal", "directing_traffic", "running"}));
+  EXPECT_EQ(cmu->tooShort, (std::vector<std::string>{"running"}));
   EXPECT_NEAR(cmu->frameMs, 1000.0 / 24, 1e-9);
   size_t w = 0;
   for (size_t f = 0; f < ref["cmu"].size(); ++f) {
