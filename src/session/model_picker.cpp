@@ -64,15 +64,17 @@ ModelChoice bestOnPast(const ClipScore& score, int before, size_t candidates) {
         (!best || m.meanMm / betterBaseline(m) < best->meanMm / betterBaseline(*best)))
       best = &m;
   const double baseline = betterBaseline(*best);
-  char margin[64];
-  std::snprintf(margin, sizeof margin, "%.0f%% %s",
-                std::fabs(100.0 * (1.0 - best->meanMm / baseline)),
+  const double percent = std::fabs(100.0 * (1.0 - best->meanMm / baseline));
+  char margin[64];  // a margin under 10% keeps a decimal: "0.3% below", not "0% below"
+  std::snprintf(margin, sizeof margin, percent < 10 ? "%.1f%% %s" : "%.0f%% %s", percent,
                 best->meanMm < baseline ? "below" : "above");
-  std::string why = "on " + std::to_string(best->windows) + " windows of the clip before frame " +
-                    std::to_string(before) + " it forecast " + millimetres(best->meanMm) +
-                    " over " + std::to_string(int(std::lround(best->horizonMs))) + " ms, " +
-                    margin + " the better baseline (" + millimetres(baseline) +
-                    "), the widest margin of the " + std::to_string(candidates) + " models";
+  std::string why =
+      "on " + std::to_string(best->windows) + " windows of the clip before frame " +
+      std::to_string(before) + " it forecast " + millimetres(best->meanMm) + " over " +
+      std::to_string(int(std::lround(best->horizonMs))) + " ms, " + margin +
+      " the better baseline (" + millimetres(baseline) +
+      (best->meanMm < baseline ? "), the widest margin of the " : "), the closest of the ") +
+      std::to_string(candidates) + " models";
   // A pick that loses to a baseline on the past is the best there is, not a good forecast.
   if (best->meanMm >= baseline)
     why += "; no committed model beats that baseline on this clip, so trust its forecasts less";
