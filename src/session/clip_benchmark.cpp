@@ -44,7 +44,8 @@ double realFps(const Session& s) {
 // The horizon of `track` in real seconds.
 double horizonSeconds(const Session& s, const Track& track) {
   const model::PredictorInfo& info = track.predictor->info();
-  const double modelFps = s.mapped() ? s.mapped()->modelFps() : realFps(s);
+  const motion::MappedMotion* map = s.mappedFor(info);
+  const double modelFps = map ? map->modelFps() : realFps(s);
   return info.spec.outputN / modelFps;
 }
 

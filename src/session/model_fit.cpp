@@ -23,7 +23,7 @@ std::string formatted(const char* format, double a, double b, double c) {
 
 ModelFit modelFit(const Session& session, const model::PredictorInfo& model) {
   ModelFit fit;
-  if (const motion::MappedMotion* m = session.mapped()) {
+  if (const motion::MappedMotion* m = session.mappedFor(model)) {
     fit.modelFps = m->modelFps();
     fit.clipFps = m->clipFps();
     const motion::MapBinding& b = m->binding();

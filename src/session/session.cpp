@@ -17,24 +17,49 @@
 
 namespace mocast::app {
 
+namespace {
+
+// The rate a BVH clip is resampled to for `model`: --model-fps, or the model's own.
+double rateFor(const motion::MappingOptions& options, const model::PredictorInfo& model) {
+  return options.modelFps > 0 ? options.modelFps : model.framesHz();
+}
+
+const motion::MappedMotion* mapAt(const std::vector<motion::MappedMotion>& maps, double fps) {
+  for (const motion::MappedMotion& m : maps)
+    if (std::fabs(m.modelFps() - fps) < 1e-6) return &m;
+  return nullptr;
+}
+
+// Adds a map of `clip` for `model` to `maps` unless one has its rate: models of one joint set at
+// several rates each see the clip resampled to their own.
+Status addMapFor(const motion::Clip& clip, const model::PredictorInfo& model,
+                 const motion::MappingOptions& options, std::vector<motion::MappedMotion>& maps) {
+  const double fps = rateFor(options, model);
+  if (mapAt(maps, fps)) return okStatus();
+  MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(clip, model.jointSet, options.map));
+  motion::MappingOptions atRate = options;
+  atRate.modelFps = fps;
+  MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(clip, std::move(b), atRate));
+  maps.push_back(std::move(made));
+  return okStatus();
+}
+
+}  // namespace
+
 Session::Session() = default;
 Session::~Session() = default;
 
 Status Session::openClip(const std::string& path, const motion::LoadOptions& options,
                          const motion::MappingOptions& mapping) {
   MOCAST_ASSIGN_OR_RETURN(auto clip, motion::loadClip(path, options));
-  std::optional<motion::MappedMotion> mapped;
+  std::vector<motion::MappedMotion> maps;
   motion::MappingOptions m = mapping;
   m.nonRootPositions = options.nonRootPositions;
   for (const Track& t : tracks_) {
     const motion::JointSet& want = t.predictor->info().jointSet;
     if (clip.format == motion::Format::Bvh) {
-      if (mapped) continue;  // every track predicts the same joint set (addTrack checks)
-      MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(clip, want, m.map));
-      motion::MappingOptions atRate = m;
-      if (atRate.modelFps <= 0) atRate.modelFps = t.predictor->info().framesHz();
-      MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(clip, std::move(b), atRate));
-      mapped = std::move(made);
+      // Every track predicts the same joint set (addTrack checks); one map per rate.
+      MOCAST_TRY(addMapFor(clip, t.predictor->info(), m, maps));
     } else if (auto set = motion::jointSetFor(clip.format); !set || set->name != want.name) {
       return makeError(path, 0, 0,
                        "model " + t.name + " expects " + want.name + "; this clip gives " +
@@ -50,7 +75,7 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   }
   clip_ = std::make_unique<motion::Clip>(std::move(clip));
   mapping_ = m;
-  mapped_ = std::move(mapped);
+  maps_ = std::move(maps);
   motion::FkOptions fk;
   bool dataset = clip_->format != motion::Format::Bvh;
   fk.zeroRoot = dataset;  // the models' convention: the root's translation and rotation removed
@@ -115,8 +140,9 @@ Status Session::addTrack(SharedModel model) {
   const int inputBefore = inputN(), predictionBefore = predictionStart();
   MOCAST_TRY(baselinesLike(*model.predictor));
   if (clip_ && clip_->format == motion::Format::Bvh) {
-    if (!tracks_.empty() && mapped_ && !motion::sameJointSet(mapped_->jointSet(), info.jointSet)) {
-      const std::string& other = mapped_->jointSet().name;
+    if (!tracks_.empty() && mapped() &&
+        !motion::sameJointSet(mapped()->jointSet(), info.jointSet)) {
+      const std::string& other = mapped()->jointSet().name;
       std::string mine =
           info.jointSet.name + (info.jointSet.name == other ? " of other joints" : "");
       return makeError(source, 0, 0,
@@ -124,17 +150,8 @@ Status Session::addTrack(SharedModel model) {
                            " for the other models",
                        "compare models of one joint set");
     }
-    if (!tracks_.empty() && mapped_ && std::fabs(modelFps(info) - mapped_->modelFps()) > 1e-6) {
-      char what[160];
-      std::snprintf(what, sizeof what,
-                    "this model's frames are %g Hz; the clip is resampled to %g Hz for the "
-                    "other models",
-                    modelFps(info), mapped_->modelFps());
-      return makeError(source, 0, 0, what,
-                       "compare models of one rate, or feed every model one rate with "
-                       "--model-fps");
-    }
-    if (!mapped_ || tracks_.empty()) MOCAST_TRY(mapClipTo(info));
+    if (tracks_.empty()) maps_.clear();  // the clip maps to the first model's joint set
+    MOCAST_TRY(mapClipFor(info));
   } else if (clip_) {
     auto set = motion::jointSetFor(clip_->format);
     if (!set || set->name != info.jointSet.name)  // the clip gives the other joints
@@ -187,7 +204,7 @@ Status Session::baselinesLike(const model::Predictor& model) {
     tracks_[i].predictorMutex_ = std::make_shared<std::mutex>();
     clearForecasts(tracks_[i]);
   }
-  mapped_.reset();  // addTrack maps the clip to the model's joint set
+  maps_.clear();  // addTrack maps the clip to the model's joint set
   return okStatus();
 }
 
@@ -198,6 +215,7 @@ void Session::removeTrack(size_t index) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     tracks_.erase(tracks_.begin() + long(index));
   }
+  dropUnusedMaps();
   keepPredictionStart(inputBefore, predictionBefore);
 }
 
@@ -217,7 +235,7 @@ std::unique_ptr<Session> Session::snapshot() const {
   auto s = std::make_unique<Session>();
   if (clip_) s->clip_ = std::make_unique<motion::Clip>(*clip_);
   s->mapping_ = mapping_;
-  s->mapped_ = mapped_;  // a BVH clip's forecasts go through the same map
+  s->maps_ = maps_;  // a BVH clip's forecasts go through the same maps
   s->truth_ = truth_;
   s->parents_ = parents_;
   s->jointNames_ = jointNames_;
@@ -240,40 +258,67 @@ double Session::realFrameMs() const {
 }
 
 double Session::modelFps(const model::PredictorInfo& model) const {
-  return mapping_.modelFps > 0 ? mapping_.modelFps : model.framesHz();
+  return rateFor(mapping_, model);
 }
 
-Status Session::mapClipTo(const model::PredictorInfo& model) {
+Status Session::mapClipFor(const model::PredictorInfo& model) {
   if (!clip_ || clip_->format != motion::Format::Bvh) return okStatus();
-  MOCAST_ASSIGN_OR_RETURN(auto b, bindClip(*clip_, model.jointSet, mapping_.map));
-  motion::MappingOptions m = mapping_;
-  m.modelFps = modelFps(model);
-  MOCAST_ASSIGN_OR_RETURN(auto made, motion::MappedMotion::make(*clip_, std::move(b), m));
-  mapped_ = std::move(made);
-  return okStatus();
+  return addMapFor(*clip_, model, mapping_, maps_);
 }
 
-double Session::framesPerModelFrame() const {
-  return mapped_ ? mapped_->clipFps() / mapped_->modelFps() : 1.0;
+const motion::MappedMotion* Session::mappedFor(const model::PredictorInfo& model) const {
+  return mapAt(maps_, modelFps(model));
+}
+
+std::vector<double> Session::modelRates() const {
+  std::vector<double> out;
+  for (const motion::MappedMotion& m : maps_) out.push_back(m.modelFps());
+  return out;
+}
+
+void Session::dropUnusedMaps() {
+  std::vector<motion::MappedMotion> kept;
+  for (motion::MappedMotion& m : maps_) {
+    bool used = false;
+    for (const Track& t : tracks_)
+      used |= std::fabs(modelFps(t.predictor->info()) - m.modelFps()) < 1e-6;
+    if (used) kept.push_back(std::move(m));
+  }
+  if (kept.empty() && !maps_.empty()) kept.push_back(std::move(maps_.front()));
+  maps_ = std::move(kept);
+}
+
+double Session::framesPerModelFrame(const motion::MappedMotion* map) const {
+  return map ? map->clipFps() / map->modelFps() : 1.0;
 }
 
 // A mapped window of n model frames observes the clip frames that span (n − 1) model steps, and
 // shows the clip frames inside the n model steps it predicts. Models that observe fewer frames
 // than the longest one see the end of its window: all predict from the same frame.
 int Session::inputN() const {
+  // Observed clip frames of n model frames: those spanning (n − 1) model steps.
+  auto span = [&](const motion::MappedMotion* map, int n) {
+    return map ? int(std::ceil((n - 1) * framesPerModelFrame(map) - 1e-9)) + 1 : n;
+  };
   int n = 0;
-  for (const Track& t : tracks_) n = std::max(n, t.predictor->info().spec.inputN);
-  if (n == 0) n = 10;
-  if (mapped_) return int(std::ceil((n - 1) * framesPerModelFrame() - 1e-9)) + 1;
-  return n;
+  for (const Track& t : tracks_) {
+    const model::PredictorInfo& info = t.predictor->info();
+    n = std::max(n, span(mappedFor(info), info.spec.inputN));
+  }
+  return n > 0 ? n : span(mapped(), 10);
 }
 
 int Session::outputN() const {
+  // Predicted clip frames of n model frames: those inside the n model steps.
+  auto span = [&](const motion::MappedMotion* map, int n) {
+    return map ? std::max(1, int(std::floor(n * framesPerModelFrame(map) + 1e-9))) : n;
+  };
   int n = 0;
-  for (const Track& t : tracks_) n = std::max(n, t.predictor->info().spec.outputN);
-  if (n == 0) n = 10;
-  if (mapped_) return std::max(1, int(std::floor(n * framesPerModelFrame() + 1e-9)));
-  return n;
+  for (const Track& t : tracks_) {
+    const model::PredictorInfo& info = t.predictor->info();
+    n = std::max(n, span(mappedFor(info), info.spec.outputN));
+  }
+  return n > 0 ? n : span(mapped(), 10);
 }
 
 void Session::setWindowStart(int s) {
@@ -321,7 +366,7 @@ std::shared_ptr<const Forecast> Session::forecast(size_t track, int start) {
 }
 
 void Session::computeBatch(size_t track, const std::vector<int>& starts, bool keep) {
-  if (mapped_) return computeMappedBatch(track, starts, keep);
+  if (!maps_.empty()) return computeMappedBatch(track, starts, keep);
   model::Predictor& p = *tracks_[track].predictor;
   const model::PredictorInfo& info = p.info();
   const motion::JointSet& set = info.jointSet;

@@ -7,8 +7,8 @@
 // next outputN frames; the "prediction start" is s + inputN. inputN is the longest of the
 // models' input lengths; a model that observes fewer frames sees the last of them, so every
 // model predicts from the same frame. A BVH clip reaches the models through a joint map
-// (motion/mapped_motion.h): the models see it resampled to their own rate, and inputN / outputN
-// count the clip's frames those model frames span.
+// (motion/mapped_motion.h): the models see it resampled to their own rate (one map per rate, all
+// of one joint set), and inputN / outputN count the clip's frames those model frames span.
 #pragma once
 
 #include <atomic>
@@ -111,8 +111,11 @@ class Session {
   int outputN() const;  // the longest horizon among the models (10 without models), session frames
 
   // The joint map a BVH clip is fed to the models through (null for dataset clips and before a
-  // model is added).
-  const motion::MappedMotion* mapped() const { return mapped_ ? &*mapped_ : nullptr; }
+  // model is added): the first model's rate; mappedFor gives each model's.
+  const motion::MappedMotion* mapped() const { return maps_.empty() ? nullptr : &maps_.front(); }
+  const motion::MappedMotion* mappedFor(const model::PredictorInfo& model) const;
+  // The rates the models see a BVH clip at, in the order they were added (empty otherwise).
+  std::vector<double> modelRates() const;
   // Valid window starts: 0 .. lastStart().
   int lastStart() const { return std::max(0, frameCount() - inputN() - outputN()); }
 
@@ -170,17 +173,19 @@ class Session {
              const std::vector<std::shared_ptr<const Forecast>>& made, bool keep);
   // Remakes the baseline tracks like `model` when no track has weights yet (see addTrack).
   Status baselinesLike(const model::Predictor& model);
-  // Binds the clip to a joint map for the model's joint set at its rate when it is a BVH clip
-  // (no-op otherwise).
-  Status mapClipTo(const model::PredictorInfo& model);
+  // Adds a map of the clip for the model's joint set at its rate when it is a BVH clip and no map
+  // has that rate yet (no-op otherwise).
+  Status mapClipFor(const model::PredictorInfo& model);
+  // Drops the maps at rates no track uses any longer, keeping the first while none does.
+  void dropUnusedMaps();
   // The rate a BVH clip is resampled to for `model`: --model-fps, or the model's own.
   double modelFps(const model::PredictorInfo& model) const;
   // Model frames → session frames for window lengths (1 when no map is in use).
-  double framesPerModelFrame() const;
+  double framesPerModelFrame(const motion::MappedMotion* map) const;
 
   std::unique_ptr<motion::Clip> clip_;
   motion::MappingOptions mapping_;
-  std::optional<motion::MappedMotion> mapped_;
+  std::vector<motion::MappedMotion> maps_;  // one per model rate; the first is mapped()
   motion::Positions truth_;
   std::vector<int> parents_;
   std::vector<std::string> jointNames_;

@@ -15,7 +15,7 @@ namespace mocast::app {
 void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, bool keep) {
   model::Predictor& p = *tracks_[track].predictor;
   const model::PredictorInfo& info = p.info();
-  const motion::MappedMotion& m = *mapped_;
+  const motion::MappedMotion& m = *mappedFor(info);
   const motion::JointSet& set = info.jointSet;
   const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = set.nodeCount();
   const int joints = set.skeletonJoints, batch = int(starts.size());

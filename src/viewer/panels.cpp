@@ -414,9 +414,16 @@ struct ViewerPanels {
     }
     if (const motion::MappedMotion* m = s.mapped()) {
       const motion::MapBinding& b = m->binding();
+      std::string rates;  // "25 Hz", or "24 and 60 Hz" for models of several rates
+      const std::vector<double> at = s.modelRates();
+      for (size_t k = 0; k < at.size(); ++k) {
+        char r[32];
+        std::snprintf(r, sizeof r, "%g", at[k]);
+        rates += (k == 0 ? "" : k + 1 == at.size() ? " and " : ", ") + std::string(r);
+      }
       ImGui::TextWrapped(
-          "joint map: %s, %d of %d %s joints; models see it at %g Hz, %s", b.map.name.c_str(),
-          b.covered, b.required, b.set.name.c_str(), m->modelFps(),
+          "joint map: %s, %d of %d %s joints; models see it at %s Hz, %s", b.map.name.c_str(),
+          b.covered, b.required, b.set.name.c_str(), rates.c_str(),
           m->scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
       if (!b.unmapped.empty() &&
           ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)",

@@ -145,25 +145,44 @@ TEST(MappedSession, ASnapshotForecastsThroughTheSameMap) {
 }
 
 // A model of every fifth CMU frame (24 Hz) sees a BVH clip resampled to 24 Hz, and its window spans
-// the clip frames of 10 model frames at that rate; beside it a model of LTD's 60 Hz frames is
-// refused, as is a CMU dataset clip, which the session shows at LTD's step.
-TEST(MappedSession, AModelOfAnotherFrameStepIsFedAtItsOwnRate) {
-  auto at24 = [] { return model::makeZeroVelocity(motion::cmu25(), 10, 25, 24.0, 5); };
-  app::Session s;
-  ASSERT_TRUE(s.openClip(sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh").ok());
-  ASSERT_TRUE(s.addTrack(at24(), app::kZeroVelocity).ok());
-  EXPECT_DOUBLE_EQ(s.mapped()->modelFps(), 24.0);
-  EXPECT_DOUBLE_EQ(s.mapped()->clipFps(), 120.0);
-  EXPECT_EQ(s.inputN(), 9 * 5 + 1);
-  EXPECT_EQ(s.outputN(), 25 * 5);
-  Status other = s.addTrack(app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu).value(),
-                            app::kZeroVelocity);
-  ASSERT_FALSE(other.ok());
-  EXPECT_NE(other.error().what.find("24 Hz"), std::string::npos) << other.error().what;
+// the clip frames of 10 model frames at that rate. Beside it a model of LTD's 60 Hz frames sees
+// the clip at 60 Hz: its forecasts are those it makes alone, from the same prediction start. A
+// CMU dataset clip, which the session shows at LTD's step, refuses the 24 Hz model.
+TEST(MappedSession, ModelsOfTwoFrameStepsSeeTheClipEachAtItsOwnRate) {
+  auto at24 = [] { return model::makeConstantVelocity(motion::cmu25(), 10, 25, 24.0, 5); };
+  auto at60 = [] { return model::makeConstantVelocity(motion::cmu25(), 10, 25, 25.0); };
+  const std::string clip = sharedData() + "/bvh/cmu_131_01_mj_style_start_walk_stop.bvh";
+  app::Session both, alone;
+  ASSERT_TRUE(both.openClip(clip).ok() && alone.openClip(clip).ok());
+  ASSERT_TRUE(both.addTrack(at24(), app::kConstantVelocity).ok());
+  EXPECT_DOUBLE_EQ(both.mapped()->modelFps(), 24.0);
+  EXPECT_DOUBLE_EQ(both.mapped()->clipFps(), 120.0);
+  EXPECT_EQ(both.inputN(), 9 * 5 + 1);
+  EXPECT_EQ(both.outputN(), 25 * 5);
+  Status added = both.addTrack(at60(), app::kConstantVelocity);
+  ASSERT_TRUE(added.ok()) << added.error().format();
+  EXPECT_EQ(both.modelRates(), (std::vector<double>{24.0, 60.0}));
+  EXPECT_EQ(both.inputN(), 9 * 5 + 1);  // the longer of 46 and 19 clip frames
+  EXPECT_EQ(both.outputN(), 25 * 5);
+  ASSERT_TRUE(alone.addTrack(at60(), app::kConstantVelocity).ok());
+  EXPECT_EQ(alone.inputN(), 9 * 2 + 1);
+  for (int predictFrom : {60, 400, both.frameCount() - both.outputN()}) {
+    auto mine = both.forecast(1, predictFrom - both.inputN());
+    auto theirs = alone.forecast(0, predictFrom - alone.inputN());
+    ASSERT_TRUE(mine && theirs);
+    ASSERT_EQ(mine->predicted.frames, 25 * 2);
+    ASSERT_EQ(mine->predicted.xyz.size(), theirs->predicted.xyz.size());
+    for (size_t i = 0; i < mine->predicted.xyz.size(); ++i)
+      ASSERT_FLOAT_EQ(mine->predicted.xyz[i], theirs->predicted.xyz[i]) << predictFrom;
+  }
+  // The 24 Hz model gone, the session is what the 60 Hz one makes alone.
+  both.removeTrack(0);
+  EXPECT_EQ(both.modelRates(), (std::vector<double>{60.0}));
+  EXPECT_EQ(both.inputN(), alone.inputN());
 
   app::Session dataset;
   ASSERT_TRUE(dataset.openClip(sharedData() + "/cmu/test/walking/walking_1.txt").ok());
-  Status refused = dataset.addTrack(at24(), app::kZeroVelocity);
+  Status refused = dataset.addTrack(at24(), app::kConstantVelocity);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().what.find("every 5th frame"), std::string::npos)
       << refused.error().what;
