@@ -86,8 +86,10 @@ Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std:
   MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(clip, all, -1, options));
   PickedScore picked{clip, {}, {}, ""};
   if (!judged.choice) {
-    picked.skipped = "too little past to pick on (" + std::to_string(judged.past.windows) +
-                     " windows in the first half)";
+    picked.skipped = !judged.leftOut.empty()
+                         ? judged.leftOut
+                         : "too little past to pick on (" + std::to_string(judged.past.windows) +
+                               " windows in the first half)";
     return picked;
   }
   picked.choice = *judged.choice;

@@ -23,20 +23,36 @@ std::string millimetres(double v) {
   return buf;
 }
 
+// Why no candidate can be chosen: every one was left out of the clip (trained on it, say).
+std::string everyoneLeftOut(const ClipScore& s) {
+  std::string why = "every candidate model was left out of this clip";
+  for (const ClipModelScore& m : s.models)
+    if (!m.baseline && !m.skipped.empty()) {
+      why += " (" + m.model + ": " + m.skipped + ")";
+      break;
+    }
+  return why;
+}
+
+Error noneScored(const std::string& path, const std::string& why) {
+  return makeError(path, 0, 0, why, "name a checkpoint that can forecast it with --checkpoint");
+}
+
 // The choice by rate: the model whose frames are nearest the clip's rate (in ratio).
-ModelChoice byRate(const ClipScore& s) {
+Result<ModelChoice> byRate(const std::string& path, const ClipScore& s) {
   const ClipModelScore* best = nullptr;
   for (const ClipModelScore& m : s.models)
     if (!m.baseline && m.skipped.empty() &&
         (!best ||
          std::fabs(std::log(m.fit.resampling)) < std::fabs(std::log(best->fit.resampling))))
       best = &m;
+  if (!best) return noneScored(path, everyoneLeftOut(s));
   char why[200];
   std::snprintf(why, sizeof why,
                 "the clip has too little past to judge the models on; %s's frames (%g Hz) are "
                 "nearest its %g Hz",
                 best->model.c_str(), best->fit.modelFps, best->fit.clipFps);
-  return {best->source, best->model, why};
+  return ModelChoice{best->source, best->model, why};
 }
 
 // The candidates a clip can be fed to: any for a BVH clip (through a joint map), those of its own
@@ -57,12 +73,14 @@ double betterBaseline(const ClipModelScore& m) {
 }
 
 // The candidate furthest below the better baseline on the past, each at its own horizon, and why.
-ModelChoice bestOnPast(const ClipScore& score, int before, size_t candidates) {
+// None when no candidate was scored.
+std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before, size_t candidates) {
   const ClipModelScore* best = nullptr;
   for (const ClipModelScore& m : score.models)
     if (!m.baseline && m.skipped.empty() &&
         (!best || m.meanMm / betterBaseline(m) < best->meanMm / betterBaseline(*best)))
       best = &m;
+  if (!best) return std::nullopt;
   const double baseline = betterBaseline(*best);
   const double percent = std::fabs(100.0 * (1.0 - best->meanMm / baseline));
   char margin[64];  // a margin under 10% keeps a decimal: "0.3% below", not "0% below"
@@ -114,9 +132,11 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
   past.endFrame = before >= 0 ? before : clip.frameCount / 2;
   past.minWindows = 10;
   MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreEachOnItsHorizon(path, candidates, past));
-  PastJudgement judged{std::move(score), past.endFrame, std::nullopt};
-  if (judged.past.skipped.empty() && judged.past.windows >= kMinPastWindows)
+  PastJudgement judged{std::move(score), past.endFrame, std::nullopt, ""};
+  if (judged.past.skipped.empty() && judged.past.windows >= kMinPastWindows) {
     judged.choice = bestOnPast(judged.past, past.endFrame, candidates.size());
+    if (!judged.choice) judged.leftOut = everyoneLeftOut(judged.past);
+  }
   return judged;
 }
 
@@ -124,6 +144,7 @@ Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::st
                               int before, const ClipBenchmarkOptions& options) {
   MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(path, all, before, options));
   if (judged.choice) return *judged.choice;
+  if (!judged.leftOut.empty()) return noneScored(path, judged.leftOut);
   // Too little past: judge by rate, on the models the whole clip can feed.
   std::vector<std::string> candidates;
   for (const ClipModelScore& m : judged.past.models)
@@ -132,7 +153,7 @@ Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::st
   if (!whole.skipped.empty())
     return makeError(path, 0, 0, whole.skipped + " by any committed model",
                      "forecast a longer clip");
-  return byRate(whole);
+  return byRate(path, whole);
 }
 
 }  // namespace mocast::app

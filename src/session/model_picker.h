@@ -26,6 +26,7 @@ struct PastJudgement {
   ClipScore past;  // one row per candidate, each at its own horizon and windows
   int before = 0;  // the clip frame the past ends at (`before`, or half the clip for -1)
   std::optional<ModelChoice> choice;
+  std::string leftOut;  // why there is no choice although the past was long enough, or ""
 };
 Result<PastJudgement> judgeOnPast(const std::string& path,
                                   const std::vector<std::string>& candidates, int before,

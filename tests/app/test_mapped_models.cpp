@@ -224,6 +224,10 @@ TEST(ClipBenchmark, LeavesOutAModelOnTheClipsItWasTrainedOn) {
     EXPECT_NE(seen->models[0].skipped.find(" on this clip"), std::string::npos)
         << name << ": " << seen->models[0].skipped;
     EXPECT_TRUE(seen->models.back().baseline && seen->models.back().skipped.empty()) << name;
+    // With no other candidate there is nothing to pick, which is said, not a crash.
+    auto pick = app::pickModel(folder + "/" + name, {copy}, -1, options);
+    ASSERT_FALSE(pick.ok()) << name;
+    EXPECT_NE(pick.error().what.find("left out"), std::string::npos) << pick.error().what;
   }
   const std::string unseen = folder + "/dataset-1_bow_proud_001.bvh";
   auto mine = app::scoreClip(unseen, std::vector<std::string>{copy}, options);
