@@ -68,11 +68,17 @@ FileListing listCmu(const std::string& dataDir, const std::string& split,
   return out;
 }
 
-Result<motion::Positions> loadDatasetSequence(const std::string& path, int frameStep) {
+namespace {
+
+Result<motion::Clip> loadDatasetClip(const std::string& path) {
   MOCAST_ASSIGN_OR_RETURN(auto clip, motion::loadClip(path));
   if (clip.format == motion::Format::Bvh)
     return makeError(path, 0, 0, "expected an H3.6M or CMU exp-map file",
                      "dataset folders hold .txt exp-map clips");
+  return clip;
+}
+
+motion::Positions datasetPositions(motion::Clip& clip, int frameStep) {
   if (frameStep != clip.datasetStep) {  // not LTD's step: the frames keep their true rate
     clip.datasetStep = frameStep;
     clip.datasetFps = clip.fps / frameStep;
@@ -83,12 +89,20 @@ Result<motion::Positions> loadDatasetSequence(const std::string& path, int frame
   return motion::forwardKinematics(clip, fk);
 }
 
+}  // namespace
+
+Result<motion::Positions> loadDatasetSequence(const std::string& path, int frameStep) {
+  MOCAST_ASSIGN_OR_RETURN(auto clip, loadDatasetClip(path));
+  return datasetPositions(clip, frameStep);
+}
+
 Result<LoadedSplit> loadSplit(const FileListing& listing, int frameStep) {
   LoadedSplit out;
   out.listing = listing;
   for (const SequenceFile& f : listing.files) {
-    MOCAST_ASSIGN_OR_RETURN(auto seq, loadDatasetSequence(f.path, frameStep));
-    out.sequences.push_back(std::move(seq));
+    MOCAST_ASSIGN_OR_RETURN(auto clip, loadDatasetClip(f.path));
+    out.fileFrames.push_back(clip.frameCount);
+    out.sequences.push_back(datasetPositions(clip, frameStep));
   }
   return out;
 }

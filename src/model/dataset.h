@@ -53,6 +53,7 @@ Result<motion::Positions> loadDatasetSequence(const std::string& path,
 struct LoadedSplit {
   FileListing listing;
   std::vector<motion::Positions> sequences;
+  std::vector<int> fileFrames;  // each file's frames before the frame step
 };
 Result<LoadedSplit> loadSplit(const FileListing& listing,
                               int frameStep = motion::kDatasetFrameStep);

@@ -101,12 +101,8 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
     // The draws are over LTD's frames; at another step each window predicts from the same moment
     // of the file, kept inside it (docs/models.md §7.2).
     std::vector<int> ltdFrames;
-    if (frameStep == motion::kDatasetFrameStep) {
-      for (const auto& seq : set.split.sequences) ltdFrames.push_back(seq.frames);
-    } else {
-      MOCAST_ASSIGN_OR_RETURN(auto ltd, loadSplit(test));
-      for (const auto& seq : ltd.sequences) ltdFrames.push_back(seq.frames);
-    }
+    for (int frames : set.split.fileFrames)
+      ltdFrames.push_back((frames + motion::kDatasetFrameStep - 1) / motion::kDatasetFrameStep);
     for (size_t i = 0; i < set.split.sequences.size(); ++i) {
       const int n = set.split.sequences[i].frames, horizon = 25;
       if (ltdFrames[i] <= 75)
