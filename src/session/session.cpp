@@ -134,14 +134,18 @@ SharedModel Session::share(size_t track) const {
   return SharedModel{t.source, t.predictor, t.predictorMutex_};
 }
 
+// Nothing changes until every check has passed: a refused model leaves the session as it was.
 Status Session::addTrack(SharedModel model) {
   const std::string& source = model.source;
   const model::PredictorInfo& info = model.predictor->info();
   const int inputBefore = inputN(), predictionBefore = predictionStart();
-  MOCAST_TRY(baselinesLike(*model.predictor));
+  MOCAST_TRY(checkDatasetClipFits(info, source));
+  MOCAST_ASSIGN_OR_RETURN(auto remade, baselinesLike(*model.predictor));
+  // The maps to add: all of them when the clip maps afresh, for the first model with weights.
+  const bool afresh = tracks_.empty() || !remade.empty();
+  std::vector<motion::MappedMotion> maps;
   if (clip_ && clip_->format == motion::Format::Bvh) {
-    if (!tracks_.empty() && mapped() &&
-        !motion::sameJointSet(mapped()->jointSet(), info.jointSet)) {
+    if (!afresh && mapped() && !motion::sameJointSet(mapped()->jointSet(), info.jointSet)) {
       const std::string& other = mapped()->jointSet().name;
       std::string mine =
           info.jointSet.name + (info.jointSet.name == other ? " of other joints" : "");
@@ -150,25 +154,7 @@ Status Session::addTrack(SharedModel model) {
                            " for the other models",
                        "compare models of one joint set");
     }
-    if (tracks_.empty()) maps_.clear();  // the clip maps to the first model's joint set
-    MOCAST_TRY(mapClipFor(info));
-  } else if (clip_) {
-    auto set = motion::jointSetFor(clip_->format);
-    if (!set || set->name != info.jointSet.name)  // the clip gives the other joints
-      return makeError(
-          clip_->path, 0, 0,
-          "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
-              info.jointSet.name + "); this clip gives " +
-              (set ? set->name
-                   : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) +
-                         " joints"),
-          "open a clip of the model's dataset, or a model trained on this clip's skeleton");
-    if (info.frameStep != clip_->datasetStep)
-      return makeError(source, 0, 0,
-                       "this model sees " + motion::everyNthFrame(info.frameStep) +
-                           " of the dataset files; this clip shows " +
-                           motion::everyNthFrame(clip_->datasetStep),
-                       "score it on its test set with mocast eval, or open a BVH clip with it");
+    if (afresh || !mappedFor(info)) MOCAST_TRY(addMapFor(*clip_, info, mapping_, maps));
   }
   Track t;
   t.name = info.name;
@@ -177,35 +163,58 @@ Status Session::addTrack(SharedModel model) {
   t.predictorMutex_ = std::move(model.lock);
   {
     std::lock_guard<std::mutex> lock(cacheMutex_);
+    for (size_t i = 0; i < remade.size(); ++i) {
+      tracks_[i].predictor = std::move(remade[i]);
+      tracks_[i].predictorMutex_ = std::make_shared<std::mutex>();
+      clearForecasts(tracks_[i]);
+    }
     tracks_.push_back(std::move(t));
     clearForecasts(tracks_.back());
   }
+  if (afresh) maps_.clear();
+  for (motion::MappedMotion& m : maps) maps_.push_back(std::move(m));
   keepPredictionStart(inputBefore, predictionBefore);
   horizon_ = std::clamp(horizon_, 1, outputN());
+  return okStatus();
+}
+
+// A dataset clip (H3.6M or CMU text) feeds only models of its own joint set and frame step.
+Status Session::checkDatasetClipFits(const model::PredictorInfo& info,
+                                     const std::string& source) const {
+  if (!clip_ || clip_->format == motion::Format::Bvh) return okStatus();
+  auto set = motion::jointSetFor(clip_->format);
+  if (!set || set->name != info.jointSet.name)  // the clip gives the other joints
+    return makeError(
+        clip_->path, 0, 0,
+        "checkpoint expects " + std::to_string(info.jointSet.nodeCount()) + " nodes (" +
+            info.jointSet.name + "); this clip gives " +
+            (set ? set->name
+                 : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) + " joints"),
+        "open a clip of the model's dataset, or a model trained on this clip's skeleton");
+  if (info.frameStep != clip_->datasetStep)
+    return makeError(source, 0, 0,
+                     "this model sees " + motion::everyNthFrame(info.frameStep) +
+                         " of the dataset files; this clip shows " +
+                         motion::everyNthFrame(clip_->datasetStep),
+                     "score it on its test set with mocast eval, or open a BVH clip with it");
   return okStatus();
 }
 
 // A baseline has no joint set or window of its own; named before a checkpoint (the viewer adds
 // it at once, while checkpoints still load), it took the dataset's defaults. The first model
 // with weights gives them instead, so that the two can be compared (docs/models.md §6.4).
-Status Session::baselinesLike(const model::Predictor& model) {
-  if (model.info().checkpoint.empty()) return okStatus();
-  for (const Track& t : tracks_)
-    if (!t.predictor->info().checkpoint.empty()) return okStatus();
-  const model::Dataset hint = clip_ ? datasetHint(clip_->format) : model::Dataset::Cmu;
+Result<std::vector<std::unique_ptr<model::Predictor>>> Session::baselinesLike(
+    const model::Predictor& model) const {
   std::vector<std::unique_ptr<model::Predictor>> remade;
+  if (model.info().checkpoint.empty()) return remade;
+  for (const Track& t : tracks_)
+    if (!t.predictor->info().checkpoint.empty()) return remade;
+  const model::Dataset hint = clip_ ? datasetHint(clip_->format) : model::Dataset::Cmu;
   for (const Track& t : tracks_) {
     MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(t.source, hint, &model));
     remade.push_back(std::move(p));
   }
-  std::lock_guard<std::mutex> lock(cacheMutex_);
-  for (size_t i = 0; i < tracks_.size(); ++i) {
-    tracks_[i].predictor = std::move(remade[i]);
-    tracks_[i].predictorMutex_ = std::make_shared<std::mutex>();
-    clearForecasts(tracks_[i]);
-  }
-  maps_.clear();  // addTrack maps the clip to the model's joint set
-  return okStatus();
+  return remade;
 }
 
 void Session::removeTrack(size_t index) {
@@ -259,11 +268,6 @@ double Session::realFrameMs() const {
 
 double Session::modelFps(const model::PredictorInfo& model) const {
   return rateFor(mapping_, model);
-}
-
-Status Session::mapClipFor(const model::PredictorInfo& model) {
-  if (!clip_ || clip_->format != motion::Format::Bvh) return okStatus();
-  return addMapFor(*clip_, model, mapping_, maps_);
 }
 
 const motion::MappedMotion* Session::mappedFor(const model::PredictorInfo& model) const {

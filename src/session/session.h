@@ -171,11 +171,10 @@ class Session {
   // (or all, with `keep`), and evicts the ones farthest from it beyond kResidentForecasts.
   void store(size_t track, const std::vector<int>& starts,
              const std::vector<std::shared_ptr<const Forecast>>& made, bool keep);
-  // Remakes the baseline tracks like `model` when no track has weights yet (see addTrack).
-  Status baselinesLike(const model::Predictor& model);
-  // Adds a map of the clip for the model's joint set at its rate when it is a BVH clip and no map
-  // has that rate yet (no-op otherwise).
-  Status mapClipFor(const model::PredictorInfo& model);
+  // The baseline tracks remade like `model` when no track has weights yet, else none (addTrack).
+  Result<std::vector<std::unique_ptr<model::Predictor>>> baselinesLike(
+      const model::Predictor& model) const;
+  Status checkDatasetClipFits(const model::PredictorInfo& model, const std::string& source) const;
   // Drops the maps at rates no track uses any longer, keeping the first while none does.
   void dropUnusedMaps();
   // The rate a BVH clip is resampled to for `model`: --model-fps, or the model's own.

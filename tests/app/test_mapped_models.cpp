@@ -273,6 +273,16 @@ TEST(MappedSession, ABaselineNamedFirstTakesTheJointSetOfTheFirstCheckpoint) {
     for (size_t i = 0; i < mine->predicted.xyz.size(); ++i)
       ASSERT_FLOAT_EQ(mine->predicted.xyz[i], theirs->predicted.xyz[i]) << start << " " << i;
   }
+
+  // On a CMU text clip the h36m-22 checkpoint is refused, and the baseline stays as it was.
+  app::Session dataset;
+  ASSERT_TRUE(dataset.openClip(sharedData() + "/cmu/test/walking/walking_1.txt").ok());
+  auto cmuZero = app::openPredictor(app::kZeroVelocity, model::Dataset::Cmu);
+  ASSERT_TRUE(cmuZero.ok() && dataset.addTrack(std::move(*cmuZero), app::kZeroVelocity).ok());
+  ASSERT_FALSE(dataset.addTrack(shared).ok());
+  ASSERT_EQ(dataset.tracks().size(), 1u);
+  EXPECT_EQ(dataset.tracks()[0].predictor->info().jointSet.name, "cmu-25");
+  EXPECT_TRUE(dataset.forecast(0, 0));
 }
 
 }  // namespace
