@@ -175,7 +175,10 @@ void printSummary(const std::vector<ClipScore>& scores) {
   std::vector<std::string> order;
   for (const ClipScore& s : scores)
     for (const ClipModelScore& m : s.models) {
-      const std::string key = m.model + " (" + m.jointSet + ")";
+      // A baseline stands beside the models of each rate, through that rate's resampling.
+      char rate[32] = "";
+      if (m.baseline) std::snprintf(rate, sizeof rate, " at %g Hz", m.fit.modelFps);
+      const std::string key = m.model + " (" + m.jointSet + rate + ")";
       if (!sums.count(key)) order.push_back(key);
       Sum& sum = sums[key];
       if (std::isnan(m.meanMm)) continue;

@@ -261,17 +261,19 @@ Result<ClipScore> ClipScorer::run(const std::vector<std::string>& checkpoints,
   return score_;
 }
 
-// Groups of one joint set (models of different input lengths) score the same windows, so their
-// baselines' rows are the same: one row per baseline and joint set stays, a scored one if any.
+// Groups of one joint set and rate (models of different input lengths) score the same windows, so
+// their baselines' rows are the same: one row per baseline, joint set and rate stays, a scored
+// one if any. Another rate resamples the clip otherwise, so its baselines keep their own rows.
 void ClipScorer::dropRepeatedBaselines() {
   std::vector<ClipModelScore> kept;
-  std::map<std::string, size_t> baselineRow;  // joint set + baseline → row in `kept`
+  std::map<std::string, size_t> baselineRow;  // joint set + rate + baseline → row in `kept`
   for (ClipModelScore& m : score_.models) {
     if (!m.baseline) {
       kept.push_back(std::move(m));
       continue;
     }
-    auto [it, isNew] = baselineRow.emplace(m.jointSet + "/" + m.source, kept.size());
+    const std::string key = m.jointSet + "/" + std::to_string(m.fit.modelFps) + "/" + m.source;
+    auto [it, isNew] = baselineRow.emplace(key, kept.size());
     if (isNew)
       kept.push_back(std::move(m));
     else if (!kept[it->second].skipped.empty() && m.skipped.empty())
