@@ -1,7 +1,9 @@
 // `mocast info FILE [--json] [--map [NAME]]`: what a clip is: format, joints (name, parent,
 // channels), frames, rate, duration, the units guess and the reader's warnings; with --map, how a
-// BVH clip maps to each model joint set (which map was picked, why, and what it leaves out).
+// BVH clip maps to each model joint set (which map was picked, why, and what it leaves out). For a
+// checkpoint folder: what the model is, the rate of its frames and what it was trained on.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +11,8 @@
 
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
+#include "model/checkpoint_meta.h"
+#include "model/predictor.h"
 #include "motion/load.h"
 #include "motion/structure_map.h"
 #include "session/joint_maps.h"
@@ -156,7 +160,51 @@ void printMapping(const motion::Clip& clip, const motion::MapBinding& b) {
               b.unmapped.size(), unmapped.empty() ? "none" : unmapped.c_str());
 }
 
+// A checkpoint folder: its meta.json in short, with the true rate of its frames (the rate a BVH
+// clip is resampled to for it) and the average row of its test table.
+int runCheckpointInfo(const InfoOptions& o) {
+  auto meta = model::readMeta(o.file);
+  if (!meta) return reportError(meta.error());
+  const model::PredictorInfo info = model::infoFromMeta(*meta, o.file);
+  if (o.json) {
+    nlohmann::json j = model::metaToJson(*meta);
+    j["frames_hz"] = info.framesHz();
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s: %s, %lld parameters, %s weights\n", meta->name.c_str(),
+              std::string(model::archName(meta->spec.arch)).c_str(), meta->parameters,
+              meta->weightsDtype.c_str());
+  std::printf("  joint set %s (%zu joints of a %d-joint skeleton), %d -> %d frames\n",
+              meta->jointSet.name.c_str(), meta->jointSet.used.size(), meta->skeletonJoints,
+              meta->spec.inputN, meta->spec.outputN);
+  std::printf("  frames: %s; a BVH clip is resampled to %g Hz for it\n",
+              meta->fpsConvention.c_str(), info.framesHz());
+  const nlohmann::json& t = meta->training;
+  if (t.contains("epochs"))
+    std::printf("  trained on %s: %d epochs kept, %.0f min\n", meta->dataset.c_str(),
+                t.value("epochs", 0), t.value("wall_time_s", 0.0) / 60.0);
+  const nlohmann::json& e = meta->evaluation;
+  for (const auto& row : e.value("rows", nlohmann::json::array())) {
+    if (row.value("action", "") != "average") continue;
+    std::printf("  test average (%s):", e.value("protocol", "").c_str());
+    const auto ms = e.value("horizons_ms", nlohmann::json::array());
+    const char* separator = " ";
+    for (size_t k = 0; k < row["mpjpe_mm"].size() && k < ms.size(); ++k)
+      if (row["mpjpe_mm"][k].is_number()) {
+        std::printf("%s%s ms %.1f", separator, ms[k].dump().c_str(),
+                    row["mpjpe_mm"][k].get<double>());
+        separator = ", ";
+      }
+    std::printf(" mm\n");
+  }
+  return 0;
+}
+
 int runInfo(const InfoOptions& o) {
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::path(o.file) / "meta.json", ec))
+    return runCheckpointInfo(o);
   auto load = o.clip.toLoadOptions();
   if (!load) return reportError(load.error());
   auto clip = motion::loadClip(o.file, *load);
@@ -206,7 +254,8 @@ int runInfo(const InfoOptions& o) {
 
 CommandRun setupInfoCommand(CLI::App* cmd) {
   auto o = std::make_shared<InfoOptions>();
-  cmd->add_option("FILE", o->file, "a BVH, H3.6M or CMU exp-map clip")->required();
+  cmd->add_option("FILE", o->file, "a BVH, H3.6M or CMU exp-map clip, or a checkpoint folder")
+      ->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   o->clip.addTo(cmd, true);
   return [o] { return runInfo(*o); };

@@ -22,7 +22,8 @@ void recordCommandLine(int argc, char** argv);
 
 const std::vector<CliCommand>& cliCommands() {
   static const std::vector<CliCommand> commands = {
-      {"info", "Describe a clip: format, joints, frames, rate, units", setupInfoCommand},
+      {"info", "Describe a clip (format, joints, frames, rate, units) or a checkpoint",
+       setupInfoCommand},
       {"positions", "World joint positions in mm after forward kinematics", setupPositionsCommand},
       {"train", "Train a LearnTraj GCN or Dense-GCN from a config", setupTrainCommand},
       {"eval", "Evaluate models on the H3.6M or CMU test protocol", setupEvalCommand},

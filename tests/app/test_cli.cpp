@@ -115,6 +115,23 @@ TEST(CliInfo, TextOutput) {
   EXPECT_TRUE(r.leftInCwd.empty());
 }
 
+// A checkpoint folder: the model, and the true rate of its frames, which a BVH clip is resampled
+// to (60 Hz for LTD's every second CMU frame, 24 Hz for every fifth), beside its test average.
+TEST(CliInfo, ACheckpointFolderSaysWhatItIsAndTheRateOfItsFrames) {
+  const std::string dir = sourceDir() + "/assets/checkpoints/";
+  json ltd = parseJson(mocast("info " + q(dir + "ltd-cmu-3d-10-25") + " --json"));
+  EXPECT_EQ(ltd["name"], "ltd-cmu-3d-10-25");
+  EXPECT_EQ(ltd["frame_step"], 2);
+  EXPECT_DOUBLE_EQ(ltd["frames_hz"].get<double>(), 60.0);
+  json at24 = parseJson(mocast("info " + q(dir + "extra/ltd-cmu-24hz-3d-10-25") + " --json"));
+  EXPECT_EQ(at24["frame_step"], 5);
+  EXPECT_DOUBLE_EQ(at24["frames_hz"].get<double>(), 24.0);
+  CliRun text = mocast("info " + q(dir + "extra/ltd-cmu-24hz-3d-10-25"));
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("resampled to 24 Hz"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("test average (ltd8): 83 ms "), std::string::npos) << text.out;
+}
+
 TEST(CliInfo, HelpAndVersion) {
   EXPECT_EQ(mocast("info --help").status, 0);
   CliRun v = mocast("--version");
