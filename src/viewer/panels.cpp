@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <numeric>
 
 #include <imgui.h>
@@ -223,6 +224,7 @@ struct ViewerPanels {
     Session& s = v.session();
     const float columnWidth = (ImGui::GetContentRegionAvail().x - 16) / 3.0f;
     std::vector<PlotSeries> horizonSeries, rollingSeries;
+    std::vector<size_t> horizons;  // each series' own horizon, in session frames
     for (size_t t = 0; t < s.tracks().size(); ++t) {
       const Track& track = s.tracks()[t];
       if (!track.visible) continue;
@@ -230,7 +232,14 @@ struct ViewerPanels {
       if (!f) continue;
       horizonSeries.push_back({track.name, track.color, f->mpjpe});
       rollingSeries.push_back({track.name, track.color, s.rollingError(t)});
+      horizons.push_back(f->mpjpe.size());
     }
+    // Models of other horizons (siMLPe's 1 s beside 400 ms) each average over their own: say so.
+    const bool ownHorizons = std::adjacent_find(horizons.begin(), horizons.end(),
+                                                std::not_equal_to<>()) != horizons.end();
+    for (size_t k = 0; ownHorizons && k < rollingSeries.size(); ++k)
+      rollingSeries[k].label +=
+          " (over " + std::to_string(int(std::lround(horizons[k] * s.labelledFrameMs()))) + " ms)";
     // Per-joint error at the current horizon frame: a row per joint, a column per model.
     ImGui::BeginChild("joint-bars", ImVec2(columnWidth, 0), true);
     ImGui::TextWrapped("per-joint error at +%.0f ms, mm (click a header to sort)",
@@ -257,7 +266,8 @@ struct ViewerPanels {
       ImGui::TextWrapped("error over the clip (mean over the horizon), computing %d/%d",
                          progress.done, progress.total);
     else
-      ImGui::TextWrapped("error over the clip (mean over the horizon)");
+      ImGui::TextWrapped(ownHorizons ? "error over the clip (mean over each model's own horizon)"
+                                     : "error over the clip (mean over the horizon)");
     LinePlotSpec rs;
     rs.id = "rolling";
     rs.height = ImGui::GetContentRegionAvail().y - 4;
