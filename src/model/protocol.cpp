@@ -51,7 +51,9 @@ Result<TestSet> buildTestSet(Dataset dataset, const std::string& dataDir, Protoc
   set.inputN = inputN;
   set.frameStep = frameStep;
   if (frameStep != motion::kDatasetFrameStep)
-    set.frameMs = 1000.0 * frameStep / (dataset == Dataset::Cmu ? 120.0 : 50.0);
+    set.frameMs =
+        1000.0 * frameStep /
+        motion::datasetFileHz(dataset == Dataset::Cmu ? motion::Format::Cmu : motion::Format::H36m);
   if (dataset == Dataset::H36m) {
     FileListing all = listH36m(dataDir, {subject});
     set.missingFiles = all.missing;

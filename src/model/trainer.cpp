@@ -438,9 +438,10 @@ CheckpointMeta Trainer::checkpointMeta(int epoch, const EpochResult& r,
         "every second frame of the (about 120 Hz) CMU files, labelled 40 ms apart (LearnTrajDep)";
   if (config_.dataset != Dataset::Bvh && info_.frameStep != motion::kDatasetFrameStep) {
     meta.fps = info_.fps;
-    meta.fpsConvention = motion::everyNthFrame(info_.frameStep) + " of the " +
-                         (config_.dataset == Dataset::Cmu ? "120" : "50") +
-                         " Hz files, at their true rate";
+    char files[96];
+    std::snprintf(files, sizeof files, " of the %g Hz files, at their true rate",
+                  motion::datasetFileHz(set_.skeleton));
+    meta.fpsConvention = motion::everyNthFrame(info_.frameStep) + files;
   }
   if (config_.dataset == Dataset::Bvh) {
     meta.skeleton = set_.own ? "bvh" : set_.skeleton == motion::Format::H36m ? "h36m" : "cmu";

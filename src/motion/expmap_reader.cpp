@@ -11,6 +11,7 @@
 #include "base/file_io.h"
 #include "motion/clip_finish.h"
 #include "motion/dataset_skeletons.h"
+#include "motion/joint_set.h"
 #include "motion/text_scanner.h"
 
 namespace mocast::motion {
@@ -67,7 +68,7 @@ Result<Clip> parseExpmap(std::string_view path, std::string_view text, std::opti
   clip.format = *format;
   clip.skeleton = *format == Format::H36m ? h36mSkeleton() : cmuSkeleton();
   // H3.6M is 50 Hz; the CMU files state no rate and look like CMU's native 120 Hz (data README).
-  clip.fps = *format == Format::H36m ? 50.0 : 120.0;
+  clip.fps = datasetFileHz(*format);
   clip.fpsEstimated = *format == Format::Cmu;
   clip.frameTime = 1.0 / clip.fps;
   clip.datasetStep = 2;

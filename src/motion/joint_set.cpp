@@ -76,11 +76,13 @@ std::string everyNthFrame(int step) {
   return "every " + std::to_string(step) + suffix + " frame";
 }
 
+double datasetFileHz(Format format) {
+  return format == Format::H36m ? 50.0 : format == Format::Cmu ? 120.0 : 0.0;
+}
+
 double trainingFramesHz(const JointSet& set, int frameStep) {
-  const int step = std::max(1, frameStep);
-  if (set.skeleton == Format::Cmu) return 120.0 / step;
-  if (set.skeleton == Format::H36m) return 50.0 / step;
-  return 25.0;
+  const double files = datasetFileHz(set.skeleton);
+  return files > 0 ? files / std::max(1, frameStep) : 25.0;
 }
 
 std::optional<JointSet> jointSetFor(Format f) {

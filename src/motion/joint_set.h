@@ -48,6 +48,9 @@ std::vector<std::string> jointSetNames();
 // LTD keeps every second frame of the H3.6M and CMU files (docs/models.md §8); a model may be
 // trained on every `frame_step`-th instead (docs/models.md §4.5).
 inline constexpr int kDatasetFrameStep = 2;
+// The rate of the exp-map files themselves: H3.6M 50 Hz; the CMU files state none and look like
+// CMU's native 120 Hz (docs/data.md). 0 for other formats.
+double datasetFileHz(Format format);
 // "every frame", "every second frame", "every 5th frame": for messages and meta.json.
 std::string everyNthFrame(int step);
 // The true rate of the frames the models of `set` were trained on: H3.6M files are 50 Hz, CMU
