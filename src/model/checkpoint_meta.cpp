@@ -87,8 +87,10 @@ Status checkSimlpeShape(const Reader& r, const ModelSpec& s) {
 
 }  // namespace
 
-Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& path) {
-  Reader r{j, path};
+namespace {
+
+Status checkHeader(const Reader& r) {
+  const nlohmann::json& j = r.j;
   if (!j.is_object()) return r.bad("(top level)", "must be an object");
   std::string magic;
   MOCAST_TRY(r.get(j, "magic", magic, "must be a string"));
@@ -97,12 +99,17 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   int version = 0;
   MOCAST_TRY(r.get(j, "format_version", version, "must be an integer"));
   if (version != kCheckpointVersion)
-    return makeError(path, 0, 0,
+    return makeError(r.path, 0, 0,
                      "meta.json format_version " + std::to_string(version) +
                          " is not supported (this mocast reads " +
                          std::to_string(kCheckpointVersion) + ")",
                      "use the mocast version that wrote this checkpoint, or re-train");
-  CheckpointMeta m;
+  return okStatus();
+}
+
+// The name, the architecture and the window's sizes.
+Status readShape(const Reader& r, CheckpointMeta& m) {
+  const nlohmann::json& j = r.j;
   std::string arch;
   MOCAST_TRY(r.get(j, "name", m.name, "must be a string"));
   MOCAST_TRY(r.get(j, "arch", arch, "must be a string"));
@@ -114,46 +121,60 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   MOCAST_TRY(r.get(j, "input_n", m.spec.inputN, "must be an integer"));
   MOCAST_TRY(r.get(j, "output_n", m.spec.outputN, "must be an integer"));
   MOCAST_TRY(r.get(j, "joint_set", m.spec.jointSet, "must be a string"));
-  MOCAST_TRY(r.get(j, "dataset", m.dataset, "must be a string"));
-  if (!j.contains("hyper") || !j["hyper"].is_object()) return r.bad("hyper", "must be an object");
-  const auto& h = j["hyper"];
-  MOCAST_TRY(r.get(h, "hidden", m.spec.hidden, "must be an integer"));
-  MOCAST_TRY(r.get(h, "num_stage", m.spec.numStage, "must be an integer"));
-  MOCAST_TRY(r.get(h, "dropout", m.spec.dropout, "must be a number"));
-  if (m.spec.arch == Arch::Dense) {
+  return r.get(j, "dataset", m.dataset, "must be a string");
+}
+
+// "hyper": the layer sizes, and each architecture's own settings.
+Status readHyper(const Reader& r, ModelSpec& spec) {
+  if (!r.j.contains("hyper") || !r.j["hyper"].is_object())
+    return r.bad("hyper", "must be an object");
+  const auto& h = r.j["hyper"];
+  MOCAST_TRY(r.get(h, "hidden", spec.hidden, "must be an integer"));
+  MOCAST_TRY(r.get(h, "num_stage", spec.numStage, "must be an integer"));
+  MOCAST_TRY(r.get(h, "dropout", spec.dropout, "must be a number"));
+  if (spec.arch == Arch::Dense) {
     std::string first;
     MOCAST_TRY(r.get(h, "first_layer", first, "must be a string"));
     std::optional<DenseFirstLayer> parsedFirst = kDenseFirstLayerNames.parse(first);
     if (!parsedFirst) return r.bad("hyper.first_layer", "must be keep or bottleneck");
-    m.spec.firstLayer = *parsedFirst;
-    MOCAST_TRY(r.get(h, "growth", m.spec.growth, "must be an integer"));
-    MOCAST_TRY(r.get(h, "leaky_slope", m.spec.leakySlope, "must be a number"));
+    spec.firstLayer = *parsedFirst;
+    MOCAST_TRY(r.get(h, "growth", spec.growth, "must be an integer"));
+    MOCAST_TRY(r.get(h, "leaky_slope", spec.leakySlope, "must be a number"));
   }
-  if (m.spec.arch == Arch::Simlpe)
-    MOCAST_TRY(r.get(h, "step_n", m.spec.stepN, "must be an integer"));
+  if (spec.arch == Arch::Simlpe) MOCAST_TRY(r.get(h, "step_n", spec.stepN, "must be an integer"));
   if (h.contains("padding")) {  // absent: LearnTrajDep's last-frame padding
     std::string padding;
     MOCAST_TRY(r.get(h, "padding", padding, "must be a string"));
     std::optional<ObservedPadding> parsed = kObservedPaddingNames.parse(padding);
     if (!parsed) return r.bad("hyper.padding", "must be " + kObservedPaddingNames.choices());
-    m.spec.padding = *parsed;
+    spec.padding = *parsed;
   }
+  return okStatus();
+}
+
+Status checkLimits(const Reader& r, const ModelSpec& spec) {
   auto limits = [&](const std::string& key, int v, int lo, int hi) -> Status {
     if (v < lo || v > hi)
       return r.bad(key, "is " + std::to_string(v) + "; expected " + std::to_string(lo) + " to " +
                             std::to_string(hi));
     return okStatus();
   };
-  MOCAST_TRY(limits("input_n", m.spec.inputN, 1, 1000));
-  MOCAST_TRY(limits("output_n", m.spec.outputN, 1, 1000));
-  MOCAST_TRY(limits("dct_n", m.spec.dctN, 1, m.spec.inputN + m.spec.outputN));
-  MOCAST_TRY(limits("hyper.hidden", m.spec.hidden, 1, 8192));
-  MOCAST_TRY(limits("hyper.num_stage", m.spec.numStage, 0, 256));
-  if (m.spec.arch == Arch::Dense) MOCAST_TRY(limits("hyper.growth", m.spec.growth, 1, 8192));
-  if (m.spec.arch == Arch::Simlpe) MOCAST_TRY(checkSimlpeShape(r, m.spec));
+  MOCAST_TRY(limits("input_n", spec.inputN, 1, 1000));
+  MOCAST_TRY(limits("output_n", spec.outputN, 1, 1000));
+  MOCAST_TRY(limits("dct_n", spec.dctN, 1, spec.inputN + spec.outputN));
+  MOCAST_TRY(limits("hyper.hidden", spec.hidden, 1, 8192));
+  MOCAST_TRY(limits("hyper.num_stage", spec.numStage, 0, 256));
+  if (spec.arch == Arch::Dense) MOCAST_TRY(limits("hyper.growth", spec.growth, 1, 8192));
+  if (spec.arch == Arch::Simlpe) MOCAST_TRY(checkSimlpeShape(r, spec));
+  return okStatus();
+}
+
+// The joint set named (or, for a collection, listed), which must give node_n nodes.
+Status readJointSet(const Reader& r, CheckpointMeta& m) {
+  const nlohmann::json& j = r.j;
   if (m.spec.jointSet == motion::kCollectionJointSet) {
     MOCAST_ASSIGN_OR_RETURN(
-        auto own, ownJointsFromJson(j.contains("joints") ? j["joints"] : nlohmann::json(), path));
+        auto own, ownJointsFromJson(j.contains("joints") ? j["joints"] : nlohmann::json(), r.path));
     m.jointSet = std::move(own);
     m.skeleton = "bvh";
   } else if (auto set = motion::findJointSet(m.spec.jointSet)) {
@@ -169,6 +190,12 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
                                m.jointSet.name + " has " + std::to_string(m.jointSet.nodeCount()) +
                                " nodes");
   m.skeletonJoints = m.jointSet.skeletonJoints;
+  return okStatus();
+}
+
+// What the model needs no check for: rates, sizes, the weights file and the records.
+Status readDescription(const Reader& r, CheckpointMeta& m) {
+  const nlohmann::json& j = r.j;
   if (j.contains("units") && j["units"].is_string()) m.units = j["units"];
   if (j.contains("fps") && j["fps"].is_number()) m.fps = j["fps"];
   if (j.contains("frame_step")) {
@@ -191,6 +218,20 @@ Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& 
   if (j.contains("source") && j["source"].is_object()) m.source = j["source"];
   if (j.contains("training")) m.training = j["training"];
   if (j.contains("evaluation")) m.evaluation = j["evaluation"];
+  return okStatus();
+}
+
+}  // namespace
+
+Result<CheckpointMeta> metaFromJson(const nlohmann::json& j, const std::string& path) {
+  Reader r{j, path};
+  MOCAST_TRY(checkHeader(r));
+  CheckpointMeta m;
+  MOCAST_TRY(readShape(r, m));
+  MOCAST_TRY(readHyper(r, m.spec));
+  MOCAST_TRY(checkLimits(r, m.spec));
+  MOCAST_TRY(readJointSet(r, m));
+  MOCAST_TRY(readDescription(r, m));
   return m;
 }
 
