@@ -191,67 +191,26 @@ void Renderer::render(const Scene& scene, GLuint target, int width, int height) 
   MOCAST_GL_CHECK();
 }
 
-void Renderer::drawView(const Scene& scene, const View& view) {
-  const Viewport& vp = view.viewport;
-  glViewport(vp.x, vp.y, vp.width, vp.height);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(vp.x, vp.y, vp.width, vp.height);
-  const glm::mat4 viewProj =
-      view.camera.viewProjection(float(vp.width) / float(std::max(vp.height, 1)));
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
+namespace {
 
-  if (scene.showFloor) {
-    floorShader_.use();
-    floorShader_.set("uViewProj", viewProj);
-    floorShader_.set("uFloorY", scene.floorY);
-    floorShader_.set("uCenter", scene.floorCenter);
-    floorShader_.set("uExtent", 6000.0f);
-    floorShader_.set("uCell", scene.floorCell);
-    floorShader_.set("uColorA", scene.floorColorA);
-    floorShader_.set("uColorB", scene.floorColorB);
-    floorShader_.set("uBackground", scene.background);
-    glBindVertexArray(quad_.vao);
-    glVertexAttribDivisor(2, 0);
-    glDisableVertexAttribArray(2);
-    glDrawElements(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr);
+// A joint this high above the floor casts no shadow (the shader's strength reaches 0), and its
+// wide, transparent disc would still be blended over every floor pixel under the figure.
+constexpr float kShadowFadeHeight = 900.0f;
 
-    // A joint this high above the floor casts no shadow (the shader's strength reaches 0), and its
-    // wide, transparent disc would still be blended over every floor pixel under the figure.
-    constexpr float kShadowFadeHeight = 900.0f;
-    std::vector<Instance> shadows;
-    for (const Figure& f : view.figures) {
-      if (!f.castShadow) continue;
-      for (size_t j = 0; j < f.joints.size(); ++j)
-        if ((f.hidden.empty() || !f.hidden[j]) && f.joints[j].y - scene.floorY < kShadowFadeHeight)
-          shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0), glm::vec4(0)});
-    }
-    if (!shadows.empty()) {
-      glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shadows.size() * sizeof(Instance)), shadows.data(),
-                   GL_STREAM_DRAW);
-      shadowShader_.use();
-      shadowShader_.set("uViewProj", viewProj);
-      shadowShader_.set("uFloorY", scene.floorY);
-      shadowShader_.set("uRadius", 70.0f);
-      shadowShader_.set("uOpacity", 0.22f);
-      shadowShader_.set("uFadeHeight", kShadowFadeHeight);
-      glEnableVertexAttribArray(2);
-      glVertexAttribDivisor(2, 1);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      glDepthMask(GL_FALSE);
-      glDrawElementsInstanced(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr,
-                              GLsizei(shadows.size()));
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
-    }
+std::vector<Instance> shadowsOf(const Scene& scene, const View& view) {
+  std::vector<Instance> shadows;
+  for (const Figure& f : view.figures) {
+    if (!f.castShadow) continue;
+    for (size_t j = 0; j < f.joints.size(); ++j)
+      if ((f.hidden.empty() || !f.hidden[j]) && f.joints[j].y - scene.floorY < kShadowFadeHeight)
+        shadows.push_back({f.joints[j], f.joints[j], 0.0f, glm::vec4(0), glm::vec4(0)});
   }
+  return shadows;
+}
 
-  // Joints and bones in one list, drawn far to near: a part's anti-aliased edge blends over
-  // what lies behind it, which must be drawn by then. See-through figures (onion-skin ghosts and
-  // trails) go in a list of their own, drawn after the solid ones by a cheaper shader.
-  std::vector<Instance> parts, ghosts;
+// Joints and bones of every figure: solid ones into `parts`, see-through ones (onion-skin ghosts
+// and trails) into `ghosts`.
+void collectParts(const View& view, std::vector<Instance>& parts, std::vector<Instance>& ghosts) {
   for (const Figure& f : view.figures) {
     std::vector<Instance>& out = f.color.a < 1.0f ? ghosts : parts;
     auto colorOf = [&](size_t j) {
@@ -268,6 +227,72 @@ void Renderer::drawView(const Scene& scene, const View& view) {
       out.push_back({f.joints[size_t(p)], f.joints[j], f.boneRadius, c, f.rimColor});
     }
   }
+}
+
+}  // namespace
+
+void Renderer::drawView(const Scene& scene, const View& view) {
+  const Viewport& vp = view.viewport;
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, vp.y, vp.width, vp.height);
+  const glm::mat4 viewProj =
+      view.camera.viewProjection(float(vp.width) / float(std::max(vp.height, 1)));
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  if (scene.showFloor) {
+    drawFloor(scene, viewProj);
+    drawShadows(scene, view, viewProj);
+  }
+  drawFigures(view, viewProj);
+}
+
+void Renderer::drawFloor(const Scene& scene, const glm::mat4& viewProj) {
+  floorShader_.use();
+  floorShader_.set("uViewProj", viewProj);
+  floorShader_.set("uFloorY", scene.floorY);
+  floorShader_.set("uCenter", scene.floorCenter);
+  floorShader_.set("uExtent", 6000.0f);
+  floorShader_.set("uCell", scene.floorCell);
+  floorShader_.set("uColorA", scene.floorColorA);
+  floorShader_.set("uColorB", scene.floorColorB);
+  floorShader_.set("uBackground", scene.background);
+  glBindVertexArray(quad_.vao);
+  glVertexAttribDivisor(2, 0);
+  glDisableVertexAttribArray(2);
+  glDrawElements(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::drawShadows(const Scene& scene, const View& view, const glm::mat4& viewProj) {
+  std::vector<Instance> shadows = shadowsOf(scene, view);
+  if (shadows.empty()) return;
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shadows.size() * sizeof(Instance)), shadows.data(),
+               GL_STREAM_DRAW);
+  shadowShader_.use();
+  shadowShader_.set("uViewProj", viewProj);
+  shadowShader_.set("uFloorY", scene.floorY);
+  shadowShader_.set("uRadius", 70.0f);
+  shadowShader_.set("uOpacity", 0.22f);
+  shadowShader_.set("uFadeHeight", kShadowFadeHeight);
+  glBindVertexArray(quad_.vao);
+  glEnableVertexAttribArray(2);
+  glVertexAttribDivisor(2, 1);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  glDrawElementsInstanced(GL_TRIANGLES, quad_.indexCount, GL_UNSIGNED_INT, nullptr,
+                          GLsizei(shadows.size()));
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+// Joints and bones drawn far to near: a part's anti-aliased edge blends over what lies behind it,
+// which must be drawn by then. See-through figures come after the solid ones, by a cheaper shader.
+void Renderer::drawFigures(const View& view, const glm::mat4& viewProj) {
+  std::vector<Instance> parts, ghosts;
+  collectParts(view, parts, ghosts);
+  const Viewport& vp = view.viewport;
   const glm::vec3 eye = view.camera.eye();
   const float pixelAngle =
       2.0f * std::tan(glm::radians(view.camera.fovDegrees) * 0.5f) / float(std::max(vp.height, 1));

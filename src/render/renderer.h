@@ -35,6 +35,9 @@ class Renderer {
   };
   void buildMeshes();
   void drawView(const Scene& scene, const View& view);
+  void drawFloor(const Scene& scene, const glm::mat4& viewProj);
+  void drawShadows(const Scene& scene, const View& view, const glm::mat4& viewProj);
+  void drawFigures(const View& view, const glm::mat4& viewProj);
 
   // ghostShader_: see-through parts (onion skin), silhouette only, no depth written.
   ShaderProgram skeletonShader_, ghostShader_, floorShader_, shadowShader_;
