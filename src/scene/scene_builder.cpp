@@ -27,6 +27,133 @@ render::Figure figureFrom(const Session& session, const float* frame, const glm:
   return f;
 }
 
+// Joint colours by distance to the ground truth, the track's colour as the rim.
+void tintByError(render::Figure& f, const Forecast& forecast, int step, const float* truthFrame,
+                 const glm::vec4& rim) {
+  const Palette& pal = palette();
+  f.jointColors.resize(f.joints.size());
+  for (size_t j = 0; j < f.joints.size(); ++j) {
+    const float* p = forecast.predicted.at(step - 1, int(j));
+    const float* q = truthFrame + 3 * j;
+    float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                        (p[2] - q[2]) * (p[2] - q[2]));
+    f.jointColors[j] = glm::vec4(pal.heat.at(e), 1.0f);
+  }
+  f.rimColor = rim;
+}
+
+// One scene, built in named steps: the visible models' figures and horizons, the ground truth,
+// the camera, then one view (overlay) or one per model (side by side).
+class SceneBuilder {
+ public:
+  SceneBuilder(Session& session, const ViewSettings& settings, int step, int width, int height)
+      : session_(session), settings_(settings), width_(width), height_(height) {
+    // Steps <= 0 are the observed frames of the window (0 the last one): the ground truth alone.
+    step_ = std::clamp(step, 1 - session.inputN(), session.outputN());
+    const int frame = std::min(session.predictionStart() + step_ - 1, session.frameCount() - 1);
+    truthFrame_ = session.truth().frame(frame);
+  }
+
+  render::Scene build(render::Scene scene) {
+    collectModels();
+    collectTruth();
+    placeCamera();
+    scene.floorCenter = glm::vec3(camera_.target.x, 0.0f, camera_.target.z);
+    if (overlay_) {
+      render::View view{{0, 0, width_, height_}, camera_, {}};
+      std::vector<size_t> all(models_.size());
+      for (size_t m = 0; m < all.size(); ++m) all[m] = m;
+      fill(view, all);
+      scene.views.push_back(std::move(view));
+      return scene;
+    }
+    for (int i = 0; i < views_; ++i) {
+      int x0 = width_ * i / views_, x1 = width_ * (i + 1) / views_;
+      render::View view{{x0, 0, x1 - x0, height_}, camera_, {}};
+      fill(view, {size_t(i)});
+      scene.views.push_back(std::move(view));
+    }
+    return scene;
+  }
+
+ private:
+  // Each visible track's figure at this step (an empty one where it shows nothing, to keep its
+  // viewport side by side) and its whole horizon for the onion skin.
+  void collectModels() {
+    for (size_t t = 0; t < session_.tracks().size(); ++t) {
+      const Track& track = session_.tracks()[t];
+      if (!track.visible) continue;
+      auto forecast = session_.forecast(t, session_.windowStart());
+      if (!forecast) continue;
+      HorizonFrames h{{}, track.color, false};
+      for (int k = 0; k < forecast->predicted.frames; ++k)
+        h.steps.push_back(forecast->predicted.frame(k));
+      horizons_.push_back(std::move(h));
+      forecasts_.push_back(forecast);
+      if (step_ <= 0 || step_ > forecast->predicted.frames) {
+        models_.emplace_back();
+        continue;
+      }
+      render::Figure f = figureFrom(session_, forecast->predicted.frame(step_ - 1), track.color);
+      if (settings_.heat) tintByError(f, *forecast, step_, truthFrame_, track.color);
+      models_.push_back(std::move(f));
+    }
+  }
+
+  void collectTruth() {
+    const Palette& pal = palette();
+    truth_ = figureFrom(session_, truthFrame_, pal.groundTruth);
+    truth_.boneRadius *= 0.8f;
+    truth_.jointRadius *= 0.8f;
+    truthHorizon_ = HorizonFrames{{}, pal.groundTruth, true};
+    for (int k = 0; k < session_.outputN(); ++k)
+      truthHorizon_.steps.push_back(session_.truth().frame(
+          std::min(session_.predictionStart() + k, session_.frameCount() - 1)));
+  }
+
+  // Framing the figures clear of the overlays when following the root; narrow side-by-side
+  // viewports step back, as they see less across.
+  void placeCamera() {
+    overlay_ = settings_.layout == Layout::Overlay || models_.size() <= 1;
+    views_ = overlay_ ? 1 : int(models_.size());
+    const float aspect = float(width_) / float(views_) / float(std::max(height_, 1));
+    camera_ = settings_.camera;
+    if (camera_.followRoot) {
+      fitClearOfOverlays(windowPoints(session_), buildLegend(session_, settings_), !overlay_,
+                         width_ / views_, height_, camera_);
+      camera_.distance *= camera_.fitScale;
+    } else if (!overlay_ && aspect < 1.0f) {
+      camera_.distance /= std::max(aspect, 0.3f);
+    }
+  }
+
+  void fill(render::View& view, const std::vector<size_t>& modelIndices) const {
+    if (settings_.onion) {
+      if (settings_.showGroundTruth)
+        addOnionFigures(session_, truthHorizon_, step_, settings_.trails, view.figures);
+      for (size_t m : modelIndices)
+        addOnionFigures(session_, horizons_[m], step_, settings_.trails, view.figures);
+    }
+    if (settings_.showGroundTruth) view.figures.push_back(truth_);
+    for (size_t m : modelIndices)
+      if (!models_[m].joints.empty()) view.figures.push_back(models_[m]);
+  }
+
+  Session& session_;
+  const ViewSettings& settings_;
+  const int width_, height_;
+  int step_ = 0;
+  const float* truthFrame_ = nullptr;
+  std::vector<std::shared_ptr<const Forecast>> forecasts_;  // keeps the horizons' frames alive
+  std::vector<render::Figure> models_;
+  std::vector<HorizonFrames> horizons_;
+  render::Figure truth_;
+  HorizonFrames truthHorizon_;
+  render::OrbitCamera camera_;
+  bool overlay_ = true;
+  int views_ = 1;
+};
+
 }  // namespace
 
 render::Scene buildScene(Session& session, const ViewSettings& settings, int step, int width,
@@ -42,88 +169,7 @@ render::Scene buildScene(Session& session, const ViewSettings& settings, int ste
     scene.views.push_back({{0, 0, width, height}, settings.camera, {}});
     return scene;
   }
-  // Steps <= 0 are the observed frames of the window (0 the last one): the ground truth alone.
-  step = std::clamp(step, 1 - session.inputN(), session.outputN());
-  const int frame = std::min(session.predictionStart() + step - 1, session.frameCount() - 1);
-  const float* truthFrame = session.truth().frame(frame);
-
-  render::OrbitCamera camera = settings.camera;
-  std::vector<std::shared_ptr<const Forecast>> forecasts;  // keeps the horizons' frames alive
-  std::vector<render::Figure> models;
-  std::vector<HorizonFrames> horizons;
-  for (size_t t = 0; t < session.tracks().size(); ++t) {
-    const Track& track = session.tracks()[t];
-    if (!track.visible) continue;
-    auto forecast = session.forecast(t, session.windowStart());
-    if (!forecast) continue;
-    HorizonFrames h{{}, track.color, false};
-    for (int k = 0; k < forecast->predicted.frames; ++k)
-      h.steps.push_back(forecast->predicted.frame(k));
-    horizons.push_back(std::move(h));
-    forecasts.push_back(forecast);
-    if (step <= 0 || step > forecast->predicted.frames) {
-      models.emplace_back();  // keeps its viewport side by side; nothing drawn
-      continue;
-    }
-    render::Figure f = figureFrom(session, forecast->predicted.frame(step - 1), track.color);
-    if (settings.heat) {
-      f.jointColors.resize(f.joints.size());
-      for (size_t j = 0; j < f.joints.size(); ++j) {
-        const float* p = forecast->predicted.at(step - 1, int(j));
-        const float* q = truthFrame + 3 * j;
-        float e = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                            (p[2] - q[2]) * (p[2] - q[2]));
-        f.jointColors[j] = glm::vec4(pal.heat.at(e), 1.0f);
-      }
-      f.rimColor = track.color;
-    }
-    models.push_back(std::move(f));
-  }
-  render::Figure truth = figureFrom(session, truthFrame, pal.groundTruth);
-  truth.boneRadius *= 0.8f;
-  truth.jointRadius *= 0.8f;
-  HorizonFrames truthHorizon{{}, pal.groundTruth, true};
-  for (int k = 0; k < session.outputN(); ++k)
-    truthHorizon.steps.push_back(
-        session.truth().frame(std::min(session.predictionStart() + k, session.frameCount() - 1)));
-
-  const bool overlay = settings.layout == Layout::Overlay || models.size() <= 1;
-  const int views = overlay ? 1 : int(models.size());
-  const float aspect = float(width) / float(views) / float(std::max(height, 1));
-  if (camera.followRoot) {
-    fitClearOfOverlays(windowPoints(session), buildLegend(session, settings), !overlay,
-                       width / views, height, camera);
-    camera.distance *= camera.fitScale;
-  } else if (!overlay && aspect < 1.0f) {
-    camera.distance /= std::max(aspect, 0.3f);  // narrow viewports see less across: step back
-  }
-  scene.floorCenter = glm::vec3(camera.target.x, 0.0f, camera.target.z);
-  auto fill = [&](render::View& view, const std::vector<size_t>& modelIndices) {
-    if (settings.onion) {
-      if (settings.showGroundTruth)
-        addOnionFigures(session, truthHorizon, step, settings.trails, view.figures);
-      for (size_t m : modelIndices)
-        addOnionFigures(session, horizons[m], step, settings.trails, view.figures);
-    }
-    if (settings.showGroundTruth) view.figures.push_back(truth);
-    for (size_t m : modelIndices)
-      if (!models[m].joints.empty()) view.figures.push_back(models[m]);
-  };
-  if (overlay) {
-    render::View view{{0, 0, width, height}, camera, {}};
-    std::vector<size_t> all(models.size());
-    for (size_t m = 0; m < all.size(); ++m) all[m] = m;
-    fill(view, all);
-    scene.views.push_back(std::move(view));
-    return scene;
-  }
-  for (int i = 0; i < views; ++i) {
-    int x0 = width * i / views, x1 = width * (i + 1) / views;
-    render::View view{{x0, 0, x1 - x0, height}, camera, {}};
-    fill(view, {size_t(i)});
-    scene.views.push_back(std::move(view));
-  }
-  return scene;
+  return SceneBuilder(session, settings, step, width, height).build(std::move(scene));
 }
 
 render::Legend buildLegend(const Session& session, const ViewSettings& settings) {
