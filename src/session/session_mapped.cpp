@@ -12,68 +12,72 @@
 
 namespace mocast::app {
 
-void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, bool keep) {
-  model::Predictor& p = *tracks_[track].predictor;
-  const model::PredictorInfo& info = p.info();
-  const motion::MappedMotion& m = *mappedFor(info);
-  const motion::JointSet& set = info.jointSet;
-  const int inN = info.spec.inputN, outN = info.spec.outputN, nodes = set.nodeCount();
-  const int joints = set.skeletonJoints, batch = int(starts.size());
-  const double fc = m.clipFps(), fm = m.modelFps();
-  // This model's own horizon in clip frames (outputN() is the longest among the models).
-  const int showN = std::max(1, int(std::floor(outN * fc / fm + 1e-9))), observedN = inputN();
+namespace {
 
-  // Model input: inN samples, 1/fm apart, the last at the last observed clip frame.
-  std::vector<float> in(size_t(batch) * inN * nodes), out(size_t(batch) * outN * nodes);
-  std::vector<motion::MappedSample> last(static_cast<size_t>(batch));
-  for (int b = 0; b < batch; ++b) {
-    double t0 = (starts[size_t(b)] + observedN - 1) / fc;
-    for (int t = 0; t < inN; ++t) {
-      motion::MappedSample s = m.sample(t0 - (inN - 1 - t) / fm);
-      for (size_t k = 0; k < set.used.size(); ++k)
-        for (int a = 0; a < 3; ++a)
-          in[(size_t(b) * inN + t) * nodes + 3 * k + a] = float(s.dataset[size_t(set.used[k])][a]);
-      if (t == inN - 1) last[size_t(b)] = std::move(s);
+// One model's windows over a mapped clip: the input of each (inN samples, 1/fm apart, the last
+// at the last observed clip frame), and its forecast brought back onto the clip's frames.
+class MappedWindows {
+ public:
+  MappedWindows(const model::PredictorInfo& info, const motion::MappedMotion& map,
+                const motion::Positions& truth, int observedN)
+      : set_(info.jointSet),
+        map_(map),
+        truth_(truth),
+        inN_(info.spec.inputN),
+        outN_(info.spec.outputN),
+        nodes_(set_.nodeCount()),
+        observedN_(observedN),
+        fc_(map.clipFps()),
+        fm_(map.modelFps()),
+        // This model's own horizon in clip frames (outputN() is the longest among the models).
+        showN_(std::max(1, int(std::floor(outN_ * fc_ / fm_ + 1e-9)))) {}
+
+  int outputValues(int batch) const { return batch * outN_ * nodes_; }
+
+  // The model's input for windows `starts`; `last` gets each window's last observed sample.
+  std::vector<float> inputs(const std::vector<int>& starts,
+                            std::vector<motion::MappedSample>& last) const {
+    const int batch = int(starts.size());
+    std::vector<float> in(size_t(batch) * inN_ * nodes_);
+    last.resize(size_t(batch));
+    for (int b = 0; b < batch; ++b) {
+      double t0 = (starts[size_t(b)] + observedN_ - 1) / fc_;
+      for (int t = 0; t < inN_; ++t) {
+        motion::MappedSample s = map_.sample(t0 - (inN_ - 1 - t) / fm_);
+        for (size_t k = 0; k < set_.used.size(); ++k)
+          for (int a = 0; a < 3; ++a)
+            in[(size_t(b) * inN_ + t) * nodes_ + 3 * k + a] =
+                float(s.dataset[size_t(set_.used[k])][a]);
+        if (t == inN_ - 1) last[size_t(b)] = std::move(s);
+      }
     }
-  }
-  {
-    std::lock_guard<std::mutex> lock(*tracks_[track].predictorMutex_);
-    p.predictNodes(in.data(), batch, out.data());
+    return in;
   }
 
-  std::vector<std::shared_ptr<const Forecast>> made;
-  const std::vector<int>& scored = m.scoredJoints();
-  for (int b = 0; b < batch; ++b) {
-    const motion::MappedSample& observed = last[size_t(b)];
-    // Whole dataset frames: the last observed one (step −1), then each prediction, twins filled
-    // and constant joints kept as observed.
-    std::vector<std::vector<float>> frames(size_t(outN) + 1,
-                                           std::vector<float>(size_t(joints) * 3));
-    for (int j = 0; j < joints; ++j)
-      for (int a = 0; a < 3; ++a)
-        frames[0][size_t(3 * j + a)] = float(observed.dataset[size_t(j)][a]);
-    for (int t = 0; t < outN; ++t) {
-      frames[size_t(t) + 1] = frames[0];
-      model::scatterNodes(set, &out[(size_t(b) * outN + t) * nodes], frames[size_t(t) + 1].data());
-    }
+  // Window `start`'s forecast (`out`: its outN predicted node frames) on the clip's joints and
+  // frames, scored on the source joints that stand for the model's used joints.
+  std::shared_ptr<const Forecast> forecast(int start, const float* out,
+                                           const motion::MappedSample& observed) const {
+    std::vector<std::vector<float>> frames = datasetFrames(out, observed);
     auto f = std::make_shared<Forecast>();
-    f->predicted.resize(showN, truth_.joints);
+    f->predicted.resize(showN_, truth_.joints);
     f->predicted.fps = truth_.fps;
+    const std::vector<int>& scored = map_.scoredJoints();
     motion::Positions truthScored, predScored;
-    truthScored.resize(showN, int(scored.size()));
-    predScored.resize(showN, int(scored.size()));
-    const int predictionStart = starts[size_t(b)] + observedN;
-    std::vector<float> pose(size_t(joints) * 3);
-    for (int d = 0; d < showN; ++d) {
+    truthScored.resize(showN_, int(scored.size()));
+    predScored.resize(showN_, int(scored.size()));
+    const int predictionStart = start + observedN_;
+    std::vector<float> pose(size_t(set_.skeletonJoints) * 3);
+    for (int d = 0; d < showN_; ++d) {
       int frame = std::min(predictionStart + d, truth_.frames - 1);
-      double t = frame / fc;
-      double x = std::clamp((t - (predictionStart - 1) / fc) * fm, 0.0,
-                            double(outN));  // 0 = last observed
-      int lo = std::min(int(std::floor(x)), outN - 1);
+      double t = frame / fc_;
+      double x = std::clamp((t - (predictionStart - 1) / fc_) * fm_, 0.0,
+                            double(outN_));  // 0 = last observed
+      int lo = std::min(int(std::floor(x)), outN_ - 1);
       double w = x - lo;
       for (size_t i = 0; i < pose.size(); ++i)
         pose[i] = float((1.0 - w) * frames[size_t(lo)][i] + w * frames[size_t(lo) + 1][i]);
-      m.toSource(pose.data(), observed, m.sample(t), f->predicted.at(d, 0));
+      map_.toSource(pose.data(), observed, map_.sample(t), f->predicted.at(d, 0));
       f->predicted.frameIndex[size_t(d)] = frame;
       for (size_t k = 0; k < scored.size(); ++k) {
         std::memcpy(predScored.at(d, int(k)), f->predicted.at(d, scored[k]), 3 * sizeof(float));
@@ -81,8 +85,51 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, b
       }
     }
     f->mpjpe = motion::mpjpePerFrame(predScored, truthScored);
-    made.push_back(f);
+    return f;
   }
+
+ private:
+  // Whole dataset frames: the last observed one (step −1), then each prediction, twins filled
+  // and constant joints kept as observed.
+  std::vector<std::vector<float>> datasetFrames(const float* out,
+                                                const motion::MappedSample& observed) const {
+    const int joints = set_.skeletonJoints;
+    std::vector<std::vector<float>> frames(size_t(outN_) + 1,
+                                           std::vector<float>(size_t(joints) * 3));
+    for (int j = 0; j < joints; ++j)
+      for (int a = 0; a < 3; ++a)
+        frames[0][size_t(3 * j + a)] = float(observed.dataset[size_t(j)][a]);
+    for (int t = 0; t < outN_; ++t) {
+      frames[size_t(t) + 1] = frames[0];
+      model::scatterNodes(set_, out + size_t(t) * nodes_, frames[size_t(t) + 1].data());
+    }
+    return frames;
+  }
+
+  const motion::JointSet& set_;
+  const motion::MappedMotion& map_;
+  const motion::Positions& truth_;
+  const int inN_, outN_, nodes_, observedN_;
+  const double fc_, fm_;
+  const int showN_;
+};
+
+}  // namespace
+
+void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, bool keep) {
+  model::Predictor& p = *tracks_[track].predictor;
+  MappedWindows windows(p.info(), *mappedFor(p.info()), truth_, inputN());
+  std::vector<motion::MappedSample> last;
+  std::vector<float> in = windows.inputs(starts, last);
+  std::vector<float> out(size_t(windows.outputValues(int(starts.size()))));
+  {
+    std::lock_guard<std::mutex> lock(*tracks_[track].predictorMutex_);
+    p.predictNodes(in.data(), int(starts.size()), out.data());
+  }
+  std::vector<std::shared_ptr<const Forecast>> made;
+  const size_t perWindow = out.size() / std::max<size_t>(starts.size(), 1);
+  for (size_t b = 0; b < starts.size(); ++b)
+    made.push_back(windows.forecast(starts[b], out.data() + b * perWindow, last[b]));
   store(track, starts, made, keep);
 }
 
