@@ -688,23 +688,24 @@ double readElement(const char* p, DType d) {
   return 0;
 }
 
-}  // namespace
-
-Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& path) {
+Status refuseOtherFormats(std::string_view bytes, const std::string& path) {
   switch (sniffCheckpointFile(bytes)) {
     case CheckpointFileKind::Zip:
-      break;
+      return okStatus();
     case CheckpointFileKind::LegacyPickle:
       return makeError(path, 0, 0, "legacy (pre-1.6) PyTorch checkpoint format",
                        "convert it first: /usr/bin/python3 tools/convert_legacy_checkpoint.py " +
                            path + " converted.pt");
     case CheckpointFileKind::Unknown:
-      return makeError(path, 0, 0,
-                       bytes.empty() ? "checkpoint file is empty" : "not a PyTorch checkpoint",
-                       "expected a zip file written by torch.save (PyTorch >= 1.6) or by mocast");
+      break;
   }
-  ZipArchive zip;
-  MOCAST_TRY(zip.open(bytes, path));
+  return makeError(path, 0, 0,
+                   bytes.empty() ? "checkpoint file is empty" : "not a PyTorch checkpoint",
+                   "expected a zip file written by torch.save (PyTorch >= 1.6) or by mocast");
+}
+
+// The folder inside the archive that holds data.pkl ("archive/" for torch.save).
+Result<std::string> archivePrefix(const ZipArchive& zip, const std::string& path) {
   std::string prefix;
   for (const std::string& n : zip.names()) {
     size_t slash = n.find('/');
@@ -712,23 +713,78 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
       prefix = n.substr(0, slash + 1);
   }
   if (prefix.empty()) return ZipArchive::fail(path, "the archive has no data.pkl");
-  MOCAST_ASSIGN_OR_RETURN(auto pkl, zip.read(prefix + "data.pkl", path, size_t(256) << 20));
-  Unpickler unpickler(pkl, path);  // outlives everything read from `root` below
-  MOCAST_ASSIGN_OR_RETURN(auto root, unpickler.run());
+  return prefix;
+}
 
-  StateDict out;
+// The tensors' dict: the pickle's root, or its "state_dict" or "model" entry (a training
+// checkpoint). `layout` says which.
+Result<PyRef> tensorDict(const PyRef& root, const std::string& path, std::string& layout) {
   PyRef dict = root;
   if (!dict || dict->kind != PyObj::Kind::Dict)
     return makeError(path, 0, 0, "the checkpoint holds no dict of tensors",
                      "save a state dict: torch.save(model.state_dict(), FILE)");
-  out.layout = dict->ordered ? "OrderedDict" : "dict";
+  layout = dict->ordered ? "OrderedDict" : "dict";
   for (auto& [k, v] : dict->entries)
     if (k && k->kind == PyObj::Kind::Str && (k->s == "state_dict" || k->s == "model") && v &&
         v->kind == PyObj::Kind::Dict) {
-      out.layout = "checkpoint[" + k->s + "]";
-      dict = v;
-      break;
+      layout = "checkpoint[" + k->s + "]";
+      return v;
     }
+  return dict;
+}
+
+// Refuses a tensor whose shape is too large or whose strides reach past its storage; gives the
+// element count.
+Result<std::int64_t> checkedElementCount(const PyObj& t, const std::string& name,
+                                         const std::string& path) {
+  std::int64_t numel = 1;
+  for (auto s : t.shape) {
+    if (s < 0 || s > (std::int64_t(1) << 31))
+      return ZipArchive::fail(path, "tensor " + name + " has a bad shape");
+    numel *= s;
+    if (numel > (std::int64_t(1) << 31))
+      return ZipArchive::fail(path, "tensor " + name + " is too large");
+  }
+  // Largest element index reached through the strides must stay inside the storage.
+  std::int64_t maxIndex = t.offset;
+  for (size_t d = 0; d < t.shape.size(); ++d) {
+    if (t.stride[d] < 0) return ZipArchive::fail(path, "tensor " + name + " has a negative stride");
+    if (t.shape[d] > 0) maxIndex += (t.shape[d] - 1) * t.stride[d];
+  }
+  if (t.offset < 0 || (numel > 0 && maxIndex >= t.storage->numel))
+    return ZipArchive::fail(path, "tensor " + name + " reaches past its storage");
+  return numel;
+}
+
+// The tensor's elements in row-major order, read through its offset and strides.
+std::vector<double> gatherElements(const PyObj& t, const std::string& raw, std::int64_t numel) {
+  const size_t esize = dtypeSize(t.storage->dtype);
+  std::vector<double> values(static_cast<size_t>(numel));
+  std::vector<std::int64_t> index(t.shape.size(), 0);
+  for (std::int64_t e = 0; e < numel; ++e) {
+    std::int64_t at = t.offset;
+    for (size_t d = 0; d < index.size(); ++d) at += index[d] * t.stride[d];
+    values[size_t(e)] = readElement(raw.data() + size_t(at) * esize, t.storage->dtype);
+    for (size_t d = index.size(); d-- > 0;) {
+      if (++index[d] < t.shape[d]) break;
+      index[d] = 0;
+    }
+  }
+  return values;
+}
+
+}  // namespace
+
+Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& path) {
+  MOCAST_TRY(refuseOtherFormats(bytes, path));
+  ZipArchive zip;
+  MOCAST_TRY(zip.open(bytes, path));
+  MOCAST_ASSIGN_OR_RETURN(std::string prefix, archivePrefix(zip, path));
+  MOCAST_ASSIGN_OR_RETURN(auto pkl, zip.read(prefix + "data.pkl", path, size_t(256) << 20));
+  Unpickler unpickler(pkl, path);  // outlives everything read from `root` below
+  MOCAST_ASSIGN_OR_RETURN(auto root, unpickler.run());
+  StateDict out;
+  MOCAST_ASSIGN_OR_RETURN(PyRef dict, tensorDict(root, path, out.layout));
 
   std::map<std::string, std::string> storageCache;
   for (auto& [k, v] : dict->entries) {
@@ -738,43 +794,16 @@ Result<StateDict> readStateDictBytes(std::string_view bytes, const std::string& 
     td.name = k->s;
     td.storedAs = t.storage->dtype;
     td.shape = t.shape;
-    std::int64_t numel = 1;
-    for (auto s : t.shape) {
-      if (s < 0 || s > (std::int64_t(1) << 31))
-        return ZipArchive::fail(path, "tensor " + td.name + " has a bad shape");
-      numel *= s;
-      if (numel > (std::int64_t(1) << 31))
-        return ZipArchive::fail(path, "tensor " + td.name + " is too large");
-    }
-    // Largest element index reached through the strides must stay inside the storage.
-    std::int64_t maxIndex = t.offset;
-    for (size_t d = 0; d < t.shape.size(); ++d) {
-      if (t.stride[d] < 0)
-        return ZipArchive::fail(path, "tensor " + td.name + " has a negative stride");
-      if (t.shape[d] > 0) maxIndex += (t.shape[d] - 1) * t.stride[d];
-    }
-    if (t.offset < 0 || (numel > 0 && maxIndex >= t.storage->numel))
-      return ZipArchive::fail(path, "tensor " + td.name + " reaches past its storage");
+    MOCAST_ASSIGN_OR_RETURN(std::int64_t numel, checkedElementCount(t, td.name, path));
     auto& raw = storageCache[t.storage->s];
     if (raw.empty()) {
       MOCAST_ASSIGN_OR_RETURN(auto rec,
                               zip.read(prefix + "data/" + t.storage->s, path, size_t(4) << 30));
       raw = std::move(rec);
     }
-    size_t esize = dtypeSize(t.storage->dtype);
-    if (raw.size() < size_t(t.storage->numel) * esize)
+    if (raw.size() < size_t(t.storage->numel) * dtypeSize(t.storage->dtype))
       return ZipArchive::fail(path, "storage of tensor " + td.name + " is truncated");
-    td.values.resize(size_t(numel));
-    std::vector<std::int64_t> index(t.shape.size(), 0);
-    for (std::int64_t e = 0; e < numel; ++e) {
-      std::int64_t at = t.offset;
-      for (size_t d = 0; d < index.size(); ++d) at += index[d] * t.stride[d];
-      td.values[size_t(e)] = readElement(raw.data() + size_t(at) * esize, t.storage->dtype);
-      for (size_t d = index.size(); d-- > 0;) {
-        if (++index[d] < t.shape[d]) break;
-        index[d] = 0;
-      }
-    }
+    td.values = gatherElements(t, raw, numel);
     out.tensors.push_back(std::move(td));
   }
   if (out.tensors.empty())
