@@ -76,20 +76,13 @@ glm::dmat3 bestRotation(const std::vector<glm::dvec3>& u, const std::vector<glm:
   return glm::mat3_cast(glm::normalize(glm::dquat(q[0], q[1], q[2], q[3])));
 }
 
-}  // namespace
-
-Result<PositionFit> fitRotations(const Clip& source, const Positions& positions) {
+// The output clip: the source's hierarchy in millimetres and Y up, ZXY rotations on every joint
+// but end sites, and a position on the root.
+Clip outputClip(const Clip& source, const Positions& positions) {
   const Skeleton& src = source.skeleton;
-  const int joints = src.jointCount();
-  if (positions.joints != joints)
-    return makeError(source.path, 0, 0,
-                     "positions have " + std::to_string(positions.joints) +
-                         " joints, the skeleton " + std::to_string(joints),
-                     "fit positions of this clip's skeleton");
   const double scale = source.units.mmPerUnit();
   const bool swapZ = source.up == UpAxis::Z;
-  PositionFit fit;
-  Clip& out = fit.clip;
+  Clip out;
   out.path = source.path;
   out.format = Format::Bvh;
   out.fps = out.datasetFps = positions.fps;
@@ -98,7 +91,7 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
   out.units.units = Units::Millimetre;
   out.units.reason = "written by mocast export in millimetres";
   out.up = UpAxis::Y;
-  std::vector<int> childCount(static_cast<size_t>(joints), 0);
+  std::vector<int> childCount(static_cast<size_t>(src.jointCount()), 0);
   for (const Joint& j : src.joints)
     if (j.parent >= 0) ++childCount[size_t(j.parent)];
   for (const Joint& j : src.joints) {
@@ -110,63 +103,108 @@ Result<PositionFit> fitRotations(const Clip& source, const Positions& positions)
     if (!endSite) ch.insert(ch.end(), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation});
     out.skeleton.addJoint(j.name, j.parent, o, ch, endSite);
   }
-  const Skeleton& s = out.skeleton;
-  std::vector<std::vector<int>> children(static_cast<size_t>(joints));
-  for (int j = 0; j < joints; ++j)
-    if (s.joints[size_t(j)].parent >= 0) children[size_t(s.joints[size_t(j)].parent)].push_back(j);
-  out.values.assign(size_t(out.frameCount) * s.channelCount, 0.0f);
-  std::vector<glm::dvec3> fitted(static_cast<size_t>(joints));
-  std::vector<glm::dmat3> world(static_cast<size_t>(joints));
-  double boneSum = 0, posSum = 0;
-  long bones = 0, points = 0;
-  for (int f = 0; f < positions.frames; ++f) {
-    auto target = [&](int j) {
-      const float* q = positions.at(f, j);
-      return glm::dvec3(q[0], q[1], q[2]);
-    };
-    float* row = out.row(f);
-    for (int j = 0; j < joints; ++j) {
-      const Joint& joint = s.joints[size_t(j)];
-      const glm::dmat3 base = joint.parent >= 0 ? world[size_t(joint.parent)] : glm::dmat3(1.0);
-      fitted[size_t(j)] =
-          joint.parent >= 0 ? fitted[size_t(joint.parent)] + base * joint.offset : target(j);
-      std::vector<glm::dvec3> u, v;
-      for (int c : children[size_t(j)]) {
-        double len = glm::length(s.joints[size_t(c)].offset);
-        if (len < 1e-6) continue;  // a zero-length bone says nothing about the rotation
-        glm::dvec3 d = target(c) - fitted[size_t(j)];
-        double predicted = glm::length(target(c) - target(j));
-        double dev = std::fabs(predicted - len);
-        fit.maxBoneDeviationMm = std::max(fit.maxBoneDeviationMm, dev);
-        boneSum += dev, ++bones;
-        if (glm::length(d) < 1e-9) continue;
-        u.push_back(base * s.joints[size_t(c)].offset);
-        v.push_back(glm::normalize(d) * len);
-      }
-      glm::dmat3 w = base;
-      if (u.size() == 1)
-        w = arc(u[0], v[0]) * base;
-      else if (u.size() > 1)
-        w = bestRotation(u, v) * base;
-      world[size_t(j)] = w;
-      if (joint.endSite) continue;
-      glm::dvec3 e = eulerZXY(glm::transpose(base) * w);
-      int k = joint.firstChannel;
-      if (joint.parent < 0)
-        for (int a = 0; a < 3; ++a) row[k++] = float(fitted[size_t(j)][a]);
-      for (int a = 0; a < 3; ++a) row[k++] = float(e[a]);
+  out.values.assign(size_t(out.frameCount) * out.skeleton.channelCount, 0.0f);
+  return out;
+}
+
+// Frame by frame, root to leaves: each joint's world rotation turns its bones towards its
+// children's target positions; then what the written channels reproduce is measured.
+class RotationFitter {
+ public:
+  RotationFitter(const Positions& positions, PositionFit& fit)
+      : positions_(positions),
+        fit_(fit),
+        s_(fit.clip.skeleton),
+        joints_(s_.jointCount()),
+        children_(size_t(joints_)),
+        fitted_(size_t(joints_)),
+        world_(size_t(joints_)) {
+    for (int j = 0; j < joints_; ++j)
+      if (s_.joints[size_t(j)].parent >= 0)
+        children_[size_t(s_.joints[size_t(j)].parent)].push_back(j);
+  }
+
+  void fitAll() {
+    for (int f = 0; f < positions_.frames; ++f) {
+      float* row = fit_.clip.row(f);
+      for (int j = 0; j < joints_; ++j) fitJoint(f, j, row);
+      measure(f, row);
     }
-    // Measure what the written (float) channels reproduce, as a reader will see them.
-    std::vector<glm::dvec3> back(static_cast<size_t>(joints));
-    poseFrame(s, row, false, NonRootPositions::Replace, back.data());
-    for (int j = 0; j < joints; ++j) {
-      double err = glm::length(back[size_t(j)] - target(j));
-      fit.maxPositionErrorMm = std::max(fit.maxPositionErrorMm, err);
-      posSum += err, ++points;
+    fit_.meanBoneDeviationMm = bones_ ? boneSum_ / double(bones_) : 0;
+    fit_.meanPositionErrorMm = points_ ? positionSum_ / double(points_) : 0;
+  }
+
+ private:
+  glm::dvec3 target(int f, int j) const {
+    const float* q = positions_.at(f, j);
+    return glm::dvec3(q[0], q[1], q[2]);
+  }
+
+  void fitJoint(int f, int j, float* row) {
+    const Joint& joint = s_.joints[size_t(j)];
+    const glm::dmat3 base = joint.parent >= 0 ? world_[size_t(joint.parent)] : glm::dmat3(1.0);
+    fitted_[size_t(j)] =
+        joint.parent >= 0 ? fitted_[size_t(joint.parent)] + base * joint.offset : target(f, j);
+    std::vector<glm::dvec3> u, v;
+    for (int c : children_[size_t(j)]) {
+      double len = glm::length(s_.joints[size_t(c)].offset);
+      if (len < 1e-6) continue;  // a zero-length bone says nothing about the rotation
+      glm::dvec3 d = target(f, c) - fitted_[size_t(j)];
+      double dev = std::fabs(glm::length(target(f, c) - target(f, j)) - len);
+      fit_.maxBoneDeviationMm = std::max(fit_.maxBoneDeviationMm, dev);
+      boneSum_ += dev, ++bones_;
+      if (glm::length(d) < 1e-9) continue;
+      u.push_back(base * s_.joints[size_t(c)].offset);
+      v.push_back(glm::normalize(d) * len);
+    }
+    glm::dmat3 w = base;
+    if (u.size() == 1)
+      w = arc(u[0], v[0]) * base;
+    else if (u.size() > 1)
+      w = bestRotation(u, v) * base;
+    world_[size_t(j)] = w;
+    if (joint.endSite) return;
+    glm::dvec3 e = eulerZXY(glm::transpose(base) * w);
+    int k = joint.firstChannel;
+    if (joint.parent < 0)
+      for (int a = 0; a < 3; ++a) row[k++] = float(fitted_[size_t(j)][a]);
+    for (int a = 0; a < 3; ++a) row[k++] = float(e[a]);
+  }
+
+  // What the written (float) channels reproduce, as a reader will see them.
+  void measure(int f, const float* row) {
+    std::vector<glm::dvec3> back(static_cast<size_t>(joints_));
+    poseFrame(s_, row, false, NonRootPositions::Replace, back.data());
+    for (int j = 0; j < joints_; ++j) {
+      double err = glm::length(back[size_t(j)] - target(f, j));
+      fit_.maxPositionErrorMm = std::max(fit_.maxPositionErrorMm, err);
+      positionSum_ += err, ++points_;
     }
   }
-  fit.meanBoneDeviationMm = bones ? boneSum / double(bones) : 0;
-  fit.meanPositionErrorMm = points ? posSum / double(points) : 0;
+
+  const Positions& positions_;
+  PositionFit& fit_;
+  const Skeleton& s_;
+  const int joints_;
+  std::vector<std::vector<int>> children_;
+  std::vector<glm::dvec3> fitted_;
+  std::vector<glm::dmat3> world_;
+  double boneSum_ = 0, positionSum_ = 0;
+  long bones_ = 0, points_ = 0;
+};
+
+}  // namespace
+
+Result<PositionFit> fitRotations(const Clip& source, const Positions& positions) {
+  const int joints = source.skeleton.jointCount();
+  if (positions.joints != joints)
+    return makeError(source.path, 0, 0,
+                     "positions have " + std::to_string(positions.joints) +
+                         " joints, the skeleton " + std::to_string(joints),
+                     "fit positions of this clip's skeleton");
+  PositionFit fit;
+  fit.clip = outputClip(source, positions);
+  RotationFitter(positions, fit).fitAll();
   return fit;
 }
 
