@@ -70,19 +70,37 @@ glm::dvec3 eulerZXY(const glm::dmat3& rotation) {
   return glm::degrees(glm::dvec3(a, b, c));
 }
 
-Result<std::string> formatBvh(const Clip& clip) {
-  const Skeleton& s = clip.skeleton;
-  for (const Joint& j : s.joints)
-    for (Channel c : j.channels)
-      if (isExpmap(c))
-        return makeError(clip.path, 0, 0, "exp-map channels cannot be written to BVH directly",
-                         "convert the clip with toEulerClip first");
-  auto children = childrenOf(s);
-  std::string out;
-  out.reserve(size_t(clip.frameCount) * s.channelCount * 10 + 4096);
-  out += "HIERARCHY\n";
-  std::vector<int> order;  // joints with channels, in the order their CHANNELS lines are written
+namespace {
 
+// One joint's opening lines: its name and brace (or End Site), OFFSET and CHANNELS.
+void appendJointHeader(std::string& out, const Joint& j, const std::string& indent) {
+  if (j.endSite) {
+    out += indent + "End Site\n" + indent + "{\n";
+  } else if (!j.name.empty() && j.name.back() == '{') {
+    // The reader takes a '{' that ends the line as the block's brace: give it one to take.
+    out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + " {\n";
+  } else {
+    out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n" + indent + "{\n";
+  }
+  out += indent + "  OFFSET ";
+  appendNumber(out, j.offset.x);
+  out += ' ';
+  appendNumber(out, j.offset.y);
+  out += ' ';
+  appendNumber(out, j.offset.z);
+  out += '\n';
+  if (j.endSite) return;
+  out += indent + "  CHANNELS " + std::to_string(j.channels.size());
+  for (Channel c : j.channels) out += ' ', out += channelName(c);
+  out += '\n';
+}
+
+// The HIERARCHY block, depth first; gives the joints with channels in the order their CHANNELS
+// lines were written, which is the order of each frame's values.
+std::vector<int> appendHierarchy(std::string& out, const Skeleton& s) {
+  auto children = childrenOf(s);
+  out += "HIERARCHY\n";
+  std::vector<int> order;
   struct Item {
     int joint;
     int depth;
@@ -100,32 +118,17 @@ Result<std::string> formatBvh(const Clip& clip) {
       continue;
     }
     const Joint& j = s.joints[item.joint];
-    if (j.endSite) {
-      out += indent + "End Site\n" + indent + "{\n";
-    } else if (!j.name.empty() && j.name.back() == '{') {
-      // The reader takes a '{' that ends the line as the block's brace: give it one to take.
-      out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + " {\n";
-    } else {
-      out += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n" + indent + "{\n";
-    }
-    out += indent + "  OFFSET ";
-    appendNumber(out, j.offset.x);
-    out += ' ';
-    appendNumber(out, j.offset.y);
-    out += ' ';
-    appendNumber(out, j.offset.z);
-    out += '\n';
-    if (!j.endSite) {
-      out += indent + "  CHANNELS " + std::to_string(j.channels.size());
-      for (Channel c : j.channels) out += ' ', out += channelName(c);
-      out += '\n';
-      order.push_back(item.joint);
-    }
+    appendJointHeader(out, j, indent);
+    if (!j.endSite) order.push_back(item.joint);
     stack.push_back({item.joint, item.depth, true});
     const auto& kids = children[item.joint];
     for (int k = int(kids.size()) - 1; k >= 0; --k)
       stack.push_back({kids[k], item.depth + 1, false});
   }
+  return order;
+}
+
+void appendMotion(std::string& out, const Clip& clip, const std::vector<int>& order) {
   out += "MOTION\nFrames: " + std::to_string(clip.frameCount) + "\nFrame Time: ";
   char dt[32];
   std::snprintf(dt, sizeof dt, "%.9g", clip.frameTime > 0 ? clip.frameTime : 1.0 / clip.fps);
@@ -135,7 +138,7 @@ Result<std::string> formatBvh(const Clip& clip) {
     const float* row = clip.row(f);
     bool first = true;
     for (int ji : order) {
-      const Joint& j = s.joints[ji];
+      const Joint& j = clip.skeleton.joints[ji];
       for (size_t k = 0; k < j.channels.size(); ++k) {
         if (!first) out += ' ';
         first = false;
@@ -144,6 +147,21 @@ Result<std::string> formatBvh(const Clip& clip) {
     }
     out += '\n';
   }
+}
+
+}  // namespace
+
+Result<std::string> formatBvh(const Clip& clip) {
+  const Skeleton& s = clip.skeleton;
+  for (const Joint& j : s.joints)
+    for (Channel c : j.channels)
+      if (isExpmap(c))
+        return makeError(clip.path, 0, 0, "exp-map channels cannot be written to BVH directly",
+                         "convert the clip with toEulerClip first");
+  std::string out;
+  out.reserve(size_t(clip.frameCount) * s.channelCount * 10 + 4096);
+  std::vector<int> order = appendHierarchy(out, s);
+  appendMotion(out, clip, order);
   return out;
 }
 
