@@ -17,12 +17,12 @@ float ExportSequence::meanMpjpe() const {
   return n ? float(sum / n) : kNotPredicted;
 }
 
-Result<ExportFrames> collectExportFrames(Session& session, ExportRange range, int horizon) {
-  ExportFrames out;
-  out.range = range;
-  out.fps = session.fps();
+namespace {
+
+// Which clip frame each exported frame shows, and from which window and step.
+Status chooseFrames(const Session& session, int horizon, ExportFrames& out) {
   const int inN = session.inputN(), outN = session.outputN();
-  if (range == ExportRange::Window) {
+  if (out.range == ExportRange::Window) {
     const int s = session.windowStart();
     for (int k = 0; k < inN + outN; ++k) out.frames.push_back({s + k, s, k - inN + 1});
   } else {
@@ -38,51 +38,69 @@ Result<ExportFrames> collectExportFrames(Session& session, ExportRange range, in
     return usageError(
         "the clip is too short for one window of " + std::to_string(inN + outN) + " frames",
         "pick a longer clip");
-  const int joints = session.truth().joints, n = int(out.frames.size());
-  auto init = [&](ExportSequence& q) {
-    q.positions.resize(n, joints);
-    q.positions.fps = out.fps;
-    q.mpjpe.assign(size_t(n), kNotPredicted);
-  };
-  ExportSequence truth;
+  return okStatus();
+}
+
+ExportSequence emptySequence(const ExportFrames& out, int joints) {
+  ExportSequence q;
+  q.positions.resize(int(out.frames.size()), joints);
+  q.positions.fps = out.fps;
+  q.mpjpe.assign(out.frames.size(), kNotPredicted);
+  return q;
+}
+
+ExportSequence truthSequence(const Session& session, const ExportFrames& out) {
+  const int joints = session.truth().joints;
+  ExportSequence truth = emptySequence(out, joints);
   truth.name = "ground truth";
   truth.source = session.clip().path;
   truth.color = palette().groundTruth;
-  init(truth);
-  for (int k = 0; k < n; ++k) {
-    std::memcpy(truth.positions.at(k, 0), session.truth().frame(out.frames[size_t(k)].frame),
+  for (size_t k = 0; k < out.frames.size(); ++k) {
+    std::memcpy(truth.positions.at(int(k), 0), session.truth().frame(out.frames[k].frame),
                 sizeof(float) * 3 * joints);
-    truth.positions.frameIndex[size_t(k)] = out.frames[size_t(k)].frame;
+    truth.positions.frameIndex[k] = out.frames[k].frame;
   }
-  out.sequences.push_back(truth);
-  for (size_t t = 0; t < session.tracks().size(); ++t) {
-    const Track& track = session.tracks()[t];
-    ExportSequence q;
-    q.name = track.name;
-    q.source = track.source;
-    q.color = track.color;
-    init(q);
-    q.positions.frameIndex = truth.positions.frameIndex;
-    for (int k = 0; k < n; ++k) {
-      const ExportFrame& f = out.frames[size_t(k)];
-      auto forecast = session.forecast(t, f.windowStart);
-      if (f.step <= 0 || !forecast) {
-        // Observed: the model shows the ground truth it was given.
-        std::memcpy(q.positions.at(k, 0), truth.positions.at(k, 0), sizeof(float) * 3 * joints);
-        continue;
-      }
-      if (f.step >
-          forecast->predicted.frames) {  // a shorter horizon than the others: hold its last pose
-        std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(forecast->predicted.frames - 1),
-                    sizeof(float) * 3 * joints);
-        continue;
-      }
-      std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(f.step - 1),
-                  sizeof(float) * 3 * joints);
+  return truth;
+}
+
+// Track `t` at every exported frame: the ground truth it was given while observed, its
+// forecast after, and its last pose past a horizon shorter than the others'.
+ExportSequence trackSequence(Session& session, size_t t, const ExportFrames& out,
+                             const ExportSequence& truth) {
+  const int joints = session.truth().joints;
+  const size_t poseBytes = sizeof(float) * 3 * size_t(joints);
+  const Track& track = session.tracks()[t];
+  ExportSequence q = emptySequence(out, joints);
+  q.name = track.name;
+  q.source = track.source;
+  q.color = track.color;
+  q.positions.frameIndex = truth.positions.frameIndex;
+  for (int k = 0; k < int(out.frames.size()); ++k) {
+    const ExportFrame& f = out.frames[size_t(k)];
+    auto forecast = session.forecast(t, f.windowStart);
+    if (f.step <= 0 || !forecast) {
+      std::memcpy(q.positions.at(k, 0), truth.positions.at(k, 0), poseBytes);
+    } else if (f.step > forecast->predicted.frames) {
+      std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(forecast->predicted.frames - 1),
+                  poseBytes);
+    } else {
+      std::memcpy(q.positions.at(k, 0), forecast->predicted.frame(f.step - 1), poseBytes);
       q.mpjpe[size_t(k)] = forecast->mpjpe[size_t(f.step - 1)];
     }
-    out.sequences.push_back(std::move(q));
   }
+  return q;
+}
+
+}  // namespace
+
+Result<ExportFrames> collectExportFrames(Session& session, ExportRange range, int horizon) {
+  ExportFrames out;
+  out.range = range;
+  out.fps = session.fps();
+  MOCAST_TRY(chooseFrames(session, horizon, out));
+  out.sequences.push_back(truthSequence(session, out));
+  for (size_t t = 0; t < session.tracks().size(); ++t)
+    out.sequences.push_back(trackSequence(session, t, out, out.sequences.front()));
   return out;
 }
 
