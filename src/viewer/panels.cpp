@@ -405,6 +405,22 @@ struct ViewerPanels {
       return;
     }
     const motion::Clip& c = s.clip();
+    clipFacts(v, c);
+    if (const motion::MappedMotion* m = s.mapped())
+      mappingFacts(s, *m);
+    else if (c.format == motion::Format::Bvh)
+      ImGui::TextDisabled("joint map: picked when a model is added");
+    if (!c.warnings.empty() && ImGui::TreeNode("warnings", "%zu warnings", c.warnings.size())) {
+      for (const auto& w : c.warnings) ImGui::TextWrapped("line %d: %s", w.line, w.what.c_str());
+      ImGui::TreePop();
+    }
+    const std::optional<ClipScore> score = v.clipCheck().result();
+    for (const Track& t : s.tracks()) trackFacts(s, t, score);
+  }
+
+  // Name, format, frames and rate, the dataset's step, units and axes.
+  static void clipFacts(Viewer& v, const motion::Clip& c) {
+    Session& s = v.session();
     ImGui::TextWrapped("%s", baseName(c.path).c_str());
     ImGui::TextWrapped("format %s, %d joints", std::string(motion::formatName(c.format)).c_str(),
                        c.skeleton.jointCount());
@@ -422,56 +438,53 @@ struct ViewerPanels {
                          c.units.reason.c_str());
       ImGui::TextWrapped("up axis: %s", std::string(motion::upAxisName(c.up)).c_str());
     }
-    if (const motion::MappedMotion* m = s.mapped()) {
-      const motion::MapBinding& b = m->binding();
-      std::string rates;  // "25 Hz", or "24 and 60 Hz" for models of several rates
-      const std::vector<double> at = s.modelRates();
-      for (size_t k = 0; k < at.size(); ++k) {
-        char r[32];
-        std::snprintf(r, sizeof r, "%g", at[k]);
-        rates += (k == 0 ? "" : k + 1 == at.size() ? " and " : ", ") + std::string(r);
-      }
-      ImGui::TextWrapped(
-          "joint map: %s, %d of %d %s joints; models see it at %s Hz, %s", b.map.name.c_str(),
-          b.covered, b.required, b.set.name.c_str(), rates.c_str(),
-          m->scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
-      if (!b.unmapped.empty() &&
-          ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)",
-                          b.unmapped.size())) {
-        std::string names;
-        for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
-        ImGui::TextWrapped("%s", names.c_str());
-        ImGui::TreePop();
-      }
-      synthesizedJoints(b);
-    } else if (c.format == motion::Format::Bvh) {
-      ImGui::TextDisabled("joint map: picked when a model is added");
+  }
+
+  // How a BVH clip reaches the models: the map, its coverage, the rates, what it left out.
+  static void mappingFacts(const Session& s, const motion::MappedMotion& m) {
+    const motion::MapBinding& b = m.binding();
+    std::string rates;  // "25 Hz", or "24 and 60 Hz" for models of several rates
+    const std::vector<double> at = s.modelRates();
+    for (size_t k = 0; k < at.size(); ++k) {
+      char r[32];
+      std::snprintf(r, sizeof r, "%g", at[k]);
+      rates += (k == 0 ? "" : k + 1 == at.size() ? " and " : ", ") + std::string(r);
     }
-    if (!c.warnings.empty() && ImGui::TreeNode("warnings", "%zu warnings", c.warnings.size())) {
-      for (const auto& w : c.warnings) ImGui::TextWrapped("line %d: %s", w.line, w.what.c_str());
+    ImGui::TextWrapped("joint map: %s, %d of %d %s joints; models see it at %s Hz, %s",
+                       b.map.name.c_str(), b.covered, b.required, b.set.name.c_str(), rates.c_str(),
+                       m.scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
+    if (!b.unmapped.empty() &&
+        ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)",
+                        b.unmapped.size())) {
+      std::string names;
+      for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
+      ImGui::TextWrapped("%s", names.c_str());
       ImGui::TreePop();
     }
-    const std::optional<ClipScore> score = v.clipCheck().result();
-    for (const Track& t : s.tracks()) {
-      const auto& info = t.predictor->info();
-      ImGui::Spacing();
-      ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(t.color));
-      ImGui::TextWrapped("%s", t.name.c_str());
-      ImGui::PopStyleColor();
-      ImGui::TextWrapped("%s, %d -> %d frames, %s",
-                         std::string(model::archName(info.spec.arch)).c_str(), info.spec.inputN,
-                         info.spec.outputN, info.jointSet.name.c_str());
-      if (!model::isBaseline(info.spec.arch))
-        ImGui::TextWrapped("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
-                           info.spec.dctN);
-      auto rolling = s.rollingError(&t - &s.tracks()[0]);
-      double sum = 0;
-      int n = 0;
-      for (float e : rolling)
-        if (std::isfinite(e)) sum += e, ++n;
-      if (n) ImGui::TextWrapped("mean error over this clip: %.1f mm (%d windows)", sum / n, n);
-      if (score) clipVerdict(*score, t);
-    }
+    synthesizedJoints(b);
+  }
+
+  // One track: its name in its colour, window and size, its mean error, and its verdict
+  // against the baselines.
+  static void trackFacts(const Session& s, const Track& t, const std::optional<ClipScore>& score) {
+    const auto& info = t.predictor->info();
+    ImGui::Spacing();
+    ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(t.color));
+    ImGui::TextWrapped("%s", t.name.c_str());
+    ImGui::PopStyleColor();
+    ImGui::TextWrapped("%s, %d -> %d frames, %s",
+                       std::string(model::archName(info.spec.arch)).c_str(), info.spec.inputN,
+                       info.spec.outputN, info.jointSet.name.c_str());
+    if (!model::isBaseline(info.spec.arch))
+      ImGui::TextWrapped("%.2f M parameters, dct %d", model::parameterCount(info.spec) / 1e6,
+                         info.spec.dctN);
+    auto rolling = s.rollingError(size_t(&t - &s.tracks()[0]));
+    double sum = 0;
+    int n = 0;
+    for (float e : rolling)
+      if (std::isfinite(e)) sum += e, ++n;
+    if (n) ImGui::TextWrapped("mean error over this clip: %.1f mm (%d windows)", sum / n, n);
+    if (score) clipVerdict(*score, t);
   }
 
   // Windows ranked by A's error, or by A's minus B's; a click jumps there, N / Shift+N step.
