@@ -57,29 +57,36 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
   setHeapUse(HeapUse::Interactive);
   options_ = std::move(options);
   settings_ = std::move(settings);
-  // A script with a malformed step is refused before a window opens.
-  if (!options_.script.empty()) {
-    auto script = ViewerScript::load(options_.script);
-    if (!script) {
-      std::fprintf(stderr, "%s\n", script.error().format().c_str());
-      return 2;
-    }
-    script_ = std::move(*script);
-  }
-  auto window = render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
-                                              "mocast", !options_.hidden);
-  if (!window) {
-    std::fprintf(stderr, "%s\n", window.error().format().c_str());
-    return 2;
-  }
-  window_ = std::move(*window);
-  renderer_ = std::make_unique<render::Renderer>();
-  if (Status s = renderer_->init(); !s.ok()) {
+  if (Status s = startUp(); !s.ok()) {
     std::fprintf(stderr, "%s\n", s.error().format().c_str());
     return 2;
   }
+  if (options_.files.empty() && !script_) openDemo();
+  openPaths(options_.files);
+  runFrames();
+  return shutDown();
+}
+
+// A script with a malformed step is refused before a window opens; then the window, the
+// renderer and ImGui.
+Status Viewer::startUp() {
+  if (!options_.script.empty()) {
+    MOCAST_ASSIGN_OR_RETURN(auto script, ViewerScript::load(options_.script));
+    script_ = std::move(script);
+  }
+  MOCAST_ASSIGN_OR_RETURN(
+      auto window, render::WindowContext::create(settings_.windowWidth, settings_.windowHeight,
+                                                 "mocast", !options_.hidden));
+  window_ = std::move(window);
+  renderer_ = std::make_unique<render::Renderer>();
+  MOCAST_TRY(renderer_->init());
   const char* glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   windowGlIsMesa_ = glVersion && std::strstr(glVersion, "Mesa");
+  startImGui();
+  return okStatus();
+}
+
+void Viewer::startImGui() {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -97,10 +104,9 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     auto* viewer = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
     viewer->openPaths(std::vector<std::string>(paths, paths + count));
   });
+}
 
-  if (options_.files.empty() && !script_) openDemo();
-  openPaths(options_.files);
-
+void Viewer::runFrames() {
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_->window()) && !state_.quitRequested) {
     // A whole frame (events reach ImGui here too) under the UI gate: an export's worker draws its
@@ -113,6 +119,11 @@ int Viewer::run(ViewerOptions options, ViewerSettings settings) {
     frame(std::min(dt, 0.25));
     if (script_ && script_->finished()) break;
   }
+}
+
+// Stops the workers, reports the script, keeps the window's size in the settings; gives the exit
+// status (a script's report can fail it).
+int Viewer::shutDown() {
   exportWorker_.stop();  // outside the gate: the worker may be waiting for it
   pollExport();
   int status = 0;

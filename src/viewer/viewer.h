@@ -108,6 +108,10 @@ class Viewer {
   bool clipCheckBusy() const { return clipCheckPending_ || clipCheck_.running(); }
 
  private:
+  Status startUp();
+  void startImGui();
+  void runFrames();
+  int shutDown();
   void frame(double dt);
   void handleShortcuts();
   void handleMouse(double dt);
