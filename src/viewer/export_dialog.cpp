@@ -100,23 +100,10 @@ void Viewer::pollExport() {
   }
 }
 
-void drawExportDialog(Viewer& v) {
-  bool& shown = v.state().exportDialogShown;
-  if (!shown) return;
-  ExportForm& f = v.exportForm();
-  Session& s = v.session();
-  const ExportWorker& worker = v.exportWorker();
-  const bool busy = worker.busy();
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.3f),
-                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  // Sized to its contents: the form grows with the tracks and the range options.
-  const ImGuiWindowFlags flags =
-      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
-  if (!ImGui::Begin("Export", &shown, flags)) return ImGui::End();
-  ImGui::PushItemWidth(300);
+namespace {
 
-  ImGui::BeginDisabled(busy);
+// Format and output file; size, rate and legend for the formats that render frames.
+void formatAndOutput(ExportForm& f) {
   if (ImGui::BeginCombo("format", std::string(exportFormatName(f.format)).c_str())) {
     for (ExportFormat k : kExportFormatNames.values())
       if (ImGui::Selectable(std::string(exportFormatName(k)).c_str(), k == f.format)) {
@@ -128,20 +115,22 @@ void drawExportDialog(Viewer& v) {
   ImGui::InputText("output", &f.out);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("a file (.gif, .gltf + .bin, .glb, .bvh) or a new folder for png-seq");
-  const bool frames = rendersFrames(f.format);
-  ImGui::BeginDisabled(!frames);
+  ImGui::BeginDisabled(!rendersFrames(f.format));
   ImGui::InputInt2("size", f.size);
   ImGui::InputFloat("fps", &f.fps, 1.0f, 5.0f, f.fps > 0 ? "%.1f" : "clip rate");
   ImGui::Checkbox("legend and caption", &f.legend);
   ImGui::EndDisabled();
   if (f.format == ExportFormat::Gif) ImGui::Checkbox("dither (Floyd-Steinberg)", &f.dither);
+}
+
+// This window or the whole clip (at one horizon step), and which tracks go in.
+void rangeAndTracks(ExportForm& f, const Session& s) {
   int range = f.clipRange ? 1 : 0;
   ImGui::RadioButton("this window", &range, 0);
   ImGui::SameLine();
   ImGui::RadioButton("whole clip", &range, 1);
   f.clipRange = range == 1;
   if (f.clipRange) ImGui::SliderInt("horizon step", &f.horizon, 0, s.outputN(), "%d (0 = last)");
-
   ImGui::TextUnformatted("tracks");
   f.tracks.resize(s.tracks().size(), true);
   for (size_t t = 0; t < s.tracks().size(); ++t) {
@@ -151,10 +140,12 @@ void drawExportDialog(Viewer& v) {
     ImGui::PopID();
   }
   if (s.tracks().empty()) ImGui::TextDisabled("(no model: the ground truth only)");
-  ImGui::EndDisabled();
+}
 
-  ImGui::Separator();
-  if (busy) {
+// While an export runs: its progress and Cancel; otherwise Export and how the last one ended.
+void progressOrStart(Viewer& v) {
+  const ExportWorker& worker = v.exportWorker();
+  if (worker.busy()) {
     const int total = std::max(1, worker.total());
     char text[64];
     std::snprintf(text, sizeof text, "%d / %d frames", worker.done(), worker.total());
@@ -163,17 +154,38 @@ void drawExportDialog(Viewer& v) {
     ImGui::BeginDisabled(worker.cancelRequested());
     if (ImGui::Button("Cancel", ImVec2(100, 0))) v.cancelExport();
     ImGui::EndDisabled();
-  } else {
-    if (ImGui::Button("Export", ImVec2(100, 0))) v.startExport();
-    const ExportOutcome& last = v.lastExport();
-    ImGui::SameLine();
-    if (last.state == ExportState::Done)
-      ImGui::TextWrapped("wrote %s", last.out.c_str());
-    else if (last.state == ExportState::Failed)
-      ImGui::TextDisabled("failed: see Problems");
-    else if (last.state == ExportState::Cancelled)
-      ImGui::TextDisabled("cancelled: nothing written");
+    return;
   }
+  if (ImGui::Button("Export", ImVec2(100, 0))) v.startExport();
+  const ExportOutcome& last = v.lastExport();
+  ImGui::SameLine();
+  if (last.state == ExportState::Done)
+    ImGui::TextWrapped("wrote %s", last.out.c_str());
+  else if (last.state == ExportState::Failed)
+    ImGui::TextDisabled("failed: see Problems");
+  else if (last.state == ExportState::Cancelled)
+    ImGui::TextDisabled("cancelled: nothing written");
+}
+
+}  // namespace
+
+void drawExportDialog(Viewer& v) {
+  bool& shown = v.state().exportDialogShown;
+  if (!shown) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.3f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  // Sized to its contents: the form grows with the tracks and the range options.
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
+  if (!ImGui::Begin("Export", &shown, flags)) return ImGui::End();
+  ImGui::PushItemWidth(300);
+  ImGui::BeginDisabled(v.exportWorker().busy());  // the form is fixed while an export runs
+  formatAndOutput(v.exportForm());
+  rangeAndTracks(v.exportForm(), v.session());
+  ImGui::EndDisabled();
+  ImGui::Separator();
+  progressOrStart(v);
   ImGui::PopItemWidth();
   ImGui::End();
 }
