@@ -22,17 +22,23 @@
 
 namespace mocast::app {
 
+namespace {
+std::string stepsHint() {
+  return "each step is an object with some of: " + scriptStepKeys() + " (docs/viewer.md §7)";
+}
+}  // namespace
+
 Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path) {
   MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 1 << 20));
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !(j.is_array() || (j.is_object() && j.contains("steps"))))
     return makeError(path, 0, 0, "a viewer script is a JSON list of steps (or {\"steps\": [...]})",
-                     "see src/viewer/script.h for the step kinds");
+                     stepsHint());
   auto s = std::make_unique<ViewerScript>();
   s->path_ = path;
   s->steps_ = j.is_array() ? j : j["steps"];
   if (std::string error = checkScriptSteps(s->steps_); !error.empty())
-    return makeError(path, 0, 0, error, "see src/viewer/script.h for the step kinds");
+    return makeError(path, 0, 0, error, stepsHint());
   return s;
 }
 

@@ -114,6 +114,12 @@ std::string checkFields(const nlohmann::json& object, const std::array<Field, N>
 
 }  // namespace
 
+std::string scriptStepKeys() {
+  std::string keys;
+  for (const Field& f : kStepFields) keys += (keys.empty() ? "" : ", ") + std::string(f.key);
+  return keys;
+}
+
 std::string checkScriptSteps(const nlohmann::json& steps) {
   if (!steps.is_array()) return "steps is a list";
   for (size_t i = 0; i < steps.size(); ++i) {

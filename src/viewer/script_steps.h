@@ -13,4 +13,7 @@ namespace mocast::app {
 // otherwise what is wrong with the first step that does not, e.g. "step 3: drag is [DX, DY]".
 std::string checkScriptSteps(const nlohmann::json& steps);
 
+// The keys a step may have, from the one table of them, for the hint beside a refusal.
+std::string scriptStepKeys();
+
 }  // namespace mocast::app
