@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "base/file_io.h"
+#include "base/json_text.h"
 #include "model/joint_set_meta.h"
 #include "motion/joint_set.h"
 
@@ -252,13 +253,8 @@ Result<CheckpointMeta> readMeta(const std::string& checkpointDir) {
         "a checkpoint is a folder with meta.json and weights.pt (see assets/checkpoints/)");
   std::string path = dir + "/meta.json";
   MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 64 << 20));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return makeError(path, 0, int(e.byte), "meta.json is not valid JSON",
-                     "re-create the checkpoint");
-  }
+  MOCAST_ASSIGN_OR_RETURN(auto j,
+                          parseJsonText(path, text, "meta.json", "re-create the checkpoint"));
   return metaFromJson(j, path);
 }
 

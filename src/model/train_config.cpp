@@ -6,6 +6,7 @@
 #include <set>
 
 #include "base/file_io.h"
+#include "base/json_text.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {
@@ -57,8 +58,9 @@ const std::set<std::string> kBvhKeys = {"joint_set", "joint_map", "train_files",
 // them. nlohmann's type errors are caught once, around the reading steps.
 class ConfigReader {
  public:
-  ConfigReader(const nlohmann::json& j, const std::string& path, const std::string& baseDir)
-      : j_(j), path_(path), baseDir_(baseDir) {}
+  ConfigReader(const nlohmann::json& j, const std::string& path, const std::string& baseDir,
+               std::string_view text)
+      : j_(j), path_(path), baseDir_(baseDir), text_(text) {}
   Result<TrainConfig> read();
 
  private:
@@ -66,8 +68,10 @@ class ConfigReader {
     return fs::path(path).is_absolute() ? path
                                         : (fs::path(baseDir_) / path).lexically_normal().string();
   }
+  // At the key's line where the config's text is known (a file, not a checkpoint's record).
   Error bad(const std::string& key, const std::string& what) const {
-    return makeError(path_, 0, 0, "config '" + key + "' " + what,
+    const TextPlace at = placeOfKey(text_, key.substr(key.rfind('.') + 1));
+    return makeError(path_, at.line, at.col, "config '" + key + "' " + what,
                      "see configs/train/*.json for examples");
   }
   Status checkKeys() const;
@@ -81,6 +85,7 @@ class ConfigReader {
   const nlohmann::json& j_;
   const std::string& path_;
   const std::string& baseDir_;
+  std::string_view text_;  // the file as written, for the places of refused keys
   TrainConfig c_;
   bool ownJoints_ = false;  // "joint_set": "collection"
 };
@@ -251,21 +256,16 @@ Result<TrainConfig> ConfigReader::read() {
 }  // namespace
 
 Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::string& path,
-                                        const std::string& baseDir) {
-  return ConfigReader(j, path, baseDir).read();
+                                        const std::string& baseDir, std::string_view text) {
+  return ConfigReader(j, path, baseDir, text).read();
 }
 
 Result<TrainConfig> readTrainConfig(const std::string& path) {
   MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 16 << 20));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return makeError(path, 0, int(e.byte), std::string("config is not valid JSON: ") + e.what(),
-                     "check for a missing comma or quote near that position");
-  }
+  MOCAST_ASSIGN_OR_RETURN(
+      auto j, parseJsonText(path, text, "the config", "check for a missing comma or quote there"));
   std::string base = fs::path(path).has_parent_path() ? fs::path(path).parent_path().string() : ".";
-  return trainConfigFromJson(j, path, base);
+  return trainConfigFromJson(j, path, base, text);
 }
 
 }  // namespace mocast::model

@@ -59,7 +59,9 @@ struct TrainConfig {
 
 // Reads a config file; relative data_dir is resolved against the file's folder.
 Result<TrainConfig> readTrainConfig(const std::string& path);
+// `text`: the file `j` was parsed from, where there is one, so that a refused key is reported at
+// its line.
 Result<TrainConfig> trainConfigFromJson(const nlohmann::json& j, const std::string& path,
-                                        const std::string& baseDir);
+                                        const std::string& baseDir, std::string_view text = {});
 
 }  // namespace mocast::model

@@ -20,6 +20,7 @@
 #include <torch/torch.h>
 
 #include "base/file_io.h"
+#include "base/json_text.h"
 #include "base/user_error.h"
 #include "model/bvh_collection.h"
 #include "model/evaluate.h"
@@ -195,12 +196,9 @@ Status Trainer::readResumeState() {
   if (resumeDir_.empty()) return okStatus();
   MOCAST_ASSIGN_OR_RETURN(std::string text,
                           readWholeFile(resumeDir_ + "/train_state.json", 64 << 20));
-  try {
-    resumeState_ = nlohmann::json::parse(text);
-  } catch (const std::exception&) {
-    return makeError(resumeDir_ + "/train_state.json", 0, 0, "not valid JSON",
-                     "resume from an intact checkpoint");
-  }
+  MOCAST_ASSIGN_OR_RETURN(resumeState_,
+                          parseJsonText(resumeDir_ + "/train_state.json", text, "train_state.json",
+                                        "resume from an intact checkpoint"));
   return okStatus();
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/file_io.h"
+#include "base/json_text.h"
 #include "motion/dataset_skeletons.h"
 
 namespace mocast::motion {
@@ -100,15 +101,8 @@ std::vector<int> requiredTargets(const JointSet& set) {
 
 Result<JointMap> parseJointMap(const std::string& path) {
   MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, size_t(1) << 20));
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    int line = 1, col = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i)
-      text[i] == '\n' ? (++line, col = 1) : ++col;
-    return makeError(path, line, col, "this joint map is not valid JSON", e.what());
-  }
+  MOCAST_ASSIGN_OR_RETURN(auto doc, parseJsonText(path, text, "this joint map",
+                                                  "see configs/jointmaps/*.json for the layout"));
   JointMap m;
   m.path = path;
   m.name = std::filesystem::path(path).stem().string();

@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include "base/file_io.h"
+#include "base/json_text.h"
 #include "render/gl_check.h"
 #include "viewer/commands.h"
 #include "viewer/comparison.h"
@@ -30,8 +31,8 @@ std::string stepsHint() {
 
 Result<std::unique_ptr<ViewerScript>> ViewerScript::load(const std::string& path) {
   MOCAST_ASSIGN_OR_RETURN(auto text, readWholeFile(path, 1 << 20));
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !(j.is_array() || (j.is_object() && j.contains("steps"))))
+  MOCAST_ASSIGN_OR_RETURN(auto j, parseJsonText(path, text, "the viewer script", stepsHint()));
+  if (!(j.is_array() || (j.is_object() && j.contains("steps"))))
     return makeError(path, 0, 0, "a viewer script is a JSON list of steps (or {\"steps\": [...]})",
                      stepsHint());
   auto s = std::make_unique<ViewerScript>();

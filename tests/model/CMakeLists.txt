@@ -16,6 +16,7 @@ add_executable(test_model_core
   test_precision.cpp
   test_protocol.cpp
   test_sha256.cpp
+  test_train_config_errors.cpp
 )
 target_link_libraries(test_model_core PRIVATE mocast_model_core GTest::gtest_main)
 mocast_test_target(test_model_core)
