@@ -21,14 +21,6 @@ namespace {
 constexpr double kZeroBoneMm = 1.0;
 
 // Line and column of the first occurrence of `"key"` in `text`, for error messages.
-std::pair<int, int> locate(const std::string& text, const std::string& key) {
-  size_t at = text.find('"' + key + '"');
-  if (at == std::string::npos) return {0, 0};
-  int line = 1, col = 1;
-  for (size_t i = 0; i < at; ++i) text[i] == '\n' ? (++line, col = 1) : ++col;
-  return {line, col};
-}
-
 Result<std::vector<std::string>> nameList(const nlohmann::json& v, const std::string& path,
                                           const std::string& text, const std::string& key) {
   std::vector<std::string> out;
@@ -38,8 +30,9 @@ Result<std::vector<std::string>> nameList(const nlohmann::json& v, const std::st
     for (const auto& e : v)
       if (e.is_string()) out.push_back(e.get<std::string>());
   if (out.empty() || out.size() != (v.is_array() ? v.size() : 1)) {
-    auto [line, col] = locate(text, key);
-    return makeError(path, line, col, "target '" + key + "' needs a joint name or a list of names",
+    const TextPlace at = placeOfKey(text, key);
+    return makeError(path, at.line, at.col,
+                     "target '" + key + "' needs a joint name or a list of names",
                      "e.g. \"" + key + "\": [\"LeftUpLeg\", \"lhip\"]");
   }
   return out;
@@ -114,8 +107,8 @@ Result<JointMap> parseJointMap(const std::string& path) {
   m.skeleton = doc.value("skeleton", "");
   auto set = findJointSet(m.jointSet);
   if (!set) {
-    auto [line, col] = locate(text, "joint_set");
-    return makeError(path, line, col, "unknown joint set '" + m.jointSet + "'",
+    const TextPlace at = placeOfKey(text, "joint_set");
+    return makeError(path, at.line, at.col, "unknown joint set '" + m.jointSet + "'",
                      "use one of h36m-22, cmu-25");
   }
   for (const auto& [key, value] : doc["targets"].items()) {
@@ -123,15 +116,16 @@ Result<JointMap> parseJointMap(const std::string& path) {
     t.targetName = key;
     t.datasetJoint = findDatasetJoint(*set, key);
     if (t.datasetJoint < 0) {
-      auto [line, col] = locate(text, key);
-      return makeError(path, line, col, "'" + key + "' is not a joint of " + m.jointSet,
+      const TextPlace at = placeOfKey(text, key);
+      return makeError(path, at.line, at.col, "'" + key + "' is not a joint of " + m.jointSet,
                        "targets are dataset joint names, e.g. LeftUpLeg, Head_Site");
     }
     if (value.is_object()) {
       if (!value.contains("from") || !value.contains("to") || !value.contains("t") ||
           !value["t"].is_number()) {
-        auto [line, col] = locate(text, key);
-        return makeError(path, line, col, "target '" + key + "' along a bone needs from, to and t",
+        const TextPlace at = placeOfKey(text, key);
+        return makeError(path, at.line, at.col,
+                         "target '" + key + "' along a bone needs from, to and t",
                          "e.g. {\"from\": \"Foot_L\", \"to\": \"Toes_L\", \"t\": 1.5}");
       }
       MOCAST_ASSIGN_OR_RETURN(auto from, nameList(value["from"], path, text, key));
