@@ -21,8 +21,8 @@ TextPlace placeOfKey(std::string_view text, std::string_view key) {
   for (size_t at = text.find(quoted); at != std::string_view::npos;
        at = text.find(quoted, at + 1)) {
     size_t next = at + quoted.size();
-    while (next < text.size() && (text[next] == ' ' || text[next] == '\t' || text[next] == '\r' ||
-                                  text[next] == '\n'))
+    while (next < text.size() &&
+           (text[next] == ' ' || text[next] == '\t' || text[next] == '\r' || text[next] == '\n'))
       ++next;
     if (next < text.size() && text[next] == ':') return placeOfByte(text, at);
   }

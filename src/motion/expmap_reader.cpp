@@ -52,8 +52,8 @@ class ExpmapParser {
     MOCAST_TRY(settleFormat());
     startClip();
     int rows = 0;
-    for (bool more = true; more;) {
-      MOCAST_ASSIGN_OR_RETURN(more, readRow());
+    for (;;) {
+      MOCAST_ASSIGN_OR_RETURN(bool more, readRow());
       if (!more) break;
       if (rows == std::numeric_limits<int>::max())
         return sc_.error("more than 2147483647 rows", "split the clip into smaller files");

@@ -127,7 +127,7 @@ void Session::computeMappedBatch(size_t track, const std::vector<int>& starts, b
     p.predictNodes(in.data(), int(starts.size()), out.data());
   }
   std::vector<std::shared_ptr<const Forecast>> made;
-  const size_t perWindow = out.size() / std::max<size_t>(starts.size(), 1);
+  const size_t perWindow = size_t(windows.outputValues(1));
   for (size_t b = 0; b < starts.size(); ++b)
     made.push_back(windows.forecast(starts[b], out.data() + b * perWindow, last[b]));
   store(track, starts, made, keep);

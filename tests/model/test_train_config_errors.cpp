@@ -25,7 +25,8 @@ std::string writeConfig(const std::string& name, const std::string& text) {
 
 TEST(TrainConfigErrors, ASyntaxErrorIsReportedAtItsLineAndColumn) {
   // Line 3, column 11 is the 'l' of the unquoted ltd.
-  const std::string path = writeConfig("syntax.json", "{\n  \"name\": \"x\",\n  \"arch\": ltd\n}\n");
+  const std::string path =
+      writeConfig("syntax.json", "{\n  \"name\": \"x\",\n  \"arch\": ltd\n}\n");
   auto config = mocast::model::readTrainConfig(path);
   ASSERT_FALSE(config.ok());
   EXPECT_EQ(config.error().line, 3);
