@@ -437,7 +437,9 @@ CommandRun setupEvalCommand(CLI::App* cmd) {
   cmd->add_flag("--list-windows", o->listWindows, "print the test windows instead of evaluating");
   cmd->add_option("--input-n", o->inputN,
                   "observed frames, for --list-windows without a checkpoint (default 10)");
-  cmd->add_option("--threads", o->threads, "LibTorch threads");
+  cmd->add_option("--threads", o->threads,
+                  "LibTorch threads; with --clips, clips scored side by side (default: one per "
+                  "core), one thread each");
   addPrecisionOption(cmd, o->precision);
   return [o, clips] {
     if (!clips->clips.empty()) {

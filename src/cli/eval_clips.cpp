@@ -5,8 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +47,49 @@ Result<std::vector<std::string>> listClips(const std::vector<std::string>& args)
     out.insert(out.end(), inside.begin(), inside.end());
   }
   return out;
+}
+
+// Runs `work` on every clip with `workers` threads side by side (the clips are independent: each
+// call opens its own models), and hands each result to `ready` in the clips' order as soon as it
+// and those before it are done, so that the output streams as it did one clip at a time. The
+// first error in that order stops the run and is returned.
+template <class T>
+Status forEachClip(const std::vector<std::string>& clips, int workers,
+                   const std::function<Result<T>(const std::string&)>& work,
+                   const std::function<void(T&)>& ready) {
+  std::vector<std::optional<Result<T>>> results(clips.size());
+  std::mutex lock;
+  size_t next = 0, handed = 0;
+  bool failed = false;
+  auto handOn = [&] {  // under `lock`
+    for (; handed < results.size() && results[handed]; ++handed) {
+      if (!results[handed]->ok()) {
+        failed = true;
+        return;
+      }
+      ready(results[handed]->value());
+    }
+  };
+  auto run = [&] {
+    for (;;) {
+      size_t i = 0;
+      {
+        std::lock_guard<std::mutex> guard(lock);
+        if (failed || next >= clips.size()) return;
+        i = next++;
+      }
+      Result<T> r = work(clips[i]);
+      std::lock_guard<std::mutex> guard(lock);
+      results[i] = std::move(r);
+      handOn();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < std::min<int>(workers, int(clips.size())); ++w) pool.emplace_back(run);
+  run();
+  for (std::thread& t : pool) t.join();
+  if (failed) return results[handed]->error();
+  return okStatus();
 }
 
 nlohmann::json scoreJson(const ClipScore& s) {
@@ -197,16 +244,23 @@ void printSummary(const std::vector<ClipScore>& scores) {
   }
 }
 
+// Clips scored side by side: --threads of them (default: one per core), each model on one thread.
+int clipWorkers(const EvalClipsOptions& o) {
+  return o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()));
+}
+
 int runPicked(const EvalClipsOptions& o, const std::vector<std::string>& clips,
               const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
   nlohmann::json out = nlohmann::json::array();
   std::vector<PickedScore> picks;
-  for (const std::string& clip : clips) {
-    auto p = pickAndScore(clip, checkpoints, options);
-    if (!p) return reportError(p.error());
-    o.json ? out.push_back(pickedJson(*p)) : printPicked(*p);
-    picks.push_back(std::move(*p));
-  }
+  Status done = forEachClip<PickedScore>(
+      clips, clipWorkers(o),
+      [&](const std::string& clip) { return pickAndScore(clip, checkpoints, options); },
+      [&](PickedScore& p) {
+        o.json ? out.push_back(pickedJson(p)) : printPicked(p);
+        picks.push_back(std::move(p));
+      });
+  if (!done.ok()) return reportError(done.error());
   if (o.json)
     std::cout << nlohmann::json{{"picked", out}}.dump(1) << "\n";
   else
@@ -218,12 +272,14 @@ int runScored(const EvalClipsOptions& o, const std::vector<std::string>& clips,
               const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
   nlohmann::json out = nlohmann::json::array();
   std::vector<ClipScore> scores;
-  for (const std::string& clip : clips) {
-    auto s = scoreClip(clip, checkpoints, options);
-    if (!s) return reportError(s.error());
-    o.json ? out.push_back(scoreJson(*s)) : printScore(*s);
-    scores.push_back(std::move(*s));
-  }
+  Status done = forEachClip<ClipScore>(
+      clips, clipWorkers(o),
+      [&](const std::string& clip) { return scoreClip(clip, checkpoints, options); },
+      [&](ClipScore& s) {
+        o.json ? out.push_back(scoreJson(s)) : printScore(s);
+        scores.push_back(std::move(s));
+      });
+  if (!done.ok()) return reportError(done.error());
   if (o.json)
     std::cout << nlohmann::json{{"clips", out}}.dump(1) << "\n";
   else
@@ -247,10 +303,10 @@ int runEvalClips(const EvalClipsOptions& o) {
   options.precision = o.precision;
   const std::vector<std::string> checkpoints =
       o.checkpoints.empty() ? committedCheckpoints() : o.checkpoints;
-  if (o.threads > 0 && !checkpoints.empty()) {
+  if (!checkpoints.empty()) {
     auto api = modelApi();
     if (!api) return reportError(api.error());
-    (*api)->setThreads(o.threads);
+    (*api)->setThreads(1);  // the clips run side by side instead (clipWorkers)
   }
   return o.pick ? runPicked(o, *clips, checkpoints, options)
                 : runScored(o, *clips, checkpoints, options);

@@ -445,6 +445,23 @@ TEST(CliJointMaps, PredictOnABvhClip) {
   EXPECT_GT(e[e.size() - 1].get<double>(), 10.0);  // a walking figure moves within the horizon
 }
 
+// eval --clips scores clips side by side, one per thread: the scores and their order are those
+// of one clip at a time.
+TEST(CliEvalClips, ClipsScoredSideBySideGiveTheScoresOfOneAtATimeInTheirOrder) {
+  const std::vector<std::string> clips = {data("bvh/bandai1_dash_active_001.bvh"),
+                                          data("bvh/cmu_02_03_run_jog_daz165.bvh"),
+                                          data("bvh/bandai-dataset-1/dataset-1_bow_old_001.bvh")};
+  const std::string checkpoint =
+      envOr("MOCAST_HOME", sourceDir()) + "/assets/checkpoints/ltd-h36m-3d-10-10";
+  std::string args = "eval --json --checkpoint " + q(checkpoint) + " --clips";
+  for (const std::string& c : clips) args += " " + q(c);
+  json alone = parseJson(mocast(args + " --threads 1"));
+  json together = parseJson(mocast(args + " --threads 3"));
+  ASSERT_EQ(alone["clips"].size(), clips.size());
+  for (size_t i = 0; i < clips.size(); ++i) EXPECT_EQ(together["clips"][i]["clip"], clips[i]);
+  EXPECT_EQ(alone, together);
+}
+
 }  // namespace mapped
 
 }  // namespace
