@@ -249,41 +249,31 @@ int clipWorkers(const EvalClipsOptions& o) {
   return o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()));
 }
 
-int runPicked(const EvalClipsOptions& o, const std::vector<std::string>& clips,
-              const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
-  nlohmann::json out = nlohmann::json::array();
-  std::vector<PickedScore> picks;
-  Status done = forEachClip<PickedScore>(
-      clips, clipWorkers(o),
-      [&](const std::string& clip) { return pickAndScore(clip, checkpoints, options); },
-      [&](PickedScore& p) {
-        o.json ? out.push_back(pickedJson(p)) : printPicked(p);
-        picks.push_back(std::move(p));
-      });
-  if (!done.ok()) return reportError(done.error());
-  if (o.json)
-    std::cout << nlohmann::json{{"picked", out}}.dump(1) << "\n";
-  else
-    printPickedSummary(picks);
-  return 0;
-}
+// How one kind of result is shown: per clip as JSON or a line of text, and over all the clips.
+template <class T>
+struct ClipReport {
+  const char* jsonKey;  // the JSON list's name
+  nlohmann::json (*toJson)(const T&);
+  void (*print)(const T&);
+  void (*summarize)(const std::vector<T>&);
+};
 
-int runScored(const EvalClipsOptions& o, const std::vector<std::string>& clips,
-              const std::vector<std::string>& checkpoints, const ClipBenchmarkOptions& options) {
+// `work` on every clip, each result shown as it comes, then the summary (or the JSON list).
+template <class T>
+int runClips(const EvalClipsOptions& o, const std::vector<std::string>& clips,
+             const std::function<Result<T>(const std::string&)>& work,
+             const ClipReport<T>& report) {
   nlohmann::json out = nlohmann::json::array();
-  std::vector<ClipScore> scores;
-  Status done = forEachClip<ClipScore>(
-      clips, clipWorkers(o),
-      [&](const std::string& clip) { return scoreClip(clip, checkpoints, options); },
-      [&](ClipScore& s) {
-        o.json ? out.push_back(scoreJson(s)) : printScore(s);
-        scores.push_back(std::move(s));
-      });
+  std::vector<T> results;
+  Status done = forEachClip<T>(clips, clipWorkers(o), work, [&](T& r) {
+    o.json ? out.push_back(report.toJson(r)) : report.print(r);
+    results.push_back(std::move(r));
+  });
   if (!done.ok()) return reportError(done.error());
   if (o.json)
-    std::cout << nlohmann::json{{"clips", out}}.dump(1) << "\n";
+    std::cout << nlohmann::json{{report.jsonKey, out}}.dump(1) << "\n";
   else
-    printSummary(scores);
+    report.summarize(results);
   return 0;
 }
 
@@ -308,8 +298,13 @@ int runEvalClips(const EvalClipsOptions& o) {
     if (!api) return reportError(api.error());
     (*api)->setThreads(1);  // the clips run side by side instead (clipWorkers)
   }
-  return o.pick ? runPicked(o, *clips, checkpoints, options)
-                : runScored(o, *clips, checkpoints, options);
+  if (o.pick)
+    return runClips<PickedScore>(
+        o, *clips, [&](const std::string& c) { return pickAndScore(c, checkpoints, options); },
+        {"picked", pickedJson, printPicked, printPickedSummary});
+  return runClips<ClipScore>(
+      o, *clips, [&](const std::string& c) { return scoreClip(c, checkpoints, options); },
+      {"clips", scoreJson, printScore, printSummary});
 }
 
 }  // namespace mocast::app
