@@ -53,6 +53,9 @@ def summary(all_picked):
             "constant_velocity_mm": mean("constant_velocity_mm"),
             "better_baseline_per_clip_mm": sum(better) / max(n, 1),
             "beats_both": sum(p["beats_both"] for p in picked),
+            # The picked models without their blend with the baselines (docs/viewer.md §3.8).
+            "model_alone_mm": mean("model_alone_mm"),
+            "model_alone_beats_both": sum(p["model_alone_beats_both"] for p in picked),
             "improvement_on_better_mean_baseline": 1 - mean("mean_mm") / min(
                 mean("zero_velocity_mm"), mean("constant_velocity_mm"))}
 
@@ -73,13 +76,14 @@ def main():
     with open(a.out + ".tmp", "w") as f:
         json.dump(report, f, indent=1)
     os.replace(a.out + ".tmp", a.out)
-    print("| clips | scored (skipped) | picked | zero-velocity | constant velocity | pick beats both "
-          "| better than the better baseline's mean |")
-    print("|---|---|---|---|---|---|---|")
+    print("| clips | scored (skipped) | picked | the model alone | zero-velocity | constant velocity "
+          "| pick beats both (alone) | better than the better baseline's mean |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, t in list(per_folder.items()) + [("all", s)]:
         print(f"| {name} | {t['clips']} ({t['skipped']}) | {t['picked_mm']:.1f} mm | "
+              f"{t['model_alone_mm']:.1f} mm | "
               f"{t['zero_velocity_mm']:.1f} mm | {t['constant_velocity_mm']:.1f} mm | "
-              f"{t['beats_both']} of {t['clips']} | "
+              f"{t['beats_both']} of {t['clips']} ({t['model_alone_beats_both']}) | "
               f"{100 * t['improvement_on_better_mean_baseline']:.1f}% |")
     failing = [p for p in picked if "skipped" not in p and not p["beats_both"]]
     for p in failing:

@@ -16,6 +16,7 @@
 
 #include "base/file_io.h"
 #include "base/heap_policy.h"
+#include "cli/blend_option.h"
 #include "cli/command_table.h"
 #include "cli/eval_clips.h"
 #include "cli/precision_option.h"
@@ -429,6 +430,7 @@ CommandRun setupEvalCommand(CLI::App* cmd) {
   cmd->add_flag("--pick", clips->pick,
                 "with --clips: per clip, the model mocast picks on its first half, scored on its "
                 "second half");
+  addBlendOption(cmd, clips->blend);
   clips->clipOptions.addTo(cmd, true);
   cmd->add_option("--protocol", o->protocol,
                   "ltd8 (LearnTrajDep, 8 windows per action) or hri256 (HisRepItself, 256)");

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/blend_option.h"
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
 #include "cli/positions_json.h"
@@ -33,6 +34,8 @@ struct PredictOptions {
   bool json = false;
   model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
+  bool blend = true;  // a picked model is blended with the baselines (--no-blend)
+  std::optional<model::BlendWeights> blendWeights;  // the pick's blend, set by the picker
 };
 
 // The ground truth of the frames `f` predicts.
@@ -57,6 +60,7 @@ Status openPredictSession(const PredictOptions& o, Session& session) {
   const std::string source = o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint;
   MOCAST_ASSIGN_OR_RETURN(auto predictor, openPredictor(source, datasetHint(session.clip().format),
                                                         nullptr, o.precision));
+  if (o.blendWeights) predictor = model::makeBlended(std::move(predictor), *o.blendWeights);
   MOCAST_TRY(session.addTrack(std::move(predictor), source));
   if (o.start >= 0 && o.start <= session.lastStart()) return okStatus();
   const bool bvh = session.mapped() != nullptr;
@@ -121,9 +125,11 @@ Result<ModelChoice> pickForPredict(PredictOptions& o) {
   MOCAST_ASSIGN_OR_RETURN(options.load, o.clipOptions.toLoadOptions());
   MOCAST_ASSIGN_OR_RETURN(options.mapping, o.clipOptions.toMappingOptions());
   options.precision = o.precision;
+  options.blend = o.blend;
   MOCAST_ASSIGN_OR_RETURN(ModelChoice choice,
                           pickModel(o.clip, committedCheckpoints(), o.start, options));
   o.checkpoint = choice.checkpoint;
+  o.blendWeights = choice.blend;
   return choice;
 }
 
@@ -149,7 +155,11 @@ int runPredict(PredictOptions& o) {
                 {"resampling", fit.resampling}, {"covered", fit.covered},
                 {"required", fit.required},     {"synthesized", fit.synthesized},
                 {"warnings", fit.warnings}};
-    if (picked) j["picked"] = {{"checkpoint", picked->checkpoint}, {"why", picked->why}};
+    if (picked)
+      j["picked"] = {
+          {"checkpoint", picked->checkpoint},
+          {"why", picked->why},
+          {"blend", picked->blend ? nlohmann::json(picked->blend->describe()) : nullptr}};
     std::cout << j.dump() << "\n";
   } else {
     printPredictText(o, session, *f);
@@ -174,6 +184,7 @@ CommandRun setupPredictCommand(CLI::App* cmd) {
   cmd->add_flag("--json", o->json,
                 "print {start, joint_names, predicted_mm, ground_truth_mm, mpjpe_mm}");
   addPrecisionOption(cmd, o->precision);
+  addBlendOption(cmd, o->blend);
   o->clipOptions.addTo(cmd, true);
   return [o] { return runPredict(*o); };
 }

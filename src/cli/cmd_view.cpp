@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/blend_option.h"
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
 #include "render/window_context.h"
@@ -97,6 +98,7 @@ CommandRun setupViewCommand(CLI::App* cmd) {
   cmd->add_flag(
       "--no-pick", [o](std::int64_t) { o->viewer.pick = false; },
       "open a clip given alone without picking a model for it");
+  addBlendOption(cmd, o->viewer.blend);
   cmd->add_option("--offscreen-out", o->offscreenOut,
                   "where the no-display demo writes its images (default mocast-demo)");
   cmd->preparse_callback([o](size_t) { o->settings.load(); });

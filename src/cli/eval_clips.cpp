@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -16,9 +17,11 @@
 
 #include "base/heap_policy.h"
 #include "base/user_error.h"
+#include "motion/load.h"
 #include "session/clip_benchmark.h"
 #include "session/model_picker.h"
 #include "session/model_plugin.h"
+#include "session/predictors.h"
 
 namespace mocast::app {
 
@@ -124,9 +127,34 @@ nlohmann::json scoreJson(const ClipScore& s) {
 struct PickedScore {
   std::string clip;
   ModelChoice choice;
-  ClipScore score;  // the picked model, then its joint set's baselines
+  // The pick as shown (blended with the baselines where the choice says so), then, when blended,
+  // the model alone, then its joint set's baselines.
+  ClipScore score;
   std::string skipped;
+
+  const ClipModelScore& shown() const { return score.models.front(); }
+  // The model's own forecasts: the second row when the first is the blend.
+  const ClipModelScore& alone() const { return score.models[choice.blend ? 1 : 0]; }
 };
+
+// The choice as shown, and its model alone too when that is blended: both on one session's windows.
+Result<std::vector<SharedModel>> pickedModels(const std::string& clip, const ModelChoice& choice,
+                                              const ClipBenchmarkOptions& options) {
+  MOCAST_ASSIGN_OR_RETURN(motion::Clip c, motion::loadClip(clip, options.load));
+  const model::Dataset hint = datasetHint(c.format);
+  std::vector<SharedModel> out;
+  auto add = [&](std::unique_ptr<model::Predictor> p) {
+    out.push_back(SharedModel{choice.checkpoint, std::move(p), std::make_shared<std::mutex>()});
+  };
+  MOCAST_ASSIGN_OR_RETURN(auto shown, openChoice(choice, hint, options.precision));
+  add(std::move(shown));
+  if (choice.blend) {
+    MOCAST_ASSIGN_OR_RETURN(auto alone,
+                            openPredictor(choice.checkpoint, hint, nullptr, options.precision));
+    add(std::move(alone));
+  }
+  return out;
+}
 
 Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std::string>& all,
                                  const ClipBenchmarkOptions& options) {
@@ -142,23 +170,28 @@ Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std:
   picked.choice = *judged.choice;
   ClipBenchmarkOptions later = options;
   later.firstFrame = judged.before;  // the first half's end
-  MOCAST_ASSIGN_OR_RETURN(picked.score, scoreClip(clip, {picked.choice.checkpoint}, later));
+  MOCAST_ASSIGN_OR_RETURN(std::vector<SharedModel> models,
+                          pickedModels(clip, picked.choice, options));
+  MOCAST_ASSIGN_OR_RETURN(picked.score, scoreClip(clip, models, later));
   picked.skipped = picked.score.skipped;
   return picked;
 }
 
 nlohmann::json pickedJson(const PickedScore& p) {
   if (!p.skipped.empty()) return {{"clip", p.clip}, {"skipped", p.skipped}};
-  const ClipModelScore& m = p.score.models.front();
+  const ClipModelScore& m = p.shown();
   return {{"clip", p.clip},
           {"picked", m.model},
           {"why", p.choice.why},
+          {"blend", p.choice.blend ? nlohmann::json(p.choice.blend->describe()) : nullptr},
           {"windows", p.score.windows},
           {"horizon_ms", p.score.horizonMs},
           {"mean_mm", m.meanMm},
+          {"model_alone_mm", p.alone().meanMm},
           {"zero_velocity_mm", m.zeroVelocityMm},
           {"constant_velocity_mm", m.constantVelocityMm},
-          {"beats_both", m.beatsBaselines()}};
+          {"beats_both", m.beatsBaselines()},
+          {"model_alone_beats_both", p.alone().beatsBaselines()}};
 }
 
 void printPicked(const PickedScore& p) {
@@ -166,28 +199,30 @@ void printPicked(const PickedScore& p) {
     std::printf("%-60s skipped: %s\n", p.clip.c_str(), p.skipped.c_str());
     return;
   }
-  const ClipModelScore& m = p.score.models.front();
-  std::printf("%-60s %-22s %7.1f mm  zero-vel %7.1f  const-vel %7.1f%s\n", p.clip.c_str(),
-              m.model.c_str(), m.meanMm, m.zeroVelocityMm, m.constantVelocityMm,
-              m.beatsBaselines() ? "" : "  (no better than a baseline)");
+  const ClipModelScore& m = p.shown();
+  std::printf("%-60s %-22s %7.1f mm  alone %7.1f  zero-vel %7.1f  const-vel %7.1f%s\n",
+              p.clip.c_str(), m.model.c_str(), m.meanMm, p.alone().meanMm, m.zeroVelocityMm,
+              m.constantVelocityMm, m.beatsBaselines() ? "" : "  (no better than a baseline)");
 }
 
 // The picked models' mean over the clips scored against the baselines'.
 void printPickedSummary(const std::vector<PickedScore>& picks) {
-  double model = 0.0, zero = 0.0, constant = 0.0;
-  int beats = 0, scored = 0;
+  double model = 0.0, alone = 0.0, zero = 0.0, constant = 0.0;
+  int beats = 0, aloneBeats = 0, scored = 0;
   for (const PickedScore& p : picks) {
     if (!p.skipped.empty()) continue;
-    const ClipModelScore& m = p.score.models.front();
-    model += m.meanMm, zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
-    beats += m.beatsBaselines(), ++scored;
+    const ClipModelScore& m = p.shown();
+    model += m.meanMm, alone += p.alone().meanMm;
+    zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
+    beats += m.beatsBaselines(), aloneBeats += p.alone().beatsBaselines(), ++scored;
   }
   const double n = std::max(1, scored);
   std::printf(
       "\nover %d clips (picked on each clip's first half, scored on its second; %zu skipped): "
-      "picked %.1f mm, zero-velocity %.1f mm, constant velocity %.1f mm; the pick beats both "
-      "baselines on %d clips\n",
-      scored, picks.size() - size_t(scored), model / n, zero / n, constant / n, beats);
+      "picked %.1f mm (the models alone %.1f), zero-velocity %.1f mm, constant velocity %.1f mm; "
+      "the pick beats both baselines on %d clips (the models alone on %d)\n",
+      scored, picks.size() - size_t(scored), model / n, alone / n, zero / n, constant / n, beats,
+      aloneBeats);
 }
 
 void printScore(const ClipScore& s) {
@@ -291,6 +326,7 @@ int runEvalClips(const EvalClipsOptions& o) {
   options.load = *load;
   options.mapping = *mapping;
   options.precision = o.precision;
+  options.blend = o.blend;
   const std::vector<std::string> checkpoints =
       o.checkpoints.empty() ? committedCheckpoints() : o.checkpoints;
   if (!checkpoints.empty()) {

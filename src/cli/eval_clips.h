@@ -17,7 +17,8 @@ struct EvalClipsOptions {
   // Per clip, the model mocast picks on its first half (session/model_picker.h), scored on its
   // second half beside the baselines: how the picker fares on clips it has not judged on.
   bool pick = false;
-  int threads = 0;  // clips scored side by side, one LibTorch thread each; 0: one per core
+  bool blend = true;  // the pick is blended with the baselines (--no-blend)
+  int threads = 0;    // clips scored side by side, one LibTorch thread each; 0: one per core
   model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
 };

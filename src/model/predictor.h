@@ -24,6 +24,8 @@ struct PredictorInfo {
   int frameStep = motion::kDatasetFrameStep;
   std::string checkpoint;                    // folder it was loaded from ("" for built-ins)
   Precision precision = Precision::Float32;  // resolved (never Auto)
+  // How its forecasts are mixed with the baselines (model/blended_predictor.h); "" when not.
+  std::string blend;
 
   // The true rate of the model's frames: a clip from elsewhere is resampled to it.
   double framesHz() const { return motion::trainingFramesHz(jointSet, frameStep); }

@@ -4,6 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mocast_session STATIC
   clip_check.cpp
+  blend_fit.cpp
   clip_benchmark.cpp
   demo.cpp
   joint_maps.cpp

@@ -62,6 +62,8 @@ struct ClipBenchmarkOptions {
   motion::LoadOptions load;
   motion::MappingOptions mapping;
   model::Precision precision = model::Precision::Float32;
+  // The picker blends its choice with the baselines, fit on the same past (session/blend_fit.h).
+  bool blend = true;
 };
 
 // Scores `checkpoints` (folders; built-in baselines are always added) on the clip at `path`.

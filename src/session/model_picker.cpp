@@ -9,6 +9,8 @@
 #include "model/checkpoint_meta.h"
 #include "motion/joint_set.h"
 #include "motion/load.h"
+#include "session/blend_fit.h"
+#include "session/predictors.h"
 
 namespace mocast::app {
 
@@ -52,7 +54,7 @@ Result<ModelChoice> byRate(const std::string& path, const ClipScore& s) {
                 "the clip has too little past to judge the models on; %s's frames (%g Hz) are "
                 "nearest its %g Hz",
                 best->model.c_str(), best->fit.modelFps, best->fit.clipFps);
-  return ModelChoice{best->source, best->model, why};
+  return ModelChoice{best->source, best->model, why, std::nullopt};
 }
 
 // The candidates a clip can be fed to: any for a BVH clip (through a joint map), those of its own
@@ -97,7 +99,7 @@ std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before, size_t
   if (best->meanMm >= baseline)
     why += "; no committed model beats that baseline on this clip, so trust its forecasts less";
   for (const std::string& w : best->fit.warnings) why += "; " + w;
-  return ModelChoice{best->source, best->model, why};
+  return ModelChoice{best->source, best->model, why, std::nullopt};
 }
 
 // Each candidate scored on its own, so at its own horizon beside the baselines at that horizon:
@@ -137,6 +139,11 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
     judged.choice = bestOnPast(judged.past, past.endFrame, candidates.size());
     if (!judged.choice) judged.leftOut = everyoneLeftOut(judged.past);
   }
+  if (judged.choice && options.blend) {
+    MOCAST_ASSIGN_OR_RETURN(judged.choice->blend, fitBlend(path, judged.choice->checkpoint, past));
+    judged.choice->why += "; blended with the baselines by weights fit on the same past (" +
+                          judged.choice->blend->describe() + ")";
+  }
   return judged;
 }
 
@@ -154,6 +161,15 @@ Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::st
     return makeError(path, 0, 0, whole.skipped + " by any committed model",
                      "forecast a longer clip");
   return byRate(path, whole);
+}
+
+Result<std::unique_ptr<model::Predictor>> openChoice(const ModelChoice& choice,
+                                                     model::Dataset datasetHint,
+                                                     model::Precision precision) {
+  MOCAST_ASSIGN_OR_RETURN(auto model,
+                          openPredictor(choice.checkpoint, datasetHint, nullptr, precision));
+  if (!choice.blend) return model;
+  return model::makeBlended(std::shared_ptr<model::Predictor>(std::move(model)), *choice.blend);
 }
 
 }  // namespace mocast::app

@@ -5,11 +5,15 @@
 // training rate is nearest the clip's. The choice says why (docs/viewer.md §3.7).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "base/result.h"
+#include "model/blended_predictor.h"
+#include "model/dataset.h"
+#include "model/predictor.h"
 #include "session/clip_benchmark.h"
 
 namespace mocast::app {
@@ -18,7 +22,15 @@ struct ModelChoice {
   std::string checkpoint;  // the folder
   std::string name;
   std::string why;  // one sentence for the user
+  // Its blend with the baselines, fit on the past it was judged on; none when not asked for
+  // (options.blend) or when it was chosen by rate.
+  std::optional<model::BlendWeights> blend;
 };
+
+// The choice's model, blended with the baselines when the choice says so.
+Result<std::unique_ptr<model::Predictor>> openChoice(const ModelChoice& choice,
+                                                     model::Dataset datasetHint,
+                                                     model::Precision precision);
 
 // The candidates scored on the frames before `before` (a clip frame; -1: the first half of the
 // clip), and the choice, or none where that past has too few windows to judge on.

@@ -370,6 +370,9 @@ struct ViewerPanels {
             m.fit.modelFps, m.fit.clipFps, m.fit.resampling, m.fit.covered, m.fit.required,
             m.fit.synthesized);
       for (const std::string& w : m.fit.warnings) warningText(w);
+      if (const std::string& blend = t.predictor->info().blend; !blend.empty())
+        ImGui::TextWrapped("blended with the baselines by weights fit on the clip's first half: %s",
+                           blend.c_str());
       if (!m.skipped.empty()) {
         ImGui::TextWrapped("not scored against the baselines: %s", m.skipped.c_str());
       } else if (std::string w = baselineWarning(score, m); !w.empty()) {

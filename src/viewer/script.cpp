@@ -72,6 +72,12 @@ std::vector<std::string> trackSources(const Viewer& v) {
   for (const Track& t : v.session().tracks()) out.push_back(t.source);
   return out;
 }
+// Each track's blend with the baselines (docs/viewer.md §3.8): "" where it shows the model alone.
+std::vector<std::string> trackBlends(const Viewer& v) {
+  std::vector<std::string> out;
+  for (const Track& t : v.session().tracks()) out.push_back(t.predictor->info().blend);
+  return out;
+}
 
 // The Export dialog's form from a script step; "" or what is wrong with the step.
 std::string fillExportForm(Viewer& viewer, const nlohmann::json& j) {
@@ -389,6 +395,7 @@ int ViewerScript::report(Viewer& viewer, const std::string& path) {
         {"heat", viewer.settings().heat},
         {"tracks", viewer.session().tracks().size()},
         {"track_sources", trackSources(viewer)},
+        {"track_blends", trackBlends(viewer)},
         {"picked", viewer.state().picked},
         {"clip_check", clipCheckJson(viewer)},
         {"prediction_start", viewer.session().hasClip() ? viewer.session().predictionStart() : -1},

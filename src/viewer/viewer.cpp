@@ -175,6 +175,7 @@ void Viewer::pickModelForClip() {
   o.load = loadOptionsFor(session_.clip().path);
   o.mapping = options_.mapping;
   o.precision = options_.precision;
+  o.blend = options_.blend;
   const std::string clip = session_.clip().path;
   state_.status = "picking a model for " + clip;
   ++loading_;
@@ -183,6 +184,8 @@ void Viewer::pickModelForClip() {
     auto choice = pickModel(clip, committedCheckpoints(), -1, o);
     if (choice) {
       l = loadNow(choice->checkpoint);
+      if (l.predictor && choice->blend)
+        l.predictor = model::makeBlended(std::move(l.predictor), *choice->blend);
       l.picked = "picked " + choice->name + ": " + choice->why;
     } else {
       l.error = choice.error().format();

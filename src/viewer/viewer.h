@@ -42,6 +42,7 @@ struct ViewerOptions {
   bool hidden = false;             // no visible window (tests)
   bool noSave = false;             // do not write settings back
   bool pick = true;                // a clip given alone gets the committed model that fits it
+  bool blend = true;               // ... blended with the baselines (model/blended_predictor.h)
   motion::LoadOptions load;        // how clips are read (--units, --up, ...)
   motion::MappingOptions mapping;  // how BVH clips meet the models (--map, --no-bone-scale, ...)
   model::Precision precision = model::Precision::Auto;  // the GCNs' arithmetic (--precision)

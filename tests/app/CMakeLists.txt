@@ -60,3 +60,8 @@ if(MOCAST_WITH_TORCH)
   add_dependencies(test_scene_view mocast_model)
 endif()
 mocast_discover_tests(test_scene_view PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
+
+# The pick's blend with the baselines on a real S5 clip, through the plugin: no worse on its past
+# than the model or either baseline, and no worse than a brute-force search over its weights.
+mocast_plugin_test(app_baseline_blend test_baseline_blend.cpp LINK mocast_session TIMEOUT 300
+                   ENV ${MOCAST_TEST_ENV})

@@ -462,6 +462,25 @@ TEST(CliEvalClips, ClipsScoredSideBySideGiveTheScoresOfOneAtATimeInTheirOrder) {
   EXPECT_EQ(alone, together);
 }
 
+// --pick blends the pick with the baselines and says so; --no-blend shows the same model alone,
+// whose score is the blended report's model_alone_mm.
+TEST(CliEvalClips, ThePickIsBlendedWithTheBaselinesUnlessAskedNotTo) {
+  const std::string clip = q(data("bvh/bandai-dataset-1/dataset-1_guide_sad_001.bvh"));
+  json blended = parseJson(mocast("eval --json --pick --clips " + clip))["picked"][0];
+  json alone = parseJson(mocast("eval --json --pick --no-blend --clips " + clip))["picked"][0];
+  EXPECT_EQ(blended["picked"], alone["picked"]);
+  ASSERT_TRUE(blended["blend"].is_string()) << blended.dump();
+  EXPECT_NE(blended["why"].get<std::string>().find("blended with the baselines"), std::string::npos)
+      << blended["why"];
+  EXPECT_TRUE(alone["blend"].is_null()) << alone.dump();
+  EXPECT_EQ(alone["why"].get<std::string>().find("blended"), std::string::npos) << alone["why"];
+  EXPECT_DOUBLE_EQ(alone["mean_mm"].get<double>(), alone["model_alone_mm"].get<double>());
+  EXPECT_DOUBLE_EQ(blended["model_alone_mm"].get<double>(), alone["mean_mm"].get<double>());
+  EXPECT_NE(blended["mean_mm"].get<double>(), alone["mean_mm"].get<double>());
+  EXPECT_DOUBLE_EQ(blended["zero_velocity_mm"].get<double>(),
+                   alone["zero_velocity_mm"].get<double>());
+}
+
 }  // namespace mapped
 
 }  // namespace

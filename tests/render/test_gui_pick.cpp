@@ -1,7 +1,8 @@
 // Which model fits a clip, in the window under Xvfb. `mocast view CLIP` with no model named picks
 // the committed model that forecast the clip's first half best (the same choice as `mocast
 // predict` makes, computed here in process), shows it, and says why. A model that loses to a
-// baseline over the clip is flagged, with the numbers `mocast eval --clips` gives.
+// baseline over the clip is flagged, with the numbers `mocast eval --clips` gives. The pick is
+// shown blended with the baselines.
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -37,6 +38,11 @@ TEST(ViewerPick, AClipWithNoModelGetsThePickedModelAndTheReason) {
   const std::string picked = r["state"]["picked"];
   EXPECT_EQ(picked.rfind("picked " + expected->name + ": ", 0), 0u) << picked;
   EXPECT_NE(picked.find("windows of the clip before frame"), std::string::npos) << picked;
+  // The pick is shown blended with the baselines (docs/viewer.md §3.8), and says so.
+  EXPECT_NE(picked.find("blended with the baselines"), std::string::npos) << picked;
+  ASSERT_EQ(r["state"]["track_blends"].size(), 1u) << r.dump(1);
+  EXPECT_NE(r["state"]["track_blends"][0].get<std::string>().find("% the model"), std::string::npos)
+      << r["state"]["track_blends"];
 }
 
 // The CMU LearnTraj on a 25 Hz DAZ running clip: resampled 2.4x up, and far behind constant
