@@ -417,54 +417,20 @@ class BvhParser {
     const int channels = clip_.skeleton.channelCount;
     std::vector<float>& values = clip_.values;
     if (channels == 0) return parseEmptyRows();
-    // Trust the Frames: claim only as far as the bytes left could hold it (a "2 GB" claim must
-    // not allocate 2 GB).
-    double remaining = double(text_.size() - size_t(sc_.pos() - text_.data()));
-    double plausible = std::min(claimedFrames_, remaining / (2.0 * channels) + 1);
-    values.reserve(size_t(plausible) * channels);
-    adviseHugePages(values.data(), values.capacity() * sizeof(float));
-
+    reserveRows(channels);
     int rows = 0;
     for (;;) {
       sc_.skipWhitespace();
       if (sc_.atEnd()) break;
-      int rowLine = sc_.line();
-      size_t base = values.size();
+      const int rowLine = sc_.line();
+      const size_t base = values.size();
       values.resize(base + channels);
-      float* out = values.data() + base;
       int got = 0;
-      bool cutOff = false;  // the file ends inside a number ("0.5e"): a truncated last row
-      for (; got < channels; ++got) {
-        sc_.skipBlanks();
-        if (sc_.atEol()) break;
-        double v;
-        if (sc_.plainDecimal(v)) {
-          out[got] = static_cast<float>(v);
-          continue;
-        }
-        const char* valueAt = sc_.pos();
-        Status parsed = number(v, "the motion row");
-        if (!parsed.ok()) {
-          if ((cutOff = isCutOffNumberAtEnd(valueAt))) break;
-          return parsed.error();
-        }
-        out[got] = static_cast<float>(v);
-      }
-      if (cutOff) sc_.skipToEol();
+      MOCAST_TRY(readRow(values.data() + base, channels, got));
       if (got < channels) {
         values.resize(base);
-        int eolCol = sc_.col();
-        sc_.skipWhitespace();
-        if (sc_.atEnd()) {  // a cut-off last row: keep what came before
-          clip_.warnings.push_back({rowLine, "dropped the partial last row (" +
-                                                 std::to_string(got) + " of " +
-                                                 std::to_string(channels) + " values)"});
-          break;
-        }
-        return makeError(sc_.path(), rowLine, eolCol,
-                         "motion row has " + std::to_string(got) + " values, expected " +
-                             std::to_string(channels),
-                         "every row needs one value per declared channel; rows may not wrap");
+        MOCAST_ASSIGN_OR_RETURN(bool lastRow, shortRow(rowLine, got, channels));
+        if (lastRow) break;
       }
       sc_.skipBlanks();
       if (!sc_.atEol())
@@ -479,6 +445,55 @@ class BvhParser {
       clip_.warnings.push_back({0, "Frames: says " + std::to_string(int64_t(claimedFrames_)) +
                                        " but the file has " + std::to_string(rows) + " rows"});
     return okStatus();
+  }
+
+  // Trust the Frames: claim only as far as the bytes left could hold it (a "2 GB" claim must not
+  // allocate 2 GB).
+  void reserveRows(int channels) {
+    std::vector<float>& values = clip_.values;
+    double remaining = double(text_.size() - size_t(sc_.pos() - text_.data()));
+    double plausible = std::min(claimedFrames_, remaining / (2.0 * channels) + 1);
+    values.reserve(size_t(plausible) * channels);
+    adviseHugePages(values.data(), values.capacity() * sizeof(float));
+  }
+
+  // Up to `channels` values of the row into `out`; `got` says how many were there before the line
+  // ended. A file that ends inside a number ("0.5e") is a truncated last row: its line is skipped.
+  Status readRow(float* out, int channels, int& got) {
+    for (; got < channels; ++got) {
+      sc_.skipBlanks();
+      if (sc_.atEol()) return okStatus();
+      double v;
+      if (sc_.plainDecimal(v)) {
+        out[got] = static_cast<float>(v);
+        continue;
+      }
+      const char* valueAt = sc_.pos();
+      Status parsed = number(v, "the motion row");
+      if (!parsed.ok()) {
+        if (!isCutOffNumberAtEnd(valueAt)) return parsed.error();
+        sc_.skipToEol();
+        return okStatus();
+      }
+      out[got] = static_cast<float>(v);
+    }
+    return okStatus();
+  }
+
+  // A row of `got` < `channels` values: the cut-off last row of the file is dropped with a warning
+  // (true: stop reading), any other is an error.
+  Result<bool> shortRow(int rowLine, int got, int channels) {
+    const int eolCol = sc_.col();
+    sc_.skipWhitespace();
+    if (sc_.atEnd()) {
+      clip_.warnings.push_back({rowLine, "dropped the partial last row (" + std::to_string(got) +
+                                             " of " + std::to_string(channels) + " values)"});
+      return true;
+    }
+    return makeError(
+        sc_.path(), rowLine, eolCol,
+        "motion row has " + std::to_string(got) + " values, expected " + std::to_string(channels),
+        "every row needs one value per declared channel; rows may not wrap");
   }
 
   // Without channels every row is an empty line: count the lines after the Frame Time line (so
