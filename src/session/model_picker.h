@@ -2,7 +2,8 @@
 // best. The clip benchmark scores each candidate on windows that end before the moment to
 // forecast (no look ahead), over its own horizon beside the baselines over the same horizon, and
 // the one furthest below the better baseline wins; with too little past, the model whose
-// training rate is nearest the clip's. The choice says why (docs/viewer.md §3.7).
+// training rate is nearest the clip's. The choice says why (docs/viewer.md §3.7), and comes with
+// its blend with the baselines, fit on the same past (§3.8).
 #pragma once
 
 #include <memory>
