@@ -181,7 +181,7 @@ nlohmann::json pickedJson(const PickedScore& p) {
   if (!p.skipped.empty()) return {{"clip", p.clip}, {"skipped", p.skipped}};
   const ClipModelScore& m = p.shown();
   return {{"clip", p.clip},
-          {"picked", m.model},
+          {"picked", p.choice.name},
           {"why", p.choice.why},
           {"blend", p.choice.blend ? nlohmann::json(p.choice.blend->describe()) : nullptr},
           {"windows", p.score.windows},
@@ -201,7 +201,7 @@ void printPicked(const PickedScore& p) {
   }
   const ClipModelScore& m = p.shown();
   std::printf("%-60s %-22s %7.1f mm  alone %7.1f  zero-vel %7.1f  const-vel %7.1f%s\n",
-              p.clip.c_str(), m.model.c_str(), m.meanMm, p.alone().meanMm, m.zeroVelocityMm,
+              p.clip.c_str(), p.choice.name.c_str(), m.meanMm, p.alone().meanMm, m.zeroVelocityMm,
               m.constantVelocityMm, m.beatsBaselines() ? "" : "  (no better than a baseline)");
 }
 

@@ -25,6 +25,7 @@ class BlendedPredictor final : public Predictor {
            int(weights_.constantVelocity.size()) == i.spec.outputN && "a weight per output frame");
     zero_ = makeZeroVelocity(i.jointSet, i.spec.inputN, i.spec.outputN, i.fps, i.frameStep);
     constant_ = makeConstantVelocity(i.jointSet, i.spec.inputN, i.spec.outputN, i.fps, i.frameStep);
+    info_.name += " (blended)";  // beside the same model alone, the two tracks must differ
     info_.blend = weights_.describe();
   }
   const PredictorInfo& info() const override { return info_; }

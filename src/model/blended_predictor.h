@@ -25,7 +25,7 @@ struct BlendWeights {
 };
 
 // `model` with its forecasts blended by `weights` (one pair per output frame). Its info is the
-// model's, with `blend` set to weights.describe().
+// model's, named "NAME (blended)", with `blend` set to weights.describe().
 std::unique_ptr<Predictor> makeBlended(std::shared_ptr<Predictor> model, BlendWeights weights);
 
 }  // namespace mocast::model

@@ -362,7 +362,8 @@ struct ViewerPanels {
   // model that loses to a baseline, and a poor fit, in the warning colour.
   static void clipVerdict(const ClipScore& score, const Track& t) {
     for (const ClipModelScore& m : score.models) {
-      if (m.source != t.source || m.baseline) continue;
+      // The same checkpoint may be open twice, blended and alone: the names tell them apart.
+      if (m.source != t.source || m.model != t.name || m.baseline) continue;
       if (m.fit.required > 0)  // a model left out before it met the clip has no fit
         ImGui::TextWrapped(
             "frames at %g Hz, the clip at %g Hz (resampled %.2fx); %d of %d joints "

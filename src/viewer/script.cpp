@@ -60,6 +60,7 @@ nlohmann::json clipCheckJson(const Viewer& v) {
   for (const ClipModelScore& m : score->models)
     if (!m.baseline)
       rows.push_back({{"source", m.source},
+                      {"model", m.model},
                       {"mean_mm", m.meanMm},
                       {"zero_velocity_mm", m.zeroVelocityMm},
                       {"constant_velocity_mm", m.constantVelocityMm},

@@ -45,6 +45,43 @@ TEST(ViewerPick, AClipWithNoModelGetsThePickedModelAndTheReason) {
       << r["state"]["track_blends"];
 }
 
+// The picked model blended, and the same checkpoint opened again alone: two tracks, told apart by
+// name, each with its own verdict from the clip check.
+TEST(ViewerPick, ThePickBlendedAndTheSameModelAloneAreTwoTracks) {
+  const char* display = std::getenv("DISPLAY");
+  ASSERT_TRUE(display && *display) << "the viewer test needs a display: run it under xvfb-run -a";
+  const std::string scratch = testing::scratchDir("gui-pick-alone");
+  const std::string clip =
+      testing::sharedData() + "/bvh/bandai-dataset-1/dataset-1_guide_normal_001.bvh";
+  testing::useBuiltModelPlugin();
+  auto expected = app::pickModel(clip, app::committedCheckpoints(), -1);
+  ASSERT_TRUE(expected.ok()) << expected.error().format();
+  testing::ViewerRun run;
+  run.extraArgs = "'" + clip + "'";
+  nlohmann::json steps = {{"steps",
+                           {{{"wait_models", true}},
+                            {{"frames", 2}},
+                            {{"open", expected->checkpoint}},
+                            {{"wait_models", true}},
+                            {{"wait_clip_check", true}},
+                            {{"frames", 2}},
+                            {{"expect", {{"tracks", 2}}}}}}};
+  nlohmann::json r = testing::runViewerScript(steps.dump(), scratch, run);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
+  const nlohmann::json& state = r["state"];
+  ASSERT_EQ(state["track_sources"].size(), 2u) << state.dump(1);
+  EXPECT_EQ(state["track_sources"][0], state["track_sources"][1]);
+  EXPECT_NE(state["track_blends"][0], "");
+  EXPECT_EQ(state["track_blends"][1], "");
+  const nlohmann::json& rows = state["clip_check"];
+  ASSERT_EQ(rows.size(), 2u) << state.dump(1);
+  EXPECT_EQ(rows[0]["model"], expected->name + " (blended)");
+  EXPECT_EQ(rows[1]["model"], expected->name);
+  EXPECT_NE(rows[0]["mean_mm"], rows[1]["mean_mm"]);
+  EXPECT_EQ(rows[0]["zero_velocity_mm"], rows[1]["zero_velocity_mm"]);
+}
+
 // The CMU LearnTraj on a 25 Hz DAZ running clip: resampled 2.4x up, and far behind constant
 // velocity over the clip.
 TEST(ViewerPick, FlagsAModelThatLosesToABaseline) {
