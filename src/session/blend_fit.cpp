@@ -8,7 +8,6 @@
 #include <memory>
 
 #include "base/user_error.h"
-#include "motion/load.h"
 #include "session/predictors.h"
 #include "session/session.h"
 
@@ -46,9 +45,8 @@ class BlendFitter {
 
  private:
   Status open(const std::string& checkpoint) {
-    MOCAST_ASSIGN_OR_RETURN(motion::Clip clip, motion::loadClip(path_, past_.load));
-    const model::Dataset hint = datasetHint(clip.format);
     MOCAST_TRY(session_.openClip(path_, past_.load, past_.mapping));
+    const model::Dataset hint = datasetHint(session_.clip().format);
     MOCAST_ASSIGN_OR_RETURN(auto model, openPredictor(checkpoint, hint, nullptr, past_.precision));
     MOCAST_ASSIGN_OR_RETURN(auto zero, openPredictor(kZeroVelocity, hint, model.get()));
     MOCAST_ASSIGN_OR_RETURN(auto constant, openPredictor(kConstantVelocity, hint, model.get()));
