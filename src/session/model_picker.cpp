@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "model/checkpoint_meta.h"
+#include "motion/fk.h"
 #include "motion/joint_set.h"
 #include "motion/load.h"
 #include "session/blend_fit.h"
@@ -131,7 +132,9 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
     return makeError(path, 0, 0, "no committed model fits this clip",
                      "name one with --checkpoint, or check assets/checkpoints");
   ClipBenchmarkOptions past = options;
-  past.endFrame = before >= 0 ? before : clip.frameCount / 2;
+  // Half of the frames the session holds: a dataset clip's are every datasetStep-th of the file's.
+  const int sessionFrames = motion::framesAtRate(clip, clip.format != motion::Format::Bvh);
+  past.endFrame = before >= 0 ? before : sessionFrames / 2;
   past.minWindows = 10;
   MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreEachOnItsHorizon(path, candidates, past));
   PastJudgement judged{std::move(score), past.endFrame, std::nullopt, ""};

@@ -481,6 +481,23 @@ TEST(CliEvalClips, ThePickIsBlendedWithTheBaselinesUnlessAskedNotTo) {
                    alone["zero_velocity_mm"].get<double>());
 }
 
+// A dataset clip is picked on the first half of the frames the models see (every second frame of
+// the file), not of the file's rows: S5 walking_1 has 3,000 rows, so 1,500 frames, judged before
+// frame 750 and scored after it. Counted here from the file itself.
+TEST(CliEvalClips, ADatasetClipIsPickedOnTheFirstHalfOfItsModelFrames) {
+  const std::string clip = data("h36m/S5/walking_1.txt");
+  std::ifstream in(clip);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) rows += !line.empty();
+  const int half = (rows + 1) / 2 / 2;
+  json picked = parseJson(mocast("eval --json --pick --clips " + q(clip)))["picked"][0];
+  ASSERT_FALSE(picked.contains("skipped")) << picked.dump();
+  EXPECT_NE(picked["why"].get<std::string>().find("before frame " + std::to_string(half) + " "),
+            std::string::npos)
+      << picked["why"];
+  EXPECT_TRUE(picked["beats_both"].get<bool>()) << picked.dump();
+}
+
 }  // namespace mapped
 
 }  // namespace
