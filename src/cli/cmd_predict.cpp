@@ -35,7 +35,6 @@ struct PredictOptions {
   model::Precision precision = model::Precision::Float32;
   ClipOptions clipOptions;
   bool blend = true;  // a picked model is blended with the baselines (--no-blend)
-  std::optional<model::BlendWeights> blendWeights;  // the pick's blend, set by the picker
 };
 
 // The ground truth of the frames `f` predicts.
@@ -52,15 +51,27 @@ motion::Positions truthOf(const Session& session, const Forecast& f) {
   return truth;
 }
 
+// The model asked for: the picker's choice (blended as it says), the checkpoint named, or the
+// zero-velocity baseline.
+Result<std::unique_ptr<model::Predictor>> openAskedModel(const PredictOptions& o,
+                                                         const std::optional<ModelChoice>& picked,
+                                                         model::Dataset hint) {
+  if (picked) return openChoice(*picked, hint, o.precision);
+  const std::string source = o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint;
+  return openPredictor(source, hint, nullptr, o.precision);
+}
+
 // The session with the clip and the one model, and the start checked against the clip.
-Status openPredictSession(const PredictOptions& o, Session& session) {
+Status openPredictSession(const PredictOptions& o, const std::optional<ModelChoice>& picked,
+                          Session& session) {
   MOCAST_ASSIGN_OR_RETURN(motion::LoadOptions load, o.clipOptions.toLoadOptions());
   MOCAST_ASSIGN_OR_RETURN(motion::MappingOptions mapping, o.clipOptions.toMappingOptions());
   MOCAST_TRY(session.openClip(o.clip, load, mapping));
-  const std::string source = o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint;
-  MOCAST_ASSIGN_OR_RETURN(auto predictor, openPredictor(source, datasetHint(session.clip().format),
-                                                        nullptr, o.precision));
-  if (o.blendWeights) predictor = model::makeBlended(std::move(predictor), *o.blendWeights);
+  MOCAST_ASSIGN_OR_RETURN(auto predictor,
+                          openAskedModel(o, picked, datasetHint(session.clip().format)));
+  const std::string source = picked           ? picked->checkpoint
+                             : o.zeroVelocity ? std::string(kZeroVelocity)
+                                              : o.checkpoint;
   MOCAST_TRY(session.addTrack(std::move(predictor), source));
   if (o.start >= 0 && o.start <= session.lastStart()) return okStatus();
   const bool bvh = session.mapped() != nullptr;
@@ -120,17 +131,13 @@ void printPredictText(const PredictOptions& o, const Session& session, const For
 // One window through the session, as the viewer computes it: a BVH clip goes through its joint
 // map and comes back on its own skeleton.
 // With no model named: the committed model that forecast the clip's past best (before --start).
-Result<ModelChoice> pickForPredict(PredictOptions& o) {
+Result<ModelChoice> pickForPredict(const PredictOptions& o) {
   ClipBenchmarkOptions options;
   MOCAST_ASSIGN_OR_RETURN(options.load, o.clipOptions.toLoadOptions());
   MOCAST_ASSIGN_OR_RETURN(options.mapping, o.clipOptions.toMappingOptions());
   options.precision = o.precision;
   options.blend = o.blend;
-  MOCAST_ASSIGN_OR_RETURN(ModelChoice choice,
-                          pickModel(o.clip, committedCheckpoints(), o.start, options));
-  o.checkpoint = choice.checkpoint;
-  o.blendWeights = choice.blend;
-  return choice;
+  return pickModel(o.clip, committedCheckpoints(), o.start, options);
 }
 
 int runPredict(PredictOptions& o) {
@@ -146,7 +153,7 @@ int runPredict(PredictOptions& o) {
     if (!o.json) std::printf("picked %s: %s\n", choice->name.c_str(), choice->why.c_str());
   }
   Session session;
-  if (Status s = openPredictSession(o, session); !s.ok()) return reportError(s.error());
+  if (Status s = openPredictSession(o, picked, session); !s.ok()) return reportError(s.error());
   std::shared_ptr<const Forecast> f = session.forecast(0, o.start);
   const ModelFit fit = modelFit(session, session.tracks().front().predictor->info());
   if (o.json) {

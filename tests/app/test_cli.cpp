@@ -481,6 +481,34 @@ TEST(CliEvalClips, ThePickIsBlendedWithTheBaselinesUnlessAskedNotTo) {
                    alone["zero_velocity_mm"].get<double>());
 }
 
+// `predict` with no model named picks on the frames before --start: at the clip's half, the same
+// past as `eval --pick`, so the same model and blend. The forecast shown is the blend, and
+// --no-blend shows the same model alone.
+TEST(CliPredict, ThePickIsTheEvalPickOnTheSamePastAndIsBlended) {
+  const std::string path = data("bvh/bandai-dataset-1/dataset-1_guide_sad_001.bvh");
+  std::ifstream in(path);
+  int frames = 0;
+  for (std::string word; in >> word;)
+    if (word == "Frames:" && (in >> frames)) break;
+  ASSERT_GT(frames, 40);
+  const std::string start = std::to_string(frames / 2);
+  json eval = parseJson(mocast("eval --json --pick --clips " + q(path)))["picked"][0];
+  json blended = parseJson(mocast("predict --json --clip " + q(path) + " --start " + start));
+  json alone =
+      parseJson(mocast("predict --json --no-blend --clip " + q(path) + " --start " + start));
+  const std::string name = eval["picked"];
+  EXPECT_EQ(std::filesystem::path(blended["picked"]["checkpoint"].get<std::string>()).filename(),
+            name)
+      << blended["picked"];
+  EXPECT_EQ(blended["model"], name + " (blended)");
+  EXPECT_EQ(blended["picked"]["blend"], eval["blend"]);
+  EXPECT_EQ(alone["model"], eval["picked"]);
+  EXPECT_TRUE(alone["picked"]["blend"].is_null()) << alone["picked"];
+  EXPECT_EQ(alone["picked"]["checkpoint"], blended["picked"]["checkpoint"]);
+  EXPECT_NE(alone["predicted_mm"], blended["predicted_mm"]);
+  EXPECT_EQ(alone["ground_truth_mm"], blended["ground_truth_mm"]);
+}
+
 // A dataset clip is picked on the first half of the frames the models see (every second frame of
 // the file), not of the file's rows: S5 walking_1 has 3,000 rows, so 1,500 frames, judged before
 // frame 750 and scored after it. Counted here from the file itself.
