@@ -51,14 +51,10 @@ motion::Positions truthOf(const Session& session, const Forecast& f) {
   return truth;
 }
 
-// The model asked for: the picker's choice (blended as it says), the checkpoint named, or the
-// zero-velocity baseline.
-Result<std::unique_ptr<model::Predictor>> openAskedModel(const PredictOptions& o,
-                                                         const std::optional<ModelChoice>& picked,
-                                                         model::Dataset hint) {
-  if (picked) return openChoice(*picked, hint, o.precision);
-  const std::string source = o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint;
-  return openPredictor(source, hint, nullptr, o.precision);
+// The model asked for: the picker's choice, the checkpoint named, or the zero-velocity baseline.
+std::string askedSource(const PredictOptions& o, const std::optional<ModelChoice>& picked) {
+  if (picked) return picked->checkpoint;
+  return o.zeroVelocity ? std::string(kZeroVelocity) : o.checkpoint;
 }
 
 // The session with the clip and the one model, and the start checked against the clip.
@@ -67,11 +63,12 @@ Status openPredictSession(const PredictOptions& o, const std::optional<ModelChoi
   MOCAST_ASSIGN_OR_RETURN(motion::LoadOptions load, o.clipOptions.toLoadOptions());
   MOCAST_ASSIGN_OR_RETURN(motion::MappingOptions mapping, o.clipOptions.toMappingOptions());
   MOCAST_TRY(session.openClip(o.clip, load, mapping));
-  MOCAST_ASSIGN_OR_RETURN(auto predictor,
-                          openAskedModel(o, picked, datasetHint(session.clip().format)));
-  const std::string source = picked           ? picked->checkpoint
-                             : o.zeroVelocity ? std::string(kZeroVelocity)
-                                              : o.checkpoint;
+  const model::Dataset hint = datasetHint(session.clip().format);
+  const std::string source = askedSource(o, picked);
+  // A pick opens blended with the baselines where it says so.
+  MOCAST_ASSIGN_OR_RETURN(auto predictor, picked
+                                              ? openChoice(*picked, hint, o.precision)
+                                              : openPredictor(source, hint, nullptr, o.precision));
   MOCAST_TRY(session.addTrack(std::move(predictor), source));
   if (o.start >= 0 && o.start <= session.lastStart()) return okStatus();
   const bool bvh = session.mapped() != nullptr;
