@@ -85,6 +85,7 @@ class ClipScorer {
   void chooseWindows();
   void scoreTrack(Group& g, size_t track);
   void dropRepeatedBaselines();
+  std::string otherStep(const model::PredictorInfo& info) const;
 
   const std::string& path_;
   const ClipBenchmarkOptions& options_;
@@ -94,6 +95,16 @@ class ClipScorer {
   std::vector<int> starts_;  // prediction starts (the first predicted frame)
 };
 
+// Why a model cannot be scored beside the first one ("" when it can): a dataset clip is seen at
+// one frame step, the first model's, and the windows are counted in its frames.
+std::string ClipScorer::otherStep(const model::PredictorInfo& info) const {
+  if (groups_.empty()) return "";
+  const motion::Clip& clip = groups_.front().session->clip();
+  if (clip.format == motion::Format::Bvh || info.frameStep == clip.datasetStep) return "";
+  return "it sees " + motion::everyNthFrame(info.frameStep) + " of the dataset files, the " +
+         "models before it " + motion::everyNthFrame(clip.datasetStep) + ": score it alone";
+}
+
 Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::string& source) {
   return addModel(SharedModel{source, std::move(p), std::make_shared<std::mutex>()});
 }
@@ -101,7 +112,9 @@ Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::stri
 Status ClipScorer::addModel(SharedModel model) {
   const model::PredictorInfo& info = model.predictor->info();
   const std::string set = info.jointSet.name;
-  if (std::string seen = seenInTraining(info, path_); !seen.empty()) {
+  std::string seen = seenInTraining(info, path_);
+  if (seen.empty()) seen = otherStep(info);
+  if (!seen.empty()) {
     ClipModelScore row;
     row.model = info.name;
     row.source = model.source;

@@ -55,6 +55,9 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   std::vector<motion::MappedMotion> maps;
   motion::MappingOptions m = mapping;
   m.nonRootPositions = options.nonRootPositions;
+  // A dataset clip is seen at the step of the models open (they share one, addTrack checks).
+  if (clip.format != motion::Format::Bvh && !tracks_.empty())
+    clip.datasetStep = tracks_.front().predictor->info().frameStep;
   for (const Track& t : tracks_) {
     const motion::JointSet& want = t.predictor->info().jointSet;
     if (clip.format == motion::Format::Bvh) {
@@ -65,23 +68,23 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
                        "model " + t.name + " expects " + want.name + "; this clip gives " +
                            (set ? set->name : "another joint set"),
                        "remove the model first, or open a clip of its dataset");
-    } else if (t.predictor->info().frameStep != clip.datasetStep) {
-      return makeError(path, 0, 0,
-                       "model " + t.name + " sees " +
-                           motion::everyNthFrame(t.predictor->info().frameStep) +
-                           " of the dataset files, not LTD's every second",
-                       "remove the model first, or open a BVH clip with it");
     }
   }
   clip_ = std::make_unique<motion::Clip>(std::move(clip));
   mapping_ = m;
   maps_ = std::move(maps);
+  seeClip();
+  return okStatus();
+}
+
+// The ground truth and what is read from it, at the clip's step for a dataset clip.
+void Session::seeClip() {
   motion::FkOptions fk;
   bool dataset = clip_->format != motion::Format::Bvh;
   fk.zeroRoot = dataset;  // the models' convention: the root's translation and rotation removed
   fk.datasetRate = dataset;
   fk.yUp = true;
-  fk.nonRootPositions = options.nonRootPositions;
+  fk.nonRootPositions = mapping_.nonRootPositions;
   truth_ = motion::forwardKinematics(*clip_, fk);
   parents_ = clip_->skeleton.parents();
   jointNames_ = clip_->skeleton.names();
@@ -97,7 +100,6 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   resetCache();
   windowStart_ = std::min(windowStart_.load(), lastStart());
   horizon_ = std::clamp(horizon_, 1, outputN());
-  return okStatus();
 }
 
 void Session::findStaticRoots() {
@@ -138,11 +140,12 @@ SharedModel Session::share(size_t track) const {
 Status Session::addTrack(SharedModel model) {
   const std::string& source = model.source;
   const model::PredictorInfo& info = model.predictor->info();
-  const int inputBefore = inputN(), predictionBefore = predictionStart();
-  MOCAST_TRY(checkDatasetClipFits(info, source));
+  const int inputBefore = inputN();
+  int predictionBefore = predictionStart();
   MOCAST_ASSIGN_OR_RETURN(auto remade, baselinesLike(*model.predictor));
   // The maps to add: all of them when the clip maps afresh, for the first model with weights.
   const bool afresh = tracks_.empty() || !remade.empty();
+  MOCAST_TRY(checkDatasetClipFits(info, source, afresh));
   std::vector<motion::MappedMotion> maps;
   if (clip_ && clip_->format == motion::Format::Bvh) {
     if (!afresh && mapped() && !motion::sameJointSet(mapped()->jointSet(), info.jointSet)) {
@@ -155,6 +158,13 @@ Status Session::addTrack(SharedModel model) {
                        "compare models of one joint set");
     }
     if (afresh || !mappedFor(info)) MOCAST_TRY(addMapFor(*clip_, info, mapping_, maps));
+  }
+  if (afresh && clip_ && clip_->format != motion::Format::Bvh &&
+      info.frameStep != clip_->datasetStep) {
+    // The first model with weights sets the step a dataset clip is seen at (docs/data.md §6.1).
+    predictionBefore = predictionBefore * clip_->datasetStep / info.frameStep;
+    clip_->datasetStep = info.frameStep;
+    seeClip();
   }
   Track t;
   t.name = info.name;
@@ -179,8 +189,8 @@ Status Session::addTrack(SharedModel model) {
 }
 
 // A dataset clip (H3.6M or CMU text) feeds only models of its own joint set and frame step.
-Status Session::checkDatasetClipFits(const model::PredictorInfo& info,
-                                     const std::string& source) const {
+Status Session::checkDatasetClipFits(const model::PredictorInfo& info, const std::string& source,
+                                     bool firstModel) const {
   if (!clip_ || clip_->format == motion::Format::Bvh) return okStatus();
   auto set = motion::jointSetFor(clip_->format);
   if (!set || set->name != info.jointSet.name)  // the clip gives the other joints
@@ -191,12 +201,12 @@ Status Session::checkDatasetClipFits(const model::PredictorInfo& info,
             (set ? set->name
                  : "a BVH skeleton of " + std::to_string(clip_->skeleton.jointCount()) + " joints"),
         "open a clip of the model's dataset, or a model trained on this clip's skeleton");
-  if (info.frameStep != clip_->datasetStep)
+  if (!firstModel && info.frameStep != clip_->datasetStep)
     return makeError(source, 0, 0,
                      "this model sees " + motion::everyNthFrame(info.frameStep) +
                          " of the dataset files; this clip shows " +
-                         motion::everyNthFrame(clip_->datasetStep),
-                     "score it on its test set with mocast eval, or open a BVH clip with it");
+                         motion::everyNthFrame(clip_->datasetStep) + " for the other models",
+                     "open it alone, or compare models that see the same frames");
   return okStatus();
 }
 

@@ -156,6 +156,8 @@ class Session {
 
  private:
   void resetCache();
+  // The ground truth and what is read from it (floor, static roots), at the clip's step.
+  void seeClip();
   // After a track came or went: see addTrack.
   void keepPredictionStart(int inputBefore, int predictionBefore);
   // Sets hiddenJoints_ and followJoint_ from truth_.
@@ -174,7 +176,9 @@ class Session {
   // The baseline tracks remade like `model` when no track has weights yet, else none (addTrack).
   Result<std::vector<std::unique_ptr<model::Predictor>>> baselinesLike(
       const model::Predictor& model) const;
-  Status checkDatasetClipFits(const model::PredictorInfo& model, const std::string& source) const;
+  // `firstModel`: the model sets the step the clip is seen at, so any step fits.
+  Status checkDatasetClipFits(const model::PredictorInfo& model, const std::string& source,
+                              bool firstModel) const;
   // Drops the maps at rates no track uses any longer, keeping the first while none does.
   void dropUnusedMaps();
   // The rate a BVH clip is resampled to for `model`: --model-fps, or the model's own.

@@ -509,6 +509,48 @@ TEST(CliPredict, ThePickIsTheEvalPickOnTheSamePastAndIsBlended) {
   EXPECT_EQ(alone["ground_truth_mm"], blended["ground_truth_mm"]);
 }
 
+// A CMU text clip opens at the step of the model that sees it: the 24 Hz LearnTraj (every fifth
+// row of the 120 Hz file) forecasts rows 5f, checked against `positions` at the file's own rate,
+// and beats holding the last observed row. Scored beside a model of another step, the second is
+// left out with the reason.
+TEST(CliPredict, ACmuClipIsSeenAtTheStepOfItsModel) {
+  const std::string clip = data("cmu/test/walking/walking_1.txt");
+  const std::string model = sourceDir() + "/assets/checkpoints/extra/ltd-cmu-24hz-3d-10-25";
+  json p = parseJson(
+      mocast("predict --json --checkpoint " + q(model) + " --clip " + q(clip) + " --start 3"));
+  json rows = parseJson(mocast("positions --zero-root --json " + q(clip)))["positions_mm"];
+  const int lastObserved = 3 + p["input_n"].get<int>() - 1;
+  double modelError = 0, holdError = 0;
+  const auto& frames = p["frames"];
+  ASSERT_GE(frames.size(), 10u);
+  for (size_t t = 0; t < frames.size(); ++t) {
+    const int f = frames[t];
+    EXPECT_EQ(f, lastObserved + 1 + int(t));
+    const json& truth = rows[size_t(5 * f)];
+    const json& held = rows[size_t(5 * lastObserved)];
+    double hold = 0;
+    for (size_t j = 0; j < truth.size(); ++j) {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(p["ground_truth_mm"][t][j][a].get<double>(), truth[j][a].get<double>(), 0.01);
+        const double d = held[j][a].get<double>() - truth[j][a].get<double>();
+        d2 += d * d;
+      }
+      hold += std::sqrt(d2);
+    }
+    holdError += hold / double(truth.size());
+    modelError += p["mpjpe_mm"][t].get<double>();
+  }
+  EXPECT_LT(modelError, holdError);
+  const std::string other = sourceDir() + "/assets/checkpoints/ltd-cmu-3d-10-25";
+  json both = parseJson(mocast("eval --json --clips " + q(clip) + " --checkpoint " + q(model) +
+                               " --checkpoint " + q(other)))["clips"][0];
+  EXPECT_DOUBLE_EQ(both["fps"].get<double>(), 24.0);
+  EXPECT_NE(both["models"][1]["skipped"].get<std::string>().find("every second frame"),
+            std::string::npos)
+      << both["models"][1];
+}
+
 // A dataset clip is picked on the first half of the frames the models see (every second frame of
 // the file), not of the file's rows: S5 walking_1 has 3,000 rows, so 1,500 frames, judged before
 // frame 750 and scored after it. Counted here from the file itself.
