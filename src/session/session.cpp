@@ -56,8 +56,10 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   motion::MappingOptions m = mapping;
   m.nonRootPositions = options.nonRootPositions;
   // A dataset clip is seen at the step of the models open (they share one, addTrack checks).
-  if (clip.format != motion::Format::Bvh && !tracks_.empty())
+  if (clip.format != motion::Format::Bvh && !tracks_.empty()) {
     clip.datasetStep = tracks_.front().predictor->info().frameStep;
+    clip.datasetFps = tracks_.front().predictor->info().fps;
+  }
   for (const Track& t : tracks_) {
     const motion::JointSet& want = t.predictor->info().jointSet;
     if (clip.format == motion::Format::Bvh) {
@@ -164,6 +166,7 @@ Status Session::addTrack(SharedModel model) {
     // The first model with weights sets the step a dataset clip is seen at (docs/data.md §6.1).
     predictionBefore = predictionBefore * clip_->datasetStep / info.frameStep;
     clip_->datasetStep = info.frameStep;
+    clip_->datasetFps = info.fps;  // its frames' label: 25 for LTD's step, the true rate else
     seeClip();
   }
   Track t;

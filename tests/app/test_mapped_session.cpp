@@ -147,7 +147,7 @@ TEST(MappedSession, ASnapshotForecastsThroughTheSameMap) {
 // A model of every fifth CMU frame (24 Hz) sees a BVH clip resampled to 24 Hz, and its window spans
 // the clip frames of 10 model frames at that rate. Beside it a model of LTD's 60 Hz frames sees
 // the clip at 60 Hz: its forecasts are those it makes alone, from the same prediction start. A
-// CMU dataset clip, which the session shows at LTD's step, refuses the 24 Hz model.
+// CMU dataset clip is seen at the step of its first model.
 TEST(MappedSession, ModelsOfTwoFrameStepsSeeTheClipEachAtItsOwnRate) {
   auto at24 = [] { return model::makeConstantVelocity(motion::cmu25(), 10, 25, 24.0, 5); };
   auto at60 = [] { return model::makeConstantVelocity(motion::cmu25(), 10, 25, 25.0); };
@@ -180,11 +180,19 @@ TEST(MappedSession, ModelsOfTwoFrameStepsSeeTheClipEachAtItsOwnRate) {
   EXPECT_EQ(both.modelRates(), (std::vector<double>{60.0}));
   EXPECT_EQ(both.inputN(), alone.inputN());
 
-  app::Session dataset;
-  ASSERT_TRUE(dataset.openClip(sharedData() + "/cmu/test/walking/walking_1.txt").ok());
-  Status refused = dataset.addTrack(at24(), app::kConstantVelocity);
+  // A CMU dataset clip is seen at the first model's step: every fifth of the file's 359 rows for
+  // the 24 Hz one, every second for LTD's; a model of the other step beside it is refused.
+  app::Session dataset, ltd;
+  const std::string text = sharedData() + "/cmu/test/walking/walking_1.txt";
+  ASSERT_TRUE(dataset.openClip(text).ok() && ltd.openClip(text).ok());
+  ASSERT_TRUE(dataset.addTrack(at24(), app::kConstantVelocity).ok());
+  ASSERT_TRUE(ltd.addTrack(at60(), app::kConstantVelocity).ok());
+  EXPECT_EQ(dataset.frameCount(), (359 + 4) / 5);
+  EXPECT_EQ(ltd.frameCount(), (359 + 1) / 2);
+  EXPECT_NEAR(dataset.realFrameMs(), 1000.0 * 5 / 120, 1e-9);
+  Status refused = dataset.addTrack(at60(), app::kConstantVelocity);
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().what.find("every 5th frame"), std::string::npos)
+  EXPECT_NE(refused.error().what.find("every second frame"), std::string::npos)
       << refused.error().what;
 }
 
