@@ -19,6 +19,7 @@
 #include <imgui_stdlib.h>
 
 #include "model/model_spec.h"
+#include "motion/joint_set.h"
 #include "motion/structure_map.h"
 #include "render/overlay.h"
 #include "viewer/commands.h"
@@ -431,10 +432,11 @@ struct ViewerPanels {
     ImGui::TextWrapped("%d frames at %g fps%s, %s", c.frameCount, c.fps,
                        c.fpsEstimated ? " (estimated)" : "",
                        secondsText(s, s.frameCount()).c_str());
-    if (c.datasetStep > 1)
-      ImGui::TextWrapped(
-          "models see every %d frames, labelled %g Hz (LearnTrajDep); 1 step = %.1f ms real",
-          c.datasetStep, c.datasetFps, s.realFrameMs());
+    if (c.datasetStep > 1)  // LearnTrajDep's step labels its frames 25 Hz whatever their rate
+      ImGui::TextWrapped("models see %s, labelled %g Hz%s; 1 step = %.1f ms real",
+                         motion::everyNthFrame(c.datasetStep).c_str(), c.datasetFps,
+                         c.datasetStep == motion::kDatasetFrameStep ? " (LearnTrajDep)" : "",
+                         s.realFrameMs());
     if (c.format == motion::Format::Bvh) {
       unitsChoice(v, c);
     } else {  // the dataset defines its unit and axes; the models depend on them
