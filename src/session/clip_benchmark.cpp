@@ -112,14 +112,14 @@ Status ClipScorer::addModel(std::unique_ptr<model::Predictor> p, const std::stri
 Status ClipScorer::addModel(SharedModel model) {
   const model::PredictorInfo& info = model.predictor->info();
   const std::string set = info.jointSet.name;
-  std::string seen = seenInTraining(info, path_);
-  if (seen.empty()) seen = otherStep(info);
-  if (!seen.empty()) {
+  std::string leftOut = seenInTraining(info, path_);
+  if (leftOut.empty()) leftOut = otherStep(info);
+  if (!leftOut.empty()) {
     ClipModelScore row;
     row.model = info.name;
     row.source = model.source;
     row.jointSet = set;
-    row.leaveOut(seen);
+    row.leaveOut(leftOut);
     score_.models.push_back(row);
     return okStatus();
   }

@@ -19,6 +19,13 @@ namespace mocast::app {
 
 namespace {
 
+// A dataset clip seen at `model`'s frame step, its frames labelled at the model's rate: 25 Hz for
+// LearnTrajDep's step whatever their true rate, the true rate for another (docs/data.md §6.1).
+void seeAtStepOf(const model::PredictorInfo& model, motion::Clip& clip) {
+  clip.datasetStep = model.frameStep;
+  clip.datasetFps = model.fps;
+}
+
 // The rate a BVH clip is resampled to for `model`: --model-fps, or the model's own.
 double rateFor(const motion::MappingOptions& options, const model::PredictorInfo& model) {
   return options.modelFps > 0 ? options.modelFps : model.framesHz();
@@ -56,10 +63,8 @@ Status Session::openClip(const std::string& path, const motion::LoadOptions& opt
   motion::MappingOptions m = mapping;
   m.nonRootPositions = options.nonRootPositions;
   // A dataset clip is seen at the step of the models open (they share one, addTrack checks).
-  if (clip.format != motion::Format::Bvh && !tracks_.empty()) {
-    clip.datasetStep = tracks_.front().predictor->info().frameStep;
-    clip.datasetFps = tracks_.front().predictor->info().fps;
-  }
+  if (clip.format != motion::Format::Bvh && !tracks_.empty())
+    seeAtStepOf(tracks_.front().predictor->info(), clip);
   for (const Track& t : tracks_) {
     const motion::JointSet& want = t.predictor->info().jointSet;
     if (clip.format == motion::Format::Bvh) {
@@ -165,8 +170,7 @@ Status Session::addTrack(SharedModel model) {
       info.frameStep != clip_->datasetStep) {
     // The first model with weights sets the step a dataset clip is seen at (docs/data.md §6.1).
     predictionBefore = predictionBefore * clip_->datasetStep / info.frameStep;
-    clip_->datasetStep = info.frameStep;
-    clip_->datasetFps = info.fps;  // its frames' label: 25 for LTD's step, the true rate else
+    seeAtStepOf(info, *clip_);
     seeClip();
   }
   Track t;
