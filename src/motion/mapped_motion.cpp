@@ -184,7 +184,6 @@ void MappedMotion::toSource(const float* predicted, const MappedSample& observed
   }
   const int n = skeleton_.jointCount();
   std::vector<glm::dvec3> local(static_cast<size_t>(n));
-  std::vector<bool> outsideBody(static_cast<size_t>(n), false);
   for (int k = 0; k < n; ++k) {
     int d = binding_.datasetOf[size_t(k)];
     if (d >= 0) {
@@ -194,17 +193,16 @@ void MappedMotion::toSource(const float* predicted, const MappedSample& observed
     // A joint the map leaves out moves with its nearest mapped ancestor.
     int a = skeleton_.joints[size_t(k)].parent;
     while (a >= 0 && binding_.datasetOf[size_t(a)] < 0) a = skeleton_.joints[size_t(a)].parent;
-    local[size_t(k)] = observed.source[size_t(k)];
     if (a >= 0)
-      local[size_t(k)] += local[size_t(a)] - observed.source[size_t(a)];
+      local[size_t(k)] = observed.source[size_t(k)] + local[size_t(a)] - observed.source[size_t(a)];
     else
-      outsideBody[size_t(k)] = true;
+      // Above the body (a floor root such as joint_Root, which walks under the hips in some
+      // Bandai-Namco clips): not the model's to predict, so it takes its true place at `at`, as
+      // the true root carries the pelvis (docs/data.md §6.3).
+      local[size_t(k)] = at.source[size_t(k)];
   }
   for (int k = 0; k < n; ++k) {
-    // Joints above the body (Bandai's static floor root) are not the model's: they stay where
-    // they were last seen.
-    const MappedSample& place = outsideBody[size_t(k)] ? observed : at;
-    glm::dvec3 w = place.pelvis + place.toWorld * local[size_t(k)];
+    glm::dvec3 w = at.pelvis + at.toWorld * local[size_t(k)];
     if (zUp_) w = glm::dvec3(w.x, w.z, -w.y);  // as forwardKinematics' yUp
     out[3 * k] = float(w.x), out[3 * k + 1] = float(w.y), out[3 * k + 2] = float(w.z);
   }

@@ -53,7 +53,7 @@ class MappedMotion {
   // in display axes (Y up, as forwardKinematics with yUp). Bone lengths and the joints the map
   // leaves out come from `observed` (the last observed instant); the root's place and rotation
   // from `at` (the models predict root-relative poses, so the true root carries them). Joints
-  // with no mapped ancestor (a static floor root) stay where `observed` saw them.
+  // with no mapped ancestor (a floor root above the hips) take their true place at `at`.
   void toSource(const float* predicted, const MappedSample& observed, const MappedSample& at,
                 float* out) const;
 

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "bvh_fixtures.h"
@@ -507,6 +508,31 @@ TEST(CliPredict, ThePickIsTheEvalPickOnTheSamePastAndIsBlended) {
   EXPECT_EQ(alone["picked"]["checkpoint"], blended["picked"]["checkpoint"]);
   EXPECT_NE(alone["predicted_mm"], blended["predicted_mm"]);
   EXPECT_EQ(alone["ground_truth_mm"], blended["ground_truth_mm"]);
+}
+
+// A joint above the hips that no model joint stands for (joint_Root, which walks under the hips
+// in four short bandai-dataset-1 clips) is not predicted: in the forecast it stands where the file
+// puts it, as `positions` (the file's own forward kinematics) gives it, not where it was last seen.
+TEST(CliPredict, AJointAboveTheHipsMovesWithTheTrueRoot) {
+  const std::string path = data("bvh/bandai-dataset-1/dataset-1_walk_normal_002.bvh");
+  const std::string checkpoint = sourceDir() + "/assets/checkpoints/ltd-h36m-3d-10-10";
+  json p = parseJson(
+      mocast("predict --json --checkpoint " + q(checkpoint) + " --clip " + q(path) + " --start 0"));
+  json truth = parseJson(mocast("positions --y-up --json " + q(path)));
+  ASSERT_EQ(truth["joint_names"][0], "joint_Root");
+  const auto& frames = p["frames"];
+  ASSERT_GE(frames.size(), 10u);
+  auto rootAt = [&](const json& pose) {
+    return glm::dvec3(pose[0][0].get<double>(), pose[0][1].get<double>(), pose[0][2].get<double>());
+  };
+  const json& rows = truth["positions_mm"];
+  const int first = frames[0], last = frames[frames.size() - 1];
+  // The test means something only if the root walks within the horizon.
+  ASSERT_GT(glm::length(rootAt(rows[size_t(last)]) - rootAt(rows[size_t(first - 1)])), 100.0);
+  for (size_t t = 0; t < frames.size(); ++t) {
+    const glm::dvec3 want = rootAt(rows[frames[t].get<size_t>()]);
+    EXPECT_LT(glm::length(rootAt(p["predicted_mm"][t]) - want), 0.01) << "frame " << frames[t];
+  }
 }
 
 // A CMU text clip opens at the step of the model that sees it: the 24 Hz LearnTraj (every fifth
