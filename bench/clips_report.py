@@ -49,7 +49,10 @@ def summary(all_picked):
     n = len(picked)
     mean = lambda key: sum(p[key] for p in picked) / max(n, 1)
     better = [min(p["zero_velocity_mm"], p["constant_velocity_mm"]) for p in picked]
-    return {"clips": n, "skipped": len(all_picked) - n, "picked_mm": mean("mean_mm"), "zero_velocity_mm": mean("zero_velocity_mm"),
+    return {"clips": n, "skipped": len(all_picked) - n,
+            # Clips too short to judge on: picked by rate and scored on all their windows.
+            "picked_by_rate": sum(p.get("picked_on") == "rate" for p in picked),
+            "picked_mm": mean("mean_mm"), "zero_velocity_mm": mean("zero_velocity_mm"),
             "constant_velocity_mm": mean("constant_velocity_mm"),
             "better_baseline_per_clip_mm": sum(better) / max(n, 1),
             "beats_both": sum(p["beats_both"] for p in picked),
@@ -76,11 +79,11 @@ def main():
     with open(a.out + ".tmp", "w") as f:
         json.dump(report, f, indent=1)
     os.replace(a.out + ".tmp", a.out)
-    print("| clips | scored (skipped) | picked | the model alone | zero-velocity | constant velocity "
+    print("| clips | scored (by rate; skipped) | picked | the model alone | zero-velocity | constant velocity "
           "| pick beats both (alone) | better than the better baseline's mean |")
     print("|---|---|---|---|---|---|---|---|")
     for name, t in list(per_folder.items()) + [("all", s)]:
-        print(f"| {name} | {t['clips']} ({t['skipped']}) | {t['picked_mm']:.1f} mm | "
+        print(f"| {name} | {t['clips']} ({t['picked_by_rate']}; {t['skipped']}) | {t['picked_mm']:.1f} mm | "
               f"{t['model_alone_mm']:.1f} mm | "
               f"{t['zero_velocity_mm']:.1f} mm | {t['constant_velocity_mm']:.1f} mm | "
               f"{t['beats_both']} of {t['clips']} ({t['model_alone_beats_both']}) | "

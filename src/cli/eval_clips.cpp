@@ -122,11 +122,13 @@ nlohmann::json scoreJson(const ClipScore& s) {
           {"skipped", s.skipped}};
 }
 
-// --pick: the choice on the clip's first half, its score on the second half; or why the clip was
-// skipped (too short to pick on or to score).
+// --pick: the choice on the clip's first half, its score on the second half; for a clip too short
+// to judge on, the choice by rate (which sees none of its motion), scored on the whole clip; or
+// why the clip was skipped.
 struct PickedScore {
   std::string clip;
   ModelChoice choice;
+  bool byRate = false;  // picked by rate, not on the clip's past
   // The pick as shown (blended with the baselines where the choice says so), then, when blended,
   // the model alone, then its joint set's baselines.
   ClipScore score;
@@ -159,17 +161,19 @@ Result<std::vector<SharedModel>> pickedModels(const std::string& clip, const Mod
 Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std::string>& all,
                                  const ClipBenchmarkOptions& options) {
   MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(clip, all, -1, options));
-  PickedScore picked{clip, {}, {}, ""};
-  if (!judged.choice) {
-    picked.skipped = !judged.leftOut.empty()
-                         ? judged.leftOut
-                         : "too little past to pick on (" + std::to_string(judged.past.windows) +
-                               " windows in the first half)";
+  PickedScore picked{clip, {}, false, {}, ""};
+  if (!judged.leftOut.empty()) {
+    picked.skipped = judged.leftOut;
     return picked;
   }
-  picked.choice = *judged.choice;
   ClipBenchmarkOptions later = options;
-  later.firstFrame = judged.before;  // the first half's end
+  if (judged.choice) {
+    picked.choice = *judged.choice;
+    later.firstFrame = judged.before;  // the first half's end
+  } else {
+    MOCAST_ASSIGN_OR_RETURN(picked.choice, pickByRate(clip, judged, options));
+    picked.byRate = true;  // nothing of the clip was seen: every window is scored
+  }
   MOCAST_ASSIGN_OR_RETURN(std::vector<SharedModel> models,
                           pickedModels(clip, picked.choice, options));
   MOCAST_ASSIGN_OR_RETURN(picked.score, scoreClip(clip, models, later));
@@ -183,6 +187,7 @@ nlohmann::json pickedJson(const PickedScore& p) {
   return {{"clip", p.clip},
           {"picked", p.choice.name},
           {"why", p.choice.why},
+          {"picked_on", p.byRate ? "rate" : "past"},
           {"blend", p.choice.blend ? nlohmann::json(p.choice.blend->describe()) : nullptr},
           {"windows", p.score.windows},
           {"horizon_ms", p.score.horizonMs},
@@ -203,26 +208,29 @@ void printPicked(const PickedScore& p) {
   std::printf("%-60s %-22s %7.1f mm  alone %7.1f  zero-vel %7.1f  const-vel %7.1f%s\n",
               p.clip.c_str(), p.choice.name.c_str(), m.meanMm, p.alone().meanMm, m.zeroVelocityMm,
               m.constantVelocityMm, m.beatsBaselines() ? "" : "  (no better than a baseline)");
+  if (p.byRate) std::printf("%-60s   (too short to judge on: picked by rate, scored whole)\n", "");
 }
 
 // The picked models' mean over the clips scored against the baselines'.
 void printPickedSummary(const std::vector<PickedScore>& picks) {
   double model = 0.0, alone = 0.0, zero = 0.0, constant = 0.0;
-  int beats = 0, aloneBeats = 0, scored = 0;
+  int beats = 0, aloneBeats = 0, scored = 0, byRate = 0;
   for (const PickedScore& p : picks) {
     if (!p.skipped.empty()) continue;
     const ClipModelScore& m = p.shown();
     model += m.meanMm, alone += p.alone().meanMm;
     zero += m.zeroVelocityMm, constant += m.constantVelocityMm;
     beats += m.beatsBaselines(), aloneBeats += p.alone().beatsBaselines(), ++scored;
+    byRate += p.byRate;
   }
   const double n = std::max(1, scored);
   std::printf(
-      "\nover %d clips (picked on each clip's first half, scored on its second; %zu skipped): "
-      "picked %.1f mm (the models alone %.1f), zero-velocity %.1f mm, constant velocity %.1f mm; "
-      "the pick beats both baselines on %d clips (the models alone on %d)\n",
-      scored, picks.size() - size_t(scored), model / n, alone / n, zero / n, constant / n, beats,
-      aloneBeats);
+      "\nover %d clips (picked on each clip's first half, scored on its second; %d too short to "
+      "judge on, picked by rate and scored whole; %zu skipped): picked %.1f mm (the models alone "
+      "%.1f), zero-velocity %.1f mm, constant velocity %.1f mm; the pick beats both baselines on "
+      "%d clips (the models alone on %d)\n",
+      scored, byRate, picks.size() - size_t(scored), model / n, alone / n, zero / n, constant / n,
+      beats, aloneBeats);
 }
 
 void printScore(const ClipScore& s) {

@@ -44,17 +44,19 @@ Error noneScored(const std::string& path, const std::string& why) {
 // The choice by rate: the model whose frames are nearest the clip's rate (in ratio).
 Result<ModelChoice> byRate(const std::string& path, const ClipScore& s) {
   const ClipModelScore* best = nullptr;
-  for (const ClipModelScore& m : s.models)
-    if (!m.baseline && m.skipped.empty() &&
-        (!best ||
-         std::fabs(std::log(m.fit.resampling)) < std::fabs(std::log(best->fit.resampling))))
+  int able = 0;
+  for (const ClipModelScore& m : s.models) {
+    if (m.baseline || !m.skipped.empty()) continue;
+    ++able;
+    if (!best || std::fabs(std::log(m.fit.resampling)) < std::fabs(std::log(best->fit.resampling)))
       best = &m;
+  }
   if (!best) return noneScored(path, everyoneLeftOut(s));
-  char why[200];
+  char why[240];
   std::snprintf(why, sizeof why,
                 "the clip has too little past to judge the models on; %s's frames (%g Hz) are "
-                "nearest its %g Hz",
-                best->model.c_str(), best->fit.modelFps, best->fit.clipFps);
+                "nearest its %g Hz of the %d models that can forecast it",
+                best->model.c_str(), best->fit.modelFps, best->fit.clipFps, able);
   return ModelChoice{best->source, best->model, why, std::nullopt};
 }
 
@@ -77,12 +79,14 @@ double betterBaseline(const ClipModelScore& m) {
 
 // The candidate furthest below the better baseline on the past, each at its own horizon, and why.
 // None when no candidate was scored.
-std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before, size_t candidates) {
+std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before) {
   const ClipModelScore* best = nullptr;
-  for (const ClipModelScore& m : score.models)
-    if (!m.baseline && m.skipped.empty() &&
-        (!best || m.meanMm / betterBaseline(m) < best->meanMm / betterBaseline(*best)))
-      best = &m;
+  int judged = 0;
+  for (const ClipModelScore& m : score.models) {
+    if (m.baseline || !m.skipped.empty()) continue;
+    ++judged;
+    if (!best || m.meanMm / betterBaseline(m) < best->meanMm / betterBaseline(*best)) best = &m;
+  }
   if (!best) return std::nullopt;
   const double baseline = betterBaseline(*best);
   const double percent = std::fabs(100.0 * (1.0 - best->meanMm / baseline));
@@ -95,7 +99,7 @@ std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before, size_t
       std::to_string(int(std::lround(best->horizonMs))) + " ms, " + margin +
       " the better baseline (" + millimetres(baseline) +
       (best->meanMm < baseline ? "), the widest margin of the " : "), the closest of the ") +
-      std::to_string(candidates) + " models";
+      std::to_string(judged) + " models judged";
   // A pick that loses to a baseline on the past is the best there is, not a good forecast.
   if (best->meanMm >= baseline)
     why += "; no committed model beats that baseline on this clip, so trust its forecasts less";
@@ -139,7 +143,7 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
   MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreEachOnItsHorizon(path, candidates, past));
   PastJudgement judged{std::move(score), past.endFrame, std::nullopt, ""};
   if (judged.past.skipped.empty() && judged.past.windows >= kMinPastWindows) {
-    judged.choice = bestOnPast(judged.past, past.endFrame, candidates.size());
+    judged.choice = bestOnPast(judged.past, past.endFrame);
     if (!judged.choice) judged.leftOut = everyoneLeftOut(judged.past);
   }
   if (judged.choice && options.blend) {
@@ -150,12 +154,10 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
   return judged;
 }
 
-Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& all,
-                              int before, const ClipBenchmarkOptions& options) {
-  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(path, all, before, options));
-  if (judged.choice) return *judged.choice;
+Result<ModelChoice> pickByRate(const std::string& path, const PastJudgement& judged,
+                               const ClipBenchmarkOptions& options) {
   if (!judged.leftOut.empty()) return noneScored(path, judged.leftOut);
-  // Too little past: judge by rate, on the models the whole clip can feed.
+  // Judged by rate, on the models the whole clip can feed.
   std::vector<std::string> candidates;
   for (const ClipModelScore& m : judged.past.models)
     if (!m.baseline) candidates.push_back(m.source);
@@ -164,6 +166,13 @@ Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::st
     return makeError(path, 0, 0, whole.skipped + " by any committed model",
                      "forecast a longer clip");
   return byRate(path, whole);
+}
+
+Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& all,
+                              int before, const ClipBenchmarkOptions& options) {
+  MOCAST_ASSIGN_OR_RETURN(PastJudgement judged, judgeOnPast(path, all, before, options));
+  if (judged.choice) return *judged.choice;
+  return pickByRate(path, judged, options);
 }
 
 Result<std::unique_ptr<model::Predictor>> openChoice(const ModelChoice& choice,

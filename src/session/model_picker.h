@@ -45,6 +45,12 @@ Result<PastJudgement> judgeOnPast(const std::string& path,
                                   const std::vector<std::string>& candidates, int before,
                                   const ClipBenchmarkOptions& options = {});
 
+// Where `judged` has no choice because the past was too short: the candidate whose training rate
+// is nearest the clip's, among those the whole clip can feed (an error when it says why every one
+// was left out).
+Result<ModelChoice> pickByRate(const std::string& path, const PastJudgement& judged,
+                               const ClipBenchmarkOptions& options = {});
+
 // Picks among `candidates` for the clip at `path`, judging on the frames before `before` (a clip
 // frame; -1: the first half of the clip); with too little past, by rate.
 Result<ModelChoice> pickModel(const std::string& path, const std::vector<std::string>& candidates,

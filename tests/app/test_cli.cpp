@@ -577,6 +577,39 @@ TEST(CliPredict, ACmuClipIsSeenAtTheStepOfItsModel) {
       << both["models"][1];
 }
 
+// A clip too short to judge the models on is still picked for, by rate: the model whose frames
+// are nearest the clip's rate (read here from the file's own Frame Time), among those that can
+// forecast it. Having seen none of the clip, it is scored on all its windows: the same error and
+// windows as scoring that model on the clip alone.
+TEST(CliEvalClips, AClipTooShortToJudgeOnIsPickedByRateAndScoredWhole) {
+  const std::string path = data("bvh/bandai-dataset-1/dataset-1_walk_normal_002.bvh");
+  std::ifstream in(path);
+  double frameTime = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("Frame Time:", 0) == 0) frameTime = std::stod(line.substr(11));
+  ASSERT_GT(frameTime, 0.0);
+  const double clipFps = 1.0 / frameTime;
+  json picked = parseJson(mocast("eval --json --pick --clips " + q(path)))["picked"][0];
+  ASSERT_FALSE(picked.contains("skipped")) << picked.dump();
+  EXPECT_EQ(picked["picked_on"], "rate") << picked.dump();
+  EXPECT_TRUE(picked["blend"].is_null()) << picked.dump();
+  json all = parseJson(mocast("eval --json --clips " + q(path)))["clips"][0];
+  const json* chosen = nullptr;
+  double nearest = 1e9;
+  for (const json& m : all["models"]) {
+    if (m["baseline"].get<bool>() || !m["skipped"].get<std::string>().empty()) continue;
+    const double off = std::fabs(std::log(m["model_fps"].get<double>() / clipFps));
+    nearest = std::min(nearest, off);
+    if (m["model"] == picked["picked"]) chosen = &m;
+  }
+  ASSERT_NE(chosen, nullptr) << picked.dump();
+  EXPECT_DOUBLE_EQ(std::fabs(std::log((*chosen)["model_fps"].get<double>() / clipFps)), nearest);
+  json alone = parseJson(mocast("eval --json --clips " + q(path) + " --checkpoint " +
+                                q((*chosen)["source"].get<std::string>())))["clips"][0];
+  EXPECT_EQ(picked["windows"], alone["windows"]);
+  EXPECT_NEAR(picked["mean_mm"].get<double>(), alone["models"][0]["mean_mm"].get<double>(), 1e-9);
+}
+
 // A dataset clip is picked on the first half of the frames the models see (every second frame of
 // the file), not of the file's rows: S5 walking_1 has 3,000 rows, so 1,500 frames, judged before
 // frame 750 and scored after it. Counted here from the file itself.
