@@ -1,7 +1,7 @@
 # mocast_cli: the command table and one file per command (CLI11); the `mocast` executable. Model
 # commands reach LibTorch through the plugin, loaded only when a command needs it.
 add_library(mocast_cli STATIC
-  blend_option.cpp
+  pick_options.cpp
   clip_options.cpp
   cmd_checkpoints.cpp
   cmd_eval.cpp

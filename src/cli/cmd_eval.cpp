@@ -16,9 +16,9 @@
 
 #include "base/file_io.h"
 #include "base/heap_policy.h"
-#include "cli/blend_option.h"
 #include "cli/command_table.h"
 #include "cli/eval_clips.h"
+#include "cli/pick_options.h"
 #include "cli/precision_option.h"
 #include "model/bvh_collection.h"
 #include "model/checkpoint_meta.h"

@@ -4,8 +4,10 @@
 // a forecast taken out of mocast (export/job.h does the work; this is the command line).
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/command_table.h"
+#include "cli/pick_options.h"
 #include "cli/view_options.h"
 #include "export/job.h"
 
@@ -53,7 +55,9 @@ int runExportCommand(const ExportOptions& o) {
   r.width = size->first, r.height = size->second;
   if (Status s = checkExportRequest(r); !s.ok()) return reportError(s.error());
   Session session;
-  if (Status s = o.view.openSession(session); !s.ok()) return reportError(s.error());
+  std::optional<ModelChoice> picked;
+  if (Status s = o.view.openSession(session, &picked); !s.ok()) return reportError(s.error());
+  if (picked) sayPick(*picked);
   r.view = o.view.viewSettings(session);
   r.overlay = OverlayOptions{!o.view.noLegend, !o.view.noLegend};
   auto result = runExport(session, r);

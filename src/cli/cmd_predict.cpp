@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/blend_option.h"
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
+#include "cli/pick_options.h"
 #include "cli/positions_json.h"
 #include "cli/precision_option.h"
 #include "session/model_fit.h"
@@ -125,18 +125,6 @@ void printPredictText(const PredictOptions& o, const Session& session, const For
                 int(std::lround((t + 1) * 1000.0 / session.fps())), f.mpjpe[size_t(t)]);
 }
 
-// One window through the session, as the viewer computes it: a BVH clip goes through its joint
-// map and comes back on its own skeleton.
-// With no model named: the committed model that forecast the clip's past best (before --start).
-Result<ModelChoice> pickForPredict(const PredictOptions& o) {
-  ClipBenchmarkOptions options;
-  MOCAST_ASSIGN_OR_RETURN(options.load, o.clipOptions.toLoadOptions());
-  MOCAST_ASSIGN_OR_RETURN(options.mapping, o.clipOptions.toMappingOptions());
-  options.precision = o.precision;
-  options.blend = o.blend;
-  return pickModel(o.clip, committedCheckpoints(), o.start, options);
-}
-
 int runPredict(PredictOptions& o) {
   if (!o.checkpoint.empty() && o.zeroVelocity)
     return reportError(
@@ -144,10 +132,12 @@ int runPredict(PredictOptions& o) {
                    "leave both out to let mocast pick the committed model that fits the clip"));
   std::optional<ModelChoice> picked;
   if (o.checkpoint.empty() && !o.zeroVelocity) {
-    auto choice = pickForPredict(o);
+    // With no model named: the committed model that forecast the clip's past best (before
+    // --start).
+    auto choice = pickForClip(o.clip, o.clipOptions, o.precision, o.blend, o.start);
     if (!choice) return reportError(choice.error());
     picked = *choice;
-    if (!o.json) std::printf("picked %s: %s\n", choice->name.c_str(), choice->why.c_str());
+    if (!o.json) sayPick(*choice);
   }
   Session session;
   if (Status s = openPredictSession(o, picked, session); !s.ok()) return reportError(s.error());
@@ -182,9 +172,7 @@ CommandRun setupPredictCommand(CLI::App* cmd) {
   cmd->add_option("--clip", o->clip,
                   "an H3.6M or CMU exp-map clip, or a BVH clip (through a joint map)")
       ->required();
-  cmd->add_option("--start", o->start,
-                  "first observed frame, at the model's rate (25 Hz); a BVH clip's own frame")
-      ->required();
+  cmd->add_option("--start", o->start, kStartHelp)->required();
   cmd->add_flag("--json", o->json,
                 "print {start, joint_names, predicted_mm, ground_truth_mm, mpjpe_mm}");
   addPrecisionOption(cmd, o->precision);

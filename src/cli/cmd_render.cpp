@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli/command_table.h"
 #include "cli/frame_range.h"
+#include "cli/pick_options.h"
 #include "cli/view_options.h"
 #include "scene/offscreen_frames.h"
 
@@ -31,8 +33,10 @@ int runRender(const RenderOptions& o) {
     return reportError(usageError("--horizon and --frames exclude each other",
                                   "use --horizon K for one image, --frames A:B for several"));
   Session session;
-  Status opened = o.view.openSession(session);
+  std::optional<ModelChoice> picked;
+  Status opened = o.view.openSession(session, &picked);
   if (!opened.ok()) return reportError(opened.error());
+  if (picked) sayPick(*picked);
   int first = o.horizon > 0 ? o.horizon : session.outputN(), last = first + 1;
   if (!o.frames.empty()) {
     auto range = parseFrameRange(o.frames, "--frames");

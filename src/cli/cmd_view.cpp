@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/blend_option.h"
 #include "cli/clip_options.h"
 #include "cli/command_table.h"
+#include "cli/pick_options.h"
 #include "render/window_context.h"
 #include "scene/framing.h"
 #include "scene/offscreen_frames.h"
@@ -95,9 +95,7 @@ CommandRun setupViewCommand(CLI::App* cmd) {
                   "write the script's result as JSON here");
   cmd->add_flag("--hidden", o->viewer.hidden, "no visible window (for tests)");
   cmd->add_flag("--no-save", o->viewer.noSave, "do not save settings on exit");
-  cmd->add_flag(
-      "--no-pick", [o](std::int64_t) { o->viewer.pick = false; },
-      "open a clip given alone without picking a model for it");
+  addNoPickOption(cmd, o->viewer.pick);
   addBlendOption(cmd, o->viewer.blend);
   cmd->add_option("--offscreen-out", o->offscreenOut,
                   "where the no-display demo writes its images (default mocast-demo)");

@@ -45,7 +45,8 @@ const std::vector<CliCommand>& cliCommands() {
 int runCli(int argc, char** argv) {
   recordCommandLine(argc, argv);
   CLI::App app{
-      "mocast: see, measure and export human motion predictions (LearnTraj GCN, Dense-GCN)",
+      "mocast: see, measure and export human motion predictions (LearnTraj GCN, Dense-GCN, "
+      "siMLPe)",
       "mocast"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", "mocast 0.1.0");

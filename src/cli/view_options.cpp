@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/command_table.h"
+#include "cli/pick_options.h"
 #include "cli/precision_option.h"
 #include "scene/framing.h"
 #include "scene/palette.h"
@@ -15,9 +16,10 @@ void ViewOptions::addTo(CLI::App* cmd, bool startRequired) {
   cmd->add_option("--clip", clip, "a BVH, H3.6M or CMU clip")->required();
   cmd->add_option("--checkpoint", checkpoints, "a model's checkpoint folder (repeat for several)");
   cmd->add_flag("--zero-velocity", zeroVelocity, "add the zero-velocity baseline");
-  auto* s =
-      cmd->add_option("--start", start, "first observed frame of the window (25 Hz for H3.6M/CMU)");
+  auto* s = cmd->add_option("--start", start, kStartHelp);
   if (startRequired) s->required();
+  addNoPickOption(cmd, pick);
+  addBlendOption(cmd, blend);
   cmd->add_option("--size", size, "image size WxH (default 640x480)");
   cmd->add_flag("--overlay", overlay, "all sequences in one view (the default)");
   cmd->add_flag("--side-by-side", sideBySide,
@@ -49,7 +51,7 @@ Result<std::pair<int, int>> ViewOptions::parsedSize() const {
   return std::make_pair(w, h);
 }
 
-Status ViewOptions::openSession(Session& session) const {
+Status ViewOptions::openSession(Session& session, std::optional<ModelChoice>* picked) const {
   if (overlay && sideBySide)
     return usageError("--overlay and --side-by-side exclude each other", "pick one layout");
   if (!cameraPreset.empty() && !kCameraPresetNames.parse(cameraPreset))
@@ -61,6 +63,13 @@ Status ViewOptions::openSession(Session& session) const {
   MOCAST_TRY(session.openClip(clip, load, mapping));
   const model::Dataset hint = datasetHint(session.clip().format);
   MOCAST_ASSIGN_OR_RETURN(auto models, openPredictors(checkpoints, zeroVelocity, hint, precision));
+  if (models.empty() && pick) {
+    MOCAST_ASSIGN_OR_RETURN(ModelChoice choice,
+                            pickForClip(clip, clipOptions, precision, blend, start));
+    MOCAST_ASSIGN_OR_RETURN(auto shown, openChoice(choice, hint, precision));
+    models.push_back(std::move(shown));
+    if (picked) *picked = std::move(choice);
+  }
   for (auto& m : models) {
     std::string source = m->info().checkpoint.empty() ? m->info().name : m->info().checkpoint;
     MOCAST_TRY(session.addTrack(std::move(m), source));

@@ -2,6 +2,7 @@
 // size, layout, heat colouring and camera. Defined once, with their defaults.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "cli/clip_options.h"
 #include "model/precision.h"
 #include "scene/scene_builder.h"
+#include "session/model_picker.h"
 #include "session/session.h"
 
 namespace mocast::app {
@@ -19,6 +21,9 @@ struct ViewOptions {
   std::vector<std::string> checkpoints;
   bool zeroVelocity = false;
   int start = -1;  // first observed frame of the window (session rate)
+  // With no model named, the committed model that fits the clip (--no-pick: the clip alone),
+  // blended with the baselines (--no-blend: alone).
+  bool pick = true, blend = true;
   std::string size = "640x480";
   bool overlay = false, sideBySide = false;
   bool heat = false;
@@ -32,8 +37,10 @@ struct ViewOptions {
 
   void addTo(CLI::App* cmd, bool startRequired);
   Result<std::pair<int, int>> parsedSize() const;
-  // Opens the clip and the models into `session` and sets the window start.
-  Status openSession(Session& session) const;
+  // Opens the clip and the models into `session` and sets the window start. With no model named,
+  // the pick is judged on the frames before --start (or on the clip's first half) and, when
+  // `picked` is given, returned there so that the command can say why.
+  Status openSession(Session& session, std::optional<ModelChoice>* picked = nullptr) const;
   ViewSettings viewSettings(const Session& session) const;
 };
 

@@ -300,7 +300,11 @@ struct ViewerPanels {
       ImGui::ColorEdit4("##color", &track.color.r,
                         ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoLabel);
       ImGui::SameLine();
-      ImGui::TextUnformatted(track.name.c_str());
+      // The remove button before the name: a long picked name ("NAME (blended)") wraps instead
+      // of running under it.
+      if (ImGui::SmallButton("x")) remove = int(t);
+      ImGui::SameLine();
+      ImGui::TextWrapped("%s", track.name.c_str());
       if (ImGui::IsItemHovered()) {
         const auto& info = track.predictor->info();
         if (info.checkpoint.empty())
@@ -309,8 +313,6 @@ struct ViewerPanels {
           ImGui::SetTooltip("%s\n%s arithmetic (--precision)", track.source.c_str(),
                             std::string(model::precisionName(info.precision)).c_str());
       }
-      ImGui::SameLine(ImGui::GetContentRegionAvail().x + ImGui::GetCursorPosX() - 20);
-      if (ImGui::SmallButton("x")) remove = int(t);
       ImGui::PopID();
     }
     if (remove >= 0) v.removeTrack(size_t(remove));
@@ -459,13 +461,18 @@ struct ViewerPanels {
     ImGui::TextWrapped("joint map: %s, %d of %d %s joints; models see it at %s Hz, %s",
                        b.map.name.c_str(), b.covered, b.required, b.set.name.c_str(), rates.c_str(),
                        m.scaleBones() ? "scaled to the model's bones" : "at its own bone lengths");
-    if (!b.unmapped.empty() &&
-        ImGui::TreeNode("unmapped", "%zu joints not mapped (they follow their parent)",
-                        b.unmapped.size())) {
-      std::string names;
-      for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
-      ImGui::TextWrapped("%s", names.c_str());
-      ImGui::TreePop();
+    if (!b.unmapped.empty()) {
+      // A tree node's label does not wrap: the reason goes under it.
+      const bool open = ImGui::TreeNode("unmapped", "%zu joints not mapped", b.unmapped.size());
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextDisabled("they follow their parent");
+      ImGui::PopTextWrapPos();
+      if (open) {
+        std::string names;
+        for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
+        ImGui::TextWrapped("%s", names.c_str());
+        ImGui::TreePop();
+      }
     }
     synthesizedJoints(b);
   }

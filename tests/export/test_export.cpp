@@ -261,6 +261,22 @@ void expectAnArmatureNodePerSkin(const json& doc) {
     if (doc["nodes"][n].contains("skin")) EXPECT_EQ(parentOf.count(int(n)), 0u);
 }
 
+// The JSON chunk of a GLB file (glTF 2.0 §4.4: a 12-byte header, then the chunk's length and type).
+json glbJson(const std::string& path) {
+  std::string glb = slurp(path);
+  std::uint32_t len = 0;
+  if (glb.size() < 20) return json();
+  std::memcpy(&len, glb.data() + 12, 4);
+  return json::parse(glb.substr(20, len));
+}
+
+// The mean of predict's per-frame MPJPE.
+double meanError(const json& predicted) {
+  double mean = 0;
+  for (double e : predicted["mpjpe_mm"]) mean += e / double(predicted["mpjpe_mm"].size());
+  return mean;
+}
+
 void checkGltf(const std::string& clip, int start, const std::string& format) {
   const std::string checker = nodeChecker();
   ASSERT_FALSE(checker.empty());
@@ -290,15 +306,7 @@ void checkGltf(const std::string& clip, int start, const std::string& format) {
   EXPECT_NEAR(double(rep["duration"]), double(w.truth.size() - 1) / 25.0, 1e-4);
   EXPECT_EQ(rep["names"], 2 * w.truth[0].size());  // every joint node kept a unique name
   // Metadata: source, model, start and the MPJPE summary, as `mocast predict` scores it.
-  json doc;
-  if (format == "gltf")
-    doc = json::parse(slurp(out));
-  else {
-    std::string glb = slurp(out);
-    std::uint32_t len;
-    std::memcpy(&len, glb.data() + 12, 4);
-    doc = json::parse(glb.substr(20, len));
-  }
+  json doc = format == "gltf" ? json::parse(slurp(out)) : glbJson(out);
   json extras = doc["scenes"][0]["extras"];
   EXPECT_EQ(extras["source"], data(clip));
   EXPECT_EQ(extras["windowStart"], start);
@@ -306,9 +314,7 @@ void checkGltf(const std::string& clip, int start, const std::string& format) {
   EXPECT_EQ(extras["sequences"][1]["name"], "zero-velocity");
   json pred = parseJson(mocast("predict --zero-velocity --json --clip " + q(data(clip)) +
                                " --start " + std::to_string(start)));
-  double mean = 0;
-  for (double e : pred["mpjpe_mm"]) mean += e / double(pred["mpjpe_mm"].size());
-  EXPECT_NEAR(double(extras["sequences"][1]["mpjpeMm"]["mean"]), mean, 0.01);
+  EXPECT_NEAR(double(extras["sequences"][1]["mpjpeMm"]["mean"]), meanError(pred), 0.01);
   EXPECT_EQ(doc["materials"][1]["extras"]["legendColor"], paletteJson()["models"]["zero-velocity"]);
   EXPECT_EQ(doc["skins"].size(), 2u);
   expectAnArmatureNodePerSkin(doc);
@@ -319,6 +325,26 @@ TEST(ExportGltf, H36mGltfValidatesAndThreeJsMatchesTheForecast) {
 }
 TEST(ExportGltf, CmuGlbValidatesAndThreeJsMatchesTheForecast) {
   checkGltf(kCmu, 40, "glb");
+}
+
+// With no model named, export shows what predict picks on the same frames before --start,
+// blended with the baselines, and says why; --no-pick exports the clip alone.
+TEST(ExportGltf, WithNoModelNamedItExportsPredictsPick) {
+  const std::string dir = scratchDir("export-picked");
+  const std::string args = "--clip " + q(data("bvh/bandai1_walk_normal_001.bvh")) + " --start 80";
+  CliRun r = mocast("export " + args + " --format glb --out " + q(dir + "/picked.glb"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("picked "), std::string::npos) << r.out;
+  json pred = parseJson(mocast("predict --json " + args));
+  ASSERT_TRUE(pred["picked"].is_object()) << pred.dump();
+  json sequences = glbJson(dir + "/picked.glb")["scenes"][0]["extras"]["sequences"];
+  ASSERT_EQ(sequences.size(), 2u) << sequences.dump();
+  EXPECT_EQ(sequences[1]["name"], pred["model"]);
+  EXPECT_NE(pred["model"].get<std::string>().find(" (blended)"), std::string::npos);
+  EXPECT_NEAR(double(sequences[1]["mpjpeMm"]["mean"]), meanError(pred), 0.01);
+  CliRun alone = mocast("export " + args + " --no-pick --format glb --out " + q(dir + "/clip.glb"));
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  EXPECT_EQ(glbJson(dir + "/clip.glb")["scenes"][0]["extras"]["sequences"].size(), 1u);
 }
 
 // Blender 3.4 (Debian's `blender`, when installed) imports each figure as an armature of its own,
