@@ -417,7 +417,8 @@ struct ViewerPanels {
       mappingFacts(s, *m);
     else if (c.format == motion::Format::Bvh)
       ImGui::TextDisabled("joint map: picked when a model is added");
-    if (!c.warnings.empty() && ImGui::TreeNode("warnings", "%zu warnings", c.warnings.size())) {
+    if (!c.warnings.empty() && ImGui::TreeNode("warnings", "%zu warning%s", c.warnings.size(),
+                                               c.warnings.size() == 1 ? "" : "s")) {
       for (const auto& w : c.warnings) ImGui::TextWrapped("line %d: %s", w.line, w.what.c_str());
       ImGui::TreePop();
     }
@@ -464,9 +465,12 @@ struct ViewerPanels {
     if (!b.unmapped.empty()) {
       // A tree node's label does not wrap: the reason goes under it.
       const bool open = ImGui::TreeNode("unmapped", "%zu joints not mapped", b.unmapped.size());
+      const float labelIndent = ImGui::GetTreeNodeToLabelSpacing();
+      ImGui::Indent(labelIndent);
       ImGui::PushTextWrapPos(0.0f);
       ImGui::TextDisabled("they follow their parent");
       ImGui::PopTextWrapPos();
+      ImGui::Unindent(labelIndent);
       if (open) {
         std::string names;
         for (const std::string& n : b.unmapped) names += (names.empty() ? "" : ", ") + n;
