@@ -171,7 +171,14 @@ Result<PickedScore> pickAndScore(const std::string& clip, const std::vector<std:
     picked.choice = *judged.choice;
     later.firstFrame = judged.before;  // the first half's end
   } else {
-    MOCAST_ASSIGN_OR_RETURN(picked.choice, pickByRate(clip, judged, options));
+    // The clip was read and judged already: the choice by rate fails only where no candidate can
+    // forecast the clip at all, which skips it, as any clip too short to score.
+    Result<ModelChoice> byRate = pickByRate(clip, judged, options);
+    if (!byRate) {
+      picked.skipped = byRate.error().what;
+      return picked;
+    }
+    picked.choice = *byRate;
     picked.byRate = true;  // nothing of the clip was seen: every window is scored
   }
   MOCAST_ASSIGN_OR_RETURN(std::vector<SharedModel> models,

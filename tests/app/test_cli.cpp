@@ -608,6 +608,13 @@ TEST(CliEvalClips, AClipTooShortToJudgeOnIsPickedByRateAndScoredWhole) {
                                 q((*chosen)["source"].get<std::string>())))["clips"][0];
   EXPECT_EQ(picked["windows"], alone["windows"]);
   EXPECT_NEAR(picked["mean_mm"].get<double>(), alone["models"][0]["mean_mm"].get<double>(), 1e-9);
+  // Where no candidate can forecast the clip at all (siMLPe observes 2 s), the clip is skipped
+  // with the reason, and the run goes on.
+  const std::string simlpe = sourceDir() + "/assets/checkpoints/simlpe-h36m-3d-50-25";
+  CliRun none = mocast("eval --json --pick --clips " + q(path) + " --checkpoint " + q(simlpe));
+  ASSERT_EQ(none.status, 0) << none.err;
+  const json skipped = parseJson(none)["picked"][0];
+  EXPECT_NE(skipped.value("skipped", "").find("too short"), std::string::npos) << skipped.dump();
 }
 
 // A dataset clip is picked on the first half of the frames the models see (every second frame of
