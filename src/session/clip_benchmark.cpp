@@ -49,13 +49,44 @@ double horizonSeconds(const Session& s, const Track& track) {
   return info.spec.outputN / modelFps;
 }
 
+// The H3.6M subjects ("S1", ...) a checkpoint trained on: its training config's, or, for imported
+// weights, those their source names.
+std::vector<std::string> trainingSubjects(const model::CheckpointMeta& meta) {
+  std::vector<std::string> out;
+  const nlohmann::json config = meta.training.value("config", nlohmann::json::object());
+  for (const auto& n : config.value("train_subjects", nlohmann::json::array()))
+    if (n.is_number_integer()) out.push_back("S" + std::to_string(n.get<int>()));
+  const nlohmann::json data = meta.source.value("training_data", nlohmann::json::object());
+  for (const auto& name : data.value("subjects", nlohmann::json::array()))
+    if (name.is_string()) out.push_back(name.get<std::string>());
+  return out;
+}
+
+// Why a dataset model is not scored on a dataset text clip ("" when it is): the clip is one of
+// its training subject's files (whose last tenth validated it), or a file of CMU's training
+// folder (docs/data.md §7).
+std::string seenInDatasetTraining(const model::CheckpointMeta& meta,
+                                  const std::filesystem::path& clip) {
+  if (clip.extension() != ".txt") return "";
+  const std::string folder = clip.parent_path().filename().string();
+  if (meta.dataset == "h36m") {
+    const std::vector<std::string> subjects = trainingSubjects(meta);
+    if (std::find(subjects.begin(), subjects.end(), folder) != subjects.end())
+      return "it was trained on subject " + folder + "'s clips";
+  }
+  if (meta.dataset == "cmu" && clip.parent_path().parent_path().filename() == "train")
+    return "it was trained on CMU's training clips";
+  return "";
+}
+
 // Why `info`'s model is not scored on the clip at `path` ("" when it is): its checkpoint was
-// trained (or validated) on this very file of a BVH collection, so its error there says nothing
-// about clips it has not seen.
+// trained (or validated) on this very file of a BVH collection, or on this dataset clip's subject
+// or folder, so its error there says nothing about clips it has not seen.
 std::string seenInTraining(const model::PredictorInfo& info, const std::string& path) {
   if (info.checkpoint.empty()) return "";
   auto meta = model::readMeta(info.checkpoint);
-  if (!meta || !meta->training.contains("bvh")) return "";
+  if (!meta) return "";
+  if (!meta->training.contains("bvh")) return seenInDatasetTraining(*meta, path);
   const nlohmann::json& bvh = meta->training["bvh"];
   const std::filesystem::path clip(path);
   const std::filesystem::path folder(bvh.value("folder", std::string()));

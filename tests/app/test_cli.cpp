@@ -617,6 +617,35 @@ TEST(CliEvalClips, AClipTooShortToJudgeOnIsPickedByRateAndScoredWhole) {
   EXPECT_NE(skipped.value("skipped", "").find("too short"), std::string::npos) << skipped.dump();
 }
 
+// A dataset model is not scored on its own training data: an H3.6M file of a subject its meta.json
+// says it trained on (siMLPe's source names the authors' subjects), or a file of CMU's train
+// folder. The test subject's and test folder's files are scored.
+TEST(CliEvalClips, ADatasetModelIsLeftOutOfItsOwnTrainingClips) {
+  const std::string dir = sourceDir() + "/assets/checkpoints/";
+  const json ltd = json::parse(slurp(dir + "ltd-h36m-3d-10-10/meta.json"));
+  const int subject = ltd["training"]["config"]["train_subjects"][0];
+  const std::string trained = data("h36m/S" + std::to_string(subject) + "/walking_1.txt");
+  auto models = [&](const std::string& clip, const std::string& checkpoints) {
+    return parseJson(mocast("eval --json --clips " + q(clip) + checkpoints))["clips"][0]["models"];
+  };
+  const std::string h36m = " --checkpoint " + q(dir + "ltd-h36m-3d-10-10") + " --checkpoint " +
+                           q(dir + "simlpe-h36m-3d-50-25");
+  json seen = models(trained, h36m);
+  for (int m = 0; m < 2; ++m)
+    EXPECT_NE(seen[m]["skipped"].get<std::string>().find("trained on subject S" +
+                                                         std::to_string(subject)),
+              std::string::npos)
+        << seen[m].dump();
+  json unseen = models(data("h36m/S5/walking_1.txt"), h36m);
+  for (int m = 0; m < 2; ++m) EXPECT_EQ(unseen[m]["skipped"], "") << unseen[m].dump();
+  const std::string cmu = " --checkpoint " + q(dir + "ltd-cmu-3d-10-25");
+  EXPECT_NE(
+      models(data("cmu/train/walking/walking_1.txt"), cmu)[0]["skipped"].get<std::string>().find(
+          "trained on CMU's training clips"),
+      std::string::npos);
+  EXPECT_EQ(models(data("cmu/test/walking/walking_1.txt"), cmu)[0]["skipped"], "");
+}
+
 // A dataset clip is picked on the first half of the frames the models see (every second frame of
 // the file), not of the file's rows: S5 walking_1 has 3,000 rows, so 1,500 frames, judged before
 // frame 750 and scored after it. Counted here from the file itself.
