@@ -172,7 +172,8 @@ Status exportBvh(Session& session, const ExportRequest& r, const ExportFrames& f
   if (frames.sequences.size() != 2)
     return usageError("a BVH holds one prediction; this export has " +
                           std::to_string(frames.sequences.size() - 1) + " models",
-                      "name exactly one model: one --checkpoint, or --zero-velocity");
+                      "name one model (one --checkpoint, or --zero-velocity), or none to export "
+                      "the one mocast picks");
   MOCAST_ASSIGN_OR_RETURN(auto fit,
                           motion::fitRotations(session.clip(), frames.sequences[1].positions));
   MOCAST_TRY(motion::saveBvh(fit.clip, r.out));

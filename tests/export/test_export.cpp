@@ -468,7 +468,7 @@ TEST(ExportErrors, BadArgumentsWriteNothing) {
   EXPECT_NE(past.err.find("is past the last window start"), std::string::npos) << past.err;
   EXPECT_TRUE(past.leftInCwd.empty());
   expectUserError(
-      mocast("export --clip " + q(data(kH36m)) + " --start 10 --format bvh --out a.bvh"),
+      mocast("export --clip " + q(data(kH36m)) + " --no-pick --start 10 --format bvh --out a.bvh"),
       "command-line:1:0: error: a BVH holds one prediction; this export has 0 models");
 }
 
