@@ -41,22 +41,27 @@ Error noneScored(const std::string& path, const std::string& why) {
   return makeError(path, 0, 0, why, "name a checkpoint that can forecast it with --checkpoint");
 }
 
+// The candidates that were scored (not baselines, not left out): those a choice is made among.
+std::vector<const ClipModelScore*> scoredCandidates(const ClipScore& s) {
+  std::vector<const ClipModelScore*> out;
+  for (const ClipModelScore& m : s.models)
+    if (!m.baseline && m.skipped.empty()) out.push_back(&m);
+  return out;
+}
+
 // The choice by rate: the model whose frames are nearest the clip's rate (in ratio).
 Result<ModelChoice> byRate(const std::string& path, const ClipScore& s) {
-  const ClipModelScore* best = nullptr;
-  int able = 0;
-  for (const ClipModelScore& m : s.models) {
-    if (m.baseline || !m.skipped.empty()) continue;
-    ++able;
-    if (!best || std::fabs(std::log(m.fit.resampling)) < std::fabs(std::log(best->fit.resampling)))
-      best = &m;
-  }
-  if (!best) return noneScored(path, everyoneLeftOut(s));
+  const std::vector<const ClipModelScore*> able = scoredCandidates(s);
+  if (able.empty()) return noneScored(path, everyoneLeftOut(s));
+  const ClipModelScore* best = *std::min_element(
+      able.begin(), able.end(), [](const ClipModelScore* a, const ClipModelScore* b) {
+        return std::fabs(std::log(a->fit.resampling)) < std::fabs(std::log(b->fit.resampling));
+      });
   char why[240];
   std::snprintf(why, sizeof why,
                 "the clip has too little past to judge the models on; %s's frames (%g Hz) are "
-                "nearest its %g Hz of the %d models that can forecast it",
-                best->model.c_str(), best->fit.modelFps, best->fit.clipFps, able);
+                "nearest its %g Hz of the %zu models that can forecast it",
+                best->model.c_str(), best->fit.modelFps, best->fit.clipFps, able.size());
   return ModelChoice{best->source, best->model, why, std::nullopt};
 }
 
@@ -80,14 +85,12 @@ double betterBaseline(const ClipModelScore& m) {
 // The candidate furthest below the better baseline on the past, each at its own horizon, and why.
 // None when no candidate was scored.
 std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before) {
-  const ClipModelScore* best = nullptr;
-  int judged = 0;
-  for (const ClipModelScore& m : score.models) {
-    if (m.baseline || !m.skipped.empty()) continue;
-    ++judged;
-    if (!best || m.meanMm / betterBaseline(m) < best->meanMm / betterBaseline(*best)) best = &m;
-  }
-  if (!best) return std::nullopt;
+  const std::vector<const ClipModelScore*> judged = scoredCandidates(score);
+  if (judged.empty()) return std::nullopt;
+  const ClipModelScore* best = *std::min_element(
+      judged.begin(), judged.end(), [](const ClipModelScore* a, const ClipModelScore* b) {
+        return a->meanMm / betterBaseline(*a) < b->meanMm / betterBaseline(*b);
+      });
   const double baseline = betterBaseline(*best);
   const double percent = std::fabs(100.0 * (1.0 - best->meanMm / baseline));
   char margin[64];  // a margin under 10% keeps a decimal: "0.3% below", not "0% below"
@@ -99,7 +102,7 @@ std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before) {
       std::to_string(int(std::lround(best->horizonMs))) + " ms, " + margin +
       " the better baseline (" + millimetres(baseline) +
       (best->meanMm < baseline ? "), the widest margin of the " : "), the closest of the ") +
-      std::to_string(judged) + " models judged";
+      std::to_string(judged.size()) + " models judged";
   // A pick that loses to a baseline on the past is the best there is, not a good forecast.
   if (best->meanMm >= baseline)
     why += "; no committed model beats that baseline on this clip, so trust its forecasts less";
