@@ -9,7 +9,7 @@
 // runs it interleaved with bench/model_peer.py (PyTorch, no BVH rows) and takes medians.
 //   bench_model --threads T [--round N] [--min-seconds S] [--arch ltd|dense|simlpe]...
 //               [--preset P]... [--bvh-config CONFIG.json [--bvh-data FOLDER]] [--no-training]
-//               [--growth G]
+//               [--growth G] [--blocks N]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,6 +53,7 @@ struct Options {
   bool training = true;            // --no-training: the eval rows only (for profiling them)
   int onlyTrainBatch = 0;          // --train-batch N: that training row only (for profiling it)
   int denseGrowth = 0;             // --growth G: Dense-GCN's growth (0: the preset's default)
+  int denseBlocks = 0;             // --blocks N: Dense-GCN's dense blocks (0: the default)
 };
 
 // The preset column of the BVH rows.
@@ -146,12 +147,13 @@ void emit(const Options& o, const std::string& arch, const std::string& preset, 
 }
 
 // The network every row measures: hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128
-// (the defaults; --growth changes g), untrained from seed 1.
+// (the defaults; --growth and --blocks change Dense-GCN's), untrained from seed 1.
 std::shared_ptr<GcnNet> benchNet(const Options& o, const std::string& arch,
                                  const std::string& preset, ModelSpec& spec) {
   spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
   applyPreset(preset, spec);
-  if (o.denseGrowth > 0) spec.growth = o.denseGrowth;
+  if (spec.arch == Arch::Dense && o.denseGrowth > 0) spec.growth = o.denseGrowth;
+  if (spec.arch == Arch::Dense && o.denseBlocks > 0) spec.numStage = o.denseBlocks;
   torch::manual_seed(1);
   return makeNet(spec);
 }
@@ -426,6 +428,8 @@ int main(int argc, char** argv) {
       o.training = false;
     else if (a == "--growth")
       o.denseGrowth = std::atoi(value().c_str());
+    else if (a == "--blocks")
+      o.denseBlocks = std::atoi(value().c_str());
     else if (a == "--train-batch")
       o.onlyTrainBatch = std::atoi(value().c_str());
     else {
