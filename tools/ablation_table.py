@@ -1,30 +1,33 @@
 #!/usr/bin/env python3
 """The ablation table: for each config, its run in runs/ablation/NAME, read from meta.json.
 
-Rows are sorted by the validation error averaged over the last three epochs (the test set is
-not used to choose), with the test MPJPE of those epochs beside it. Markdown on stdout.
-    tools/ablation_table.py CONFIG.json ...
+Rows are sorted by the validation error averaged over the last three of the config's epochs (the
+test set is not used to choose), with the test MPJPE of those epochs beside it. A longer run of the
+same settings serves too: its first `epochs` epochs are the row, because the learning-rate
+schedule does not depend on the total. Markdown on stdout.
+    tools/ablation_table.py [--runs DIR] CONFIG.json ...
 """
 import json
 import sys
 
 
-def row(config_path):
+def row(config_path, runs):
     config = json.load(open(config_path))
     name = config["name"]
     try:
-        meta = json.load(open(f"runs/ablation/{name}/meta.json"))
+        meta = json.load(open(f"{runs}/{name}/meta.json"))
     except FileNotFoundError:
         return None
-    history = meta["training"]["history"][-3:]
+    epochs = meta["training"]["history"][: config["epochs"]]
+    history = epochs[-3:]
     validation = sum(h["validation_mm"] for h in history) / len(history)
     horizons = meta["evaluation"]["horizons_ms"]
     test = [sum(h["test_mpjpe_mm"][i] for h in history) / len(history) for i in range(len(horizons))]
-    seconds = sum(h["seconds"] for h in meta["training"]["history"])
+    seconds = sum(h["seconds"] for h in epochs)
     return {
         "name": name,
         "what": config.get("comment", "").split(": ", 1)[-1].rstrip("."),
-        "epochs": meta["training"]["epochs"],
+        "epochs": len(epochs),
         "validation": validation,
         "test": test,
         "horizons": horizons,
@@ -34,9 +37,13 @@ def row(config_path):
 
 
 def main():
-    rows = [r for r in (row(p) for p in sys.argv[1:]) if r]
+    args = sys.argv[1:]
+    runs = "runs/ablation"
+    if args[:1] == ["--runs"]:
+        runs, args = args[1], args[2:]
+    rows = [r for r in (row(p, runs) for p in args) if r]
     if not rows:
-        sys.exit("ablation_table: no finished runs in runs/ablation")
+        sys.exit(f"ablation_table: no finished runs in {runs}")
     rows.sort(key=lambda r: r["validation"])
     horizons = rows[0]["horizons"]
     print("| setting | epochs | parameters | validation mm | test " +
