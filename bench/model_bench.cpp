@@ -146,12 +146,23 @@ void emit(const Options& o, const std::string& arch, const std::string& preset, 
   std::fflush(stdout);
 }
 
-// The network every row measures: hidden 256, 12 stages, dropout 0.5, Dense bottleneck g 128
-// (the defaults; --growth and --blocks change Dense-GCN's), untrained from seed 1.
+// The shipped config of `arch` on `preset`: configs/train/DATASET-ARCH-REST.json for preset
+// DATASET-REST (cmu-dense-3d-10-25.json for dense on cmu-3d-10-25), whose network the rows measure.
+std::string shippedConfig(const std::string& arch, const std::string& preset) {
+  const size_t dash = preset.find('-');
+  return "configs/train/" + preset.substr(0, dash) + "-" + arch + preset.substr(dash) + ".json";
+}
+
+// The network every row measures: the shipped config's (--growth and --blocks change
+// Dense-GCN's), untrained from seed 1.
 std::shared_ptr<GcnNet> benchNet(const Options& o, const std::string& arch,
                                  const std::string& preset, ModelSpec& spec) {
-  spec.arch = arch == "dense" ? Arch::Dense : Arch::Ltd;
-  applyPreset(preset, spec);
+  auto config = readTrainConfig(shippedConfig(arch, preset));
+  if (!config.ok()) {
+    std::fprintf(stderr, "bench_model: %s\n", config.error().format().c_str());
+    std::exit(2);
+  }
+  spec = config->spec;
   if (spec.arch == Arch::Dense && o.denseGrowth > 0) spec.growth = o.denseGrowth;
   if (spec.arch == Arch::Dense && o.denseBlocks > 0) spec.numStage = o.denseBlocks;
   torch::manual_seed(1);

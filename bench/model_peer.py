@@ -62,10 +62,21 @@ def time_it(f, min_seconds, min_iterations, warm_ups=1):
     return elapsed / iterations, (time.process_time() - cpu_start) / iterations, iterations
 
 
+def shipped_spec(arch, preset):
+    """The network of the shipped config, as bench_model's shippedConfig: configs/train/
+    DATASET-ARCH-REST.json for preset DATASET-REST; absent keys take mocast's defaults
+    (src/model/model_spec.h)."""
+    dataset, rest = preset.split("-", 1)
+    with open(f"configs/train/{dataset}-{arch}-{rest}.json") as f:
+        config = json.load(f)
+    defaults = dict(hidden=256, num_stage=12, dropout=0.5, first_layer="bottleneck", growth=128,
+                    leaky_slope=0.01)
+    return dict(arch=arch, **{k: config.get(k, v) for k, v in defaults.items()}, **PRESETS[preset])
+
+
 def bench_one(args, arch, preset):
     p = PRESETS[preset]
-    spec = dict(arch=arch, hidden=256, num_stage=12, dropout=0.5, first_layer="bottleneck",
-                growth=128, leaky_slope=0.01, **p)
+    spec = shipped_spec(arch, preset)
     torch.manual_seed(1)
     model = ref_models.build(spec)
     n, inn, outn = p["node_n"], p["input_n"], p["output_n"]

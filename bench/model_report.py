@@ -234,8 +234,8 @@ def main():
             "rounds": args.rounds,
             "min_seconds_per_sample": args.min_seconds,
             "pytorch": versions[0]["torch"] if versions else None,
-            "models": "hidden 256, 12 stages, dropout 0.5; Dense-GCN bottleneck, C0 256, growth 128 "
-                      "(mocast's defaults, the committed configs); untrained (seed 1); siMLPe "
+            "models": "each preset's shipped config (configs/train/DATASET-ARCH-3d-IN-OUT.json: "
+                      "hidden, blocks, growth, dropout), on both sides; untrained (seed 1); siMLPe "
                       "(preset h36m-3d-50-25): 48 blocks, 66 features, 50 frames, seeded random "
                       "weights (both sides), float32",
             "simlpe": "eval_b1_step = one network call (50 frames in metres -> 10); eval_b1 / "
