@@ -52,8 +52,8 @@ struct Options {
   std::string bvhConfig, bvhData;  // a "joint_set": "collection" train config; its data_dir
   bool training = true;            // --no-training: the eval rows only (for profiling them)
   int onlyTrainBatch = 0;          // --train-batch N: that training row only (for profiling it)
-  int denseGrowth = 0;             // --growth G: Dense-GCN's growth (0: the preset's default)
-  int denseBlocks = 0;             // --blocks N: Dense-GCN's dense blocks (0: the default)
+  int denseGrowth = 0;             // --growth G: Dense-GCN's growth (0: the shipped config's)
+  int denseBlocks = 0;             // --blocks N: Dense-GCN's dense blocks (0: the shipped config's)
 };
 
 // The preset column of the BVH rows.

@@ -14,7 +14,8 @@ import time
 import torch
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from mocast_torch import dct as ref_dct, models as ref_models, simlpe as ref_simlpe  # noqa: E402
+from mocast_torch import config as ref_config, dct as ref_dct, models as ref_models  # noqa: E402
+from mocast_torch import simlpe as ref_simlpe  # noqa: E402
 from mocast_torch.dct import ltd_loss  # noqa: E402
 
 CLIP_FRAMES = 1500
@@ -64,14 +65,9 @@ def time_it(f, min_seconds, min_iterations, warm_ups=1):
 
 def shipped_spec(arch, preset):
     """The network of the shipped config, as bench_model's shippedConfig: configs/train/
-    DATASET-ARCH-REST.json for preset DATASET-REST; absent keys take mocast's defaults
-    (src/model/model_spec.h)."""
+    DATASET-ARCH-REST.json for preset DATASET-REST, read by the package's config reader."""
     dataset, rest = preset.split("-", 1)
-    with open(f"configs/train/{dataset}-{arch}-{rest}.json") as f:
-        config = json.load(f)
-    defaults = dict(hidden=256, num_stage=12, dropout=0.5, first_layer="bottleneck", growth=128,
-                    leaky_slope=0.01)
-    return dict(arch=arch, **{k: config.get(k, v) for k, v in defaults.items()}, **PRESETS[preset])
+    return ref_config.read(f"configs/train/{dataset}-{arch}-{rest}.json")["spec"]
 
 
 def bench_one(args, arch, preset):
