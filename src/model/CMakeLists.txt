@@ -7,6 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 add_library(mocast_model_core STATIC
+  averaged_predictor.cpp
   blended_predictor.cpp
   bvh_collection.cpp
   checkpoint_meta.cpp

@@ -82,9 +82,8 @@ std::string seenInDatasetTraining(const model::CheckpointMeta& meta,
 // Why `info`'s model is not scored on the clip at `path` ("" when it is): its checkpoint was
 // trained (or validated) on this very file of a BVH collection, or on this dataset clip's subject
 // or folder, so its error there says nothing about clips it has not seen.
-std::string seenInTraining(const model::PredictorInfo& info, const std::string& path) {
-  if (info.checkpoint.empty()) return "";
-  auto meta = model::readMeta(info.checkpoint);
+std::string seenInTraining(const std::string& checkpoint, const std::string& path) {
+  auto meta = model::readMeta(checkpoint);
   if (!meta) return "";
   if (!meta->training.contains("bvh")) return seenInDatasetTraining(*meta, path);
   const nlohmann::json& bvh = meta->training["bvh"];
@@ -97,6 +96,14 @@ std::string seenInTraining(const model::PredictorInfo& info, const std::string& 
       if (f.is_string() && f.get<std::string>() == file)
         return std::string("it was ") + (split[0] == 't' ? "trained" : "validated") +
                " on this clip";
+  return "";
+}
+
+// The same for each model of an average (all of them must be unseen).
+std::string seenInTraining(const model::PredictorInfo& info, const std::string& path) {
+  if (info.checkpoint.empty()) return "";
+  for (const std::string& part : averagedParts(info.checkpoint))
+    if (std::string why = seenInTraining(part, path); !why.empty()) return why;
   return "";
 }
 

@@ -64,6 +64,9 @@ struct ClipBenchmarkOptions {
   model::Precision precision = model::Precision::Float32;
   // The picker blends its choice with the baselines, fit on the same past (session/blend_fit.h).
   bool blend = true;
+  // With blend, it first averages its choice with the runner-up where that pair did better on
+  // the same past (model/averaged_predictor.h).
+  bool average = true;
 };
 
 // Scores `checkpoints` (folders; built-in baselines are always added) on the clip at `path`.

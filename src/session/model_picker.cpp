@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "model/averaged_predictor.h"
 #include "model/checkpoint_meta.h"
 #include "motion/fk.h"
 #include "motion/joint_set.h"
@@ -19,6 +20,10 @@ namespace {
 
 // Fewer windows than this of the clip's past do not judge a model.
 constexpr int kMinPastWindows = 3;
+
+// The most models the pick averages (docs/viewer.md §3.9: more were never taken on the shared
+// clips).
+constexpr int kMaxAveraged = 3;
 
 std::string millimetres(double v) {
   char buf[32];
@@ -110,6 +115,56 @@ std::optional<ModelChoice> bestOnPast(const ClipScore& score, int before) {
   return ModelChoice{best->source, best->model, why, std::nullopt};
 }
 
+double belowBaseline(const ClipModelScore& m) {
+  return m.meanMm / betterBaseline(m);
+}
+
+// Whether two checkpoints forecast the same window at the same rate (so can be averaged).
+bool averageable(const std::string& a, const std::string& b) {
+  auto ma = model::readMeta(a), mb = model::readMeta(b);
+  return ma && mb && model::canAverage(model::infoFromMeta(*ma, a), model::infoFromMeta(*mb, b));
+}
+
+// The candidates after `best` on the past, best first, that can be averaged with it.
+std::vector<const ClipModelScore*> runnersUp(const ClipScore& score, const ClipModelScore& best) {
+  std::vector<const ClipModelScore*> judged = scoredCandidates(score), out;
+  std::sort(judged.begin(), judged.end(), [](const ClipModelScore* a, const ClipModelScore* b) {
+    return belowBaseline(*a) < belowBaseline(*b);
+  });
+  for (const ClipModelScore* m : judged)
+    if (m->source != best.source && averageable(best.source, m->source)) out.push_back(m);
+  return out;
+}
+
+// The choice averaged with the runners-up, one by one, while each makes the average better on
+// the same past, up to kMaxAveraged models (model/averaged_predictor.h): the choice then becomes
+// the average, named "A + B".
+Status averageWithRunnersUp(const std::string& path, PastJudgement& judged,
+                            const ClipBenchmarkOptions& past) {
+  const ClipModelScore* best = nullptr;
+  for (const ClipModelScore& m : judged.past.models)
+    if (m.source == judged.choice->checkpoint) best = &m;
+  if (best == nullptr) return okStatus();
+  std::string members = best->source, names;
+  double ratio = belowBaseline(*best), meanMm = best->meanMm;
+  int count = 1;
+  for (const ClipModelScore* next : runnersUp(judged.past, *best)) {
+    if (count >= kMaxAveraged) break;
+    const std::string tried = members + model::kAverageJoin + next->source;
+    MOCAST_ASSIGN_OR_RETURN(ClipScore together, scoreClip(path, {tried}, past));
+    const ClipModelScore& mean = together.models.front();
+    if (!mean.skipped.empty() || belowBaseline(mean) >= ratio) break;
+    members = tried, ratio = belowBaseline(mean), meanMm = mean.meanMm, ++count;
+    names += (names.empty() ? "" : " and ") + next->model;
+    judged.choice->name = mean.model;
+  }
+  if (count == 1) return okStatus();
+  judged.choice->checkpoint = members;
+  judged.choice->why += "; averaged with " + names + ", the next best, which together forecast " +
+                        millimetres(meanMm) + " on the same past";
+  return okStatus();
+}
+
 // Each candidate scored on its own, so at its own horizon beside the baselines at that horizon:
 // what the viewer shows for it, and what eval --clips --pick scores. One row per candidate.
 Result<ClipScore> scoreEachOnItsHorizon(const std::string& path,
@@ -149,6 +204,8 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
     judged.choice = bestOnPast(judged.past, past.endFrame);
     if (!judged.choice) judged.leftOut = everyoneLeftOut(judged.past);
   }
+  if (judged.choice && options.blend && options.average)
+    MOCAST_TRY(averageWithRunnersUp(path, judged, past));
   if (judged.choice && options.blend) {
     MOCAST_ASSIGN_OR_RETURN(judged.choice->blend, fitBlend(path, judged.choice->checkpoint, past));
     judged.choice->why += "; blended with the baselines by weights fit on the same past (" +

@@ -2,6 +2,7 @@
 #include "session/predictors.h"
 
 #include "base/user_error.h"
+#include "model/averaged_predictor.h"
 #include "motion/joint_set.h"
 #include "session/model_plugin.h"
 
@@ -10,6 +11,35 @@ namespace mocast::app {
 model::Dataset datasetHint(motion::Format format) {
   return format == motion::Format::H36m ? model::Dataset::H36m : model::Dataset::Cmu;
 }
+
+std::vector<std::string> averagedParts(const std::string& name) {
+  std::vector<std::string> parts;
+  const std::string join = model::kAverageJoin;
+  size_t from = 0;
+  for (size_t at; (at = name.find(join, from)) != std::string::npos; from = at + join.size())
+    parts.push_back(name.substr(from, at - from));
+  parts.push_back(name.substr(from));
+  return parts;
+}
+
+namespace {
+
+// "A + B": the checkpoints A and B, their forecasts averaged (model/averaged_predictor.h).
+Result<std::unique_ptr<model::Predictor>> openAveraged(const std::string& name,
+                                                       model::Precision precision) {
+  std::vector<std::shared_ptr<model::Predictor>> models;
+  for (const std::string& part : averagedParts(name)) {
+    MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(part, model::Dataset::H36m, nullptr, precision));
+    if (!models.empty() && !model::canAverage(models.front()->info(), p->info()))
+      return usageError(part + " forecasts another window or rate than " +
+                            models.front()->info().name + ", so the two cannot be averaged",
+                        "average models of one joint set, window and frame rate");
+    models.push_back(std::move(p));
+  }
+  return model::makeAveraged(std::move(models));
+}
+
+}  // namespace
 
 bool isBaselineName(const std::string& name) {
   return name == kZeroVelocity || name == kConstantVelocity;
@@ -32,6 +62,7 @@ Result<std::unique_ptr<model::Predictor>> openPredictor(const std::string& name,
     return usageError(name + " needs to know the dataset",
                       "add a --checkpoint, or name the data folder");
   }
+  if (name.find(model::kAverageJoin) != std::string::npos) return openAveraged(name, precision);
   MOCAST_ASSIGN_OR_RETURN(auto api, modelApi());
   return api->loadPredictor(name, precision);
 }

@@ -16,6 +16,10 @@ namespace mocast::app {
 
 inline constexpr const char* kZeroVelocity = "zero-velocity";
 inline constexpr const char* kConstantVelocity = "constant-velocity";
+// The checkpoint folders of an averaged candidate "A + B" (model/averaged_predictor.h); {name}
+// for one checkpoint.
+std::vector<std::string> averagedParts(const std::string& name);
+
 // Whether `name` is a built-in baseline rather than a checkpoint folder.
 bool isBaselineName(const std::string& name);
 
@@ -23,7 +27,8 @@ bool isBaselineName(const std::string& name);
 // "cmu" for BVH clips, which reach cmu-25 through their joint map (the cgspeed skeleton's set).
 model::Dataset datasetHint(motion::Format format);
 
-// `name` is a checkpoint folder or a baseline's name. A baseline takes its joint set and window
+// `name` is a checkpoint folder, several joined by model::kAverageJoin (their mean), or a
+// baseline's name. A baseline takes its joint set and window
 // from `like` (another model), or from the dataset defaults (h36m 10→10, cmu 10→25).
 // `precision` is the GCN's arithmetic (model/precision.h).
 Result<std::unique_ptr<model::Predictor>> openPredictor(

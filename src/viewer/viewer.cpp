@@ -149,10 +149,17 @@ void Viewer::message(const std::string& text) {
 
 namespace {
 
-bool isCheckpointFolder(const std::string& path) {
+bool isOneCheckpointFolder(const std::string& path) {
   std::error_code ec;
   return fs::is_directory(path, ec) &&
          (fs::exists(fs::path(path) / "meta.json", ec) || fs::exists(path + ".previous", ec));
+}
+
+// A checkpoint folder, or the picker's average of several ("A + B", docs/viewer.md §3.9).
+bool isCheckpointFolder(const std::string& path) {
+  for (const std::string& part : averagedParts(path))
+    if (!isOneCheckpointFolder(part)) return false;
+  return true;
 }
 
 }  // namespace
@@ -290,16 +297,13 @@ void Viewer::addZeroVelocity() {
 Viewer::Loaded Viewer::loadNow(const std::string& path) const {
   Loaded l;
   l.path = path;
-  auto api = modelApi();
-  if (!api) {
-    l.error = api.error().format();
-  } else {
-    auto p = (*api)->loadPredictor(path, options_.precision);
-    if (p)
-      l.predictor = std::move(*p);
-    else
-      l.error = p.error().format();
-  }
+  // A checkpoint folder, or the picker's average of two (docs/viewer.md §3.9); the dataset hint
+  // only matters for the baselines, which are not loaded here.
+  auto p = openPredictor(path, model::Dataset::Cmu, nullptr, options_.precision);
+  if (p)
+    l.predictor = std::move(*p);
+  else
+    l.error = p.error().format();
   // Reading a checkpoint goes through megabytes of temporaries in this thread's own malloc arena,
   // which glibc keeps resident after the thread ends unless asked.
   returnFreedMemory();

@@ -61,6 +61,10 @@ if(MOCAST_WITH_TORCH)
 endif()
 mocast_discover_tests(test_scene_view PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})
 
+# The picker's average of two committed H3.6M checkpoints on a real S5 clip: the mean of their
+# own forecasts, no further from the clip than their mean error; a pair of another window refused.
+mocast_plugin_test(app_averaged_models test_averaged_models.cpp LINK mocast_session TIMEOUT 300
+                   ENV ${MOCAST_TEST_ENV})
 # The pick's blend with the baselines on a real S5 clip, through the plugin: no worse on its past
 # than the model or either baseline, and no worse than a brute-force search over its weights.
 mocast_plugin_test(app_baseline_blend test_baseline_blend.cpp LINK mocast_session TIMEOUT 300

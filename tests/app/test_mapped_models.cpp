@@ -128,7 +128,7 @@ std::vector<std::string> committed() {
 // the clip's past, over its own horizon, is furthest below the better baseline's over the same
 // horizon (each candidate scored separately here), the reason says so (and says when even that
 // model loses to a baseline there), and a clip with too little past falls back to the model whose
-// training rate is nearest the clip's.
+// training rate is nearest the clip's. The pick may average that model with the next best.
 TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
   for (const char* name : {"cmu_02_03_run_jog_daz165.bvh", "bandai1_walk_normal_001.bvh",
                            "cmu_131_01_mj_style_start_walk_stop.bvh",
@@ -158,7 +158,17 @@ TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
         bestBaseline = baseline;
     }
     ASSERT_FALSE(best.empty());
-    EXPECT_EQ(choice->checkpoint, best);
+    // The pick leads with that model; where it averages it with runners-up (docs/viewer.md §3.9),
+    // the average did better than it alone on the same past, and the reason says so.
+    const std::vector<std::string> members = app::averagedParts(choice->checkpoint);
+    EXPECT_EQ(members.front(), best);
+    EXPECT_LE(members.size(), 3u);
+    if (members.size() > 1) {
+      auto together = app::scoreClip(clip, {choice->checkpoint}, past);
+      ASSERT_TRUE(together.ok()) << together.error().format();
+      EXPECT_LT(together->models.front().meanMm, bestMm);  // same windows, same horizon
+      EXPECT_NE(choice->why.find("averaged with"), std::string::npos) << choice->why;
+    }
     EXPECT_NE(choice->why.find("before frame 150"), std::string::npos) << choice->why;
     char mm[32];
     std::snprintf(mm, sizeof mm, "forecast %.1f mm", bestMm);
