@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "model/averaged_predictor.h"
 #include "session/landmarks.h"
 #include "viewer/viewer.h"
 
@@ -16,6 +17,7 @@ namespace {
 
 std::string familyName(const Track& track) {
   if (track.name.size() <= 12) return track.name;
+  if (track.name.find(model::kAverageJoin) != std::string::npos) return "average";  // §3.9
   switch (track.predictor->info().spec.arch) {
     case model::Arch::Ltd:
       return "LearnTraj";

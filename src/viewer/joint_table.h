@@ -34,7 +34,8 @@ JointTable jointTable(Session& session, int compareA, int compareB, int sortColu
 // Draws the table in the current ImGui child; clicking a column header sorts by it.
 void drawJointTable(Viewer& viewer);
 
-// "LearnTraj", "Dense-GCN", "zero-velocity" or the track's own name: short enough for a header.
+// "LearnTraj", "Dense-GCN", "zero-velocity", "average" (of several models) or the track's own
+// name: short enough for a header.
 // Beside another track of that family it adds the part of its name the other's lacks
 // ("LearnTraj bandai-a"), or a number when the names are the same ("zero-velocity 2").
 std::string shortTrackName(const Session& session, size_t track);
