@@ -38,6 +38,18 @@ class AveragedPredictor final : public Predictor {
 
 }  // namespace
 
+std::string shortAverageName(const std::string& name) {
+  const std::string join = kAverageJoin, blended = " (blended)";
+  const size_t first = name.find(join);
+  if (first == std::string::npos) return name;
+  int more = 0;
+  for (size_t at = first; at != std::string::npos; at = name.find(join, at + join.size())) ++more;
+  const bool isBlended = name.size() > blended.size() &&
+                         name.compare(name.size() - blended.size(), blended.size(), blended) == 0;
+  return name.substr(0, first) + " + " + std::to_string(more) + " more" +
+         (isBlended ? blended : "");
+}
+
 bool canAverage(const PredictorInfo& a, const PredictorInfo& b) {
   return a.jointSet.name == b.jointSet.name && a.spec.inputN == b.spec.inputN &&
          a.spec.outputN == b.spec.outputN && a.spec.nodeCount == b.spec.nodeCount &&

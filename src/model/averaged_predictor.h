@@ -15,6 +15,10 @@ namespace mocast::model {
 // Joins the names, and the checkpoint folders, of the averaged models: "A + B".
 inline constexpr const char* kAverageJoin = " + ";
 
+// A legend's short form of an average's name: "A + 2 more (blended)" for "A + B + C (blended)";
+// other names as they are.
+std::string shortAverageName(const std::string& name);
+
 // Whether `a` and `b` forecast the same nodes from the same window at the same rate, so that
 // their forecasts can be averaged.
 bool canAverage(const PredictorInfo& a, const PredictorInfo& b);

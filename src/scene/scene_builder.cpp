@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "model/averaged_predictor.h"
 #include "motion/metrics.h"
 #include "scene/framing.h"
 #include "scene/onion.h"
@@ -177,7 +178,8 @@ render::Legend buildLegend(const Session& session, const ViewSettings& settings)
   render::Legend legend;
   if (settings.showGroundTruth) legend.entries.push_back({"ground truth", pal.groundTruth});
   for (const Track& t : session.tracks())
-    if (t.visible) legend.entries.push_back({t.name, t.color});
+    if (t.visible)  // an average's full name is in the panels (docs/viewer.md §3.9)
+      legend.entries.push_back({model::shortAverageName(t.name), t.color});
   legend.showHeat = settings.heat;
   legend.heat = pal.heat;
   return legend;

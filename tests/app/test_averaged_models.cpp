@@ -71,6 +71,14 @@ TEST(AveragedModels, ThePairForecastsTheMeanOfItsTwoCheckpoints) {
   }
 }
 
+// The legend's short form keeps the lead's name, counts the others and keeps " (blended)".
+TEST(AveragedModels, TheLegendNamesTheLeadAndCountsTheOthers) {
+  EXPECT_EQ(model::shortAverageName("a-3d-10-10 + b-3d-10-10 + c-3d-10-10 (blended)"),
+            "a-3d-10-10 + 2 more (blended)");
+  EXPECT_EQ(model::shortAverageName("a + b"), "a + 1 more");
+  EXPECT_EQ(model::shortAverageName("ltd-h36m-3d-10-10 (blended)"), "ltd-h36m-3d-10-10 (blended)");
+}
+
 TEST(AveragedModels, RefusesAPairOfAnotherWindow) {
   useBuiltModelPlugin();
   auto p = app::openPredictor(
