@@ -11,9 +11,8 @@ namespace mocast::app {
 void addBlendOption(CLI::App* cmd, bool& blend) {
   cmd->add_flag(
       "--no-blend", [&blend](std::int64_t) { blend = false; },
-      "show the picked model's own forecasts: not averaged with the runners-up, nor blended with "
-      "the "
-      "baselines by weights fit on the clip's past");
+      "show the picked model's own forecasts, not blended with the baselines by weights fit on the "
+      "clip's past");
 }
 
 void addNoPickOption(CLI::App* cmd, bool& pick) {

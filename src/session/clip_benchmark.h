@@ -64,8 +64,8 @@ struct ClipBenchmarkOptions {
   model::Precision precision = model::Precision::Float32;
   // The picker blends its choice with the baselines, fit on the same past (session/blend_fit.h).
   bool blend = true;
-  // With blend, it first averages its choice with the runner-up where that pair did better on
-  // the same past (model/averaged_predictor.h).
+  // It averages its choice with the runners-up where that did better on the same past
+  // (model/averaged_predictor.h), blended or not.
   bool average = true;
 };
 

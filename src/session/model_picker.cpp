@@ -204,8 +204,7 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
     judged.choice = bestOnPast(judged.past, past.endFrame);
     if (!judged.choice) judged.leftOut = everyoneLeftOut(judged.past);
   }
-  if (judged.choice && options.blend && options.average)
-    MOCAST_TRY(averageWithRunnersUp(path, judged, past));
+  if (judged.choice && options.average) MOCAST_TRY(averageWithRunnersUp(path, judged, past));
   if (judged.choice && options.blend) {
     MOCAST_ASSIGN_OR_RETURN(judged.choice->blend, fitBlend(path, judged.choice->checkpoint, past));
     judged.choice->why += "; blended with the baselines by weights fit on the same past (" +

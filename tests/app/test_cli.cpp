@@ -4,6 +4,7 @@
 // `FILE:LINE:COL: error: WHAT` and `hint:` lines, print nothing on stdout and write no file.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -498,9 +499,14 @@ TEST(CliPredict, ThePickIsTheEvalPickOnTheSamePastAndIsBlended) {
   json alone =
       parseJson(mocast("predict --json --no-blend --clip " + q(path) + " --start " + start));
   const std::string name = eval["picked"];
-  EXPECT_EQ(std::filesystem::path(blended["picked"]["checkpoint"].get<std::string>()).filename(),
-            name)
-      << blended["picked"];
+  // The checkpoint folder, or the folders of an averaged pick joined by " + " (§3.9).
+  std::string folders = blended["picked"]["checkpoint"], names;
+  for (size_t at = 0, join; at < folders.size(); at = join + 3) {
+    join = std::min(folders.find(" + ", at), folders.size());
+    names += (names.empty() ? "" : " + ") +
+             std::filesystem::path(folders.substr(at, join - at)).filename().string();
+  }
+  EXPECT_EQ(names, name) << blended["picked"];
   EXPECT_EQ(blended["model"], name + " (blended)");
   EXPECT_EQ(blended["picked"]["blend"], eval["blend"]);
   EXPECT_EQ(alone["model"], eval["picked"]);
