@@ -38,15 +38,24 @@ class AveragedPredictor final : public Predictor {
 
 }  // namespace
 
+std::vector<std::string> averagedParts(const std::string& name) {
+  std::vector<std::string> parts;
+  const std::string join = kAverageJoin;
+  size_t from = 0;
+  for (size_t at; (at = name.find(join, from)) != std::string::npos; from = at + join.size())
+    parts.push_back(name.substr(from, at - from));
+  parts.push_back(name.substr(from));
+  return parts;
+}
+
 std::string shortAverageName(const std::string& name) {
-  const std::string join = kAverageJoin, blended = " (blended)";
-  const size_t first = name.find(join);
-  if (first == std::string::npos) return name;
-  int more = 0;
-  for (size_t at = first; at != std::string::npos; at = name.find(join, at + join.size())) ++more;
-  const bool isBlended = name.size() > blended.size() &&
-                         name.compare(name.size() - blended.size(), blended.size(), blended) == 0;
-  return name.substr(0, first) + " + " + std::to_string(more) + " more" +
+  const std::vector<std::string> parts = averagedParts(name);
+  if (parts.size() == 1) return name;
+  const std::string blended = " (blended)";
+  const std::string& last = parts.back();
+  const bool isBlended = last.size() > blended.size() &&
+                         last.compare(last.size() - blended.size(), blended.size(), blended) == 0;
+  return parts.front() + " + " + std::to_string(parts.size() - 1) + " more" +
          (isBlended ? blended : "");
 }
 

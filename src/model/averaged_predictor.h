@@ -15,6 +15,10 @@ namespace mocast::model {
 // Joins the names, and the checkpoint folders, of the averaged models: "A + B".
 inline constexpr const char* kAverageJoin = " + ";
 
+// The parts of a name or checkpoint list joined by kAverageJoin ("A + B" → {A, B}); {name} for
+// one model.
+std::vector<std::string> averagedParts(const std::string& name);
+
 // A legend's short form of an average's name: "A + 2 more (blended)" for "A + B + C (blended)";
 // other names as they are.
 std::string shortAverageName(const std::string& name);

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "base/user_error.h"
+#include "model/averaged_predictor.h"
 #include "model/checkpoint_meta.h"
 #include "motion/load.h"
 #include "session/predictors.h"
@@ -102,7 +103,7 @@ std::string seenInTraining(const std::string& checkpoint, const std::string& pat
 // The same for each model of an average (all of them must be unseen).
 std::string seenInTraining(const model::PredictorInfo& info, const std::string& path) {
   if (info.checkpoint.empty()) return "";
-  for (const std::string& part : averagedParts(info.checkpoint))
+  for (const std::string& part : model::averagedParts(info.checkpoint))
     if (std::string why = seenInTraining(part, path); !why.empty()) return why;
   return "";
 }

@@ -12,23 +12,13 @@ model::Dataset datasetHint(motion::Format format) {
   return format == motion::Format::H36m ? model::Dataset::H36m : model::Dataset::Cmu;
 }
 
-std::vector<std::string> averagedParts(const std::string& name) {
-  std::vector<std::string> parts;
-  const std::string join = model::kAverageJoin;
-  size_t from = 0;
-  for (size_t at; (at = name.find(join, from)) != std::string::npos; from = at + join.size())
-    parts.push_back(name.substr(from, at - from));
-  parts.push_back(name.substr(from));
-  return parts;
-}
-
 namespace {
 
 // "A + B": the checkpoints A and B, their forecasts averaged (model/averaged_predictor.h).
 Result<std::unique_ptr<model::Predictor>> openAveraged(const std::string& name,
                                                        model::Precision precision) {
   std::vector<std::shared_ptr<model::Predictor>> models;
-  for (const std::string& part : averagedParts(name)) {
+  for (const std::string& part : model::averagedParts(name)) {
     MOCAST_ASSIGN_OR_RETURN(auto p, openPredictor(part, model::Dataset::H36m, nullptr, precision));
     if (!models.empty() && !model::canAverage(models.front()->info(), p->info()))
       return usageError(part + " forecasts another window or rate than " +

@@ -16,10 +16,6 @@ namespace mocast::app {
 
 inline constexpr const char* kZeroVelocity = "zero-velocity";
 inline constexpr const char* kConstantVelocity = "constant-velocity";
-// The checkpoint folders of an averaged candidate "A + B" (model/averaged_predictor.h); {name}
-// for one checkpoint.
-std::vector<std::string> averagedParts(const std::string& name);
-
 // Whether `name` is a built-in baseline rather than a checkpoint folder.
 bool isBaselineName(const std::string& name);
 

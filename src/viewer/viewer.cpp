@@ -23,6 +23,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "base/heap_policy.h"
+#include "model/averaged_predictor.h"
 #include "render/gl_check.h"
 #include "render/image.h"
 #include "render/overlay.h"
@@ -157,7 +158,7 @@ bool isOneCheckpointFolder(const std::string& path) {
 
 // A checkpoint folder, or the picker's average of several ("A + B", docs/viewer.md §3.9).
 bool isCheckpointFolder(const std::string& path) {
-  for (const std::string& part : averagedParts(path))
+  for (const std::string& part : model::averagedParts(path))
     if (!isOneCheckpointFolder(part)) return false;
   return true;
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "model/averaged_predictor.h"
 #include "session/clip_benchmark.h"
 #include "session/model_picker.h"
 #include "session/predictors.h"
@@ -160,7 +161,7 @@ TEST(ModelPicker, PicksTheModelThatForecastTheClipsPastBest) {
     ASSERT_FALSE(best.empty());
     // The pick leads with that model; where it averages it with runners-up (docs/viewer.md §3.9),
     // the average did better than it alone on the same past, and the reason says so.
-    const std::vector<std::string> members = app::averagedParts(choice->checkpoint);
+    const std::vector<std::string> members = model::averagedParts(choice->checkpoint);
     EXPECT_EQ(members.front(), best);
     EXPECT_LE(members.size(), 3u);
     if (members.size() > 1) {
