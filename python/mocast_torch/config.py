@@ -17,7 +17,7 @@ DEFAULTS = {
     "arch": "ltd", "dataset": "h36m", "input_n": 10, "output_n": 10, "dct_n": 15, "hidden": 256,
     "num_stage": 12, "dropout": 0.5, "first_layer": "bottleneck", "growth": 128,
     "leaky_slope": 0.01, "lr": 5e-4, "lr_decay_every": 2, "lr_gamma": 0.96, "max_norm": 1.0,
-    "weight_decay": 0.0, "att_init": "uniform", "batch_size": 16, "epochs": 50, "seed": 1,
+    "weight_decay": 0.0, "weight_average_decay": 0.0, "att_init": "uniform", "batch_size": 16, "epochs": 50, "seed": 1,
     "threads": 2, "train_subjects": [1, 6, 7, 8, 9], "validation_subjects": [11],
     "test_subject": 5, "holdout_fraction": 0.1, "max_train_windows": 0, "validation_stride": 1,
     "half_weights": False,
@@ -107,6 +107,8 @@ def from_json(j, path, base_dir):
         raise bad("lr", "must be positive")
     if c["weight_decay"] < 0:
         raise bad("weight_decay", "must be 0 or more")
+    if not 0 <= c["weight_average_decay"] < 1:
+        raise bad("weight_average_decay", "must be in [0, 1)")
     if not 0 <= c["holdout_fraction"] < 1:
         raise bad("holdout_fraction", "must be in [0, 1)")
     if c["validation_stride"] < 1:

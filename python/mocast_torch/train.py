@@ -28,8 +28,10 @@ from torch.nn.parallel import DistributedDataParallel
 from . import checkpoint, config as configs, datasets, models, protocol, scoring
 from .dct import Window, ltd_loss
 from .sampler import EpochWindows
+from .weight_average import WeightAverage
 
-STATE_FILE = "ddp_state.pt"  # optimizer, epoch, lr, every rank's RNG: what --resume needs
+# optimizer, epoch, lr, every rank's RNG (and with an average, the live weights): what --resume needs
+STATE_FILE = "ddp_state.pt"
 VALIDATION_BATCH = 256
 
 
@@ -200,12 +202,20 @@ def main(argv=None):
         models.add_identity_to_adjacencies(model)
     first_epoch, lr, wall_before, best_validation, history = 0, c["lr"], 0.0, 1e30, []
     state = resumed["state"] if resumed else None
-    if state:
-        model.load_state_dict(resumed["weights"], strict=True)
+    if state:  # with an average, weights.pt holds it and the state the live weights
+        model.load_state_dict(state.get("training_weights", resumed["weights"]), strict=True)
         first_epoch, lr = state["epochs_done"], state["lr"]
         wall_before, best_validation = state["wall_time_s"], state["best_validation_mm"]
         history = state["history"]
     model.to(device)
+    average = None
+    if c["weight_average_decay"] > 0:
+        average = WeightAverage(model, c["weight_average_decay"])
+        if state:
+            average.swap()
+            model.load_state_dict(resumed["weights"], strict=True)
+            average.swap()
+            average.steps = state.get("weight_average_steps", 0)
     # DDP broadcasts rank 0's parameters and buffers here, and its buffers before every forward.
     ddp = DistributedDataParallel(model, device_ids=[local_rank] if device.type == "cuda" else None)
     optimizer = torch.optim.Adam(model.parameters(), lr=c["lr"], weight_decay=c["weight_decay"])
@@ -263,6 +273,8 @@ def main(argv=None):
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), c["max_norm"])
             optimizer.step()
+            if average:
+                average.update()
             sums[0] += loss.detach().double() * len(r)
             sums[1] += len(r)
         cpu = torch.tensor([time.process_time() - cpu_start], dtype=torch.float64, device=device)
@@ -273,12 +285,20 @@ def main(argv=None):
         # Every rank validates (and rank 0 saves) rank 0's BatchNorm statistics.
         for b in model.buffers():
             dist.broadcast(b, 0)
+        training_weights = None
+        if average:  # from here to the save, the model holds the average (rank 0's buffers)
+            training_weights = {k: v.detach().cpu().clone() for k, v in model.state_dict().items()}
+            average.swap()
+            for b in model.buffers():
+                dist.broadcast(b, 0)
         val = validation_loss(model, window, nodes, offsets, validation_rows, device)
         dist.all_reduce(val)
         validation = float(val[0] / val[1]) if val[1] > 0 else None
         rngs = [None] * world
         dist.all_gather_object(rngs, rng_state(device))
         if rank != 0:
+            if average:
+                average.swap()
             continue
         table = scoring.evaluate_model(model, dict(spec, name=c["name"]), test_set, device)
         seconds = time.time() - epoch_start
@@ -318,11 +338,16 @@ def main(argv=None):
         train_state = {"epochs_done": epoch + 1, "lr": lr, "optimizer": optimizer.state_dict(),
                        "rng": rngs, "world_size": world, "wall_time_s": wall_before,
                        "best_validation_mm": best_validation, "history": history}
+        if average:
+            train_state["training_weights"] = training_weights
+            train_state["weight_average_steps"] = average.steps
         checkpoint.save(out_dir, model, meta,
                         {STATE_FILE: lambda p, s=train_state: torch.save(s, p)})
         if is_best:  # DIR-best, as mocast train keeps LTD's lowest-validation epoch
             meta["training"]["kept_epoch"] = "the lowest validation error of the epochs so far"
             checkpoint.save(os.path.normpath(out_dir) + "-best", model, meta)
+        if average:
+            average.swap()
     dist.barrier()
     say(rank, f"done: {out_dir} ({time.time() - started:.1f} s)")
     ddp_alive = weakref.ref(ddp)

@@ -46,6 +46,7 @@ if(MOCAST_WITH_TORCH)
     train_progress.cpp
     trainer.cpp
     training_data.cpp
+    weight_average.cpp
   )
   # oneDNN is the library LibTorch itself runs bfloat16 GEMMs with (the same libdnnl.so.2);
   # mocast calls it directly to keep packed weights and primitives between calls.

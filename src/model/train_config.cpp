@@ -35,6 +35,7 @@ const std::set<std::string> kKeys = {"name",
                                      "lr_gamma",
                                      "max_norm",
                                      "weight_decay",
+                                     "weight_average_decay",
                                      "att_init",
                                      "batch_size",
                                      "epochs",
@@ -175,6 +176,7 @@ Status ConfigReader::readSchedule() {
   c_.lrGamma = j_.value("lr_gamma", c_.lrGamma);
   c_.maxNorm = j_.value("max_norm", c_.maxNorm);
   c_.weightDecay = j_.value("weight_decay", c_.weightDecay);
+  c_.weightAverageDecay = j_.value("weight_average_decay", c_.weightAverageDecay);
   std::string attInit = j_.value("att_init", std::string("uniform"));
   if (attInit != "uniform" && attInit != "identity")
     return bad("att_init", "must be uniform or identity");
@@ -219,6 +221,8 @@ Status ConfigReader::checkValues() const {
   if (c.threads < 1 || c.threads > 256) return bad("threads", "must be 1 to 256");
   if (c.lr <= 0) return bad("lr", "must be positive");
   if (c.weightDecay < 0) return bad("weight_decay", "must be 0 or more");
+  if (c.weightAverageDecay < 0 || c.weightAverageDecay >= 1)
+    return bad("weight_average_decay", "must be in [0, 1)");
   if (c.holdoutFraction < 0 || c.holdoutFraction >= 1)
     return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");

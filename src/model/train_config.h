@@ -32,6 +32,9 @@ struct TrainConfig {
   double lrGamma = 0.96;                     // "lr_gamma"
   double maxNorm = 1.0;                      // "max_norm": gradient clip
   double weightDecay = 0;                    // "weight_decay": Adam's L2 term (LTD: 0)
+  // "weight_average_decay": validate, test and keep an exponential moving average of the
+  // weights with this decay per step (weight_average.h); 0 = the weights themselves (LTD).
+  double weightAverageDecay = 0;
   // "att_init": "uniform" (LTD: the adjacency from U(±1/sqrt(out)) like the weights) or
   // "identity" (the same plus the identity, so every layer starts close to a per-node map).
   bool attIdentityInit = false;

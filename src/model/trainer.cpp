@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -29,6 +30,7 @@
 #include "model/train_config.h"
 #include "model/train_progress.h"
 #include "model/training_data.h"
+#include "model/weight_average.h"
 #include "motion/joint_set.h"
 
 namespace mocast::model {
@@ -84,6 +86,9 @@ std::string bestCheckpointFolder(const std::string& outDir) {
   return dir + "-best";
 }
 
+// Beside weights.pt in a run folder whose weights.pt is the average (weight_average.h).
+constexpr const char* kTrainingWeightsFile = "/training_weights.pt";
+
 bool isAdjacency(const std::string& parameterName) {
   return parameterName == "att" || fs::path(parameterName).extension() == ".att";
 }
@@ -133,7 +138,9 @@ class Trainer {
   void printEpoch(int epoch, const EpochResult& r, const nlohmann::json& record) const;
   CheckpointMeta checkpointMeta(int epoch, const EpochResult& r,
                                 const nlohmann::json& record) const;
-  Status write(int epoch, const EpochResult& r, const nlohmann::json& record);
+  Status write(int epoch, const EpochResult& r, const nlohmann::json& record,
+               const std::string& trainingWeights);
+  Status startWeightAverage();
 
   const TrainRequest& request_;
   // The revision of the tree when training starts: the code that runs (HEAD may move on while
@@ -149,6 +156,7 @@ class Trainer {
   std::optional<TestSet> testSet_;
   std::shared_ptr<GcnNet> net_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
+  std::unique_ptr<WeightAverage> average_;  // "weight_average_decay" > 0
   DctBasis dct_;
   PredictorInfo info_;
   int firstEpoch_ = 0;
@@ -274,8 +282,11 @@ void Trainer::makeModel() {
 // fine-tunes starts from its init_weights checkpoint instead.
 Status Trainer::resume() {
   if (resumeDir_.empty()) return initFromCheckpoint();
-  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(resumeDir_ + "/weights.pt"));
-  MOCAST_TRY(applyStateDict(*net_, weights, resumeDir_ + "/weights.pt"));
+  // With an average, weights.pt holds the average and training_weights.pt what training moves.
+  const std::string live =
+      resumeDir_ + (config_.weightAverageDecay > 0 ? kTrainingWeightsFile : "/weights.pt");
+  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(live));
+  MOCAST_TRY(applyStateDict(*net_, weights, live));
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(resumeDir_ + "/optimizer.pt");
@@ -293,6 +304,18 @@ Status Trainer::resume() {
   for (auto& group : optimizer_->param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
   std::fprintf(stderr, "resuming after epoch %d (lr %.6g)\n", firstEpoch_, lr_);
+  return okStatus();
+}
+
+// The average starts from the weights training starts from, or from the resumed run's.
+Status Trainer::startWeightAverage() {
+  if (config_.weightAverageDecay <= 0) return okStatus();
+  average_ = std::make_unique<WeightAverage>(*net_, config_.weightAverageDecay);
+  if (resumeDir_.empty()) return okStatus();
+  AveragedWeightsScope averaged(average_.get());
+  MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(resumeDir_ + "/weights.pt"));
+  MOCAST_TRY(applyStateDict(*net_, weights, resumeDir_ + "/weights.pt"));
+  average_->setSteps(resumeState_.value("weight_average_steps", 0LL));
   return okStatus();
 }
 
@@ -355,6 +378,7 @@ double Trainer::trainEpoch(int epoch) {
     loss.backward();
     torch::nn::utils::clip_grad_norm_(net_->parameters(), config_.maxNorm);
     optimizer_->step();
+    if (average_) average_->update();
     lossSum += loss.item<double>() * batch;
     lossCount += batch;
     bar.update(k + 1, lossSum / std::max(lossCount, 1));
@@ -481,7 +505,8 @@ CheckpointMeta Trainer::checkpointMeta(int epoch, const EpochResult& r,
 
 // The epoch's checkpoint (weights, optimizer, schedule state) and, when its validation error is
 // the lowest so far, the -best copy.
-Status Trainer::write(int epoch, const EpochResult& r, const nlohmann::json& record) {
+Status Trainer::write(int epoch, const EpochResult& r, const nlohmann::json& record,
+                      const std::string& trainingWeights) {
   CheckpointMeta meta = checkpointMeta(epoch, r, record);
   std::ostringstream optimizerBytes;
   {
@@ -498,9 +523,13 @@ Status Trainer::write(int epoch, const EpochResult& r, const nlohmann::json& rec
                           {"best_validation_mm", bestValidation_},
                           {"history", history_},
                           {"config_dir", configDir_}};
-  MOCAST_TRY(saveCheckpoint(
-      outDir_, *net_, meta, false,
-      {{"optimizer.pt", optimizerBytes.str()}, {"train_state.json", state.dump(2)}}));
+  std::map<std::string, std::string> extras = {{"optimizer.pt", optimizerBytes.str()}};
+  if (average_) {
+    state["weight_average_steps"] = average_->steps();
+    extras[std::string(kTrainingWeightsFile).substr(1)] = trainingWeights;
+  }
+  extras["train_state.json"] = state.dump(2);
+  MOCAST_TRY(saveCheckpoint(outDir_, *net_, meta, false, extras));
   if (!isBest) return okStatus();
   meta.training["kept_epoch"] = "the lowest validation error of the epochs so far";
   return saveCheckpoint(bestCheckpointFolder(outDir_), *net_, meta, false);
@@ -514,6 +543,7 @@ Result<TrainOutcome> Trainer::run() {
   MOCAST_TRY(loadData());
   makeModel();
   MOCAST_TRY(resume());
+  MOCAST_TRY(startWeightAverage());
   printSummary();
   InterruptScope interrupts;
   TrainOutcome outcome{outDir_, firstEpoch_, false};
@@ -529,6 +559,9 @@ Result<TrainOutcome> Trainer::run() {
       outcome.interrupted = true;
       return outcome;
     }
+    // What training moved, for --resume; everything after sees the average (if any).
+    const std::string trainingWeights = average_ ? stateDictBytes(*net_, false) : std::string();
+    AveragedWeightsScope averaged(average_.get());
     r.validationMm = validate();
     r.test = test();
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -537,7 +570,7 @@ Result<TrainOutcome> Trainer::run() {
     nlohmann::json record = epochRecord(epoch, r);
     history_.push_back(record);
     printEpoch(epoch, r, record);
-    MOCAST_TRY(write(epoch, r, record));
+    MOCAST_TRY(write(epoch, r, record, trainingWeights));
     outcome.epochsDone = epoch + 1;
   }
   std::fprintf(stderr, "done: %s\n", outDir_.c_str());

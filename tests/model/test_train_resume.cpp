@@ -1,7 +1,10 @@
 // `mocast train --resume DIR` without --config, through the built `mocast`: the run continues
 // from the recorded config and state, and 2 + 2 epochs end exactly where 4 epochs straight do
 // (the schedule, shuffling and dropout all resume); and "init_weights" starts a run from another
-// checkpoint's weights. Uses the tiny Bandai config.
+// checkpoint's weights, and "weight_average_decay" keeps, resumes and ships the weight average.
+// Uses the tiny Bandai config.
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -52,6 +55,50 @@ TEST(TrainResume, TwoPlusTwoEpochsEqualFourStraight) {
   EXPECT_EQ(meta["training"]["epochs"], 4);
   EXPECT_EQ(meta["training"]["history"].size(), 4u);
   EXPECT_EQ(meta["training"]["config_dir"], sourceDir() + "/configs/train");
+}
+
+// With "weight_average_decay", 2 + 2 epochs again end where 4 straight do (the average and its
+// step count resume), weights.pt is the average and not what training moved, and `mocast eval`
+// of the folder reproduces the test errors of the last epoch: the average is what was scored.
+TEST(TrainResume, TheWeightAverageResumesAndIsWhatTheCheckpointHolds) {
+  const std::string tiny = sourceDir() + "/configs/train/bandai-ltd-h36m-22-tiny.json";
+  const std::string config =
+      bvhConfigVariant(tiny, "average", {{"weight_average_decay", 0.9}, {"threads", 1}});
+  const std::string dir = scratchDir("train-average");
+  const std::string mocast = shellQuote(mocastBinary());
+  auto train = [&](const std::string& args) {
+    return runProcess(mocast + " train " + args + " --json");
+  };
+  ProcessResult straight =
+      train("--config " + shellQuote(config) + " --out " + shellQuote(dir + "/straight"));
+  ASSERT_EQ(straight.status, 0) << straight.err;
+  ProcessResult first = train("--config " + shellQuote(config) + " --out " +
+                              shellQuote(dir + "/resumed") + " --epochs 2");
+  ASSERT_EQ(first.status, 0) << first.err;
+  ProcessResult second = train("--resume " + shellQuote(dir + "/resumed") + " --epochs 4");
+  ASSERT_EQ(second.status, 0) << second.err;
+  auto all = epochLines(straight.out), tail = epochLines(second.out);
+  ASSERT_EQ(all.size(), 4u);
+  ASSERT_EQ(tail.size(), 2u);
+  EXPECT_DOUBLE_EQ(tail[1]["validation_mm"].get<double>(), all[3]["validation_mm"].get<double>());
+  EXPECT_EQ(tail[1]["test_mpjpe_mm"], all[3]["test_mpjpe_mm"]);
+
+  auto averaged = readTensors(dir + "/straight/weights.pt");
+  auto live = readTensors(dir + "/straight/training_weights.pt");
+  double apart = 0;
+  for (const auto& [name, t] : averaged)
+    for (size_t i = 0; i < t.values.size(); ++i)
+      apart = std::max(apart, std::abs(t.values[i] - live[name].values[i]));
+  EXPECT_GT(apart, 1e-3);
+
+  ProcessResult eval = runProcess(mocast + " eval --checkpoint " + shellQuote(dir + "/straight") +
+                                  " --data " + shellQuote(sharedData() + "/bvh") + " --json");
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  const auto scored = nlohmann::json::parse(eval.out)["rows"][0]["mpjpe_mm"];
+  const auto recorded = all[3]["test_mpjpe_mm"];
+  ASSERT_EQ(scored.size(), recorded.size());
+  for (size_t h = 0; h < scored.size(); ++h)
+    EXPECT_NEAR(scored[h].get<double>(), recorded[h].get<double>(), 0.01) << "horizon " << h;
 }
 
 // "init_weights" starts a run from another checkpoint's weights: with a learning rate too small
