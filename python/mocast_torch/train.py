@@ -287,7 +287,8 @@ def main(argv=None):
             dist.broadcast(b, 0)
         training_weights = None
         if average:  # from here to the save, the model holds the average (rank 0's buffers)
-            training_weights = {k: v.detach().cpu().clone() for k, v in model.state_dict().items()}
+            if rank == 0:  # the one that saves them
+                training_weights = {k: v.detach().cpu().clone() for k, v in model.state_dict().items()}
             average.swap()
             for b in model.buffers():
                 dist.broadcast(b, 0)

@@ -87,7 +87,7 @@ std::string bestCheckpointFolder(const std::string& outDir) {
 }
 
 // Beside weights.pt in a run folder whose weights.pt is the average (weight_average.h).
-constexpr const char* kTrainingWeightsFile = "/training_weights.pt";
+constexpr const char* kTrainingWeightsFile = "training_weights.pt";
 
 bool isAdjacency(const std::string& parameterName) {
   return parameterName == "att" || fs::path(parameterName).extension() == ".att";
@@ -284,7 +284,7 @@ Status Trainer::resume() {
   if (resumeDir_.empty()) return initFromCheckpoint();
   // With an average, weights.pt holds the average and training_weights.pt what training moves.
   const std::string live =
-      resumeDir_ + (config_.weightAverageDecay > 0 ? kTrainingWeightsFile : "/weights.pt");
+      resumeDir_ + "/" + (config_.weightAverageDecay > 0 ? kTrainingWeightsFile : "weights.pt");
   MOCAST_ASSIGN_OR_RETURN(auto weights, readStateDict(live));
   MOCAST_TRY(applyStateDict(*net_, weights, live));
   try {
@@ -526,7 +526,7 @@ Status Trainer::write(int epoch, const EpochResult& r, const nlohmann::json& rec
   std::map<std::string, std::string> extras = {{"optimizer.pt", optimizerBytes.str()}};
   if (average_) {
     state["weight_average_steps"] = average_->steps();
-    extras[std::string(kTrainingWeightsFile).substr(1)] = trainingWeights;
+    extras[kTrainingWeightsFile] = trainingWeights;
   }
   extras["train_state.json"] = state.dump(2);
   MOCAST_TRY(saveCheckpoint(outDir_, *net_, meta, false, extras));
