@@ -20,6 +20,7 @@ DEFAULTS = {
     "weight_decay": 0.0, "weight_average_decay": 0.0, "att_init": "uniform", "batch_size": 16, "epochs": 50, "seed": 1,
     "threads": 2, "train_subjects": [1, 6, 7, 8, 9], "validation_subjects": [11],
     "test_subject": 5, "holdout_fraction": 0.1, "max_train_windows": 0, "validation_stride": 1,
+    "mirror": False,
     "half_weights": False,
 }
 OTHER_KEYS = {"name", "preset", "data_dir", "comment"}

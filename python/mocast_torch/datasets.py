@@ -62,15 +62,22 @@ class TrainData:
             starts.append(row)
             frames.append(nodes.shape[0])
             row += nodes.shape[0]
+        if c["mirror"]:  # each training file once more, mirrored (docs/models.md §4.1)
+            for i in range(self.train_files):
+                parts.append(joint_sets.mirror(parts[i], dataset))
+                starts.append(row)
+                frames.append(frames[i])
+                row += frames[i]
         self.nodes = np.concatenate(parts)
         self.file_rows = starts
+        mirrored = len(self.files)  # parts from here on are mirrored training files
         train, validation = [], []
         stride = c["validation_stride"]
         for i, (first, n) in enumerate(zip(starts, frames)):
-            if i < self.train_files:
+            if i < self.train_files or i >= mirrored:
                 cut = int(n * (1.0 - c["holdout_fraction"])) if holdout else n
                 train += [first + s for s in range(0, cut - seq_len + 1)]
-                if holdout:
+                if holdout and i < mirrored:
                     validation += [first + s for s in range(cut, n - seq_len + 1, stride)]
             else:
                 validation += [first + s for s in range(0, n - seq_len + 1, stride)]
@@ -86,4 +93,6 @@ class TrainData:
     def window_names(self, rows):
         """"path:start" of windows given by their first rows (start at 25 Hz within the file)."""
         which = np.searchsorted(self.file_rows, rows, side="right") - 1
-        return ["%s:%d" % (self.files[f], r - self.file_rows[f]) for f, r in zip(which, rows)]
+        n = len(self.files)  # parts from n on are mirrored training files
+        return ["%s%s:%d" % (self.files[f % n], " (mirrored)" if f >= n else "", r - self.file_rows[f])
+                for f, r in zip(which, rows)]

@@ -37,3 +37,29 @@ def fill_prediction(truth, future_used, dataset):
     for ignored, twin in SETS[dataset]["twins"]:
         pred[:, ignored] = pred[:, twin]
     return pred
+
+
+# Left-right partners by joint index, read off LearnTrajDep's parent tables (skeletons.py): the
+# two legs and the two arm chains, in the same order on each side; the rest is the midline.
+PARTNERS = {
+    "h36m": [(1 + i, 6 + i) for i in range(5)] + [(16 + i, 24 + i) for i in range(8)],
+    "cmu": [(1 + i, 7 + i) for i in range(6)] + [(20 + i, 29 + i) for i in range(9)],
+}
+
+
+def mirror_nodes(dataset):
+    """Source node per node for the "mirror" training key (docs/models.md §4.1): mirrored node k
+    takes node source[k]'s x, y, z with x negated (x is the lateral axis of both skeletons).
+    Typed in here by index; mocast finds the partners by name (src/motion/node_mirror.h)."""
+    partner = {j: j for j in range(SETS[dataset]["joints"])}
+    for a, b in PARTNERS[dataset]:
+        partner[a], partner[b] = b, a
+    used = used_joints(dataset)
+    return [used.index(partner[j]) for j in used]
+
+
+def mirror(nodes, dataset):
+    """[frames, 3·used] → the same motion mirrored left to right."""
+    out = nodes.reshape(nodes.shape[0], -1, 3)[:, mirror_nodes(dataset), :].copy()
+    out[:, :, 0] = -out[:, :, 0]
+    return out.reshape(nodes.shape)

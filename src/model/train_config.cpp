@@ -46,6 +46,7 @@ const std::set<std::string> kKeys = {"name",
                                      "test_subject",
                                      "holdout_fraction",
                                      "max_train_windows",
+                                     "mirror",
                                      "frame_step",
                                      "validation_stride",
                                      "half_weights",
@@ -200,6 +201,7 @@ Status ConfigReader::readData() {
   c_.testSubject = j_.value("test_subject", c_.testSubject);
   c_.holdoutFraction = j_.value("holdout_fraction", c_.holdoutFraction);
   c_.maxTrainWindows = j_.value("max_train_windows", c_.maxTrainWindows);
+  c_.mirror = j_.value("mirror", c_.mirror);
   c_.frameStep = j_.value("frame_step", c_.frameStep);
   c_.validationStride = j_.value("validation_stride", c_.validationStride);
   std::string dataDir = j_.value("data_dir", std::string());

@@ -49,6 +49,9 @@ struct TrainConfig {
                                  // file when no validation subject is present (CMU: only when
                                  // the config names it, as LTD's CMU schedule validates nothing)
   int maxTrainWindows = 0;       // "max_train_windows": 0 = all windows each epoch
+  // "mirror": also train on every training window mirrored left to right (node_mirror.h); the
+  // pool doubles, validation and test stay as they are. Off in LearnTrajDep.
+  bool mirror = false;
   // "frame_step": every k-th frame of the H3.6M or CMU files (LTD: 2; CMU 5 is 24 Hz).
   int frameStep = motion::kDatasetFrameStep;
   int validationStride = 1;  // "validation_stride": take every k-th validation window

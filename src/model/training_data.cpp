@@ -8,6 +8,7 @@
 
 #include "model/bvh_collection.h"
 #include "model/dataset.h"
+#include "motion/node_mirror.h"
 
 namespace mocast::model {
 
@@ -108,6 +109,28 @@ void addNamedValidationWindows(const TrainConfig& c, TrainData& d) {
   }
 }
 
+// "mirror": each training file again, mirrored, with the same training windows over it.
+Status addMirroredWindows(const TrainConfig& c, const motion::JointSet& set, TrainData& d) {
+  Result<motion::NodeMirror> found = motion::nodeMirror(set);
+  if (!found) {
+    Error e = found.error();
+    e.file = c.dataDir;  // the training files' joints are at fault
+    return e;
+  }
+  const motion::NodeMirror& mirror = *found;
+  const size_t windows = d.train.size();
+  for (int i = 0; i < d.trainFiles; ++i) {
+    const NodeSequence& original = d.sequences[size_t(i)];
+    NodeSequence mirrored{std::vector<float>(original.nodes.size()), original.frames};
+    motion::mirrorNodes(mirror, original.nodes.data(), original.frames, mirrored.nodes.data());
+    d.sequences.push_back(std::move(mirrored));
+  }
+  const int firstMirrored = int(d.sequences.size()) - d.trainFiles;
+  for (size_t w = 0; w < windows; ++w)
+    d.train.push_back({firstMirrored + d.train[w].sequence, d.train[w].start});
+  return okStatus();
+}
+
 }  // namespace
 
 Status checkBvhSplits(const TrainConfig& c) {
@@ -146,6 +169,7 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
   } else if (d.validationKind.empty()) {
     d.validationKind = "none (the test protocol is reported instead)";
   }
+  if (c.mirror) MOCAST_TRY(addMirroredWindows(c, set, d));
   return d;
 }
 

@@ -25,7 +25,8 @@ struct Window {
 };
 
 struct TrainData {
-  std::vector<NodeSequence> sequences;  // training files first, then validation files
+  // Training files first, then validation files, then the training files mirrored ("mirror").
+  std::vector<NodeSequence> sequences;
   std::vector<Window> train, validation;
   std::string validationKind;  // "subjects S11", "the last 10% of each training file", ...
   int trainFiles = 0, validationFiles = 0;

@@ -18,6 +18,7 @@ add_library(mocast_motion STATIC
   local_poses.cpp
   mapped_motion.cpp
   metrics.cpp
+  node_mirror.cpp
   own_joints.cpp
   skeleton.cpp
   structure_map.cpp
