@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "motion/humanoid.h"
 #include "motion/joint_map.h"
 
 namespace mocast::motion {
@@ -55,15 +56,6 @@ std::string swappedSide(const std::string& name) {
       if (!m.prefix && endsWith(name, f)) return name.substr(0, name.size() - f.size()) + t;
     }
   return "";
-}
-
-std::vector<glm::dvec3> restPositions(const Skeleton& s) {
-  std::vector<glm::dvec3> p(s.joints.size());
-  for (size_t j = 0; j < s.joints.size(); ++j) {
-    const Joint& joint = s.joints[j];
-    p[j] = joint.offset + (joint.parent >= 0 ? p[size_t(joint.parent)] : glm::dvec3(0.0));
-  }
-  return p;
 }
 
 // The axis along which partners sit apart at rest (x for LearnTrajDep's skeletons).

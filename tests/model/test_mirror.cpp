@@ -1,8 +1,10 @@
 // "mirror" training (docs/models.md §4.1): the partners that node_mirror.h finds by name sit
 // mirrored across the lateral axis in LearnTrajDep's rest skeletons, and a mirrored real CMU or
 // H3.6M file keeps every bone at the length the skeleton gives it, which fails when a joint is
-// paired with the wrong one. The training pool doubles; validation does not change.
+// paired with the wrong one. The training pool doubles; validation does not change. A set with no
+// partners, or with one side only, is refused with a hint.
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -10,6 +12,7 @@
 #include "model/train_config.h"
 #include "model/training_data.h"
 #include "model_test_util.h"
+#include "motion/humanoid.h"
 #include "motion/joint_map.h"
 #include "motion/node_mirror.h"
 
@@ -17,14 +20,6 @@ namespace mocast::model {
 namespace {
 
 using namespace mocast::testing;
-
-std::vector<glm::dvec3> restPositions(const motion::Skeleton& s) {
-  std::vector<glm::dvec3> p(s.joints.size());
-  for (size_t j = 0; j < p.size(); ++j)
-    p[j] = s.joints[j].offset +
-           (s.joints[j].parent >= 0 ? p[size_t(s.joints[j].parent)] : glm::dvec3(0));
-  return p;
-}
 
 // Used joints with a partner: LearnTrajDep's lists (docs/models.md §5) less the spine and head.
 // H3.6M's sides are equal to 0.01 mm but for the wrist ends (offsets of 100 and 137.5 mm);
@@ -43,7 +38,7 @@ TEST(Mirror, PartnersSitMirroredAtRestInBothShippedSkeletons) {
     ASSERT_TRUE(mirror.ok()) << mirror.error().format();
     EXPECT_EQ(mirror->lateralAxis, 0) << c.set.name;
     EXPECT_EQ(mirror->pairs, c.pairedJoints) << c.set.name;
-    const auto rest = restPositions(motion::datasetSkeleton(c.set));
+    const auto rest = motion::restPositions(motion::datasetSkeleton(c.set));
     const std::vector<int> partner = motion::jointPartners(c.set);
     for (int j : c.set.used) {
       glm::dvec3 mirrored = rest[size_t(j)];
@@ -70,6 +65,34 @@ TEST(Mirror, TheTorchTrainerHasTheSamePartnersTypedInByIndex) {
               motion::nodeMirror(*set)->sourceNode)
         << dataset;
   }
+}
+
+// A collection's own joints (motion/own_joints.h) that mirroring cannot pair.
+motion::JointSet ownSet(const std::vector<std::string>& names, std::vector<int> used) {
+  auto skeleton = std::make_shared<motion::Skeleton>();
+  for (size_t j = 0; j < names.size(); ++j)
+    skeleton->addJoint(names[j], j == 0 ? -1 : 0, glm::dvec3(j % 2 ? 100.0 : -100.0, 0, 0), {});
+  motion::JointSet set;
+  set.name = motion::kCollectionJointSet;
+  set.skeleton = motion::Format::Bvh;
+  set.skeletonJoints = int(names.size());
+  set.used = std::move(used);
+  set.own = skeleton;
+  return set;
+}
+
+TEST(Mirror, ASetItCannotPairIsRefusedWithAHint) {
+  auto unnamed = motion::nodeMirror(ownSet({"j0", "j1", "j2"}, {1, 2}));
+  ASSERT_FALSE(unnamed.ok());
+  EXPECT_NE(unnamed.error().what.find("no joint"), std::string::npos) << unnamed.error().what;
+  EXPECT_NE(unnamed.error().hint.find("\"mirror\""), std::string::npos);
+  auto oneSided = motion::nodeMirror(ownSet({"Hips", "LeftArm", "RightArm"}, {1}));
+  ASSERT_FALSE(oneSided.ok());
+  EXPECT_NE(oneSided.error().what.find("RightArm"), std::string::npos) << oneSided.error().what;
+  auto paired = motion::nodeMirror(ownSet({"Hips", "Arm_L", "Arm_R"}, {1, 2}));
+  ASSERT_TRUE(paired.ok()) << paired.error().format();
+  EXPECT_EQ(paired->sourceNode, (std::vector<int>{1, 0}));
+  EXPECT_EQ(paired->lateralAxis, 0);
 }
 
 // Every bone between two used joints, as node pairs (child, parent).
