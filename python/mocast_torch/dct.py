@@ -1,5 +1,6 @@
-"""LearnTrajDep's DCT over a window: the observed frames padded with the last one, the first
-dct_n coefficients of every node's trajectory in, all seq_len frames back out.
+"""LearnTrajDep's DCT over a window: the observed frames padded with the last one (or carried on at
+constant velocity, docs/models.md §3.2), the first dct_n coefficients of every node's trajectory in,
+all seq_len frames back out.
 
 Tensors are batch-major: trajectories [B, T, N], coefficients [B, N, dct_n] (the models' layout).
 """
@@ -19,6 +20,20 @@ def get_dct_matrix(n):
 
 def pad_indices(input_n, output_n):
     return list(range(input_n)) + [input_n - 1] * output_n
+
+
+def padded(observed, output_n, padding="last-frame"):
+    """observed [B, input_n, N] extended over the horizon (docs/models.md §3.2): the last frame
+    held, or with "constant-velocity" the last observed step carried on."""
+    last = observed[:, -1:]
+    steps = torch.arange(1, output_n + 1, dtype=observed.dtype).view(1, -1, 1)
+    if padding == "constant-velocity":
+        extension = last + steps * (last - observed[:, -2:-1])
+    elif padding == "last-frame":
+        extension = last.expand(-1, output_n, -1)
+    else:
+        raise ValueError("unknown padding " + repr(padding))
+    return torch.cat([observed, extension], dim=1)
 
 
 def to_dct(padded, dct_n):

@@ -9,7 +9,7 @@ import sys
 import torch
 
 from . import checkpoint, fk, joint_sets
-from .dct import from_dct, pad_indices, to_dct
+from .dct import from_dct, padded, to_dct
 
 
 def forecast(ckpt_dir, clip, start, model_and_meta=None):
@@ -20,7 +20,8 @@ def forecast(ckpt_dir, clip, start, model_and_meta=None):
     used = joint_sets.used_joints(dataset)
     nodes = torch.from_numpy(seq[start:start + inn, used].reshape(1, inn, -1)).float()
     with torch.no_grad():
-        out = model(to_dct(nodes[:, pad_indices(inn, outn)], meta["dct_n"]))
+        padding = meta.get("hyper", {}).get("padding", "last-frame")
+        out = model(to_dct(padded(nodes, outn, padding), meta["dct_n"]))
     future = from_dct(out, inn + outn)[0, inn:].double().numpy().reshape(outn, len(used), 3)
     truth = seq[start + inn:start + inn + outn]
     return {"predicted_mm": joint_sets.fill_prediction(truth, future, dataset).tolist(),

@@ -1,6 +1,6 @@
 """Same weights, same forecast: for the committed checkpoints (LearnTraj and Dense-GCN, H3.6M
-and CMU), the package's model gives the forecast `mocast predict --json` prints, on real
-windows, within 1e-5 of the forecast's scale."""
+and CMU, and one padded at constant velocity), the package's model gives the forecast
+`mocast predict --json` prints, on real windows, within 1e-5 of the forecast's scale."""
 import os
 import unittest
 
@@ -14,6 +14,9 @@ CASES = [  # checkpoint, clip, first observed frames (25 Hz)
     ("dense-h36m-3d-10-10", "h36m/S5/phoning_2.txt", (40, 512)),
     ("ltd-cmu-3d-10-25", "cmu/test/basketball/basketball_1.txt", (100, 240)),
     ("dense-cmu-3d-10-25", "cmu/test/running/running_1.txt", (12, 40)),
+    # Constant-velocity padding (docs/models.md §3.2): held-last-frame padding is 0.6 of the
+    # scale away here.
+    ("dense-h36m-bandai-cv-inplace-a-3d-10-10", "h36m/S5/walking_1.txt", (100, 300)),
 ]
 
 
