@@ -14,8 +14,8 @@ CASES = [  # checkpoint, clip, first observed frames (25 Hz)
     ("dense-h36m-3d-10-10", "h36m/S5/phoning_2.txt", (40, 512)),
     ("ltd-cmu-3d-10-25", "cmu/test/basketball/basketball_1.txt", (100, 240)),
     ("dense-cmu-3d-10-25", "cmu/test/running/running_1.txt", (12, 40)),
-    # Constant-velocity padding (docs/models.md §3.2): held-last-frame padding is 0.6 of the
-    # scale away here.
+    # Constant-velocity padding (docs/models.md §3.2): on this clip, holding the last frame
+    # instead gives a forecast far outside the tolerance.
     ("dense-h36m-bandai-cv-inplace-a-3d-10-10", "h36m/S5/walking_1.txt", (100, 300)),
 ]
 
