@@ -118,7 +118,8 @@ TEST(CliInfo, TextOutput) {
 }
 
 // A checkpoint folder: the model, and the true rate of its frames, which a BVH clip is resampled
-// to (60 Hz for LTD's every second CMU frame, 24 Hz for every fifth), beside its test average.
+// to (60 Hz for LTD's every second CMU frame, 24 Hz for every fifth), its padding, beside its
+// test average.
 TEST(CliInfo, ACheckpointFolderSaysWhatItIsAndTheRateOfItsFrames) {
   const std::string dir = sourceDir() + "/assets/checkpoints/";
   json ltd = parseJson(mocast("info " + q(dir + "ltd-cmu-3d-10-25") + " --json"));
@@ -132,6 +133,10 @@ TEST(CliInfo, ACheckpointFolderSaysWhatItIsAndTheRateOfItsFrames) {
   EXPECT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("resampled to 24 Hz"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("test average (ltd8): 83 ms "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("padding: last-frame"), std::string::npos) << text.out;
+  // The shipped CMU Dense-GCN is padded at constant velocity (its meta.json's hyper.padding).
+  CliRun dense = mocast("info " + q(dir + "dense-cmu-3d-10-25"));
+  EXPECT_NE(dense.out.find("padding: constant-velocity"), std::string::npos) << dense.out;
 }
 
 TEST(CliInfo, HelpAndVersion) {
