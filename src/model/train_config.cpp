@@ -47,6 +47,7 @@ const std::set<std::string> kKeys = {"name",
                                      "holdout_fraction",
                                      "max_train_windows",
                                      "mirror",
+                                     "slowed",
                                      "frame_step",
                                      "validation_stride",
                                      "half_weights",
@@ -202,6 +203,7 @@ Status ConfigReader::readData() {
   c_.holdoutFraction = j_.value("holdout_fraction", c_.holdoutFraction);
   c_.maxTrainWindows = j_.value("max_train_windows", c_.maxTrainWindows);
   c_.mirror = j_.value("mirror", c_.mirror);
+  c_.slowed = j_.value("slowed", c_.slowed);
   c_.frameStep = j_.value("frame_step", c_.frameStep);
   c_.validationStride = j_.value("validation_stride", c_.validationStride);
   std::string dataDir = j_.value("data_dir", std::string());
@@ -229,6 +231,9 @@ Status ConfigReader::checkValues() const {
     return bad("holdout_fraction", "must be in [0, 1)");
   if (c.validationStride < 1) return bad("validation_stride", "must be at least 1");
   if (c.frameStep < 1 || c.frameStep > 12) return bad("frame_step", "must be 1 to 12");
+  for (double speed : c.slowed)
+    if (!(speed >= 0.1 && speed < 1))
+      return bad("slowed", "lists fractions of the speed from 0.1 up to (not including) 1");
   if (c.dataset != Dataset::Bvh) return okStatus();
   if (c.frameStep != motion::kDatasetFrameStep)
     return bad("frame_step", "applies to the H3.6M and CMU files; BVH clips are resampled");

@@ -52,6 +52,10 @@ struct TrainConfig {
   // "mirror": also train on every training window mirrored left to right (node_mirror.h); the
   // pool doubles, validation and test stay as they are. Off in LearnTrajDep.
   bool mirror = false;
+  // "slowed": also train on every training file played slower, at each of these fractions of
+  // its speed (resampled between frames, docs/models.md §4.1), so that slow motion is as common
+  // as it is in the clips users bring. Validation and test stay as they are. Off in LearnTrajDep.
+  std::vector<double> slowed;
   // "frame_step": every k-th frame of the H3.6M or CMU files (LTD: 2; CMU 5 is 24 Hz).
   int frameStep = motion::kDatasetFrameStep;
   int validationStride = 1;  // "validation_stride": take every k-th validation window

@@ -331,11 +331,12 @@ Status Trainer::initFromCheckpoint() {
 
 void Trainer::printSummary() const {
   std::fprintf(stderr,
-               "%s: %s, %lld parameters, %zu training windows from %d files%s, validation: %s (%zu "
-               "windows), %d threads\n",
+               "%s: %s, %lld parameters, %zu training windows from %d files%s%s, validation: %s "
+               "(%zu windows), %d threads\n",
                config_.name.c_str(), std::string(archName(config_.spec.arch)).c_str(),
                parameterCount(config_.spec), data_.train.size(), data_.trainFiles,
-               config_.mirror ? " and their mirror images" : "", data_.validationKind.c_str(),
+               config_.mirror ? " and their mirror images" : "",
+               config_.slowed.empty() ? "" : ", also played slower", data_.validationKind.c_str(),
                data_.validation.size(), config_.threads);
 }
 

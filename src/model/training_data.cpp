@@ -131,6 +131,42 @@ Status addMirroredWindows(const TrainConfig& c, const motion::JointSet& set, Tra
   return okStatus();
 }
 
+// `s`'s first `frames` frames played at `speed` of their pace: frame k lies at time k · speed of
+// the original, linearly between its two neighbours, so every pose is kept and the velocity scales
+// by `speed`.
+NodeSequence slowedDown(const NodeSequence& s, int frames, double speed, int n) {
+  NodeSequence out;
+  out.frames = int((frames - 1) / speed) + 1;
+  out.nodes.resize(size_t(out.frames) * n);
+  for (int k = 0; k < out.frames; ++k) {
+    const double t = k * speed;
+    const int lo = std::min(int(t), frames - 1), hi = std::min(lo + 1, frames - 1);
+    const float f = float(t - lo);
+    const float* a = &s.nodes[size_t(lo) * n];
+    const float* b = &s.nodes[size_t(hi) * n];
+    float* o = &out.nodes[size_t(k) * n];
+    for (int i = 0; i < n; ++i) o[i] = a[i] + f * (b[i] - a[i]);
+  }
+  return out;
+}
+
+// "slowed": the training part of every sequence that has training windows (mirrored ones too),
+// again at each speed, with every window over it. The held-out end is not slowed, so validation
+// windows never overlap a training one.
+void addSlowedWindows(const TrainConfig& c, int nodeCount, TrainData& d) {
+  const int T = c.spec.seqLen();
+  std::vector<int> trainedFrames(d.sequences.size(), 0);
+  for (const Window& w : d.train)
+    trainedFrames[size_t(w.sequence)] = std::max(trainedFrames[size_t(w.sequence)], w.start + T);
+  for (double speed : c.slowed)
+    for (size_t i = 0; i < trainedFrames.size(); ++i) {
+      if (trainedFrames[i] == 0) continue;
+      d.sequences.push_back(slowedDown(d.sequences[i], trainedFrames[i], speed, nodeCount));
+      const int added = int(d.sequences.size()) - 1;
+      addWindows(added, 0, d.sequences.back().frames, T, 1, d.train);
+    }
+}
+
 }  // namespace
 
 Status checkBvhSplits(const TrainConfig& c) {
@@ -170,6 +206,7 @@ Result<TrainData> loadTrainData(const TrainConfig& c, const std::vector<motion::
     d.validationKind = "none (the test protocol is reported instead)";
   }
   if (c.mirror) MOCAST_TRY(addMirroredWindows(c, set, d));
+  if (!c.slowed.empty()) addSlowedWindows(c, set.nodeCount(), d);
   return d;
 }
 

@@ -25,7 +25,8 @@ struct Window {
 };
 
 struct TrainData {
-  // Training files first, then validation files, then the training files mirrored ("mirror").
+  // Training files first, then validation files, then the training files mirrored ("mirror"),
+  // then the training parts of all those played slower ("slowed", one speed after another).
   std::vector<NodeSequence> sequences;
   std::vector<Window> train, validation;
   std::string validationKind;  // "subjects S11", "the last 10% of each training file", ...

@@ -47,6 +47,7 @@ if(MOCAST_WITH_TORCH)
     test_thread_budget.cpp
     test_train_resume.cpp
     test_mirror.cpp
+    test_slowed.cpp
     test_weight_average.cpp
   )
   target_link_libraries(test_model_torch PRIVATE mocast_model GTest::gtest_main)
