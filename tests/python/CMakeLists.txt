@@ -1,6 +1,7 @@
 # mocast_torch (python/mocast_torch) against mocast: two gloo processes train a tiny config and
 # `mocast eval` opens the result, the package's models give mocast's forecasts for the committed
-# checkpoints, a resumed distributed run equals a straight one, and the "mirror" key mirrors.
+# checkpoints, a resumed distributed run equals a straight one, the "mirror" key mirrors, and the
+# configs that name a key only mocast train honours are refused with it named.
 # unittest under Debian's /usr/bin/python3, which has python3-torch; CPU only.
 if(NOT MOCAST_WITH_TORCH)
   return()  # `mocast eval` and `predict` need the model plugin
@@ -12,7 +13,7 @@ set(ddp_env ${MOCAST_TEST_ENV}
   "MOCAST_BIN=$<TARGET_FILE:mocast>"
   "MOCAST_TORCH_PYTHON=${MOCAST_TORCH_PYTHON}")
 
-foreach(test IN ITEMS TwoRanks SameForecast Resume Mirror)
+foreach(test IN ITEMS TwoRanks SameForecast Resume Mirror ConfigKeys)
   string(TOLOWER "${test}" module)
   add_test(NAME ddp.${test}
     COMMAND ${MOCAST_TORCH_PYTHON} -m unittest -v test_${module}
