@@ -18,9 +18,12 @@ namespace {
 using namespace mocast::testing;
 
 nlohmann::json configJson(nlohmann::json slowed) {
-  nlohmann::json j = {{"name", "slowed-test"},       {"arch", "ltd"},
-                      {"dataset", "h36m"},           {"data_dir", sharedData() + "/h36m"},
-                      {"preset", "h36m-3d-10-10"},   {"train_subjects", {5}},
+  nlohmann::json j = {{"name", "slowed-test"},
+                      {"arch", "ltd"},
+                      {"dataset", "h36m"},
+                      {"data_dir", sharedData() + "/h36m"},
+                      {"preset", "h36m-3d-10-10"},
+                      {"train_subjects", {5}},
                       {"validation_subjects", nlohmann::json::array()},
                       {"mirror", true}};
   if (!slowed.is_null()) j["slowed"] = slowed;
@@ -65,7 +68,8 @@ TEST(Slowed, RealFilesAgainAtHalfAndThreeQuarterSpeedWithTheSamePoses) {
         const double t = k * speed;
         const int lo = int(t), hi = std::min(lo + 1, trained - 1);
         for (int q = 0; q < n; q += 5) {
-          const float a = original.nodes[size_t(lo) * n + q], b = original.nodes[size_t(hi) * n + q];
+          const float a = original.nodes[size_t(lo) * n + q],
+                      b = original.nodes[size_t(hi) * n + q];
           ASSERT_NEAR(slow.nodes[size_t(k) * n + q], a + (t - lo) * (b - a), 1e-3)
               << "speed " << speed << " part " << i << " frame " << k;
         }
