@@ -24,11 +24,14 @@ def pad_indices(input_n, output_n):
 
 def padded(observed, output_n, padding="last-frame"):
     """observed [B, input_n, N] extended over the horizon (docs/models.md §3.2): the last frame
-    held, or with "constant-velocity" the last observed step carried on."""
+    held, with "constant-velocity" the last observed step carried on, or with "damped-velocity"
+    carried on halving at every frame (k steps out: 1 + 1/2 + ... + 1/2^(k-1) steps)."""
     last = observed[:, -1:]
     steps = torch.arange(1, output_n + 1, dtype=observed.dtype).view(1, -1, 1)
     if padding == "constant-velocity":
         extension = last + steps * (last - observed[:, -2:-1])
+    elif padding == "damped-velocity":
+        extension = last + 2.0 * (1.0 - 0.5 ** steps) * (last - observed[:, -2:-1])
     elif padding == "last-frame":
         extension = last.expand(-1, output_n, -1)
     else:

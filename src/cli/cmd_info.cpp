@@ -180,10 +180,9 @@ int runCheckpointInfo(const InfoOptions& o) {
               meta->spec.inputN, meta->spec.outputN);
   std::printf("  frames: %s; a BVH clip is resampled to %g Hz for it\n",
               meta->fpsConvention.c_str(), info.framesHz());
-  const bool carried = meta->spec.padding == model::ObservedPadding::ConstantVelocity;
   std::printf("  padding: %s (the observed frames extended by %s before the DCT)\n",
               std::string(model::kObservedPaddingNames[meta->spec.padding]).c_str(),
-              carried ? "their last step carried on" : "their last frame held");
+              model::describePadding(meta->spec.padding));
   const nlohmann::json& t = meta->training;
   if (t.contains("epochs"))
     std::printf("  trained on %s: %d epochs kept, %.0f min\n", meta->dataset.c_str(),

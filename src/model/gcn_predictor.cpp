@@ -111,9 +111,11 @@ torch::Tensor padObserved(const torch::Tensor& observed, int outputN, ObservedPa
                   .unsqueeze(1)
                   .expand({observed.size(0), outputN, observed.size(2)});
   if (padding == ObservedPadding::LastFrame || inN < 2) return torch::cat({observed, last}, 1);
-  // Frame inN - 1 + k is the last frame plus k last steps, k = 1..outputN.
+  // Frame inN - 1 + k is the last frame plus paddingSteps(k) last steps, k = 1..outputN.
   auto step = (observed.select(1, inN - 1) - observed.select(1, inN - 2)).unsqueeze(1);
-  auto k = torch::arange(1, outputN + 1, observed.options()).view({1, outputN, 1});
+  std::vector<float> steps;
+  for (int k = 1; k <= outputN; ++k) steps.push_back(float(paddingSteps(padding, k)));
+  auto k = torch::tensor(steps, observed.options()).view({1, outputN, 1});
   return torch::cat({observed, last + k * step}, 1);
 }
 

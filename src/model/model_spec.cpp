@@ -1,6 +1,8 @@
 // Model presets and parameter arithmetic (see model_spec.h).
 #include "model/model_spec.h"
 
+#include <cmath>
+
 namespace mocast::model {
 
 std::string presetChoices() {
@@ -26,6 +28,30 @@ bool applyPreset(const std::string& preset, ModelSpec& spec, std::string* datase
     return true;
   }
   return false;
+}
+
+double paddingSteps(ObservedPadding padding, int k) {
+  switch (padding) {
+    case ObservedPadding::LastFrame:
+      return 0.0;
+    case ObservedPadding::ConstantVelocity:
+      return double(k);
+    case ObservedPadding::DampedVelocity:
+      return 2.0 * (1.0 - std::pow(0.5, k));  // 1 + 1/2 + ... + 1/2^(k-1)
+  }
+  return 0.0;
+}
+
+const char* describePadding(ObservedPadding padding) {
+  switch (padding) {
+    case ObservedPadding::LastFrame:
+      return "their last frame held";
+    case ObservedPadding::ConstantVelocity:
+      return "their last step carried on";
+    case ObservedPadding::DampedVelocity:
+      return "their last step carried on, halving every frame";
+  }
+  return "";
 }
 
 void applyArchDefaults(ModelSpec& spec) {

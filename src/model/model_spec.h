@@ -41,12 +41,20 @@ static_assert(kDenseFirstLayerNames.size() == std::size_t(DenseFirstLayer::Bottl
 // How a GCN extends its observed frames over the horizon before the DCT (docs/models.md §1.1):
 // the network's output is a correction of this extension. LearnTrajDep repeats the last frame
 // (a zero-velocity start); constant velocity carries the last observed step on, so a model of
-// slow, smooth motion starts from that baseline instead of from standing still.
-enum class ObservedPadding { LastFrame, ConstantVelocity };
-inline constexpr EnumNames<ObservedPadding, 2> kObservedPaddingNames{
-    {"last-frame", "constant-velocity"}};
-static_assert(kObservedPaddingNames.size() == std::size_t(ObservedPadding::ConstantVelocity) + 1,
+// slow, smooth motion starts from that baseline instead of from standing still; damped velocity
+// carries it on halving at every frame, so the start moves and the extension comes to rest within
+// two steps of the last frame, and a model of motion that turns keeps LearnTrajDep's long horizon.
+enum class ObservedPadding { LastFrame, ConstantVelocity, DampedVelocity };
+inline constexpr EnumNames<ObservedPadding, 3> kObservedPaddingNames{
+    {"last-frame", "constant-velocity", "damped-velocity"}};
+static_assert(kObservedPaddingNames.size() == std::size_t(ObservedPadding::DampedVelocity) + 1,
               "a name per ObservedPadding");
+
+// How many last observed steps padded frame inputN − 1 + k lies past the last frame, k ≥ 1:
+// 0 (last frame), k (constant velocity), or 1 + 1/2 + … + 1/2^(k−1) (damped velocity).
+double paddingSteps(ObservedPadding padding, int k);
+// "their last frame held", "their last step carried on", ... (mocast info).
+const char* describePadding(ObservedPadding padding);
 
 struct ModelSpec {
   Arch arch = Arch::Ltd;
