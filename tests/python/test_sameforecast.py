@@ -1,6 +1,7 @@
 """Same weights, same forecast: for the committed checkpoints (LearnTraj and Dense-GCN, H3.6M
-and CMU, and one padded at constant velocity), the package's model gives the forecast
-`mocast predict --json` prints, on real windows, within 1e-5 of the forecast's scale."""
+and CMU, one padded at constant velocity and one at damped velocity), the package's model gives
+the forecast `mocast predict --json` prints, on real windows, within 1e-5 of the forecast's
+scale."""
 import os
 import unittest
 
@@ -17,6 +18,8 @@ CASES = [  # checkpoint, clip, first observed frames (25 Hz)
     # Constant-velocity padding (docs/models.md §3.2): on this clip, holding the last frame
     # instead gives a forecast far outside the tolerance.
     ("dense-h36m-bandai-cv-inplace-a-3d-10-10", "h36m/S5/walking_1.txt", (100, 300)),
+    # Damped-velocity padding: the last step carried on, halving every frame.
+    ("extra/ltd-h36m-damped-3d-10-10", "h36m/S5/walking_1.txt", (100, 731)),
 ]
 
 
