@@ -1,6 +1,6 @@
 """LearnTrajDep's DCT over a window: the observed frames padded with the last one (or carried on at
-constant velocity, docs/models.md §3.2), the first dct_n coefficients of every node's trajectory in,
-all seq_len frames back out.
+constant or damped velocity, docs/models.md §3.2), the first dct_n coefficients of every node's
+trajectory in, all seq_len frames back out.
 
 Tensors are batch-major: trajectories [B, T, N], coefficients [B, N, dct_n] (the models' layout).
 """

@@ -38,7 +38,7 @@ inline constexpr EnumNames<DenseFirstLayer, 2> kDenseFirstLayerNames{{"keep", "b
 static_assert(kDenseFirstLayerNames.size() == std::size_t(DenseFirstLayer::Bottleneck) + 1,
               "a name per DenseFirstLayer");
 
-// How a GCN extends its observed frames over the horizon before the DCT (docs/models.md §1.1):
+// How a GCN extends its observed frames over the horizon before the DCT (docs/models.md §3.2):
 // the network's output is a correction of this extension. LearnTrajDep repeats the last frame
 // (a zero-velocity start); constant velocity carries the last observed step on, so a model of
 // slow, smooth motion starts from that baseline instead of from standing still; damped velocity

@@ -1,4 +1,4 @@
-// How a GCN extends its observed frames before the DCT (ObservedPadding, docs/models.md §1.1), on
+// How a GCN extends its observed frames before the DCT (ObservedPadding, docs/models.md §3.2), on
 // windows of a real CMU clip, against the extension written out frame by frame here: the last
 // frame repeated (LearnTrajDep), the last observed step carried on (constant velocity), or carried
 // on halving at every frame (damped velocity: summed step by step here).
