@@ -5,6 +5,19 @@
 
 namespace mocast::motion {
 
+namespace {
+
+// The first `count` frames, last first; units and up axis were read from the whole clip.
+void keepFirstReversed(Clip& clip, int count) {
+  const size_t stride = size_t(clip.skeleton.channelCount);
+  clip.frameCount = std::min(count, clip.frameCount);
+  clip.values.resize(size_t(clip.frameCount) * stride);
+  for (int a = 0, b = clip.frameCount - 1; a < b; ++a, --b)
+    std::swap_ranges(clip.row(a), clip.row(a) + stride, clip.row(b));
+}
+
+}  // namespace
+
 void finishClip(Clip& clip, const LoadOptions& options) {
   if (options.fps > 0) {
     clip.fps = options.fps;
@@ -28,6 +41,7 @@ void finishClip(Clip& clip, const LoadOptions& options) {
     clip.units.reason = "set by the user; the guess was " +
                         std::string(unitsName(clip.units.detected)) + ": " + clip.units.reason;
   }
+  if (options.reversedFirstFrames > 0) keepFirstReversed(clip, options.reversedFirstFrames);
 }
 
 }  // namespace mocast::motion

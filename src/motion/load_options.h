@@ -20,6 +20,9 @@ struct LoadOptions {
   std::optional<UpAxis> up;    // override the detected up axis
   double fps = 0.0;            // > 0: override the stated frame rate
   int skipFrames = 0;          // drop this many leading frames (e.g. a T-pose first frame)
+  // > 0: keep only the first N frames (after skipFrames), last first. The picker judges on a
+  // clip's past played backwards too (docs/viewer.md §3.10); no command-line option sets it.
+  int reversedFirstFrames = 0;
 };
 
 }  // namespace mocast::motion

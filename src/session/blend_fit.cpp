@@ -30,56 +30,62 @@ struct FrameSums {
 
 class BlendFitter {
  public:
-  BlendFitter(const std::string& path, const ClipBenchmarkOptions& past)
-      : path_(path), past_(past) {}
+  BlendFitter(const std::string& path, const std::string& checkpoint)
+      : path_(path), checkpoint_(checkpoint) {}
 
-  Result<model::BlendWeights> fit(const std::string& checkpoint) {
-    MOCAST_TRY(open(checkpoint));
-    const std::vector<int> starts = windowStarts();
-    if (starts.empty())
+  // Adds the windows of one past (the clip as `past` reads it) to the sums.
+  Status addPast(const ClipBenchmarkOptions& past) {
+    Session session;
+    MOCAST_TRY(open(session, past));
+    for (int start : windowStarts(session, past)) MOCAST_TRY(addWindow(session, start));
+    return okStatus();
+  }
+
+  Result<model::BlendWeights> weights() const {
+    if (windows_ == 0)
       return makeError(path_, 0, 0, "the clip's past is too short to fit the blend on",
                        "use a longer clip, or show the model alone with --no-blend");
-    for (int start : starts) MOCAST_TRY(addWindow(start));
     return weightsAtModelFrames();
   }
 
  private:
-  Status open(const std::string& checkpoint) {
-    MOCAST_TRY(session_.openClip(path_, past_.load, past_.mapping));
-    const model::Dataset hint = datasetHint(session_.clip().format);
-    MOCAST_ASSIGN_OR_RETURN(auto model, openPredictor(checkpoint, hint, nullptr, past_.precision));
+  Status open(Session& session, const ClipBenchmarkOptions& past) {
+    MOCAST_TRY(session.openClip(path_, past.load, past.mapping));
+    const model::Dataset hint = datasetHint(session.clip().format);
+    MOCAST_ASSIGN_OR_RETURN(auto model, openPredictor(checkpoint_, hint, nullptr, past.precision));
     MOCAST_ASSIGN_OR_RETURN(auto zero, openPredictor(kZeroVelocity, hint, model.get()));
     MOCAST_ASSIGN_OR_RETURN(auto constant, openPredictor(kConstantVelocity, hint, model.get()));
     const model::PredictorInfo info = model->info();
-    MOCAST_TRY(session_.addTrack(std::move(model), checkpoint));
-    MOCAST_TRY(session_.addTrack(std::move(zero), kZeroVelocity));
-    MOCAST_TRY(session_.addTrack(std::move(constant), kConstantVelocity));
+    MOCAST_TRY(session.addTrack(std::move(model), checkpoint_));
+    MOCAST_TRY(session.addTrack(std::move(zero), kZeroVelocity));
+    MOCAST_TRY(session.addTrack(std::move(constant), kConstantVelocity));
     outputN_ = info.spec.outputN;
-    const motion::MappedMotion* map = session_.mappedFor(info);
+    const motion::MappedMotion* map = session.mappedFor(info);
     clipFramesPerModelFrame_ = map ? map->clipFps() / map->modelFps() : 1.0;
+    scored_.clear();
     if (map) scored_ = map->scoredJoints();
-    for (int j = 0; map == nullptr && j < session_.truth().joints; ++j) scored_.push_back(j);
+    for (int j = 0; map == nullptr && j < session.truth().joints; ++j) scored_.push_back(j);
     return okStatus();
   }
 
-  // Prediction starts whose forecast ends before past_.endFrame: every frame's, up to
+  // Prediction starts whose forecast ends before past.endFrame: every frame's, up to
   // kMaxWindows spread evenly (more windows than the scorer's, for steadier weights).
-  std::vector<int> windowStarts() const {
-    const int end = past_.endFrame >= 0 ? std::min(past_.endFrame, session_.frameCount())
-                                        : session_.frameCount();
-    const int first = session_.inputN(), last = end - session_.outputN();
+  static std::vector<int> windowStarts(const Session& session, const ClipBenchmarkOptions& past) {
+    const int end =
+        past.endFrame >= 0 ? std::min(past.endFrame, session.frameCount()) : session.frameCount();
+    const int first = session.inputN(), last = end - session.outputN();
     std::vector<int> out;
     const int step = std::max(1, (last - first + kMaxWindows - 1) / kMaxWindows);
     for (int p = first; p <= last; p += step) out.push_back(p);
     return out;
   }
 
-  Status addWindow(int predictionStart) {
-    const int start = predictionStart - session_.inputN();
-    auto model = session_.forecast(0, start), zero = session_.forecast(1, start),
-         constant = session_.forecast(2, start);
+  Status addWindow(Session& session, int predictionStart) {
+    const int start = predictionStart - session.inputN();
+    auto model = session.forecast(0, start), zero = session.forecast(1, start),
+         constant = session.forecast(2, start);
     if (!model || !zero || !constant) return okStatus();
-    const motion::Positions& truth = session_.truth();
+    const motion::Positions& truth = session.truth();
     const int frames = model->predicted.frames;
     if (sums_.size() < size_t(frames)) sums_.resize(size_t(frames));
     for (int d = 0; d < frames; ++d) {
@@ -95,6 +101,7 @@ class BlendFitter {
           s.b[0] += u * r, s.b[1] += v * r;
         }
     }
+    ++windows_;
     return okStatus();
   }
 
@@ -122,9 +129,9 @@ class BlendFitter {
   }
 
   const std::string& path_;
-  const ClipBenchmarkOptions& past_;
-  Session session_;
+  const std::string& checkpoint_;
   int outputN_ = 0;
+  int windows_ = 0;
   double clipFramesPerModelFrame_ = 1.0;
   std::vector<int> scored_;
   std::vector<FrameSums> sums_;  // per future clip frame
@@ -157,10 +164,17 @@ BlendPair bestBlendOnTriangle(const double g[2][2], const double b[2]) {
 }
 
 Result<model::BlendWeights> fitBlend(const std::string& path, const std::string& checkpoint,
-                                     const ClipBenchmarkOptions& past) {
+                                     const std::vector<ClipBenchmarkOptions>& pasts) {
   if (isBaselineName(checkpoint))
     return usageError(checkpoint + " is a baseline already", "blend a checkpoint's forecasts");
-  return BlendFitter(path, past).fit(checkpoint);
+  BlendFitter fitter(path, checkpoint);
+  for (const ClipBenchmarkOptions& past : pasts) MOCAST_TRY(fitter.addPast(past));
+  return fitter.weights();
+}
+
+Result<model::BlendWeights> fitBlend(const std::string& path, const std::string& checkpoint,
+                                     const ClipBenchmarkOptions& past) {
+  return fitBlend(path, checkpoint, std::vector<ClipBenchmarkOptions>{past});
 }
 
 }  // namespace mocast::app

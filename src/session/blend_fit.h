@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "base/result.h"
 #include "model/blended_predictor.h"
@@ -13,8 +14,12 @@
 
 namespace mocast::app {
 
-// The weights for `checkpoint` on the clip at `path`, per output frame of the model. An error
-// when the past holds no window the model can forecast.
+// The weights for `checkpoint` on the clip at `path`, per output frame of the model, fit on the
+// windows of every past in `pasts` together (the picker's: the past as it was, and played
+// backwards; docs/viewer.md §3.10). An error when they hold no window the model can forecast.
+Result<model::BlendWeights> fitBlend(const std::string& path, const std::string& checkpoint,
+                                     const std::vector<ClipBenchmarkOptions>& pasts);
+// The same on one past.
 Result<model::BlendWeights> fitBlend(const std::string& path, const std::string& checkpoint,
                                      const ClipBenchmarkOptions& past);
 

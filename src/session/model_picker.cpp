@@ -184,6 +184,16 @@ Result<ClipScore> scoreEachOnItsHorizon(const std::string& path,
   return all;
 }
 
+// The clip's past played backwards (docs/viewer.md §3.10): its frames, last first, read as a clip
+// of their own, so that every window of it lies in the past. A gesture's past mostly holds motion
+// starting from rest; played backwards, it holds motion coming to rest, as the gesture's end does.
+ClipBenchmarkOptions playedBackwards(const ClipBenchmarkOptions& past, const motion::Clip& clip) {
+  ClipBenchmarkOptions backwards = past;
+  backwards.load.reversedFirstFrames = past.endFrame * clip.datasetStep;
+  backwards.endFrame = -1;
+  return backwards;
+}
+
 }  // namespace
 
 Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std::string>& all,
@@ -206,9 +216,12 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
   }
   if (judged.choice && options.average) MOCAST_TRY(averageWithRunnersUp(path, judged, past));
   if (judged.choice && options.blend) {
-    MOCAST_ASSIGN_OR_RETURN(judged.choice->blend, fitBlend(path, judged.choice->checkpoint, past));
-    judged.choice->why += "; blended with the baselines by weights fit on the same past (" +
-                          judged.choice->blend->describe() + ")";
+    MOCAST_ASSIGN_OR_RETURN(judged.choice->blend, fitBlend(path, judged.choice->checkpoint,
+                                                           {past, playedBackwards(past, clip)}));
+    judged.choice->why +=
+        "; blended with the baselines by weights fit on the same past and on it played "
+        "backwards (" +
+        judged.choice->blend->describe() + ")";
   }
   return judged;
 }

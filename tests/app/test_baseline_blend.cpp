@@ -56,24 +56,23 @@ double gridMinimum(const FrameValues& f) {
   return best;
 }
 
-TEST(BaselineBlend, OnThePastItWasFitOnTheBlendIsAtLeastAsCloseAsTheModelOrEitherBaseline) {
-  useBuiltModelPlugin();
-  const std::string clip = sharedData() + "/h36m/S5/walking_1.txt";
-  const std::string model = checkpoint("ltd-h36m-3d-10-10");
-  app::ClipBenchmarkOptions past;
-  past.endFrame = 150;  // 131 windows at 25 Hz: every one is fit on (the fitter takes up to 200)
-  auto weights = app::fitBlend(clip, model, past);
-  ASSERT_TRUE(weights.ok()) << weights.error().format();
-  ASSERT_EQ(weights->model.size(), 10u);
-  ASSERT_EQ(weights->constantVelocity.size(), 10u);
+void expectValidWeights(const model::BlendWeights& w) {
+  ASSERT_EQ(w.model.size(), 10u);
+  ASSERT_EQ(w.constantVelocity.size(), 10u);
   for (size_t t = 0; t < 10; ++t) {
-    EXPECT_GE(weights->model[t], 0.0f);
-    EXPECT_GE(weights->constantVelocity[t], 0.0f);
-    EXPECT_LE(weights->model[t] + weights->constantVelocity[t], 1.0f + 1e-6f);
+    EXPECT_GE(w.model[t], 0.0f);
+    EXPECT_GE(w.constantVelocity[t], 0.0f);
+    EXPECT_LE(w.model[t] + w.constantVelocity[t], 1.0f + 1e-6f);
   }
+}
 
+// Appends to `frames` every window of `past` (the clip as past.load reads it, windows ending
+// before past.endFrame) as forecast by each track, the blend by `weights` among them.
+void collectWindows(const std::string& clip, const std::string& model,
+                    const model::BlendWeights& weights, const app::ClipBenchmarkOptions& past,
+                    std::vector<FrameValues>& frames) {
   app::Session s;
-  ASSERT_TRUE(s.openClip(clip).ok());
+  ASSERT_TRUE(s.openClip(clip, past.load).ok());
   auto open = [&](const std::string& name, const model::Predictor* like) {
     auto p = app::openPredictor(name, model::Dataset::H36m, like);
     EXPECT_TRUE(p.ok()) << p.error().format();
@@ -83,11 +82,11 @@ TEST(BaselineBlend, OnThePastItWasFitOnTheBlendIsAtLeastAsCloseAsTheModelOrEithe
   ASSERT_TRUE(s.addTrack(open(app::kZeroVelocity, gcn.get()), app::kZeroVelocity).ok());
   ASSERT_TRUE(s.addTrack(open(app::kConstantVelocity, gcn.get()), app::kConstantVelocity).ok());
   ASSERT_TRUE(s.addTrack(std::move(gcn), model).ok());
-  ASSERT_TRUE(s.addTrack(model::makeBlended(open(model, nullptr), *weights), "blended").ok());
+  ASSERT_TRUE(s.addTrack(model::makeBlended(open(model, nullptr), weights), "blended").ok());
   const std::array<size_t, kTracks> trackOf = {2, 0, 1, 3};  // session order: zero, constant, ...
-
-  std::vector<FrameValues> frames(10);
-  for (int p = s.inputN(); p + s.outputN() <= past.endFrame; ++p)
+  const int end = past.endFrame >= 0 ? past.endFrame : s.frameCount();
+  frames.resize(10);
+  for (int p = s.inputN(); p + s.outputN() <= end; ++p)
     for (int k = 0; k < kTracks; ++k) {
       auto f = s.forecast(trackOf[size_t(k)], p - s.inputN());
       ASSERT_TRUE(f);
@@ -101,6 +100,9 @@ TEST(BaselineBlend, OnThePastItWasFitOnTheBlendIsAtLeastAsCloseAsTheModelOrEithe
                   s.truth().at(f->predicted.frameIndex[size_t(d)], j)[a]);
           }
     }
+}
+
+void expectBlendAtLeastAsClose(const std::vector<FrameValues>& frames) {
   for (int d = 0; d < 10; ++d) {
     SCOPED_TRACE("future frame " + std::to_string(d));
     const FrameValues& f = frames[size_t(d)];
@@ -112,6 +114,45 @@ TEST(BaselineBlend, OnThePastItWasFitOnTheBlendIsAtLeastAsCloseAsTheModelOrEithe
     EXPECT_LE(sse[kBlended], sse[kConstant] + tolerance);
     EXPECT_LE(sse[kBlended], gridMinimum(f) + tolerance);
   }
+}
+
+TEST(BaselineBlend, OnThePastItWasFitOnTheBlendIsAtLeastAsCloseAsTheModelOrEitherBaseline) {
+  useBuiltModelPlugin();
+  const std::string clip = sharedData() + "/h36m/S5/walking_1.txt";
+  const std::string model = checkpoint("ltd-h36m-3d-10-10");
+  app::ClipBenchmarkOptions past;
+  past.endFrame = 150;  // 131 windows at 25 Hz: every one is fit on (the fitter takes up to 200)
+  auto weights = app::fitBlend(clip, model, past);
+  ASSERT_TRUE(weights.ok()) << weights.error().format();
+  expectValidWeights(*weights);
+  std::vector<FrameValues> frames;
+  collectWindows(clip, model, *weights, past, frames);
+  expectBlendAtLeastAsClose(frames);
+}
+
+// Fit on two pasts (the picker's: the past and the same past played backwards, docs/viewer.md
+// §3.10), the blend is the best on their windows pooled, and differs from either past's own.
+TEST(BaselineBlend, FitOnThePastAndOnItPlayedBackwardsTheBlendIsBestOnBothTogether) {
+  useBuiltModelPlugin();
+  const std::string clip = sharedData() + "/h36m/S5/walking_1.txt";
+  const std::string model = checkpoint("ltd-h36m-3d-10-10");
+  app::ClipBenchmarkOptions past;
+  past.endFrame = 150;
+  app::ClipBenchmarkOptions backwards = past;
+  backwards.load.reversedFirstFrames = 2 * past.endFrame;  // every second row of the file is seen
+  backwards.endFrame = -1;
+  auto weights = app::fitBlend(clip, model, {past, backwards});
+  ASSERT_TRUE(weights.ok()) << weights.error().format();
+  expectValidWeights(*weights);
+  auto forwardOnly = app::fitBlend(clip, model, past);
+  auto backwardOnly = app::fitBlend(clip, model, backwards);
+  ASSERT_TRUE(forwardOnly.ok() && backwardOnly.ok());
+  EXPECT_NE(weights->model, forwardOnly->model);
+  EXPECT_NE(weights->model, backwardOnly->model);
+  std::vector<FrameValues> frames;
+  collectWindows(clip, model, *weights, past, frames);
+  collectWindows(clip, model, *weights, backwards, frames);
+  expectBlendAtLeastAsClose(frames);
 }
 
 // A baseline is not blended with itself; a clip too short for one window of the past says so.

@@ -11,6 +11,7 @@ add_executable(test_motion
   test_own_joints.cpp
   test_real_data.cpp
   test_resample.cpp
+  test_reversed_past.cpp
   test_round_trip.cpp
   test_structure_map.cpp
   test_units.cpp
