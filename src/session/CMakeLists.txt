@@ -11,6 +11,7 @@ add_library(mocast_session STATIC
   landmarks.cpp
   model_fit.cpp
   model_picker.cpp
+  past_backwards.cpp
   model_plugin.cpp
   predictors.cpp
   resources.cpp

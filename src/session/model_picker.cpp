@@ -12,6 +12,7 @@
 #include "motion/joint_set.h"
 #include "motion/load.h"
 #include "session/blend_fit.h"
+#include "session/past_backwards.h"
 #include "session/predictors.h"
 
 namespace mocast::app {
@@ -136,35 +137,6 @@ std::vector<const ClipModelScore*> runnersUp(const ClipScore& score, const ClipM
   return out;
 }
 
-// The choice averaged with the runners-up, one by one, while each makes the average better on
-// the same past, up to kMaxAveraged models (model/averaged_predictor.h): the choice then becomes
-// the average, named "A + B".
-Status averageWithRunnersUp(const std::string& path, PastJudgement& judged,
-                            const ClipBenchmarkOptions& past) {
-  const ClipModelScore* best = nullptr;
-  for (const ClipModelScore& m : judged.past.models)
-    if (m.source == judged.choice->checkpoint) best = &m;
-  if (best == nullptr) return okStatus();
-  std::string members = best->source, names;
-  double ratio = belowBaseline(*best), meanMm = best->meanMm;
-  int count = 1;
-  for (const ClipModelScore* next : runnersUp(judged.past, *best)) {
-    if (count >= kMaxAveraged) break;
-    const std::string tried = members + model::kAverageJoin + next->source;
-    MOCAST_ASSIGN_OR_RETURN(ClipScore together, scoreClip(path, {tried}, past));
-    const ClipModelScore& mean = together.models.front();
-    if (!mean.skipped.empty() || belowBaseline(mean) >= ratio) break;
-    members = tried, ratio = belowBaseline(mean), meanMm = mean.meanMm, ++count;
-    names += (names.empty() ? "" : " and ") + next->model;
-    judged.choice->name = mean.model;
-  }
-  if (count == 1) return okStatus();
-  judged.choice->checkpoint = members;
-  judged.choice->why += "; averaged with " + names + ", the next best, which together forecast " +
-                        millimetres(meanMm) + " on the same past";
-  return okStatus();
-}
-
 // Each candidate scored on its own, so at its own horizon beside the baselines at that horizon:
 // what the viewer shows for it, and what eval --clips --pick scores. One row per candidate.
 Result<ClipScore> scoreEachOnItsHorizon(const std::string& path,
@@ -184,14 +156,58 @@ Result<ClipScore> scoreEachOnItsHorizon(const std::string& path,
   return all;
 }
 
-// The clip's past played backwards (docs/viewer.md §3.10): its frames, last first, read as a clip
-// of their own, so that every window of it lies in the past. A gesture's past mostly holds motion
-// starting from rest; played backwards, it holds motion coming to rest, as the gesture's end does.
-ClipBenchmarkOptions playedBackwards(const ClipBenchmarkOptions& past, const motion::Clip& clip) {
-  ClipBenchmarkOptions backwards = past;
-  backwards.load.reversedFirstFrames = past.endFrame * clip.datasetStep;
-  backwards.endFrame = -1;
-  return backwards;
+// `candidates` scored on every past in `pasts` (scoreClip), their windows pooled.
+Result<ClipScore> scoreOnPasts(const std::string& path, const std::vector<std::string>& candidates,
+                               const std::vector<ClipBenchmarkOptions>& pasts) {
+  MOCAST_ASSIGN_OR_RETURN(ClipScore score, scoreClip(path, candidates, pasts.front()));
+  for (size_t i = 1; i < pasts.size(); ++i) {
+    MOCAST_ASSIGN_OR_RETURN(ClipScore more, scoreClip(path, candidates, pasts[i]));
+    score = withWindowsOf(std::move(score), more);
+  }
+  return score;
+}
+
+// The choice averaged with the runners-up in `judgedOn`, one by one, while each makes the average
+// better on `pasts`, up to kMaxAveraged models (model/averaged_predictor.h): the choice then
+// becomes the average, named "A + B".
+Status averageWithRunnersUp(const std::string& path, const ClipScore& judgedOn, ModelChoice& choice,
+                            const std::vector<ClipBenchmarkOptions>& pasts) {
+  const ClipModelScore* best = nullptr;
+  for (const ClipModelScore& m : judgedOn.models)
+    if (m.source == choice.checkpoint) best = &m;
+  if (best == nullptr) return okStatus();
+  std::string members = best->source, names;
+  double ratio = belowBaseline(*best), meanMm = best->meanMm;
+  int count = 1;
+  for (const ClipModelScore* next : runnersUp(judgedOn, *best)) {
+    if (count >= kMaxAveraged) break;
+    const std::string tried = members + model::kAverageJoin + next->source;
+    MOCAST_ASSIGN_OR_RETURN(ClipScore together, scoreOnPasts(path, {tried}, pasts));
+    const ClipModelScore& mean = together.models.front();
+    if (!mean.skipped.empty() || belowBaseline(mean) >= ratio) break;
+    members = tried, ratio = belowBaseline(mean), meanMm = mean.meanMm, ++count;
+    names += (names.empty() ? "" : " and ") + next->model;
+    choice.name = mean.model;
+  }
+  if (count == 1) return okStatus();
+  choice.checkpoint = members;
+  choice.why += "; averaged with " + names + ", the next best, which together forecast " +
+                millimetres(meanMm) + " on the same past" +
+                (pasts.size() > 1 ? " and on it played backwards" : "");
+  return okStatus();
+}
+
+// The choice averaged with the runners-up, judged on the past as it was, and for a figure in
+// place on that past played backwards too (docs/viewer.md §3.10).
+Status averageOnPast(const std::string& path, const std::vector<std::string>& candidates,
+                     const motion::Clip& clip, const ClipBenchmarkOptions& past,
+                     PastJudgement& judged) {
+  if (!staysInPlace(clip, past.endFrame))
+    return averageWithRunnersUp(path, judged.past, *judged.choice, {past});
+  const ClipBenchmarkOptions backwards = playedBackwards(past, clip);
+  MOCAST_ASSIGN_OR_RETURN(ClipScore back, scoreEachOnItsHorizon(path, candidates, backwards));
+  return averageWithRunnersUp(path, withWindowsOf(judged.past, back), *judged.choice,
+                              {past, backwards});
 }
 
 }  // namespace
@@ -214,7 +230,8 @@ Result<PastJudgement> judgeOnPast(const std::string& path, const std::vector<std
     judged.choice = bestOnPast(judged.past, past.endFrame);
     if (!judged.choice) judged.leftOut = everyoneLeftOut(judged.past);
   }
-  if (judged.choice && options.average) MOCAST_TRY(averageWithRunnersUp(path, judged, past));
+  if (judged.choice && options.average)
+    MOCAST_TRY(averageOnPast(path, candidates, clip, past, judged));
   if (judged.choice && options.blend) {
     MOCAST_ASSIGN_OR_RETURN(judged.choice->blend, fitBlend(path, judged.choice->checkpoint,
                                                            {past, playedBackwards(past, clip)}));

@@ -69,3 +69,8 @@ mocast_plugin_test(app_averaged_models test_averaged_models.cpp LINK mocast_sess
 # than the model or either baseline, and no worse than a brute-force search over its weights.
 mocast_plugin_test(app_baseline_blend test_baseline_blend.cpp LINK mocast_session TIMEOUT 300
                    ENV ${MOCAST_TEST_ENV})
+
+add_executable(test_past_backwards test_past_backwards.cpp)
+target_link_libraries(test_past_backwards PRIVATE mocast_session GTest::gtest_main)
+mocast_test_target(test_past_backwards)
+mocast_discover_tests(test_past_backwards PREFIX "app." TIMEOUT 300 ENV ${MOCAST_TEST_ENV})

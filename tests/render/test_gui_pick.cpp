@@ -57,7 +57,9 @@ TEST(ViewerPick, ThePickBlendedAndTheSameModelAloneAreTwoTracks) {
   auto expected = app::pickModel(clip, app::committedCheckpoints(), -1);
   ASSERT_TRUE(expected.ok()) << expected.error().format();
   testing::ViewerRun run;
-  run.extraArgs = "'" + clip + "'";
+  // The arithmetic of the pick above: where the CPU has bfloat16, the viewer's default would
+  // judge on other numbers, and close runners-up can then fall the other way.
+  run.extraArgs = "--precision float32 '" + clip + "'";
   nlohmann::json steps = {{"steps",
                            {{{"wait_models", true}},
                             {{"frames", 2}},
